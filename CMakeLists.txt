@@ -1,0 +1,100 @@
+# EDEM for LAMMPS: builds LAMMPS (4 Feb 2025 or a user's tree, stable 29 Aug 2024 or later)
+# with the EDEM package of this repository compiled in, plus the tests.
+#
+#   cmake -S . -B build [-DLAMMPS_SOURCE_DIR=/path/to/lammps]
+#   cmake --build build
+#
+# Without LAMMPS_SOURCE_DIR the verified source of Debian's `lammps` package (trixie,
+# 20250204+dfsg.1) is fetched into a cache outside the clone by scripts/fetch-lammps.sh.
+cmake_minimum_required(VERSION 3.16)
+project(edem-lammps LANGUAGES CXX)
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH
+    "Top directory of a LAMMPS source tree (holds cmake/ and src/); empty: fetch LAMMPS 4Feb2025")
+if(NOT LAMMPS_SOURCE_DIR)
+  execute_process(COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/fetch-lammps.sh
+                  OUTPUT_VARIABLE fetched_tree OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE fetch_status)
+  if(NOT fetch_status EQUAL 0)
+    message(FATAL_ERROR "Fetching the LAMMPS source failed; name a tree with -DLAMMPS_SOURCE_DIR=")
+  endif()
+  set(LAMMPS_SOURCE_DIR "${fetched_tree}" CACHE PATH "Top directory of a LAMMPS source tree" FORCE)
+endif()
+# LAMMPS's own CMake uses LAMMPS_SOURCE_DIR for <tree>/src in its scope; here it is the top.
+get_filename_component(LAMMPS_TREE "${LAMMPS_SOURCE_DIR}" ABSOLUTE)
+if(NOT EXISTS "${LAMMPS_TREE}/cmake/CMakeLists.txt" OR NOT EXISTS "${LAMMPS_TREE}/src/version.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} is not a LAMMPS source tree "
+                      "(expected cmake/CMakeLists.txt and src/version.h in it)")
+endif()
+if(NOT EXISTS "${LAMMPS_TREE}/src/BPM/bond_bpm.h" OR NOT EXISTS "${LAMMPS_TREE}/src/fix_bond_history.h")
+  message(FATAL_ERROR "The LAMMPS tree ${LAMMPS_TREE} has no BPM package or FixBondHistory: "
+                      "EDEM needs LAMMPS stable 29 Aug 2024 or later")
+endif()
+message(STATUS "EDEM: building on the LAMMPS tree ${LAMMPS_TREE}")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}" CACHE STRING "compiler launcher")
+endif()
+
+# The LAMMPS packages EDEM needs (see README.md): BPM (BondBPM, fix bond/history users,
+# atom style bpm/sphere, bpm/rotational for comparisons), GRANULAR (pair granular as the
+# contact-law reference, fix wall/gran), MOLECULE (bond/angle styles and atom styles used by
+# LAMMPS's force-style test harness). MPI and the shared library are always on.
+set(BUILD_MPI ON CACHE BOOL "Build MPI version" FORCE)
+set(BUILD_SHARED_LIBS ON CACHE BOOL "Build shared library" FORCE)
+set(BUILD_OMP OFF CACHE BOOL "Build with OpenMP support")
+foreach(pkg BPM GRANULAR MOLECULE)
+  set(PKG_${pkg} ON CACHE BOOL "Build ${pkg} Package" FORCE)
+endforeach()
+
+# Register the EDEM styles before LAMMPS generates its style headers. The package cannot be
+# added to LAMMPS's fixed package list without editing the tree, so it is compiled into the
+# lammps target from here and added to the "Installed packages" list below.
+set(EDEM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/EDEM)
+list(APPEND CMAKE_MODULE_PATH ${LAMMPS_TREE}/cmake/Modules)
+include(StyleHeaderUtils)
+RegisterStyles(${EDEM_SOURCE_DIR})
+
+add_subdirectory(${LAMMPS_TREE}/cmake lammps)
+
+file(GLOB EDEM_SOURCES CONFIGURE_DEPENDS ${EDEM_SOURCE_DIR}/[^.]*.cpp)
+target_sources(lammps PRIVATE ${EDEM_SOURCES})
+target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR})
+set_source_files_properties(${EDEM_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+
+# Add EDEM to the sorted package list LAMMPS generated (shown by `lmp -h` and `info`).
+set(installed_pkgs_header ${CMAKE_CURRENT_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)
+file(READ ${installed_pkgs_header} installed_pkgs)
+string(REGEX MATCHALL "\"[^\"]+\"" pkg_list "${installed_pkgs}")
+list(APPEND pkg_list "\"EDEM\"")
+list(REMOVE_DUPLICATES pkg_list)
+list(SORT pkg_list)
+string(REPLACE ";" ",\n  " pkg_lines "${pkg_list}")
+file(WRITE ${installed_pkgs_header}.edem
+     "#ifndef LMP_INSTALLED_PKGS_H\n#define LMP_INSTALLED_PKGS_H\n"
+     "const char * LAMMPS_NS::LAMMPS::installed_packages[] =  {\n  ${pkg_lines},\n  NULL\n};\n#endif\n")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different
+                ${installed_pkgs_header}.edem ${installed_pkgs_header})
+
+# The LAMMPS Python module of the same tree, next to this build's liblammps.so, so that
+# `from lammps import lammps` with PYTHONPATH=build/python loads this build and no other.
+set(EDEM_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+file(GLOB lammps_python_files ${LAMMPS_TREE}/python/lammps/*.py)
+add_custom_target(python-module ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${EDEM_PYTHON_DIR}/lammps
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${lammps_python_files} ${EDEM_PYTHON_DIR}/lammps/
+  COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:lammps> ${EDEM_PYTHON_DIR}/lammps/liblammps.so
+  DEPENDS lammps
+  COMMENT "Staging the LAMMPS Python module in ${EDEM_PYTHON_DIR}")
+
+find_program(EDEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT EDEM_PYTHON)
+  find_program(EDEM_PYTHON NAMES python3)
+endif()
+
+option(EDEM_ENABLE_TESTING "Build and register the EDEM tests" ON)
+if(EDEM_ENABLE_TESTING)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

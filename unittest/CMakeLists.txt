@@ -1,0 +1,76 @@
+# EDEM tests, registered with ctest:
+#  - GoogleTest programs that drive LAMMPS through its C++ API (as LAMMPS's unittest/commands),
+#  - LAMMPS's own force-style harness, built from the LAMMPS tree, on this project's YAML files,
+#  - pytest for tools/, the Python module and the multi-rank (mpirun) comparisons.
+find_package(GTest 1.10 REQUIRED CONFIG)
+find_package(YAML REQUIRED)    # LAMMPS's FindYAML (libyaml), from ${LAMMPS_TREE}/cmake/Modules
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+set(LAMMPS_UNITTEST_DIR ${LAMMPS_TREE}/unittest)
+set(LAMMPS_FORCE_STYLE_DIR ${LAMMPS_UNITTEST_DIR}/force-styles)
+set(EDEM_TEST_ENVIRONMENT
+    "PYTHONPATH=${EDEM_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/tools"
+    "EDEM_LMP=$<TARGET_FILE:lmp>"
+    "EDEM_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    "EDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "MPIEXEC=${MPIEXEC_EXECUTABLE}"
+    "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    "OMPI_MCA_rmaps_base_oversubscribe=1"
+    "PYTHONDONTWRITEBYTECODE=1")
+
+# ---- GoogleTest programs on the LAMMPS C++ API --------------------------------------------
+add_library(edem_test_main STATIC commands/edem_test_main.cpp)
+target_link_libraries(edem_test_main PUBLIC lammps GTest::gmock MPI::MPI_CXX)
+target_include_directories(edem_test_main PUBLIC ${LAMMPS_UNITTEST_DIR}/testing ${LAMMPS_TREE}/src
+                                                 ${PROJECT_SOURCE_DIR}/src/EDEM)
+target_compile_definitions(edem_test_main PUBLIC
+    EDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB EDEM_COMMAND_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/test_*.cpp)
+foreach(test_source ${EDEM_COMMAND_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(${test_name} ${test_source})
+  target_link_libraries(${test_name} PRIVATE edem_test_main)
+  target_compile_options(${test_name} PRIVATE -Wall -Wextra)
+  add_test(NAME Commands:${test_name} COMMAND ${test_name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Commands:${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+endforeach()
+
+# ---- LAMMPS's force-style harness, compiled from the LAMMPS tree --------------------------
+add_library(style_tests STATIC ${LAMMPS_FORCE_STYLE_DIR}/yaml_writer.cpp
+                               ${LAMMPS_FORCE_STYLE_DIR}/error_stats.cpp
+                               ${LAMMPS_FORCE_STYLE_DIR}/test_config_reader.cpp
+                               ${LAMMPS_FORCE_STYLE_DIR}/test_main.cpp)
+# input files (in.fourmol, data.fourmol) are LAMMPS's; a YAML file may name another folder
+# with the harness's -d option
+target_compile_definitions(style_tests PRIVATE TEST_INPUT_FOLDER=${LAMMPS_FORCE_STYLE_DIR}/tests)
+target_include_directories(style_tests PUBLIC ${LAMMPS_FORCE_STYLE_DIR} ${LAMMPS_TREE}/src)
+target_link_libraries(style_tests PUBLIC GTest::gmock Yaml::Yaml lammps MPI::MPI_CXX)
+
+foreach(harness fix_timestep)
+  add_executable(test_${harness} ${LAMMPS_FORCE_STYLE_DIR}/test_${harness}.cpp)
+  target_link_libraries(test_${harness} PRIVATE style_tests)
+endforeach()
+
+# records named by the YAML files are read from the tests' working directory
+configure_file(${PROJECT_SOURCE_DIR}/examples/edem/excite/synthetic-xyz.txt
+               ${CMAKE_CURRENT_BINARY_DIR}/synthetic-xyz.txt COPYONLY)
+file(GLOB FIX_TIMESTEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/fix-timestep-*.yaml)
+foreach(yaml ${FIX_TIMESTEP_TESTS})
+  string(REGEX REPLACE "^.*fix-timestep-(.*)\\.yaml" "FixTimestep:\\1" test_name ${yaml})
+  add_test(NAME ${test_name} COMMAND test_fix_timestep ${yaml}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+endforeach()
+
+# ---- pytest: one ctest entry per test file --------------------------------------------------
+file(GLOB EDEM_PYTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py
+                                         ${PROJECT_SOURCE_DIR}/tools/tests/test_*.py)
+foreach(pytest_file ${EDEM_PYTESTS})
+  get_filename_component(test_name ${pytest_file} NAME_WE)
+  add_test(NAME Python:${test_name}
+           COMMAND ${EDEM_PYTHON} -m pytest -q -p no:cacheprovider ${pytest_file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Python:${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+endforeach()
