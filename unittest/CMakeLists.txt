@@ -48,7 +48,7 @@ target_compile_definitions(style_tests PRIVATE TEST_INPUT_FOLDER=${LAMMPS_FORCE_
 target_include_directories(style_tests PUBLIC ${LAMMPS_FORCE_STYLE_DIR} ${LAMMPS_TREE}/src)
 target_link_libraries(style_tests PUBLIC GTest::gmock Yaml::Yaml lammps MPI::MPI_CXX)
 
-foreach(harness fix_timestep)
+foreach(harness fix_timestep bond_style)
   add_executable(test_${harness} ${LAMMPS_FORCE_STYLE_DIR}/test_${harness}.cpp)
   target_link_libraries(test_${harness} PRIVATE style_tests)
 endforeach()
@@ -60,6 +60,18 @@ file(GLOB FIX_TIMESTEP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force
 foreach(yaml ${FIX_TIMESTEP_TESTS})
   string(REGEX REPLACE "^.*fix-timestep-(.*)\\.yaml" "FixTimestep:\\1" test_name ${yaml})
   add_test(NAME ${test_name} COMMAND test_fix_timestep ${yaml}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+endforeach()
+
+# bond styles run on this project's own bonded sphere cluster (inputs/in.edem, data.edem); the
+# harness's "single" test builds an atom_style molecular system without radii, which EDEM
+# styles cannot use, so the YAML files skip it and unittest/commands tests single() instead
+file(GLOB BOND_STYLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/bond-*.yaml)
+foreach(yaml ${BOND_STYLE_TESTS})
+  string(REGEX REPLACE "^.*bond-(.*)\\.yaml" "BondStyle:\\1" test_name ${yaml})
+  add_test(NAME ${test_name}
+           COMMAND test_bond_style ${yaml} -d ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/inputs
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
 endforeach()

@@ -1,0 +1,619 @@
+/* ----------------------------------------------------------------------
+   EDEM for LAMMPS: bond_style edem, the pore spring.
+
+   Normal spring and dashpot in tension and compression, tangential spring and dashpot on
+   the accumulated tangential displacement at the contact point (edem_kinematics.h).
+   Failure (seed 000 eq. 5-6): by tension when R > beta R0, by shear when the elastic
+   tangential force exceeds C + mu Fn (Fn the elastic normal force, compression positive).
+   A failed spring is removed (seed 000) or, with two-stage yes (seed 001), cracked: it then
+   resists compression only, its tangential force capped at mu Fn, and is removed once its
+   elements are farther apart than remove_ratio R0.
+------------------------------------------------------------------------- */
+
+#include "bond_edem.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "edem_kinematics.h"
+#include "error.h"
+#include "fix_bond_history.h"
+#include "fix_property_atom.h"
+#include "fix_store_local.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace EDEM;
+
+namespace {
+
+const char *const STYLE = "bond_style edem";
+const char *const TENSION_COUNT = "edem_tension_failures";
+const char *const SHEAR_COUNT = "edem_shear_failures";
+const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
+
+// store/local values: the BPM ones (id1 id2 time x y z) and the cause of the failure
+const char *const LOG_VALUE_NAMES[] = {"id1", "id2", "time", "x", "y", "z", "cause"};
+constexpr int NLOG_VALUE_NAMES = 7;
+
+int log_value_index(const char *name)
+{
+  for (int k = 0; k < NLOG_VALUE_NAMES; ++k)
+    if (strcmp(name, LOG_VALUE_NAMES[k]) == 0) return k;
+  return -1;
+}
+
+std::uint64_t pair_key(tagint a, tagint b)
+{
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+BondEDEM::BondEDEM(LAMMPS *_lmp) :
+    BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
+    gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
+    failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), slots_built_at(-1),
+    slots_stale(true)
+{
+  partial_flag = 1;
+  // as for BPM: the style needs the box to exist (it creates fixes), so coefficients cannot
+  // come from a data file's Bond Coeffs section; write_data leaves them out
+  writedata = 0;
+  nhistory = NHISTORY;
+  update_flag = 1;
+  id_fix_bond_history = utils::strdup("HISTORY_EDEM");
+  single_extra = 4;
+  svector = new double[single_extra];
+}
+
+BondEDEM::~BondEDEM()
+{
+  delete[] svector;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(kn);
+    memory->destroy(ks);
+    memory->destroy(beta);
+    memory->destroy(cohesion);
+    memory->destroy(mu);
+    memory->destroy(gamma_n);
+    memory->destroy(gamma_s);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the natural length R0 is the distance when the bond is first seen
+------------------------------------------------------------------------- */
+
+void BondEDEM::store_natural_length(int n, int i, int j)
+{
+  double del[3];
+  MathExtra::sub3(atom->x[i], atom->x[j], del);
+  double *history = fix_bond_history->bondstore[n];
+  history[R0] = MathExtra::len3(del);
+  history[HX] = history[HY] = history[HZ] = 0.0;
+  history[STATE] = INTACT;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondEDEM::compute(int eflag, int vflag)
+{
+  if (!fix_bond_history->stored_flag) fix_bond_history->stored_flag = true;
+  if (hybrid_flag) fix_bond_history->compress_history();
+
+  ev_init(eflag, vflag);
+
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  const double dt = update->dt;
+  // no history update and no failure while setup computes the forces of the current state
+  const bool evolving = !update->setupflag;
+  double **bondstore = fix_bond_history->bondstore;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+
+    // the atom with the lower ID first: both ranks holding the bond compute it identically
+    int i = bondlist[n][0], j = bondlist[n][1];
+    if (tag[j] < tag[i]) std::swap(i, j);
+
+    double *history = bondstore[n];
+    if (history[R0] <= 0.0 || std::isnan(history[R0])) store_natural_length(n, i, j);
+    const double r0 = history[R0];
+
+    double del[3];
+    MathExtra::sub3(x[i], x[j], del);
+    const double r = MathExtra::len3(del);
+    const double overlap = radius[i] + radius[j] - r;
+    const double lever_i = radius[i] - 0.5 * overlap, lever_j = radius[j] - 0.5 * overlap;
+    RelativeMotion m;
+    relative_motion(del, r, v[i], v[j], omega[i], omega[j], lever_i, lever_j, m);
+
+    int state = static_cast<int>(history[STATE]);
+    const double fn_elastic = kn[type] * (r0 - r);
+    double *h = &history[HX];
+    const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
+    if (evolving) {
+      rotate_into_tangent_plane(h, m.n, ks[type], std::fabs(shear_limit));
+      accumulate_tangential(h, m.vtr, dt);
+    }
+
+    // failure of an intact spring (seed 000 eq. 5 and 6)
+    bool shear_cracked_now = false;
+    if (evolving && break_flag && state == INTACT) {
+      Cause cause = TENSION;
+      bool failed = r > beta[type] * r0;
+      if (!failed) {
+        failed = ks[type] * MathExtra::len3(h) > shear_limit;
+        cause = SHEAR;
+      }
+      if (failed) {
+        record_failure(i, j, cause);
+        if (!two_stage) {
+          break_spring(n, i, j, cause);
+          continue;
+        }
+        state = (cause == TENSION) ? CRACKED_TENSION : CRACKED_SHEAR;
+        history[STATE] = state;
+        shear_cracked_now = (cause == SHEAR);
+      }
+    }
+    if (evolving && state != INTACT && r > remove_ratio * r0) {
+      break_spring(n, i, j, SEPARATION);
+      continue;
+    }
+
+    // normal force, compression positive; a cracked spring carries no tension
+    double fn = fn_elastic - gamma_n[type] * m.vn;
+    if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
+
+    double fs[3];
+    tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
+    // at a shear crack the tangential force becomes tau = C + mu N (seed 001); afterwards a
+    // cracked spring slides at mu Fn
+    if (shear_cracked_now) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], MAX(shear_limit, 0.0));
+    else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
+
+    double force_i[3], torque_i[3], torque_j[3];
+    MathExtra::scaleadd3(fn, m.n, fs, force_i);
+    tangential_torques(m.n, fs, lever_i, lever_j, torque_i, torque_j);
+
+    if (newton_bond || i < nlocal) {
+      MathExtra::add3(f[i], force_i, f[i]);
+      MathExtra::add3(torque[i], torque_i, torque[i]);
+    }
+    if (newton_bond || j < nlocal) {
+      MathExtra::sub3(f[j], force_i, f[j]);
+      MathExtra::add3(torque[j], torque_j, torque[j]);
+    }
+
+    if (evflag) {
+      const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
+      const double ebond = eflag ? 0.5 * kn[type] * stretch * stretch +
+                                   0.5 * ks[type] * MathExtra::lensq3(h) : 0.0;
+      ev_tally_xyz(i, j, nlocal, newton_bond, ebond, force_i[0], force_i[1], force_i[2], del[0],
+                   del[1], del[2]);
+    }
+  }
+
+  if (evolving) write_history_to_atoms();
+  if (hybrid_flag) fix_bond_history->uncompress_history();
+}
+
+/* ----------------------------------------------------------------------
+   the spring is gone: BPM removes it from the atoms and the special lists
+------------------------------------------------------------------------- */
+
+void BondEDEM::break_spring(int n, int i, int j, Cause cause)
+{
+  if (cause == SEPARATION) record_failure(i, j, cause);
+  neighbor->bondlist[n][2] = 0;
+  process_broken(i, j);
+  slots_stale = true;
+}
+
+/* ----------------------------------------------------------------------
+   count the failure on the owned atoms and log it once, on the rank that owns the atom with
+   the lower ID (with newton off every rank holding the bond computes it)
+------------------------------------------------------------------------- */
+
+void BondEDEM::record_failure(int i, int j, Cause cause)
+{
+  const int nlocal = atom->nlocal;
+  if (cause != SEPARATION) {
+    int *count = atom->ivector[(cause == TENSION) ? index_tension_count : index_shear_count];
+    if (i < nlocal) count[i]++;
+    if (j < nlocal) count[j]++;
+  }
+  if (!failure_log || i >= nlocal) return;
+
+  double **x = atom->x;
+  for (std::size_t k = 0; k < log_values.size(); ++k) {
+    double &value = log_row[k];
+    switch (log_values[k]) {
+      case ID1: value = atom->tag[i]; break;
+      case ID2: value = atom->tag[j]; break;
+      case STEP: value = update->ntimestep; break;
+      case X: value = 0.5 * (x[i][0] + x[j][0]); break;
+      case Y: value = 0.5 * (x[i][1] + x[j][1]); break;
+      case Z: value = 0.5 * (x[i][2] + x[j][2]); break;
+      default: value = cause; break;
+    }
+  }
+  failure_log->add_data(log_row.data(), i, j);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom copies of the history (FixBondHistory's arrays) kept current every step
+------------------------------------------------------------------------- */
+
+void BondEDEM::rebuild_slots()
+{
+  const int nbondlist = neighbor->nbondlist;
+  int **bondlist = neighbor->bondlist;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  auto slot_of = [&](int a, int b) {
+    if (a >= nlocal) return -1;
+    for (int m = 0; m < atom->num_bond[a]; m++)
+      if (atom->bond_atom[a][m] == tag[b] && setflag[atom->bond_type[a][m]]) return m;
+    return -1;
+  };
+  slot_i.resize(nbondlist);
+  slot_j.resize(nbondlist);
+  bond_index.clear();
+  for (int n = 0; n < nbondlist; n++) {
+    const int i = bondlist[n][0], j = bondlist[n][1];
+    slot_i[n] = slot_of(i, j);
+    slot_j[n] = slot_of(j, i);
+    bond_index[pair_key(tag[i], tag[j])] = n;
+  }
+  slots_built_at = neighbor->lastcall;
+  slots_stale = false;
+}
+
+void BondEDEM::write_history_to_atoms()
+{
+  if (slots_stale || slots_built_at != neighbor->lastcall ||
+      static_cast<int>(slot_i.size()) != neighbor->nbondlist)
+    rebuild_slots();
+  int flag, cols;
+  const int index = atom->find_custom(id_fix_bond_history, flag, cols);
+  double **stored = atom->darray[index];
+  double **bondstore = fix_bond_history->bondstore;
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    if (bondlist[n][2] <= 0) continue;
+    for (int d = 0; d < NHISTORY; d++) {
+      if (slot_i[n] >= 0) stored[bondlist[n][0]][slot_i[n] * NHISTORY + d] = bondstore[n][d];
+      if (slot_j[n] >= 0) stored[bondlist[n][1]][slot_j[n] * NHISTORY + d] = bondstore[n][d];
+    }
+  }
+}
+
+int BondEDEM::find_bond(int i, int j)
+{
+  if (slots_stale || slots_built_at != neighbor->lastcall) rebuild_slots();
+  auto found = bond_index.find(pair_key(atom->tag[i], atom->tag[j]));
+  return (found == bond_index.end()) ? -1 : found->second;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondEDEM::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  memory->create(kn, np1, "bond:kn");
+  memory->create(ks, np1, "bond:ks");
+  memory->create(beta, np1, "bond:beta");
+  memory->create(cohesion, np1, "bond:cohesion");
+  memory->create(mu, np1, "bond:mu");
+  memory->create(gamma_n, np1, "bond:gamma_n");
+  memory->create(gamma_s, np1, "bond:gamma_s");
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff T kn ks beta C mu gamma_n gamma_s
+------------------------------------------------------------------------- */
+
+void BondEDEM::coeff(int narg, char **arg)
+{
+  if (narg != 8)
+    error->all(FLERR, "bond_coeff for bond style edem: expected 8 values (T kn ks beta C mu "
+                      "gamma_n gamma_s), found {}", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  const char *names[7] = {"kn", "ks", "beta", "C", "mu", "gamma_n", "gamma_s"};
+  double value[7];
+  for (int k = 0; k < 7; ++k) {
+    value[k] = utils::numeric(FLERR, arg[k + 1], false, lmp);
+    if (value[k] < 0.0)
+      error->all(FLERR, "bond_coeff {} for bond style edem: {} = {} must be >= 0", arg[0],
+                 names[k], arg[k + 1]);
+  }
+  if (value[0] <= 0.0)
+    error->all(FLERR, "bond_coeff {} for bond style edem: kn = {} must be > 0", arg[0], arg[1]);
+  if (value[2] <= 1.0)
+    error->all(FLERR, "bond_coeff {} for bond style edem: beta = {} must be > 1 (the spring "
+                      "fails when R > beta R0)", arg[0], arg[3]);
+
+  for (int t = ilo; t <= ihi; t++) {
+    kn[t] = value[0];
+    ks[t] = value[1];
+    beta[t] = value[2];
+    cohesion[t] = value[3];
+    mu[t] = value[4];
+    gamma_n[t] = value[5];
+    gamma_s[t] = value[6];
+    setflag[t] = 1;
+    max_stretch = MAX(max_stretch, beta[t]);
+  }
+  if (two_stage) max_stretch = MAX(max_stretch, remove_ratio);
+}
+
+/* ----------------------------------------------------------------------
+   bond_style edem [two-stage yes/no] [remove ratio] [store/local ID N values...]
+                   [overlay/pair yes/no] [break yes/no]
+   the store/local log is EDEM's own (it also records cracks, which BPM does not know);
+   overlay/pair and break are BPM's
+------------------------------------------------------------------------- */
+
+void BondEDEM::settings(int narg, char **arg)
+{
+  std::vector<char *> bpm_args;
+  bool remove_set = false;
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "store/local") {
+      parse_failure_log(narg, arg, iarg);
+      continue;
+    }
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, fmt::format("{} {}", STYLE, key), error);
+    if (key == "two-stage") {
+      two_stage = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (key == "remove") {
+      remove_ratio = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      remove_set = true;
+    } else if (key == "overlay/pair" || key == "break") {
+      bpm_args.push_back(arg[iarg]);
+      bpm_args.push_back(arg[iarg + 1]);
+    } else {
+      error->all(FLERR, "{}: unknown keyword {}", STYLE, key);
+    }
+    iarg += 2;
+  }
+  if (remove_set && !two_stage) error->all(FLERR, "{}: keyword remove needs two-stage yes", STYLE);
+  if (remove_ratio <= 1.0)
+    error->all(FLERR, "{}: remove {} must be > 1 (a cracked spring is removed at R > remove R0)",
+               STYLE, remove_ratio);
+
+  BondBPM::settings(static_cast<int>(bpm_args.size()), bpm_args.data());
+  if (!leftover_iarg.empty())
+    error->all(FLERR, "{}: unknown keyword {}", STYLE, bpm_args[leftover_iarg.front()]);
+  setup_failure_log();
+}
+
+// store/local ID N value ...: values until the first word that is not one
+void BondEDEM::parse_failure_log(int narg, char **arg, int &iarg)
+{
+  if (iarg + 3 >= narg) utils::missing_cmd_args(FLERR, fmt::format("{} store/local", STYLE), error);
+  id_failure_log = arg[iarg + 1];
+  log_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+  if (log_every <= 0)
+    error->all(FLERR, "{} store/local: frequency {} must be > 0", STYLE, arg[iarg + 2]);
+  log_values.clear();
+  iarg += 3;
+  while (iarg < narg && log_value_index(arg[iarg]) >= 0) log_values.push_back(log_value_index(arg[iarg++]));
+  if (log_values.empty())
+    error->all(FLERR, "{} store/local: no values to record (choose from id1 id2 time x y z cause)",
+               STYLE);
+}
+
+void BondEDEM::setup_failure_log()
+{
+  if (id_failure_log.empty()) return;
+  auto ifix = modify->get_fix_by_id(id_failure_log);
+  if (!ifix)
+    ifix = modify->add_fix(fmt::format("{} all STORE/LOCAL {} {}", id_failure_log, log_every,
+                                       log_values.size()));
+  failure_log = dynamic_cast<FixStoreLocal *>(ifix);
+  if (!failure_log)
+    error->all(FLERR, "{}: fix {} exists and is not a store/local fix", STYLE, id_failure_log);
+  log_row.assign(log_values.size(), 0.0);
+}
+
+// integer per-atom vectors, created once and carried by restart files
+void BondEDEM::setup_failure_counts()
+{
+  int flag, cols;
+  if (atom->find_custom(TENSION_COUNT, flag, cols) < 0)
+    modify->add_fix(fmt::format("{} all property/atom i_{} i_{} ghost no", FAILURE_COUNTS_FIX,
+                                TENSION_COUNT, SHEAR_COUNT));
+  index_tension_count = atom->find_custom(TENSION_COUNT, flag, cols);
+  index_shear_count = atom->find_custom(SHEAR_COUNT, flag, cols);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondEDEM::init_style()
+{
+  BondBPM::init_style();
+
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "{} requires atoms with radius, omega and torque (atom style sphere or "
+                      "bpm/sphere)", STYLE);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
+  if (force->newton_bond && break_flag)
+    error->all(FLERR, "{} with break yes requires newton bond off (newton on off)", STYLE);
+
+  setup_failure_log();
+  setup_failure_counts();
+  slots_stale = true;
+}
+
+/* ----------------------------------------------------------------------
+   the state and the failure counts for compute edem/springs
+------------------------------------------------------------------------- */
+
+int BondEDEM::bond_state(int n) const
+{
+  return static_cast<int>(fix_bond_history->bondstore[n][STATE]);
+}
+
+const int *BondEDEM::failures_by(Cause cause) const
+{
+  const int index = (cause == TENSION) ? index_tension_count : index_shear_count;
+  return (index < 0) ? nullptr : atom->ivector[index];
+}
+
+/* ----------------------------------------------------------------------
+   restart: coefficients, settings and the failure log's definition
+------------------------------------------------------------------------- */
+
+void BondEDEM::write_restart(FILE *fp)
+{
+  BondBPM::write_restart(fp);
+  write_restart_settings(fp);
+  for (double *coeff : {kn, ks, beta, cohesion, mu, gamma_n, gamma_s})
+    fwrite(&coeff[1], sizeof(double), atom->nbondtypes, fp);
+}
+
+void BondEDEM::read_restart(FILE *fp)
+{
+  BondBPM::read_restart(fp);
+  read_restart_settings(fp);
+  allocate();
+  for (double *coeff : {kn, ks, beta, cohesion, mu, gamma_n, gamma_s}) {
+    if (comm->me == 0)
+      utils::sfread(FLERR, &coeff[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
+    MPI_Bcast(&coeff[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+  }
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    setflag[t] = 1;
+    max_stretch = MAX(max_stretch, beta[t]);
+  }
+  if (two_stage) max_stretch = MAX(max_stretch, remove_ratio);
+}
+
+void BondEDEM::write_restart_settings(FILE *fp)
+{
+  const int flags[4] = {two_stage, break_flag, log_every, static_cast<int>(log_values.size())};
+  fwrite(flags, sizeof(int), 4, fp);
+  fwrite(&remove_ratio, sizeof(double), 1, fp);
+  if (!log_values.empty()) fwrite(log_values.data(), sizeof(int), log_values.size(), fp);
+  const int nid = static_cast<int>(id_failure_log.size());
+  fwrite(&nid, sizeof(int), 1, fp);
+  if (nid > 0) fwrite(id_failure_log.data(), sizeof(char), nid, fp);
+}
+
+void BondEDEM::read_restart_settings(FILE *fp)
+{
+  int flags[4];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, &remove_ratio, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(flags, 4, MPI_INT, 0, world);
+  MPI_Bcast(&remove_ratio, 1, MPI_DOUBLE, 0, world);
+  two_stage = flags[0];
+  break_flag = flags[1];
+  log_every = flags[2];
+  log_values.resize(flags[3]);
+  if (flags[3] > 0) {
+    if (comm->me == 0)
+      utils::sfread(FLERR, log_values.data(), sizeof(int), flags[3], fp, nullptr, error);
+    MPI_Bcast(log_values.data(), flags[3], MPI_INT, 0, world);
+  }
+  int nid = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &nid, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&nid, 1, MPI_INT, 0, world);
+  id_failure_log.assign(nid, ' ');
+  if (nid > 0) {
+    if (comm->me == 0) utils::sfread(FLERR, &id_failure_log[0], sizeof(char), nid, fp, nullptr, error);
+    MPI_Bcast(&id_failure_log[0], nid, MPI_CHAR, 0, world);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   for compute bond/local: returns the energy, sets fforce (the normal force / R, so that
+   fforce * del is the normal force on i); svector: strain R/R0 - 1, normal force
+   (compression positive), magnitude of the tangential force, state (0 intact, 1 cracked in
+   tension, 2 cracked in shear)
+------------------------------------------------------------------------- */
+
+double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
+{
+  fforce = 0.0;
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+  if (type <= 0) return 0.0;
+  if (atom->tag[j] < atom->tag[i]) std::swap(i, j);
+  const int n = find_bond(i, j);
+  if (n < 0) return 0.0;
+
+  const double *history = fix_bond_history->bondstore[n];
+  const double r = sqrt(rsq), r0 = history[R0];
+  const int state = static_cast<int>(history[STATE]);
+  if (r0 <= 0.0) return 0.0;
+
+  double del[3];
+  MathExtra::sub3(atom->x[i], atom->x[j], del);
+  const double overlap = atom->radius[i] + atom->radius[j] - r;
+  RelativeMotion m;
+  relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
+                  atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
+  double fn = kn[type] * (r0 - r) - gamma_n[type] * m.vn;
+  if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
+  double h[3] = {history[HX], history[HY], history[HZ]}, fs[3];
+  tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
+  if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
+
+  fforce = fn / r;
+  svector[0] = r / r0 - 1.0;
+  svector[1] = fn;
+  svector[2] = MathExtra::len3(fs);
+  svector[3] = state;
+  const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
+  return 0.5 * kn[type] * stretch * stretch + 0.5 * ks[type] * MathExtra::lensq3(h);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondEDEM::extract(const char *name, int &dim)
+{
+  dim = 1;
+  if (strcmp(name, "kn") == 0) return (void *) kn;
+  if (strcmp(name, "ks") == 0) return (void *) ks;
+  if (strcmp(name, "beta") == 0) return (void *) beta;
+  if (strcmp(name, "C") == 0) return (void *) cohesion;
+  if (strcmp(name, "mu") == 0) return (void *) mu;
+  if (strcmp(name, "gamma_n") == 0) return (void *) gamma_n;
+  if (strcmp(name, "gamma_s") == 0) return (void *) gamma_s;
+  return nullptr;
+}

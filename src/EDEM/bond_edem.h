@@ -1,0 +1,89 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   EDEM for LAMMPS: pore springs (seed 000 eq. 2-6; seed 001 two-stage fracture).
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(edem,BondEDEM);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_EDEM_H
+#define LMP_BOND_EDEM_H
+
+#include "bond_bpm.h"
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class BondEDEM : public BondBPM {
+ public:
+  // per-bond history layout (FixBondHistory): natural length, tangential displacement, state
+  enum History { R0, HX, HY, HZ, STATE, NHISTORY };
+  // state of a spring; a failure is recorded with its cause
+  enum State { INTACT = 0, CRACKED_TENSION = 1, CRACKED_SHEAR = 2 };
+  enum Cause { TENSION = 1, SHEAR = 2, SEPARATION = 3 };
+
+  BondEDEM(class LAMMPS *);
+  ~BondEDEM() override;
+  void compute(int, int) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  void settings(int, char **) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+  // for compute edem/springs: state of bond-list entry n, and per-atom failure counts
+  int bond_state(int n) const;
+  const int *failures_by(Cause cause) const;
+
+ protected:
+  double *kn, *ks, *beta, *cohesion, *mu, *gamma_n, *gamma_s;
+  int two_stage;          // 0: a failed spring is removed (seed 000); 1: it cracks (seed 001)
+  double remove_ratio;    // two-stage: a cracked spring is removed when R > remove_ratio R0
+
+  // failure log: a fix STORE/LOCAL with one row per failure; its ID, frequency and the
+  // values of a row (LogValue) are restart settings, so the log carries on after a restart
+  enum LogValue { ID1, ID2, STEP, X, Y, Z, CAUSE };
+  std::string id_failure_log;
+  int log_every;
+  std::vector<int> log_values;
+  class FixStoreLocal *failure_log;
+  std::vector<double> log_row;
+
+  // per-atom counts of failed springs by cause (fix property/atom, kept in restarts)
+  int index_tension_count, index_shear_count;
+
+  // Slots of each bond-list entry in its atoms' per-atom bond arrays (-1: ghost atom), so that
+  // the evolving history is written back to the atoms every step (restart files and
+  // exchanges then always carry the current history); rebuilt after reneighboring or breaks.
+  std::vector<int> slot_i, slot_j;
+  bigint slots_built_at;
+  bool slots_stale;
+  // single(): bond-list entry of a pair of atom IDs, rebuilt with the slots
+  std::unordered_map<std::uint64_t, int> bond_index;
+
+  void allocate();
+  void parse_failure_log(int narg, char **arg, int &iarg);
+  void setup_failure_log();
+  void setup_failure_counts();
+  void store_natural_length(int n, int i, int j);
+  void record_failure(int i, int j, Cause cause);
+  void break_spring(int n, int i, int j, Cause cause);
+  void rebuild_slots();
+  void write_history_to_atoms();
+  int find_bond(int i, int j);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

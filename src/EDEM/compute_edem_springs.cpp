@@ -1,0 +1,134 @@
+/* ----------------------------------------------------------------------
+   EDEM for LAMMPS: compute edem/springs.
+
+   Per atom: the number of intact and of cracked pore springs it holds. Global: intact,
+   cracked, failed by tension, failed by shear, over the springs of the group (a spring
+   with one end in the group counts half).
+------------------------------------------------------------------------- */
+
+#include "compute_edem_springs.h"
+
+#include "atom.h"
+#include "bond_edem.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+enum Column { INTACT_COLUMN, CRACKED_COLUMN };
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeEDEMSprings::ComputeEDEMSprings(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), bond(nullptr), nmax(0), springs(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "compute edem/springs takes no arguments, found {}", narg - 3);
+  peratom_flag = 1;
+  size_peratom_cols = 2;
+  vector_flag = 1;
+  size_vector = 4;
+  extvector = 1;
+  comm_reverse = 2;
+  vector = new double[size_vector];
+}
+
+ComputeEDEMSprings::~ComputeEDEMSprings()
+{
+  delete[] vector;
+  memory->destroy(springs);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeEDEMSprings::init()
+{
+  bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  if (!bond) error->all(FLERR, "compute edem/springs requires bond style edem");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeEDEMSprings::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(springs);
+    memory->create(springs, nmax, 2, "edem/springs:springs");
+    array_atom = springs;
+  }
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) springs[i][INTACT_COLUMN] = springs[i][CRACKED_COLUMN] = 0.0;
+
+  // with newton bond off every owned end of a spring is in this rank's bond list
+  const int newton_bond = force->newton_bond;
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    if (bondlist[n][2] <= 0) continue;
+    const int column = (bond->bond_state(n) == BondEDEM::INTACT) ? INTACT_COLUMN : CRACKED_COLUMN;
+    for (int end = 0; end < 2; end++) {
+      const int i = bondlist[n][end];
+      if (newton_bond || i < nlocal) springs[i][column] += 1.0;
+    }
+  }
+  if (newton_bond) comm->reverse_comm(this);
+
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++)
+    if (!(mask[i] & groupbit)) springs[i][INTACT_COLUMN] = springs[i][CRACKED_COLUMN] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeEDEMSprings::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  if (invoked_peratom != update->ntimestep) compute_peratom();
+
+  const int *mask = atom->mask;
+  const int *tension = bond->failures_by(BondEDEM::TENSION);
+  const int *shear = bond->failures_by(BondEDEM::SHEAR);
+  double ends[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    ends[0] += springs[i][INTACT_COLUMN];
+    ends[1] += springs[i][CRACKED_COLUMN];
+    if (tension) ends[2] += tension[i];
+    if (shear) ends[3] += shear[i];
+  }
+  // each spring has two ends
+  MPI_Allreduce(ends, vector, 4, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 4; k++) vector[k] *= 0.5;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int ComputeEDEMSprings::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = springs[i][INTACT_COLUMN];
+    buf[m++] = springs[i][CRACKED_COLUMN];
+  }
+  return m;
+}
+
+void ComputeEDEMSprings::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    springs[list[k]][INTACT_COLUMN] += buf[m++];
+    springs[list[k]][CRACKED_COLUMN] += buf[m++];
+  }
+}
+
+double ComputeEDEMSprings::memory_usage()
+{
+  return 2.0 * nmax * sizeof(double);
+}

@@ -1,0 +1,34 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   EDEM for LAMMPS: create the pore springs of seed 000 eq. 3.
+------------------------------------------------------------------------- */
+
+#ifdef COMMAND_CLASS
+// clang-format off
+CommandStyle(create_pore_springs,CreatePoreSprings);
+// clang-format on
+#else
+
+#ifndef LMP_CREATE_PORE_SPRINGS_H
+#define LMP_CREATE_PORE_SPRINGS_H
+
+#include "command.h"
+
+namespace LAMMPS_NS {
+
+class CreatePoreSprings : public Command {
+ public:
+  CreatePoreSprings(class LAMMPS *);
+  void command(int, char **) override;
+
+ private:
+  int group1bit, group2bit, btype;
+  double alpha;
+
+  void check_cutoff();
+  bigint add_springs();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

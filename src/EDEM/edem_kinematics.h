@@ -1,0 +1,108 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   EDEM for LAMMPS: the kinematics shared by the pore spring (bond_style edem)
+   and the element spring (pair_style edem), written once.
+
+   Cundall & Strack (1979) contact kinematics as in seed 000 Fig. 5 and seed 003
+   section 1: relative velocity at the contact point including the rotation terms,
+   an accumulated tangential displacement kept in the current tangent plane, a
+   Coulomb cap on the tangential force, and the moments it makes on both elements.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_EDEM_KINEMATICS_H
+#define LMP_EDEM_KINEMATICS_H
+
+#include "math_extra.h"
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace EDEM {
+
+// Relative motion of element i with respect to element j at their contact point.
+struct RelativeMotion {
+  double n[3];      // unit normal, from j to i
+  double r;         // centre distance
+  double vn;        // normal relative velocity, > 0 when the elements separate
+  double vtr[3];    // tangential relative velocity at the contact point
+};
+
+// del = x_i - x_j, r = |del|. arm_i, arm_j: the distances from the centres at which the
+// rotation terms r_i w_i + r_j w_j are taken (the radii for a contact; for a bond with a gap
+// the distances to the contact point, which add up to r so that a rigid rotation of the pair
+// gives vtr = 0).
+inline void relative_motion(const double del[3], double r, const double vi[3], const double vj[3],
+                            const double wi[3], const double wj[3], double arm_i, double arm_j,
+                            RelativeMotion &m)
+{
+  MathExtra::scale3(1.0 / r, del, m.n);
+  m.r = r;
+  double vr[3], vt[3], wr[3], wxn[3];
+  MathExtra::sub3(vi, vj, vr);
+  m.vn = MathExtra::dot3(vr, m.n);
+  MathExtra::scaleadd3(-m.vn, m.n, vr, vt);
+  MathExtra::scaleadd3(arm_i, wi, arm_j, wj, wr);
+  MathExtra::cross3(wr, m.n, wxn);
+  MathExtra::sub3(vt, wxn, m.vtr);
+}
+
+// Keeps the accumulated tangential displacement h in the tangent plane of the current normal
+// as the pair turns: remove the normal component and restore the length (Luding 2008, eq. 17).
+// Skipped while the normal component is negligible (k |h.n| <= 1e-10 fs_limit), as LAMMPS's
+// pair granular does, so that the element spring reproduces it to round-off.
+inline void rotate_into_tangent_plane(double h[3], const double n[3], double k, double fs_limit)
+{
+  const double hn = MathExtra::dot3(h, n);
+  if (std::fabs(hn) * k <= 1.0e-10 * fs_limit) return;
+  const double length = MathExtra::len3(h);
+  double projected[3];
+  MathExtra::scaleadd3(-hn, n, h, projected);
+  const double plen = MathExtra::len3(projected);
+  MathExtra::scale3(plen > 0.0 ? length / plen : 0.0, projected, h);
+}
+
+// Advances h by the tangential relative displacement of one step.
+inline void accumulate_tangential(double h[3], const double vtr[3], double dt)
+{
+  for (int k = 0; k < 3; ++k) h[k] += vtr[k] * dt;
+}
+
+// Tangential spring and dashpot: fs = -k h - gamma vtr.
+inline void tangential_force(const double h[3], const double vtr[3], double k, double gamma,
+                             double fs[3])
+{
+  for (int d = 0; d < 3; ++d) fs[d] = -k * h[d] - gamma * vtr[d];
+}
+
+// Coulomb cap |fs| <= limit. When it slides, fs is scaled onto the limit and h is set to the
+// displacement that spring and dashpot would need to make that force (with no displacement
+// to reset, as LAMMPS's pair granular, the force is dropped). Returns true if capped.
+inline bool cap_tangential(double fs[3], double h[3], const double vtr[3], double k, double gamma,
+                           double limit)
+{
+  const double magnitude = MathExtra::len3(fs);
+  if (magnitude <= limit) return false;
+  if (MathExtra::len3(h) == 0.0 || k == 0.0) {
+    fs[0] = fs[1] = fs[2] = 0.0;
+    return true;
+  }
+  const double scale = limit / magnitude;
+  for (int d = 0; d < 3; ++d) h[d] = (fs[d] * scale + gamma * vtr[d]) * (-1.0 / k);
+  MathExtra::scale3(scale, fs);
+  return true;
+}
+
+// Moments of the tangential force fs (acting on i) about the centres of i and j, with the
+// contact point at lever arms lever_i, lever_j from the centres along -n and +n.
+inline void tangential_torques(const double n[3], const double fs[3], double lever_i,
+                               double lever_j, double torque_i[3], double torque_j[3])
+{
+  double nxf[3];
+  MathExtra::cross3(n, fs, nxf);
+  MathExtra::scale3(-lever_i, nxf, torque_i);
+  MathExtra::scale3(-lever_j, nxf, torque_j);
+}
+
+}    // namespace EDEM
+}    // namespace LAMMPS_NS
+
+#endif
