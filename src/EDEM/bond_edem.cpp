@@ -153,7 +153,8 @@ void BondEDEM::compute(int eflag, int vflag)
     double *h = &history[HX];
     const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
     if (evolving) {
-      rotate_into_tangent_plane(h, m.n, ks[type], std::fabs(shear_limit));
+      // negligible normal component: relative to the spring's own tangential force
+      rotate_into_tangent_plane(h, m.n, ks[type], ks[type] * MathExtra::len3(h));
       accumulate_tangential(h, m.vtr, dt);
     }
 

@@ -1,0 +1,374 @@
+// Tests of bond_style edem, create_pore_springs and compute edem/springs through the LAMMPS
+// C++ API: closed-form failure thresholds, the cracked (two-stage) spring, objectivity,
+// single(), and error messages for bad input.
+#include "atom.h"
+#include "bond.h"
+#include "compute.h"
+#include "fix.h"
+#include "force.h"
+#include "modify.h"
+#include "update.h"
+
+#include "../testing/core.h"
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+// two spheres of diameter 1 on the x axis, centres `gap_distance` apart
+const char *const TWO_SPHERES = R"(
+units si
+atom_style bpm/sphere
+atom_modify map array
+boundary f f f
+newton on ${newton_bond}
+comm_modify vel yes
+region box block -5 5 -5 5 -5 5
+create_box 1 box bond/types 2 extra/bond/per/atom 10 extra/special/per/atom 30
+create_atoms 1 single 0 0 0
+create_atoms 1 single ${distance} 0 0
+set group all diameter 1.0
+set group all density 1000
+pair_style zero 2.0
+pair_coeff * *
+neighbor 0.5 bin
+special_bonds lj 0 1 1 coul 1 1 1
+group left id 1
+group right id 2
+timestep 1e-3
+compute springs all edem/springs
+)";
+
+}    // namespace
+
+class BondEDEMTest : public LAMMPSTest {
+protected:
+    void two_spheres(double distance, const std::string &bond_style, const std::string &coeff,
+                     const std::string &newton_bond = "off", bool create = true)
+    {
+        HIDE_OUTPUT([&] {
+            command("clear");
+            command("variable distance delete");
+            command("variable newton_bond delete");
+            command("variable distance index " + std::to_string(distance));
+            command("variable newton_bond index " + newton_bond);
+            for (const auto &line : LAMMPS_NS::utils::split_lines(TWO_SPHERES)) command(line);
+            command("bond_style " + bond_style);
+            command("bond_coeff 1 " + coeff);
+            command("bond_coeff 2 " + coeff);
+            if (create) command("create_pore_springs all all 1 1.05");
+        });
+    }
+
+    LAMMPS_NS::Fix *fix(const std::string &id) { return lmp->modify->get_fix_by_id(id); }
+
+    // global vector of compute edem/springs: intact, cracked, failed by tension, by shear
+    double springs(int k)
+    {
+        auto compute = lmp->modify->get_compute_by_id("springs");
+        compute->compute_vector();
+        return compute->vector[k];
+    }
+
+    double *force_on(int tag) { return lmp->atom->f[lmp->atom->map(tag)]; }
+
+    // the spring force on atom 2 (its force less `applied`), split into the normal part along
+    // the line of centres (pushing atom 2 away from atom 1 when positive) and the tangential
+    void spring_force_on_2(const double applied[3], double &fn, double &ft)
+    {
+        const double *x1 = lmp->atom->x[lmp->atom->map(1)], *x2 = lmp->atom->x[lmp->atom->map(2)];
+        double n[3], fs[3], r = 0.0;
+        for (int k = 0; k < 3; ++k) r += (x2[k] - x1[k]) * (x2[k] - x1[k]);
+        r = std::sqrt(r);
+        fn = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            n[k] = (x2[k] - x1[k]) / r;
+            fn += (force_on(2)[k] - applied[k]) * n[k];
+        }
+        ft = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            fs[k] = force_on(2)[k] - applied[k] - fn * n[k];
+            ft += fs[k] * fs[k];
+        }
+        ft = std::sqrt(ft);
+    }
+    double *torque_on(int tag) { return lmp->atom->torque[lmp->atom->map(tag)]; }
+};
+
+TEST_F(BondEDEMTest, CreatePoreSpringsFollowsAlphaTimesRadiusSum)
+{
+    two_spheres(1.04, "edem", "1e6 5e5 1.01 100 0.5 0 0");    // 1.04 < 1.05 (r_i + r_j)
+    EXPECT_EQ(lmp->atom->nbonds, 1);
+    HIDE_OUTPUT([&] { command("run 0 post no"); });    // computes see the bonds from a run on
+    EXPECT_EQ(springs(0), 1.0);
+    two_spheres(1.06, "edem", "1e6 5e5 1.01 100 0.5 0 0");    // 1.06 > 1.05 (r_i + r_j)
+    EXPECT_EQ(lmp->atom->nbonds, 0);
+    HIDE_OUTPUT([&] { command("create_pore_springs all all 1 1.1"); });
+    EXPECT_EQ(lmp->atom->nbonds, 1);
+    HIDE_OUTPUT([&] { command("create_pore_springs all all 1 1.1"); });    // no second bond
+    EXPECT_EQ(lmp->atom->nbonds, 1);
+}
+
+TEST_F(BondEDEMTest, TensionFailsAtTheFirstStepPastBetaR0)
+{
+    const double beta = 1.01, v = 0.01, dt = 1e-3;
+    two_spheres(1.0, "edem store/local fail 800 id1 id2 time x y z cause",
+                "1e6 5e5 1.01 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("fix pull_left left move linear -0.01 0 0");
+        command("fix pull_right right move linear 0.01 0 0");
+        command("run 800 post no");
+    });
+    // the same arithmetic as fix move and the bond: first step n with R(n) > beta R0
+    int expected = 0;
+    for (int n = 1; n < 800 && expected == 0; ++n) {
+        const double gap = (0.0 + -v * (n * dt)) - (1.0 + v * (n * dt));
+        if (std::sqrt(gap * gap) > beta * 1.0) expected = n;
+    }
+    EXPECT_NEAR(expected * dt, (beta - 1.0) * 1.0 / (2 * v), dt);    // closed form, one step
+
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    const double *row = log->array_local[0];
+    EXPECT_EQ(row[0], 1);
+    EXPECT_EQ(row[1], 2);
+    EXPECT_EQ(row[2], expected);
+    EXPECT_NEAR(row[3], 0.5, 1e-12);    // the spring's midpoint
+    EXPECT_EQ(row[6], 1);               // cause: tension
+    EXPECT_EQ(lmp->atom->nbonds, 1);    // BPM keeps the bond count; the spring is gone
+    EXPECT_EQ(springs(0), 0.0);
+    EXPECT_EQ(springs(2), 1.0);
+    EXPECT_EQ(springs(3), 0.0);
+}
+
+TEST_F(BondEDEMTest, ShearFailsWhenTheTangentialForceExceedsCPlusMuN)
+{
+    // atom 2 pressed onto the held atom 1 by N and slid along y at v; gamma_n damps the
+    // normal oscillation (the criterion uses the elastic forces)
+    const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3;
+    two_spheres(1.0, "edem store/local fail 3000 time cause", "1e6 5e5 1.5 500 0.5 4e4 0");
+    HIDE_OUTPUT([&] {
+        command("fix press right addforce -1000 0 0");
+        command("fix slide right move linear NULL 1e-3 NULL");
+        command("run 3000 post no");
+    });
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 2);    // cause: shear
+    const double t_fail = log->array_local[0][0] * 1e-3;
+    EXPECT_NEAR(t_fail, (C + mu * N) / (ks * v), 0.005 * (C + mu * N) / (ks * v));
+    EXPECT_EQ(springs(3), 1.0);
+}
+
+TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
+{
+    const double C = 500.0, mu = 0.5, N = 1000.0;
+    two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
+                "1e6 5e5 1.5 500 0.5 4e4 0");
+    HIDE_OUTPUT([&] {
+        command("fix press right addforce -1000 0 0");
+        command("fix slide right move linear NULL 1e-3 NULL");
+    });
+    // advance to the crack one step at a time
+    int crack_step = 0;
+    for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
+        HIDE_OUTPUT([&] { command("run 1 post no"); });
+        if (fix("fail")->size_local_rows > 0) crack_step = step;
+    }
+    ASSERT_GT(crack_step, 0);
+    const double applied[3] = {-N, 0.0, 0.0};
+    double fn, ft;
+    spring_force_on_2(applied, fn, ft);
+    EXPECT_NEAR(ft, C + mu * N, 0.01 * (C + mu * N));    // = tau
+    EXPECT_EQ(springs(1), 1.0);    // cracked, not removed
+    EXPECT_EQ(springs(3), 1.0);
+
+    HIDE_OUTPUT([&] { command("run 200 post no"); });
+    spring_force_on_2(applied, fn, ft);
+    EXPECT_NEAR(fn, N, 0.01 * N);
+    EXPECT_NEAR(ft, mu * fn, 1e-9 * fn);    // sliding at mu Fn
+}
+
+TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)
+{
+    const double kn = 1e6;
+    two_spheres(1.0, "edem two-stage yes remove 1.3 store/local fail 1 time cause",
+                "1e6 5e5 1.01 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("fix pull right move linear 0.02 0 0");
+        command("run 600 post no");    // R = 1.012 > beta R0: cracked by tension
+        command("unfix pull");
+    });
+    EXPECT_EQ(springs(1), 1.0);
+    EXPECT_EQ(springs(2), 1.0);
+
+    auto place_and_step = [&](double x) {
+        HIDE_OUTPUT([&] {
+            command("set atom 2 x " + std::to_string(x) + " vx 0 vy 0 vz 0");
+            command("run 1 post no");
+        });
+    };
+    place_and_step(0.99);    // compressed by 1 %: pushes back like the intact spring
+    EXPECT_NEAR(force_on(2)[0], kn * 0.01, 1e-6 * kn * 0.01);
+    EXPECT_NEAR(force_on(1)[0], -kn * 0.01, 1e-6 * kn * 0.01);
+    place_and_step(1.005);    // stretched, below beta: no tension
+    EXPECT_EQ(force_on(2)[0], 0.0);
+    EXPECT_EQ(springs(1), 1.0);
+    place_and_step(1.31);    // past remove R0: the cracked spring is removed
+    EXPECT_EQ(springs(1), 0.0);
+    EXPECT_EQ(springs(0), 0.0);
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 3);    // cause: separation of a cracked spring
+    EXPECT_EQ(springs(2), 1.0);              // still counted as failed by tension
+}
+
+TEST_F(BondEDEMTest, RigidBodyMotionMakesNoSpringForce)
+{
+    // a gap between the spheres, so the lever arms differ from the radii
+    two_spheres(1.03, "edem", "1e6 5e5 1.2 1e9 0.5 300 200");
+    const double V[3] = {0.3, -0.2, 0.1}, W[3] = {0.5, 1.0, -2.0}, centre[3] = {0.515, 0.0, 0.0};
+    auto *atom = lmp->atom;
+    for (int i = 0; i < atom->nlocal; ++i) {
+        double arm[3], wxr[3];
+        for (int k = 0; k < 3; ++k) arm[k] = atom->x[i][k] - centre[k];
+        wxr[0] = W[1] * arm[2] - W[2] * arm[1];
+        wxr[1] = W[2] * arm[0] - W[0] * arm[2];
+        wxr[2] = W[0] * arm[1] - W[1] * arm[0];
+        for (int k = 0; k < 3; ++k) {
+            atom->v[i][k] = V[k] + wxr[k];
+            atom->omega[i][k] = W[k];
+        }
+    }
+    HIDE_OUTPUT([&] { command("run 0 post no"); });
+    for (int tag = 1; tag <= 2; ++tag)
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_NEAR(force_on(tag)[k], 0.0, 1e-10) << "atom " << tag;
+            EXPECT_NEAR(torque_on(tag)[k], 0.0, 1e-10) << "atom " << tag;
+        }
+
+    // pure translation: no force at any step
+    HIDE_OUTPUT([&] {
+        command("velocity all set 0.3 -0.2 0.1");
+        command("set group all omega 0 0 0");
+        command("fix move all nve/sphere");
+        command("run 100 post no");
+    });
+    for (int tag = 1; tag <= 2; ++tag)
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(force_on(tag)[k], 0.0, 1e-8);
+}
+
+TEST_F(BondEDEMTest, SingleReportsStrainForcesAndState)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("fix pull right move linear 0.01 0.002 0");
+        command("compute bl all bond/local dist engpot force b1 b2 b3 b4");
+        command("run 100 post no");
+    });
+    auto bl = lmp->modify->get_compute_by_id("bl");
+    bl->compute_local();
+    ASSERT_EQ(bl->size_local_rows, 1);
+    const double *row = bl->array_local[0];
+    const double r = row[0];
+    EXPECT_NEAR(row[3], r / 1.0 - 1.0, 1e-12);     // strain
+    EXPECT_NEAR(row[4], 1e6 * (1.0 - r), 1e-6);    // normal force, compression positive
+    // the atom feels the same normal and tangential force
+    const double *f2 = force_on(2);
+    EXPECT_NEAR(std::hypot(f2[0], f2[1]), std::hypot(row[4], row[5]), 1e-6 * std::fabs(row[4]));
+    EXPECT_EQ(row[6], 0.0);                        // intact
+    EXPECT_NEAR(row[1], 0.5 * 1e6 * (r - 1) * (r - 1) + 0.5 * row[5] * row[5] / 5e5, 1e-9);
+}
+
+TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
+    TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*found 7.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be >= 0.*",
+                 command("bond_coeff 1 -1 5e5 1.01 100 0.5 0 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: ks = -5 must be >= 0.*",
+                 command("bond_coeff 1 1e6 -5 1.01 100 0.5 0 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: beta = 1.0 must be > 1.*",
+                 command("bond_coeff 1 1e6 5e5 1.0 100 0.5 0 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: beta = 0.5 must be > 1.*",
+                 command("bond_coeff 1 1e6 5e5 0.5 100 0.5 0 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: mu = -0.1 must be >= 0.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 -0.1 0 0"););
+    TEST_FAILURE(".*Numeric index 3 is out of bounds \\(1-2\\).*",
+                 command("bond_coeff 3 1e6 5e5 1.01 100 0.5 0 0"););
+    TEST_FAILURE(".*Expected floating point parameter instead of 'abc'.*",
+                 command("bond_coeff 1 abc 5e5 1.01 100 0.5 0 0"););
+    TEST_FAILURE(".*create_pore_springs: bond type 3 is out of range 1-2.*",
+                 command("create_pore_springs all all 3 1.05"););
+    TEST_FAILURE(".*create_pore_springs: alpha -1 must be > 0.*",
+                 command("create_pore_springs all all 1 -1"););
+    TEST_FAILURE(".*create_pore_springs: group nowhere does not exist.*",
+                 command("create_pore_springs all nowhere 1 1.05"););
+    TEST_FAILURE(".*create_pore_springs: alpha \\(2 r_max\\) = 3 exceeds the neighbor cutoff 2.5.*",
+                 command("create_pore_springs all all 1 3.0"););
+    TEST_FAILURE(".*bond_style edem: unknown keyword bogus.*", command("bond_style edem bogus yes"););
+    TEST_FAILURE(".*bond_style edem: keyword remove needs two-stage yes.*",
+                 command("bond_style edem remove 2.0"););
+    TEST_FAILURE(".*bond_style edem: remove 0.9 must be > 1.*",
+                 command("bond_style edem two-stage yes remove 0.9"););
+    TEST_FAILURE(".*bond_style edem store/local: no values to record.*",
+                 command("bond_style edem store/local fail 10 bogus"););
+    TEST_FAILURE(".*Illegal bond_style edem two-stage command: missing argument.*",
+                 command("bond_style edem two-stage"););
+}
+
+TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
+    HIDE_OUTPUT([&] { command("comm_modify vel no"); });
+    TEST_FAILURE(".*bond_style edem requires ghost atoms to store velocity: use comm_modify vel yes.*",
+                 command("run 0 post no"););
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "on", false);
+    TEST_FAILURE(".*require Newton bond off.*", command("create_pore_springs all all 1 1.05"););
+
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("atom_style bond");
+        command("newton on off");
+        command("region box block -5 5 -5 5 -5 5");
+        command("create_box 1 box bond/types 1 extra/bond/per/atom 2");
+        command("create_atoms 1 single 0 0 0");
+        command("mass 1 1.0");
+        command("pair_style zero 2.0");
+        command("pair_coeff * *");
+        command("special_bonds lj 0 1 1 coul 1 1 1");
+        command("comm_modify vel yes");
+        command("bond_style edem");
+        command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0");
+    });
+    TEST_FAILURE(".*bond_style edem requires atoms with radius, omega and torque.*",
+                 command("run 0 post no"););
+    TEST_FAILURE(".*create_pore_springs requires atoms with a radius.*",
+                 command("create_pore_springs all all 1 1.05"););
+}
+
+TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
+{
+    two_spheres(1.0, "edem two-stage yes remove 1.4 store/local fail 1 time cause",
+                "1e6 5e5 1.5 300 0.4 10 20");
+    HIDE_OUTPUT([&] {
+        command("fix slide right move linear 0.001 0.002 -0.001");
+        command("run 50 post no");
+        command("write_restart bond.restart");
+        command("run 50 post no");
+    });
+    const double f_ref[3] = {force_on(2)[0], force_on(2)[1], force_on(2)[2]};
+    ASSERT_GT(std::fabs(f_ref[1]), 0.0);    // tangential history is in play
+
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("read_restart bond.restart");
+        command("pair_coeff * *");
+        command("fix slide right move linear 0.001 0.002 -0.001");
+        command("run 50 post no");
+    });
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(f_ref[k], force_on(2)[k]);
+    EXPECT_NE(fix("fail"), nullptr);    // the failure log is defined again from the restart
+}
