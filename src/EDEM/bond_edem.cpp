@@ -71,7 +71,10 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // come from a data file's Bond Coeffs section; write_data leaves them out
   writedata = 0;
   nhistory = NHISTORY;
-  update_flag = 1;
+  // The history evolves, but this style writes it back to the atoms itself every step
+  // (write_history_to_atoms); FixBondHistory's own copy-back at pre_exchange would use a stale
+  // bond list after write_restart has exchanged atoms between runs, so it stays off.
+  update_flag = 0;
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
   single_extra = 4;
   svector = new double[single_extra];
