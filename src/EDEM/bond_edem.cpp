@@ -67,6 +67,8 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
     slots_stale(true)
 {
   partial_flag = 1;
+  // the element springs (pair style) act between bonded elements too, as in the seeds
+  overlay_flag = 1;
   // as for BPM: the style needs the box to exist (it creates fixes), so coefficients cannot
   // come from a data file's Bond Coeffs section; write_data leaves them out
   writedata = 0;

@@ -99,6 +99,19 @@ void CreatePoreSprings::check_cutoff()
 }
 
 /* ----------------------------------------------------------------------
+   whether atom i already has a bond to the atom with ID jtag: its 1-2 special neighbors hold
+   every bond partner, whichever atom stores the bond
+------------------------------------------------------------------------- */
+
+bool CreatePoreSprings::bonded_already(int i, tagint jtag) const
+{
+  const tagint *partners = atom->special[i];
+  for (int k = 0; k < atom->nspecial[i][0]; k++)
+    if (partners[k] == jtag) return true;
+  return false;
+}
+
+/* ----------------------------------------------------------------------
    add a bond for every qualifying pair of the full neighbor list; with newton bond off
    both atoms store it, with newton bond on the one with the lower ID. Returns the number
    of bonds stored on this rank.
@@ -116,9 +129,8 @@ bigint CreatePoreSprings::add_springs()
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int jraw = list->firstneigh[i][jj], j = jraw & NEIGHMASK;
-      const bool bonded_already = ((jraw >> SBBITS) & 3) == 1;
-      if (bonded_already || tag[i] == tag[j]) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (tag[i] == tag[j] || bonded_already(i, tag[j])) continue;
       const bool in_groups = ((mask[i] & group1bit) && (mask[j] & group2bit)) ||
                              ((mask[i] & group2bit) && (mask[j] & group1bit));
       if (!in_groups) continue;

@@ -25,6 +25,7 @@ class CreatePoreSprings : public Command {
   double alpha;
 
   void check_cutoff();
+  bool bonded_already(int i, tagint jtag) const;
   bigint add_springs();
 };
 

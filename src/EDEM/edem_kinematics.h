@@ -85,7 +85,7 @@ inline bool cap_tangential(double fs[3], double h[3], const double vtr[3], doubl
     fs[0] = fs[1] = fs[2] = 0.0;
     return true;
   }
-  const double scale = limit / magnitude;
+  const double scale = limit * (1.0 / magnitude);
   for (int d = 0; d < 3; ++d) h[d] = (fs[d] * scale + gamma * vtr[d]) * (-1.0 / k);
   MathExtra::scale3(scale, fs);
   return true;

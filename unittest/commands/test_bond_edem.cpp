@@ -33,7 +33,7 @@ set group all density 1000
 pair_style zero 2.0
 pair_coeff * *
 neighbor 0.5 bin
-special_bonds lj 0 1 1 coul 1 1 1
+special_bonds lj/coul 1 1 1
 group left id 1
 group right id 2
 timestep 1e-3
@@ -326,7 +326,8 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
     TEST_FAILURE(".*bond_style edem requires ghost atoms to store velocity: use comm_modify vel yes.*",
                  command("run 0 post no"););
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "on", false);
-    TEST_FAILURE(".*require Newton bond off.*", command("create_pore_springs all all 1 1.05"););
+    TEST_FAILURE(".*bond_style edem with break yes requires newton bond off.*",
+                 command("create_pore_springs all all 1 1.05"););
 
     HIDE_OUTPUT([&] {
         command("clear");
@@ -338,7 +339,7 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
         command("mass 1 1.0");
         command("pair_style zero 2.0");
         command("pair_coeff * *");
-        command("special_bonds lj 0 1 1 coul 1 1 1");
+        command("special_bonds lj/coul 1 1 1");
         command("comm_modify vel yes");
         command("bond_style edem");
         command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0");

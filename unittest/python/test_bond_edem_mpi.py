@@ -33,7 +33,7 @@ atom_modify map array
 boundary s s s
 newton on off
 comm_modify vel yes cutoff 3.0
-special_bonds lj 0 1 1 coul 1 1 1
+special_bonds lj/coul 1 1 1
 read_data block.data extra/bond/per/atom 12 extra/special/per/atom 50
 pair_style zero 1.2
 pair_coeff * *

@@ -1,0 +1,377 @@
+/* ----------------------------------------------------------------------
+   EDEM for LAMMPS: pair_style edem, the element spring.
+
+   Between touching elements (overlap delta = r_i + r_j - R > 0): a normal spring and
+   dashpot, never attractive; a tangential spring on the displacement accumulated at the
+   contact point and a tangential dashpot, capped by Coulomb friction |Fs| <= mu Fn; the
+   moments of the tangential force on both elements. The kinematics are those of the pore
+   spring (edem_kinematics.h). The per-contact tangential displacement lives in LAMMPS's
+   neighbor history (fix NEIGH_HISTORY), so it survives reneighboring, migration and restarts.
+------------------------------------------------------------------------- */
+
+#include "pair_edem.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "edem_kinematics.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace EDEM;
+
+namespace {
+const char *const STYLE = "pair_style edem";
+constexpr int NHISTORY = 3;    // tangential displacement
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairEDEM::PairEDEM(LAMMPS *lmp) :
+    Pair(lmp), kn(nullptr), ks(nullptr), mu(nullptr), gamma_n(nullptr), gamma_s(nullptr),
+    maxrad(nullptr), fix_history(nullptr)
+{
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_NOTAVAIL;
+  finitecutflag = 1;
+  beyond_contact = 0;                  // history only for touching pairs
+  nondefault_history_transfer = 0;    // h of j-i is -h of i-j
+  single_extra = 3;
+  svector = new double[single_extra];
+
+  // placeholder, replaced by the history fix in init_style, so that the fix order
+  // follows the input script (as LAMMPS's granular pair styles do)
+  id_fix_history = utils::strdup("NEIGH_HISTORY_EDEM" + std::to_string(instance_me));
+  modify->add_fix(fmt::format("{}_DUMMY all DUMMY", id_fix_history));
+}
+
+PairEDEM::~PairEDEM()
+{
+  delete[] svector;
+  if (!fix_history) modify->delete_fix(fmt::format("{}_DUMMY", id_fix_history));
+  else modify->delete_fix(id_fix_history);
+  delete[] id_fix_history;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kn);
+    memory->destroy(ks);
+    memory->destroy(mu);
+    memory->destroy(gamma_n);
+    memory->destroy(gamma_s);
+    delete[] maxrad;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairEDEM::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  const double dt = update->dt;
+  // no history update while setup computes the forces of the current state
+  const bool evolving = !update->setupflag;
+
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      double *h = &allhistory[NHISTORY * jj];
+
+      double del[3];
+      MathExtra::sub3(x[i], x[j], del);
+      const double rsq = MathExtra::lensq3(del);
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) {    // apart: the contact and its history are gone
+        touch[jj] = 0;
+        h[0] = h[1] = h[2] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+
+      const int itype = type[i], jtype = type[j];
+      const double r = sqrt(rsq), overlap = radsum - r;
+      RelativeMotion m;
+      relative_motion(del, r, v[i], v[j], omega[i], omega[j], radius[i], radius[j], m);
+
+      // normal spring and dashpot, never attractive
+      const double fn = MAX(kn[itype][jtype] * overlap - gamma_n[itype][jtype] * m.vn, 0.0);
+      const double friction_limit = mu[itype][jtype] * fn;
+
+      double fs[3];
+      if (evolving) {
+        rotate_into_tangent_plane(h, m.n, ks[itype][jtype], friction_limit);
+        accumulate_tangential(h, m.vtr, dt);
+      }
+      tangential_force(h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], fs);
+      cap_tangential(fs, h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], friction_limit);
+
+      double force_i[3], torque_i[3], torque_j[3];
+      MathExtra::scaleadd3(fn, m.n, fs, force_i);
+      tangential_torques(m.n, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap, torque_i,
+                         torque_j);
+
+      MathExtra::add3(f[i], force_i, f[i]);
+      MathExtra::add3(torque[i], torque_i, torque[i]);
+      if (newton_pair || j < nlocal) {
+        MathExtra::sub3(f[j], force_i, f[j]);
+        MathExtra::add3(torque[j], torque_j, torque[j]);
+      }
+
+      if (evflag) {
+        const double evdwl = eflag ? 0.5 * kn[itype][jtype] * overlap * overlap +
+                                     0.5 * ks[itype][jtype] * MathExtra::lensq3(h) : 0.0;
+        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, force_i[0], force_i[1], force_i[2],
+                     del[0], del[1], del[2]);
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairEDEM::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(kn, np1, np1, "pair:kn");
+  memory->create(ks, np1, np1, "pair:ks");
+  memory->create(mu, np1, np1, "pair:mu");
+  memory->create(gamma_n, np1, np1, "pair:gamma_n");
+  memory->create(gamma_s, np1, np1, "pair:gamma_s");
+  maxrad = new double[np1];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairEDEM::settings(int narg, char **arg)
+{
+  if (narg > 0)
+    error->all(FLERR, "{} takes no arguments (the cutoff follows the radii), found {}", STYLE,
+               arg[0]);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kn ks mu gamma_n gamma_s
+------------------------------------------------------------------------- */
+
+void PairEDEM::coeff(int narg, char **arg)
+{
+  if (narg != 7)
+    error->all(FLERR, "pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s "
+                      "(7 values), found {}", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const char *names[5] = {"kn", "ks", "mu", "gamma_n", "gamma_s"};
+  double value[5];
+  for (int k = 0; k < 5; ++k) {
+    value[k] = utils::numeric(FLERR, arg[k + 2], false, lmp);
+    if (value[k] < 0.0)
+      error->all(FLERR, "pair_coeff {} {} for pair style edem: {} = {} must be >= 0", arg[0],
+                 arg[1], names[k], arg[k + 2]);
+  }
+  if (value[0] <= 0.0)
+    error->all(FLERR, "pair_coeff {} {} for pair style edem: kn = {} must be > 0", arg[0], arg[1],
+               arg[2]);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kn[i][j] = value[0];
+      ks[i][j] = value[1];
+      mu[i][j] = value[2];
+      gamma_n[i][j] = value[3];
+      gamma_s[i][j] = value[4];
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "pair_coeff for pair style edem: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairEDEM::init_style()
+{
+  if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "{} requires atoms with radius, omega and torque (atom style sphere or "
+                      "bpm/sphere)", STYLE);
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
+
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+
+  if (!fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        fmt::format("{}_DUMMY", id_fix_history),
+        fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, NHISTORY), 1));
+    fix_history->pair = this;
+  }
+  find_largest_radii();
+}
+
+void PairEDEM::find_largest_radii()
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(&local[1], &maxrad[1], ntypes, MPI_DOUBLE, MPI_MAX, world);
+}
+
+/* ----------------------------------------------------------------------
+   no mixing rule: contact stiffness, friction and damping of unlike materials are physics the
+   user must choose. The cutoff is the largest contact distance of the two types.
+------------------------------------------------------------------------- */
+
+double PairEDEM::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "{}: no coefficients for atom types {} {} (there is no mixing rule: "
+                      "give pair_coeff {} {} ...)", STYLE, i, j, i, j);
+  kn[j][i] = kn[i][j];
+  ks[j][i] = ks[i][j];
+  mu[j][i] = mu[i][j];
+  gamma_n[j][i] = gamma_n[i][j];
+  gamma_s[j][i] = gamma_s[i][j];
+  return maxrad[i] + maxrad[j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairEDEM::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j])
+        for (double **coeff : {kn, ks, mu, gamma_n, gamma_s}) fwrite(&coeff[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairEDEM::read_restart(FILE *fp)
+{
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      for (double **coeff : {kn, ks, mu, gamma_n, gamma_s}) {
+        if (comm->me == 0) utils::sfread(FLERR, &coeff[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&coeff[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairEDEM::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fmt::print(fp, "{} {} {} {} {} {}\n", i, kn[i][i], ks[i][i], mu[i][i], gamma_n[i][i],
+               gamma_s[i][i]);
+}
+
+void PairEDEM::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fmt::print(fp, "{} {} {} {} {} {} {}\n", i, j, kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j],
+                 gamma_s[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   the stored tangential displacement of contact i-j (zero if i has no such neighbor)
+------------------------------------------------------------------------- */
+
+const double *PairEDEM::history_of(int i, int j)
+{
+  static const double none[NHISTORY] = {0.0, 0.0, 0.0};
+  const int *jlist = list->firstneigh[i];
+  for (int jj = 0; jj < list->numneigh[i]; jj++)
+    if ((jlist[jj] & NEIGHMASK) == j) return &fix_history->firstvalue[i][NHISTORY * jj];
+  return none;
+}
+
+/* ----------------------------------------------------------------------
+   for compute pair/local: the energy; fforce = normal force / R; svector: normal force,
+   magnitude of the tangential force, overlap
+------------------------------------------------------------------------- */
+
+double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                        double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+  const double radsum = atom->radius[i] + atom->radius[j];
+  if (rsq >= radsum * radsum) return 0.0;
+
+  double del[3];
+  MathExtra::sub3(atom->x[i], atom->x[j], del);
+  const double r = sqrt(rsq), overlap = radsum - r;
+  RelativeMotion m;
+  relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
+                  atom->radius[i], atom->radius[j], m);
+  const double fn = MAX(kn[itype][jtype] * overlap - gamma_n[itype][jtype] * m.vn, 0.0);
+  double h[3], fs[3];
+  MathExtra::copy3(history_of(i, j), h);
+  tangential_force(h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], fs);
+  cap_tangential(fs, h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], mu[itype][jtype] * fn);
+
+  fforce = fn / r;
+  svector[0] = fn;
+  svector[1] = MathExtra::len3(fs);
+  svector[2] = overlap;
+  return 0.5 * kn[itype][jtype] * overlap * overlap + 0.5 * ks[itype][jtype] * MathExtra::lensq3(h);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairEDEM::memory_usage()
+{
+  return 0.0;
+}
+
+// the largest distance at which an atom of this radius can touch another of the same size
+double PairEDEM::atom2cut(int i)
+{
+  return 2.0 * atom->radius[i];
+}
+
+double PairEDEM::radii2cut(double r1, double r2)
+{
+  return r1 + r2;
+}
