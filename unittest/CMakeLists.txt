@@ -48,7 +48,7 @@ target_compile_definitions(style_tests PRIVATE TEST_INPUT_FOLDER=${LAMMPS_FORCE_
 target_include_directories(style_tests PUBLIC ${LAMMPS_FORCE_STYLE_DIR} ${LAMMPS_TREE}/src)
 target_link_libraries(style_tests PUBLIC GTest::gmock Yaml::Yaml lammps MPI::MPI_CXX)
 
-foreach(harness fix_timestep bond_style)
+foreach(harness fix_timestep bond_style pair_style)
   add_executable(test_${harness} ${LAMMPS_FORCE_STYLE_DIR}/test_${harness}.cpp)
   target_link_libraries(test_${harness} PRIVATE style_tests)
 endforeach()
@@ -64,16 +64,22 @@ foreach(yaml ${FIX_TIMESTEP_TESTS})
   set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
 endforeach()
 
-# bond styles run on this project's own bonded sphere cluster (inputs/in.edem, data.edem); the
-# harness's "single" test builds an atom_style molecular system without radii, which EDEM
-# styles cannot use, so the YAML files skip it and unittest/commands tests single() instead
-file(GLOB BOND_STYLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/bond-*.yaml)
-foreach(yaml ${BOND_STYLE_TESTS})
-  string(REGEX REPLACE "^.*bond-(.*)\\.yaml" "BondStyle:\\1" test_name ${yaml})
-  add_test(NAME ${test_name}
-           COMMAND test_bond_style ${yaml} -d ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/inputs
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+# bond and pair styles run on this project's own bonded sphere cluster (inputs/in.edem,
+# data.edem); the harness's "single" tests build systems without radii, which EDEM styles
+# cannot use, so the YAML files skip them and unittest/commands tests single() instead
+foreach(kind bond pair)
+  file(GLOB STYLE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/${kind}-*.yaml)
+  string(SUBSTRING ${kind} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${kind} 1 -1 rest)
+  foreach(yaml ${STYLE_TESTS})
+    string(REGEX REPLACE "^.*${kind}-(.*)\\.yaml" "\\1" style_name ${yaml})
+    set(test_name "${first}${rest}Style:${style_name}")
+    add_test(NAME ${test_name}
+             COMMAND test_${kind}_style ${yaml} -d ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/inputs
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
+  endforeach()
 endforeach()
 
 # ---- pytest: one ctest entry per test file --------------------------------------------------

@@ -221,7 +221,8 @@ void BondEDEM::compute(int eflag, int vflag)
     }
   }
 
-  if (evolving) write_history_to_atoms();
+  // also during setup: natural lengths stored now must reach the atoms before the next run
+  write_history_to_atoms();
   if (hybrid_flag) fix_bond_history->uncompress_history();
 }
 

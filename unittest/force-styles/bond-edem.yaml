@@ -1,14 +1,15 @@
 ---
 lammps_version: 4 Feb 2025
 tags: generated
-date_generated: Sat Dec 12 06:01:49 2026
+date_generated: Sat Dec 12 06:13:28 2026
 epsilon: 5e-13
 skip_tests: single
 prerequisites: ! |
   atom bpm/sphere
   bond edem
 pre_commands: ! ""
-post_commands: ! ""
+post_commands: ! |
+  pair_coeff * *
 input_file: in.edem
 bond_style: edem break no
 bond_coeff: ! |

@@ -1,0 +1,225 @@
+// Tests of pair_style edem through the LAMMPS C++ API: the restitution of a head-on collision,
+// sliding and sticking on a slope, the composite stiffness with a pore spring, single(), and
+// error messages for bad input.
+#include "atom.h"
+#include "compute.h"
+#include "modify.h"
+
+#include "../testing/core.h"
+
+#include <cmath>
+#include <string>
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+
+// Restitution of the linear spring-dashpot whose contact ends when the (never attractive)
+// force reaches zero: overlap d = A exp(-a t) sin(wd t); kn d + gamma d' = 0 at
+// wd t* = pi - atan(2 z sqrt(1 - z^2) / (1 - 2 z^2)); e = |d'(t*)| / d'(0).
+double restitution(double kn, double gamma, double meff)
+{
+    const double w0 = std::sqrt(kn / meff), z = gamma / (2.0 * std::sqrt(kn * meff));
+    const double wd = w0 * std::sqrt(1.0 - z * z), a = z * w0;
+    const double phase = PI - std::atan2(2.0 * z * std::sqrt(1.0 - z * z), 1.0 - 2.0 * z * z);
+    const double t = phase / wd;
+    return std::exp(-a * t) * std::fabs(wd * std::cos(phase) - a * std::sin(phase)) / wd;
+}
+
+}    // namespace
+
+class PairEDEMTest : public LAMMPSTest {
+protected:
+    // two unit spheres (density 1000) approaching along x at speed v each
+    void collision(const std::string &coeff, double v)
+    {
+        HIDE_OUTPUT([&] {
+            command("units si");
+            command("atom_style sphere");
+            command("atom_modify map array");
+            command("boundary f f f");
+            command("comm_modify vel yes");
+            command("region box block -5 5 -5 5 -5 5");
+            command("create_box 1 box");
+            command("create_atoms 1 single -0.6 0 0");
+            command("create_atoms 1 single 0.6 0 0");
+            command("set group all diameter 1.0");
+            command("set group all density 1000");
+            command("pair_style edem");
+            command("pair_coeff 1 1 " + coeff);
+            command("neighbor 0.5 bin");
+            command("neigh_modify delay 0");
+            command("velocity all set 0 0 0");
+            command("group left id 1");
+            command("group right id 2");
+            command(fmt::format("velocity left set {} 0 0", v));
+            command(fmt::format("velocity right set {} 0 0", -v));
+            command("fix move all nve/sphere");
+            command("timestep 1e-5");
+        });
+    }
+
+    double *v_of(int tag) { return lmp->atom->v[lmp->atom->map(tag)]; }
+};
+
+TEST_F(PairEDEMTest, HeadOnCollisionGivesTheSpringDashpotRestitution)
+{
+    const double kn = 1e6, mass = 1000.0 * PI / 6.0, v = 1.0;
+    for (double gamma : {0.0, 2000.0, 8000.0}) {
+        HIDE_OUTPUT([&] { command("clear"); });
+        collision(fmt::format("{} 5e5 0.5 {} 0", kn, gamma), v);
+        HIDE_OUTPUT([&] { command("run 25000 post no"); });    // approach, contact, separate
+        const double e = (v_of(2)[0] - v_of(1)[0]) / (2 * v);
+        EXPECT_NEAR(e, restitution(kn, gamma, 0.5 * mass), 2e-3) << "gamma_n = " << gamma;
+        EXPECT_NEAR(v_of(1)[1], 0.0, 1e-12);
+    }
+}
+
+TEST_F(PairEDEMTest, BlockSlidesOnASlopeOnlyWhenTanThetaExceedsMu)
+{
+    // a non-rotating sphere (fix nve) on top of a huge fixed sphere: a flat floor
+    const double mu = 0.5, g = 9.81;
+    for (double tan_theta : {0.8 * mu, 1.2 * mu}) {
+        const double theta = std::atan(tan_theta);
+        HIDE_OUTPUT([&] {
+            command("clear");
+            command("units si");
+            command("atom_style sphere");
+            command("atom_modify map array");
+            command("boundary s s s");
+            command("comm_modify vel yes");
+            command("region box block -5 5 -5 5 -2001 2");
+            command("create_box 2 box");
+            command("create_atoms 1 single 0 0 0.4999");
+            command("create_atoms 2 single 0 0 -1000.0");
+            command("set type 1 diameter 1.0");
+            command("set type 2 diameter 2000.0");
+            command("set group all density 1000");
+            command("pair_style edem");
+            command("pair_coeff * * 1e6 5e5 0.5 2e4 1e4");
+            command("neighbor 0.5 nsq");    // no bins: the floor's cutoff is huge
+            command("group block type 1");
+            command("fix move block nve");
+            command(fmt::format("fix weight block gravity {} vector {} 0 {}", g, std::sin(theta),
+                                -std::cos(theta)));
+            command("timestep 1e-4");
+            command("run 5000 post no");    // settle (0.5 s)
+        });
+        const double v_settled = v_of(1)[0];
+        HIDE_OUTPUT([&] { command("run 5000 post no"); });    // another 0.5 s
+        const double accel = (v_of(1)[0] - v_settled) / 0.5;
+        if (tan_theta < mu) {
+            EXPECT_NEAR(v_of(1)[0], 0.0, 1e-4);    // sticks
+        } else {
+            const double expected = g * (std::sin(theta) - mu * std::cos(theta));
+            EXPECT_NEAR(accel, expected, 0.01 * expected);    // slides
+        }
+    }
+}
+
+TEST_F(PairEDEMTest, ElementAndPoreSpringAddUpInCompression)
+{
+    // seed 000 eq. 8: K_N = k_en + k_pn for bonded elements pressed together
+    HIDE_OUTPUT([&] {
+        command("units si");
+        command("atom_style bpm/sphere");
+        command("atom_modify map array");
+        command("boundary f f f");
+        command("newton on off");
+        command("comm_modify vel yes");
+        command("region box block -5 5 -5 5 -5 5");
+        command("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10");
+        command("create_atoms 1 single 0 0 0");
+        command("create_atoms 1 single 1.0 0 0");
+        command("set group all diameter 1.0");
+        command("set group all density 1000");
+        command("special_bonds lj/coul 1 1 1");
+        command("pair_style edem");
+        command("pair_coeff 1 1 3e5 1e5 0.5 0 0");
+        command("neighbor 0.5 bin");
+        command("bond_style edem");
+        command("bond_coeff 1 7e5 2e5 1.5 1e9 0.5 0 0");
+        command("create_pore_springs all all 1 1.01");
+        command("run 0 post no");    // natural length 1.0
+        command("set atom 2 x 0.99");
+        command("run 0 post no");
+    });
+    EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], (3e5 + 7e5) * 0.01, 1e-6);
+    HIDE_OUTPUT([&] {
+        command("set atom 2 x 1.01");    // in tension only the pore spring acts
+        command("run 0 post no");
+    });
+    EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], -7e5 * 0.01, 1e-6);
+}
+
+TEST_F(PairEDEMTest, SingleMatchesTheForceOnTheAtoms)
+{
+    // no dashpots: the force of a step is computed with half-step velocities, single() after
+    // the step with full-step ones
+    collision("1e6 5e5 0.5 0 0", 1.0);
+    HIDE_OUTPUT([&] {
+        command("velocity right set -1.0 0.5 0");
+        command("compute pl all pair/local dist eng force p1 p2 p3");
+        command("run 11000 post no");    // in contact
+    });
+    auto pl = lmp->modify->get_compute_by_id("pl");
+    pl->compute_local();
+    ASSERT_EQ(pl->size_local_rows, 1);
+    const double *row = pl->array_local[0];
+    const double *f = lmp->atom->f[lmp->atom->map(2)];
+    EXPECT_GT(row[5], 0.0);                          // overlap
+    EXPECT_NEAR(row[5], 1.0 - row[0], 1e-12);
+    EXPECT_NEAR(row[3], row[2], 1e-9);               // normal force, both ways
+    EXPECT_NEAR(std::hypot(f[0], f[1]), std::hypot(row[3], row[4]), 1e-6 * row[3]);
+}
+
+TEST_F(PairEDEMTest, BadInputGivesErrorsNamingTheProblem)
+{
+    collision("1e6 5e5 0.5 2000 1000", 0.1);
+    TEST_FAILURE(".*pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s \\(7 "
+                 "values\\), found 6.*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 2000"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: kn = -1 must be >= 0.*",
+                 command("pair_coeff 1 1 -1 5e5 0.5 0 0"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: kn = 0 must be > 0.*",
+                 command("pair_coeff 1 1 0 5e5 0.5 0 0"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: mu = -0.5 must be >= 0.*",
+                 command("pair_coeff 1 1 1e6 5e5 -0.5 0 0"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: gamma_s = -1 must be >= 0.*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 -1"););
+    TEST_FAILURE(".*Numeric index 2 is out of bounds \\(1-1\\).*",
+                 command("pair_coeff 1 2 1e6 5e5 0.5 0 0"););
+    TEST_FAILURE(".*pair_style edem takes no arguments.*found 2.5.*", command("pair_style edem 2.5"););
+    HIDE_OUTPUT([&] { command("comm_modify vel no"); });
+    TEST_FAILURE(".*pair_style edem requires ghost atoms to store velocity: use comm_modify vel yes.*",
+                 command("run 0 post no"););
+
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("atom_style sphere");
+        command("region box block -5 5 -5 5 -5 5");
+        command("create_box 2 box");
+        command("create_atoms 1 single 0 0 0");
+        command("create_atoms 2 single 2 0 0");
+        command("comm_modify vel yes");
+        command("pair_style edem");
+        command("pair_coeff 1 1 1e6 5e5 0.5 0 0");
+        command("pair_coeff 2 2 1e6 5e5 0.5 0 0");
+    });
+    TEST_FAILURE(".*pair_style edem: no coefficients for atom types 1 2 \\(there is no mixing rule.*",
+                 command("run 0 post no"););
+
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("atom_style atomic");
+        command("region box block -5 5 -5 5 -5 5");
+        command("create_box 1 box");
+        command("create_atoms 1 single 0 0 0");
+        command("mass 1 1.0");
+        command("comm_modify vel yes");
+        command("pair_style edem");
+        command("pair_coeff 1 1 1e6 5e5 0.5 0 0");
+    });
+    TEST_FAILURE(".*pair_style edem requires atoms with radius, omega and torque.*",
+                 command("run 0 post no"););
+}

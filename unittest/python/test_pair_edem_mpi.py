@@ -1,0 +1,113 @@
+"""pair_style edem against LAMMPS's pair granular, across MPI ranks and across a restart.
+
+A loose column of polydisperse spheres falls under gravity onto a floor of fixed spheres
+(periodic in x and y). pair_style edem with (kn ks mu gamma_n gamma_s) is pair granular with
+  hooke kn gamma_n tangential linear_history ks gamma_s/gamma_n mu damping velocity limit_damping
+and must give the same trajectories; the shear history must survive migration and restarts.
+"""
+import numpy as np
+import pytest
+
+from conftest import read_sorted_dump, run_lmp
+
+KN, KS, MU, GAMMA_N, GAMMA_S = 2e6, 1e6, 0.5, 300.0, 150.0
+PAIRS = {
+    "edem": f"pair_style edem\npair_coeff * * {KN} {KS} {MU} {{gn}} {{gs}}\n",
+    "granular": ("pair_style granular\npair_coeff * * hooke {KN} {{gn}} tangential linear_history "
+                 "{KS} {{xt}} {MU} damping velocity limit_damping\n").format(KN=KN, KS=KS, MU=MU),
+}
+
+
+def write_column(path):
+    rng = np.random.default_rng(11)
+    atoms = [(2, 0.5 + i, 0.5 + j, 0.5, 0.5) for i in range(6) for j in range(6)]    # floor
+    for layer in range(10):
+        for i in range(5):
+            for j in range(5):
+                atoms.append((1, 0.6 + 1.1 * i + rng.uniform(-0.05, 0.05),
+                              0.6 + 1.1 * j + rng.uniform(-0.05, 0.05), 1.6 + 1.05 * layer,
+                              rng.uniform(0.35, 0.5)))
+    lines = ["granular column", "", f"{len(atoms)} atoms", "2 atom types", "",
+             "0 6 xlo xhi", "0 6 ylo yhi", "-1 14 zlo zhi", "", "Atoms # sphere", ""]
+    lines += [f"{n} {t} {2 * r:.12f} 2500.0 {x:.12f} {y:.12f} {z:.12f}"
+              for n, (t, x, y, z, r) in enumerate(atoms, 1)]
+    lines += ["", "Velocities", ""]
+    for n, atom in enumerate(atoms, 1):
+        moving = atom[0] == 1
+        v = rng.uniform(-0.3, 0.3, 3) if moving else np.zeros(3)
+        w = rng.uniform(-1.0, 1.0, 3) if moving else np.zeros(3)
+        lines.append(f"{n} " + " ".join(f"{c:.12f}" for c in (*v, *w)))
+    path.write_text("\n".join(lines) + "\n")
+
+
+SETUP = """
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+newton {newton}
+comm_modify vel yes
+read_data column.data
+"""
+RUN = """
+group floor type 2
+group grains type 1
+neighbor 0.2 bin
+neigh_modify delay 0
+fix move grains nve/sphere
+fix weight grains gravity 9.81 vector 0 0 -1
+timestep 1e-4
+thermo 500
+"""
+DUMP = ("write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz "
+        "modify sort id format float %.17g\n")
+
+
+def pair_commands(model, gamma_n=GAMMA_N, gamma_s=GAMMA_S):
+    # granular's tangential damping is a multiple xt of the normal one
+    xt = gamma_s / gamma_n if gamma_n > 0 else 0.0
+    return PAIRS[model].format(gn=gamma_n, gs=gamma_s, xt=xt)
+
+
+def column(tmp_path, name, script, nprocs=1):
+    workdir = tmp_path / name
+    workdir.mkdir()
+    write_column(workdir / "column.data")
+    run_lmp(script, workdir, nprocs)
+    return workdir
+
+
+def final_state(workdir):
+    return np.array(read_sorted_dump(workdir / "final.dump"))
+
+
+def run_column(tmp_path, model, nprocs=1, newton="on", steps=4000):
+    script = SETUP.format(newton=newton) + pair_commands(model) + RUN + f"run {steps}\n" + DUMP
+    return final_state(column(tmp_path, f"{model}-{nprocs}-{newton}", script, nprocs))
+
+
+@pytest.mark.parametrize("newton", ["on", "off"])
+def test_same_trajectories_as_pair_granular(tmp_path, newton):
+    edem = run_column(tmp_path, "edem", newton=newton)
+    granular = run_column(tmp_path, "granular", newton=newton)
+    assert np.abs(edem - granular).max() < 1e-10
+    fallen = edem[36:, 3]
+    assert fallen.min() < 1.6    # the grains have reached the floor: contacts were in play
+
+
+@pytest.mark.parametrize("nprocs", [2, 4])
+def test_same_trajectories_on_more_ranks(tmp_path, nprocs):
+    reference = run_column(tmp_path, "edem", 1, steps=2000)
+    assert np.abs(run_column(tmp_path, "edem", nprocs, steps=2000) - reference).max() < 1e-9
+
+
+def test_restart_keeps_the_shear_history(tmp_path):
+    """Without dashpots the restarted run equals the uninterrupted one to round-off; a lost
+    shear history would show at once. (With dashpots a restart differs slightly, as for any
+    velocity-dependent force: setup recomputes forces from full-step velocities.)"""
+    pair = pair_commands("edem", 0.0, 0.0)
+    reference = final_state(column(tmp_path, "whole", SETUP.format(newton="on") + pair + RUN + "run 4000\n" + DUMP))
+    workdir = column(tmp_path, "halves", SETUP.format(newton="on") + pair + RUN +
+                     "run 2000\nwrite_restart half.restart\n", nprocs=2)
+    run_lmp("read_restart half.restart\n" + RUN + "run 2000\n" + DUMP, workdir, 2, name="in.second")
+    assert np.abs(final_state(workdir) - reference).max() < 1e-9
