@@ -18,9 +18,11 @@ import subprocess
 import sys
 import tempfile
 
-import numpy as np
-
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+from edemgen.lammps_data import write_data    # noqa: E402
+from edemgen.packings import granular_column    # noqa: E402
+
 LMP = pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 PAIRS = {
@@ -50,22 +52,12 @@ run {steps}
 """
 
 
-def write_column(path, n=16, layers=16):
-    """A floor of n x n fixed unit spheres under a dense column of n x n x layers grains,
+def write_column(path):
+    """A floor of 16 x 16 fixed unit spheres under a dense column of 16 x 16 x 16 grains,
     radii 0.48-0.52 on a 1.0 grid, so that nearly every neighbour pair is in contact."""
-    rng = np.random.default_rng(3)
-    atoms = [(2, 0.5 + i, 0.5 + j, 0.5, 0.5) for i in range(n) for j in range(n)]
-    for layer in range(layers):
-        for i in range(n):
-            for j in range(n):
-                atoms.append((1, 0.5 + i + rng.uniform(-0.02, 0.02), 0.5 + j + rng.uniform(-0.02, 0.02),
-                              1.5 + layer, rng.uniform(0.48, 0.52)))
-    lines = ["bench column", "", f"{len(atoms)} atoms", "2 atom types", "",
-             f"0 {n} xlo xhi", f"0 {n} ylo yhi", f"-1 {3 + layers} zlo zhi", "",
-             "Atoms # sphere", ""]
-    lines += [f"{k} {t} {2 * r:.9f} 2500.0 {x:.9f} {y:.9f} {z:.9f}"
-              for k, (t, x, y, z, r) in enumerate(atoms, 1)]
-    path.write_text("\n".join(lines) + "\n")
+    atoms, _, box = granular_column(n_floor=16, nx=16, layers=16, radii=(0.48, 0.52),
+                                    spacing=1.0, jitter=0.02, seed=3)
+    write_data(path, "bench column", box, "sphere", 2, atoms)
     return len(atoms)
 
 

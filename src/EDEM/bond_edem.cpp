@@ -15,6 +15,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "edem_coefficients.h"
 #include "edem_kinematics.h"
 #include "error.h"
 #include "fix_bond_history.h"
@@ -200,8 +201,7 @@ void BondEDEM::compute(int eflag, int vflag)
     else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
 
     double force_i[3], torque_i[3], torque_j[3];
-    MathExtra::scaleadd3(fn, m.n, fs, force_i);
-    tangential_torques(m.n, fs, lever_i, lever_j, torque_i, torque_j);
+    contact_force_and_torques(m.n, fn, fs, lever_i, lever_j, force_i, torque_i, torque_j);
 
     if (newton_bond || i < nlocal) {
       MathExtra::add3(f[i], force_i, f[i]);
@@ -355,14 +355,10 @@ void BondEDEM::coeff(int narg, char **arg)
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
 
-  const char *names[7] = {"kn", "ks", "beta", "C", "mu", "gamma_n", "gamma_s"};
+  const char *const names[7] = {"kn", "ks", "beta", "C", "mu", "gamma_n", "gamma_s"};
   double value[7];
-  for (int k = 0; k < 7; ++k) {
-    value[k] = utils::numeric(FLERR, arg[k + 1], false, lmp);
-    if (value[k] < 0.0)
-      error->all(FLERR, "bond_coeff {} for bond style edem: {} = {} must be >= 0", arg[0],
-                 names[k], arg[k + 1]);
-  }
+  read_nonnegative(lmp, fmt::format("bond_coeff {} for bond style edem", arg[0]), 7, &arg[1],
+                   names, value);
   if (value[0] <= 0.0)
     error->all(FLERR, "bond_coeff {} for bond style edem: kn = {} must be > 0", arg[0], arg[1]);
   if (value[2] <= 1.0)

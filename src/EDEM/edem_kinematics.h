@@ -91,11 +91,14 @@ inline bool cap_tangential(double fs[3], double h[3], const double vtr[3], doubl
   return true;
 }
 
-// Moments of the tangential force fs (acting on i) about the centres of i and j, with the
-// contact point at lever arms lever_i, lever_j from the centres along -n and +n.
-inline void tangential_torques(const double n[3], const double fs[3], double lever_i,
-                               double lever_j, double torque_i[3], double torque_j[3])
+// The force on i, fn n + fs (its opposite acts on j), and the moments of the tangential force
+// fs about the centres of i and j, with the contact point at the lever arms lever_i, lever_j
+// from the centres along -n and +n.
+inline void contact_force_and_torques(const double n[3], double fn, const double fs[3],
+                                      double lever_i, double lever_j, double force_i[3],
+                                      double torque_i[3], double torque_j[3])
 {
+  MathExtra::scaleadd3(fn, n, fs, force_i);
   double nxf[3];
   MathExtra::cross3(n, fs, nxf);
   MathExtra::scale3(-lever_i, nxf, torque_i);

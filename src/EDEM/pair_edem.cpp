@@ -13,6 +13,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "edem_coefficients.h"
 #include "edem_kinematics.h"
 #include "error.h"
 #include "fix_dummy.h"
@@ -134,9 +135,8 @@ void PairEDEM::compute(int eflag, int vflag)
       cap_tangential(fs, h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], friction_limit);
 
       double force_i[3], torque_i[3], torque_j[3];
-      MathExtra::scaleadd3(fn, m.n, fs, force_i);
-      tangential_torques(m.n, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap, torque_i,
-                         torque_j);
+      contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
+                                force_i, torque_i, torque_j);
 
       MathExtra::add3(f[i], force_i, f[i]);
       MathExtra::add3(torque[i], torque_i, torque[i]);
@@ -197,14 +197,10 @@ void PairEDEM::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const char *names[5] = {"kn", "ks", "mu", "gamma_n", "gamma_s"};
+  const char *const names[5] = {"kn", "ks", "mu", "gamma_n", "gamma_s"};
   double value[5];
-  for (int k = 0; k < 5; ++k) {
-    value[k] = utils::numeric(FLERR, arg[k + 2], false, lmp);
-    if (value[k] < 0.0)
-      error->all(FLERR, "pair_coeff {} {} for pair style edem: {} = {} must be >= 0", arg[0],
-                 arg[1], names[k], arg[k + 2]);
-  }
+  read_nonnegative(lmp, fmt::format("pair_coeff {} {} for pair style edem", arg[0], arg[1]), 5,
+                   &arg[2], names, value);
   if (value[0] <= 0.0)
     error->all(FLERR, "pair_coeff {} {} for pair style edem: kn = {} must be > 0", arg[0], arg[1],
                arg[2]);

@@ -373,3 +373,41 @@ TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
     for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(f_ref[k], force_on(2)[k]);
     EXPECT_NE(fix("fail"), nullptr);    // the failure log is defined again from the restart
 }
+
+TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
+{
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("dimension 2");
+        command("units si");
+        command("atom_style bpm/sphere");
+        command("atom_modify map array");
+        command("boundary f f p");
+        command("newton on off");
+        command("comm_modify vel yes");
+        command("region box block -5 5 -5 5 -0.5 0.5");
+        command("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10");
+        command("create_atoms 1 single 0 0 0");
+        command("create_atoms 1 single 1.0 0 0");
+        command("set group all diameter 1.0");
+        command("set group all density 1000");
+        command("pair_style zero 2.0");
+        command("pair_coeff * *");
+        command("neighbor 0.5 bin");
+        command("special_bonds lj/coul 1 1 1");
+        command("bond_style edem store/local fail 600 time cause");
+        command("bond_coeff 1 1e6 5e5 1.01 1e9 0.5 0 0");
+        command("create_pore_springs all all 1 1.05");
+        command("group right id 2");
+        command("fix pull right move linear 0.02 0.001 0");
+        command("compute springs all edem/springs");
+        command("timestep 1e-3");
+        command("run 600 post no");
+    });
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    // R = |(0.02, 0.001) t + (1, 0)| first exceeds 1.01 near t = 0.4988 s
+    EXPECT_NEAR(log->array_local[0][0] * 1e-3, 0.4988, 2e-3);
+    EXPECT_EQ(log->array_local[0][1], 1);
+    EXPECT_EQ(springs(2), 1.0);
+}

@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 
 from conftest import read_sorted_dump, run_lmp
+from edemgen.lammps_data import write_data
+from edemgen.packings import granular_column
 
 KN, KS, MU, GAMMA_N, GAMMA_S = 2e6, 1e6, 0.5, 300.0, 150.0
 PAIRS = {
@@ -19,25 +21,9 @@ PAIRS = {
 
 
 def write_column(path):
-    rng = np.random.default_rng(11)
-    atoms = [(2, 0.5 + i, 0.5 + j, 0.5, 0.5) for i in range(6) for j in range(6)]    # floor
-    for layer in range(10):
-        for i in range(5):
-            for j in range(5):
-                atoms.append((1, 0.6 + 1.1 * i + rng.uniform(-0.05, 0.05),
-                              0.6 + 1.1 * j + rng.uniform(-0.05, 0.05), 1.6 + 1.05 * layer,
-                              rng.uniform(0.35, 0.5)))
-    lines = ["granular column", "", f"{len(atoms)} atoms", "2 atom types", "",
-             "0 6 xlo xhi", "0 6 ylo yhi", "-1 14 zlo zhi", "", "Atoms # sphere", ""]
-    lines += [f"{n} {t} {2 * r:.12f} 2500.0 {x:.12f} {y:.12f} {z:.12f}"
-              for n, (t, x, y, z, r) in enumerate(atoms, 1)]
-    lines += ["", "Velocities", ""]
-    for n, atom in enumerate(atoms, 1):
-        moving = atom[0] == 1
-        v = rng.uniform(-0.3, 0.3, 3) if moving else np.zeros(3)
-        w = rng.uniform(-1.0, 1.0, 3) if moving else np.zeros(3)
-        lines.append(f"{n} " + " ".join(f"{c:.12f}" for c in (*v, *w)))
-    path.write_text("\n".join(lines) + "\n")
+    atoms, velocities, box = granular_column(n_floor=6, nx=5, layers=10, radii=(0.35, 0.5),
+                                             spacing=1.1, jitter=0.05, seed=11, speed=0.3, spin=1.0)
+    write_data(path, "granular column", box, "sphere", 2, atoms, velocities)
 
 
 SETUP = """

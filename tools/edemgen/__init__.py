@@ -1,0 +1,1 @@
+"""EDEM generator: LAMMPS data files, packings and scenes for the EDEM package."""
