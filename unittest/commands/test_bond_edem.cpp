@@ -325,6 +325,11 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
     HIDE_OUTPUT([&] { command("comm_modify vel no"); });
     TEST_FAILURE(".*bond_style edem requires ghost atoms to store velocity: use comm_modify vel yes.*",
                  command("run 0 post no"););
+    HIDE_OUTPUT([&] { command("special_bonds lj 0 1 1 coul 1 1 1"); });
+    TEST_FAILURE(".*With overlay/pair yes, BPM bond styles require a value of 1.0 for all "
+                 "special_bonds weights.*",
+                 command("run 0 post no"););
+
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "on", false);
     TEST_FAILURE(".*bond_style edem with break yes requires newton bond off.*",
                  command("create_pore_springs all all 1 1.05"););
@@ -347,6 +352,16 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
     TEST_FAILURE(".*bond_style edem requires atoms with radius, omega and torque.*",
                  command("run 0 post no"););
     TEST_FAILURE(".*create_pore_springs requires atoms with a radius.*",
+                 command("create_pore_springs all all 1 1.05"););
+
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("atom_style sphere");
+        command("region box block -5 5 -5 5 -5 5");
+        command("create_box 1 box");
+    });
+    TEST_FAILURE(".*Bond_style command when no bonds allowed.*", command("bond_style edem"););
+    TEST_FAILURE(".*create_pore_springs requires an atom style with bonds.*",
                  command("create_pore_springs all all 1 1.05"););
 }
 
