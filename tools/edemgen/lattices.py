@@ -1,0 +1,69 @@
+"""Regular lattices of equal elements, clipped to shapes, and the pore springs between them."""
+import math
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .materials import ParameterError
+
+KINDS = {"square": 2, "hex": 2, "sc": 3, "fcc": 3}
+
+
+def lattice_points(kind, counts, spacing):
+    """Points of a block: counts = sites per axis (square: nx ny, rows of a hex lattice: nx
+    per row and ny rows, sc: nx ny nz cells, fcc: nx ny nz conventional cells of 4 sites).
+    spacing = nearest-neighbour distance. Returns an (N, 3) array (z = 0 in 2D)."""
+    if kind not in KINDS:
+        raise ParameterError(f"unknown lattice {kind!r} (choose from {', '.join(KINDS)})")
+    dim = KINDS[kind]
+    if len(counts) != dim or any(int(c) != c or c < 1 for c in counts):
+        raise ParameterError(f"lattice {kind} needs {dim} whole counts >= 1, got {list(counts)}")
+    if not spacing > 0:
+        raise ParameterError(f"spacing {spacing} must be > 0")
+    if kind == "square":
+        grid = np.mgrid[0:counts[0], 0:counts[1]].reshape(2, -1).T.astype(float)
+        return np.c_[grid * spacing, np.zeros(len(grid))]
+    if kind == "hex":
+        rows = []
+        for j in range(counts[1]):
+            x = spacing * (np.arange(counts[0]) + 0.5 * (j % 2))
+            rows.append(np.c_[x, np.full(counts[0], j * spacing * math.sqrt(3) / 2), np.zeros(counts[0])])
+        return np.vstack(rows)
+    cells = np.mgrid[0:counts[0], 0:counts[1], 0:counts[2]].reshape(3, -1).T.astype(float)
+    if kind == "sc":
+        return cells * spacing
+    basis = np.array([[0, 0, 0], [0.5, 0.5, 0], [0.5, 0, 0.5], [0, 0.5, 0.5]])
+    a = spacing * math.sqrt(2)    # cubic cell of an fcc lattice with nearest distance `spacing`
+    return ((cells[:, None, :] + basis[None, :, :]).reshape(-1, 3)) * a
+
+
+def clip(points, inside):
+    """Keep the points for which inside(x, y, z) is true (a shape: beam, column, slab...)."""
+    keep = np.array([bool(inside(*p)) for p in points], dtype=bool)
+    return points[keep]
+
+
+def pore_spring_pairs(points, radii, alpha):
+    """Pairs (i < j) with centre distance < alpha (r_i + r_j): the pore springs of seed 000
+    eq. 3, as create_pore_springs makes them."""
+    radii = np.broadcast_to(np.asarray(radii, dtype=float), (len(points),))
+    tree = cKDTree(points)
+    candidates = tree.query_pairs(2 * alpha * radii.max(), output_type="ndarray")
+    if len(candidates) == 0:
+        return candidates.reshape(0, 2)
+    d = np.linalg.norm(points[candidates[:, 0]] - points[candidates[:, 1]], axis=1)
+    return candidates[d < alpha * (radii[candidates[:, 0]] + radii[candidates[:, 1]])]
+
+
+def nearest_neighbour_bond_count(kind, counts):
+    """Closed-form number of nearest-neighbour pairs of a block of lattice_points()."""
+    if kind == "square":
+        nx, ny = counts
+        return (nx - 1) * ny + nx * (ny - 1)
+    if kind == "hex":
+        nx, ny = counts
+        return (nx - 1) * ny + (ny - 1) * (2 * nx - 1)    # along rows + two diagonals per site
+    if kind == "sc":
+        nx, ny, nz = counts
+        return (nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1)
+    raise ParameterError(f"no closed form for lattice {kind!r}")

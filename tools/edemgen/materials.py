@@ -1,0 +1,145 @@
+"""Material parameters to EDEM spring constants, dashpots and time step (seed 000 eq. 7-11).
+
+Wave speeds (eq. 7):  Vp = sqrt(E (1 - nu) / (rho (1 + nu) (1 - 2 nu))),  Vs = sqrt(E / (2 rho (1 + nu)))
+
+Composite stiffness (eq. 8). A chain of elements of mass m at spacing d = 2 r carries waves
+at V = d sqrt(K / m), so K = m V^2 / (2 r)^2:
+  2D disks (mass per unit thickness m = rho pi r^2):  K = (pi / 4) rho V^2   -- the seeds' eq. 8,
+                                                       a stiffness per unit thickness;
+  3D spheres (m = 4/3 pi r^3 rho):                    K = (pi / 3) rho r V^2.
+K_N uses Vp, K_S uses Vs. The composite splits into element and pore spring (eq. 9-10):
+K = k_e + k_p with k_p = s k_e, so k_e = K / (1 + s), k_p = s K / (1 + s).
+
+Dashpots from a damping ratio zeta of the two-element oscillator (reduced mass m/2):
+gamma = 2 zeta sqrt(k m / 2). Time step (eq. 11): dt = safety * Dmin / Vp with Dmin = 2 r,
+which for the chain is exactly its stability limit sqrt(m / K_N); the safety factor (default
+0.1) leaves room for the extra stiffness of lattices with many neighbours and of rotations.
+"""
+import math
+from dataclasses import dataclass
+
+
+class ParameterError(ValueError):
+    """A physically meaningless parameter; the message says which and why."""
+
+
+@dataclass(frozen=True)
+class Material:
+    E: float      # Young's modulus (Pa)
+    nu: float     # Poisson's ratio
+    rho: float    # density (kg/m^3)
+
+    def __post_init__(self):
+        if not self.E > 0:
+            raise ParameterError(f"Young's modulus E = {self.E} must be > 0")
+        if not self.rho > 0:
+            raise ParameterError(f"density rho = {self.rho} must be > 0")
+        if not -1.0 < self.nu < 0.5:
+            raise ParameterError(f"Poisson's ratio nu = {self.nu} must be in (-1, 0.5)")
+
+    @property
+    def vp(self):
+        return math.sqrt(self.E * (1 - self.nu) / (self.rho * (1 + self.nu) * (1 - 2 * self.nu)))
+
+    @property
+    def vs(self):
+        return math.sqrt(self.E / (2 * self.rho * (1 + self.nu)))
+
+
+def element_mass(rho, radius, dim):
+    """Mass of one element: a sphere in 3D, a disk per unit thickness in 2D."""
+    check_radius(radius)
+    if dim == 3:
+        return 4.0 / 3.0 * math.pi * radius ** 3 * rho
+    if dim == 2:
+        return math.pi * radius ** 2 * rho
+    raise ParameterError(f"dimension {dim} must be 2 or 3")
+
+
+def check_radius(radius):
+    if not radius > 0:
+        raise ParameterError(f"radius = {radius} must be > 0")
+
+
+def composite_stiffness(material, radius, dim):
+    """(K_N, K_S) = m (Vp^2, Vs^2) / (2 r)^2."""
+    m = element_mass(material.rho, radius, dim)
+    d2 = (2 * radius) ** 2
+    return m * material.vp ** 2 / d2, m * material.vs ** 2 / d2
+
+
+def split(composite, reduction):
+    """(k_element, k_pore) with k_pore = reduction * k_element and their sum the composite."""
+    if not reduction >= 0:
+        raise ParameterError(f"reduction factor {reduction} must be >= 0")
+    element = composite / (1 + reduction)
+    return element, reduction * element
+
+
+def dashpot(k, mass, zeta):
+    """gamma = 2 zeta sqrt(k m / 2) for two elements of mass m joined by a spring k."""
+    if not zeta >= 0:
+        raise ParameterError(f"damping ratio {zeta} must be >= 0")
+    return 2.0 * zeta * math.sqrt(k * mass / 2.0)
+
+
+def time_step(dmin, vp, safety):
+    if not 0 < safety <= 1:
+        raise ParameterError(f"time-step safety factor {safety} must be in (0, 1]")
+    return safety * dmin / vp
+
+
+@dataclass(frozen=True)
+class Springs:
+    """Spring constants, dashpots and time step for elements of one radius."""
+    dim: int
+    radius: float
+    mass: float
+    vp: float
+    vs: float
+    KN: float
+    KS: float
+    kn_element: float
+    ks_element: float
+    kn_pore: float
+    ks_pore: float
+    gamma_n_element: float
+    gamma_s_element: float
+    gamma_n_pore: float
+    gamma_s_pore: float
+    dt: float
+    safety: float
+
+
+def springs_for(material, radius, dim, s_n=1.0, s_s=1.0, damping=0.0, safety=0.1):
+    mass = element_mass(material.rho, radius, dim)
+    KN, KS = composite_stiffness(material, radius, dim)
+    kn_e, kn_p = split(KN, s_n)
+    ks_e, ks_p = split(KS, s_s)
+    return Springs(dim=dim, radius=radius, mass=mass, vp=material.vp, vs=material.vs, KN=KN, KS=KS,
+                   kn_element=kn_e, ks_element=ks_e, kn_pore=kn_p, ks_pore=ks_p,
+                   gamma_n_element=dashpot(kn_e, mass, damping), gamma_s_element=dashpot(ks_e, mass, damping),
+                   gamma_n_pore=dashpot(kn_p, mass, damping), gamma_s_pore=dashpot(ks_p, mass, damping),
+                   dt=time_step(2 * radius, material.vp, safety), safety=safety)
+
+
+def table(springs):
+    """The derived parameters as a printable table (SI units)."""
+    per = " per m thickness" if springs.dim == 2 else ""
+    rows = [
+        ("P-wave speed Vp", springs.vp, "m/s"), ("S-wave speed Vs", springs.vs, "m/s"),
+        ("element mass", springs.mass, "kg" + per),
+        ("composite normal stiffness K_N", springs.KN, "N/m" + per),
+        ("composite shear stiffness K_S", springs.KS, "N/m" + per),
+        ("element spring k_en", springs.kn_element, "N/m" + per),
+        ("element spring k_es", springs.ks_element, "N/m" + per),
+        ("pore spring k_pn", springs.kn_pore, "N/m" + per),
+        ("pore spring k_ps", springs.ks_pore, "N/m" + per),
+        ("element dashpot gamma_n", springs.gamma_n_element, "N s/m" + per),
+        ("element dashpot gamma_s", springs.gamma_s_element, "N s/m" + per),
+        ("pore dashpot gamma_n", springs.gamma_n_pore, "N s/m" + per),
+        ("pore dashpot gamma_s", springs.gamma_s_pore, "N s/m" + per),
+        (f"time step ({springs.safety:g} Dmin/Vp)", springs.dt, "s"),
+    ]
+    width = max(len(name) for name, _, _ in rows)
+    return "\n".join(f"{name:<{width}}  {value:12.5g}  {unit}" for name, value, unit in rows)

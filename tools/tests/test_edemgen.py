@@ -1,0 +1,139 @@
+"""edemgen: material formulas against hand-computed values, lattice pore-spring counts against
+closed forms, generated scenes that run in build/lmp, and bad parameters."""
+import math
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from edemgen import lattices, materials, scenes
+from edemgen.materials import Material, ParameterError
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+LMP = os.environ.get("EDEM_LMP", str(ROOT / "build" / "lmp"))
+CONCRETE = Material(E=30e9, nu=0.2, rho=2400.0)
+
+
+def test_wave_speeds_by_hand():
+    # Vp = sqrt(30e9 * 0.8 / (2400 * 1.2 * 0.6)) = sqrt(1.3888e7); Vs = sqrt(30e9 / 5760)
+    assert CONCRETE.vp == pytest.approx(3726.779962, rel=1e-9)
+    assert CONCRETE.vs == pytest.approx(2282.177323, rel=1e-9)
+
+
+def test_composite_stiffness_2d_is_the_seed_formula_and_3d_its_sphere_counterpart():
+    KN2, KS2 = materials.composite_stiffness(CONCRETE, 0.5, 2)
+    assert KN2 == pytest.approx(math.pi / 4 * 2400 * 3726.779962 ** 2, rel=1e-9)    # seed eq. 8a
+    assert KS2 == pytest.approx(math.pi / 4 * 2400 * 2282.177323 ** 2, rel=1e-9)    # seed eq. 8b
+    KN3, _ = materials.composite_stiffness(CONCRETE, 0.5, 3)
+    assert KN3 == pytest.approx(math.pi / 3 * 2400 * 0.5 * 3726.779962 ** 2, rel=1e-9)
+    # the chain of these elements carries waves at Vp: V = 2 r sqrt(K / m)
+    m = materials.element_mass(2400, 0.5, 3)
+    assert 1.0 * math.sqrt(KN3 / m) == pytest.approx(CONCRETE.vp, rel=1e-12)
+
+
+def test_split_dashpots_and_time_step():
+    s = materials.springs_for(CONCRETE, 0.5, 3, s_n=0.25, s_s=0.5, damping=0.05, safety=0.2)
+    assert s.kn_element + s.kn_pore == pytest.approx(s.KN)          # eq. 9a
+    assert s.kn_pore == pytest.approx(0.25 * s.kn_element)           # eq. 10a
+    assert s.ks_pore == pytest.approx(0.5 * s.ks_element)            # eq. 10b
+    assert s.gamma_n_element == pytest.approx(2 * 0.05 * math.sqrt(s.kn_element * s.mass / 2))
+    assert s.dt == pytest.approx(0.2 * 1.0 / CONCRETE.vp)            # eq. 11
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(E=30e9, nu=0.5, rho=2400), "Poisson"), (dict(E=30e9, nu=0.7, rho=2400), "Poisson"),
+    (dict(E=-1, nu=0.2, rho=2400), "Young"), (dict(E=30e9, nu=0.2, rho=0), "density")])
+def test_bad_material(kwargs, message):
+    with pytest.raises(ParameterError, match=message):
+        Material(**kwargs)
+
+
+def test_negative_radius():
+    with pytest.raises(ParameterError, match="radius"):
+        materials.springs_for(CONCRETE, -0.5, 3)
+
+
+@pytest.mark.parametrize("kind, counts", [("square", (7, 4)), ("hex", (9, 5)), ("hex", (8, 6)),
+                                          ("sc", (5, 4, 3))])
+def test_pore_springs_of_a_lattice_match_the_closed_form(kind, counts):
+    points = lattices.lattice_points(kind, counts, 1.0)
+    pairs = lattices.pore_spring_pairs(points, 0.5, 1.05)
+    assert len(pairs) == lattices.nearest_neighbour_bond_count(kind, counts)
+
+
+def test_fcc_interior_sites_have_twelve_neighbours():
+    points = lattices.lattice_points("fcc", (4, 4, 4), 1.0)
+    pairs = lattices.pore_spring_pairs(points, 0.5, 1.05)
+    count = np.bincount(pairs.ravel(), minlength=len(points))
+    interior = np.all((points > 1.5) & (points < points.max(axis=0) - 1.5), axis=1)
+    assert interior.sum() > 0
+    assert set(count[interior]) == {12}
+
+
+def is_number(word):
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False
+
+
+def spring_counts_of_run(folder):
+    out = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", LMP,
+                          "-in", "in.block", "-log", "none", "-nocite"], cwd=folder,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
+    rows = [line.split() for line in out.stdout.splitlines()]
+    thermo = [r for r in rows if len(r) == 5 and all(is_number(w) for w in r)]
+    loop = [line for line in out.stdout.splitlines() if line.startswith("Loop time")][-1]
+    return thermo, int(loop.split("with")[1].split()[0])
+
+
+@pytest.mark.parametrize("kind, counts, extra", [
+    ("sc", (6, 3, 3), dict(base=True, gravity=True, excite=(3.0, 2.94, 2.94, 2.94))),
+    ("hex", (12, 5), dict(base=True, gravity=True)),
+    ("square", (10, 4), dict())])
+def test_generated_block_runs_without_losing_atoms(tmp_path, kind, counts, extra):
+    scene = scenes.BlockScene(lattice=kind, counts=counts, steps=300, **extra)
+    springs, natoms = scenes.write_block(scene, tmp_path / "scene")
+    thermo, atoms_at_end = spring_counts_of_run(tmp_path / "scene")
+    assert atoms_at_end == natoms
+    assert int(float(thermo[0][2])) == lattices.nearest_neighbour_bond_count(kind, counts)
+    script = (tmp_path / "scene" / "in.block").read_text()
+    commands = "\n".join(line for line in script.splitlines() if not line.startswith("#"))
+    # only what the scene needs
+    assert (" gravity " in commands) == bool(extra.get("gravity"))
+    assert ("edem/excite" in commands) == bool(extra.get("excite"))
+    assert ("enforce2d" in commands) == (scene.dim == 2)
+    assert f"timestep        {springs.dt:.10g}" in script
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "edemgen", *args], capture_output=True, text=True,
+                          cwd=ROOT / "tools", env={**os.environ, "PYTHONPATH": str(ROOT / "tools")})
+
+
+def test_cli_help_on_every_subcommand():
+    for sub in ("materials", "block"):
+        done = run_cli(sub, "--help")
+        assert done.returncode == 0 and "usage" in done.stdout
+
+
+@pytest.mark.parametrize("args, message", [
+    (["block", "--radius", "-1"], "radius"), (["block", "--nu", "0.5"], "Poisson"),
+    (["block", "--beta", "1.0"], "beta"), (["block", "--gravity"], "base")])
+def test_cli_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
+    out = tmp_path / "scene"
+    done = run_cli(*args, "--out", str(out))
+    assert done.returncode == 2
+    assert message in done.stderr
+    assert not out.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_cli_unknown_scene_exits_2():
+    done = run_cli("bridge-of-nowhere")
+    assert done.returncode == 2
