@@ -2,7 +2,10 @@
 import argparse
 import sys
 
-from . import materials, scenes
+import json
+import pathlib
+
+from . import fault_b, materials, rupture, scenes
 from .materials import ParameterError
 
 
@@ -37,6 +40,56 @@ def run_block(args):
     print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.block")
 
 
+def run_fault_b(args):
+    scene = fault_b.FaultB(barrier=args.barrier, strength_ratio=args.strength_ratio,
+                           compression=args.compression, shear=args.shear,
+                           rupture_time=args.rupture_time, seed=args.seed)
+    summary = fault_b.generate(scene, args.out, args.np)
+    print(f"wrote {args.out}: {summary['elements']} elements ({summary['inner']} inner, "
+          f"{summary['boundary']} boundary), {summary['pore_springs']} pore springs, "
+          f"Vp = {summary['vp']:.0f} m/s; stressed state in prestressed.restart")
+    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.rupture")
+    if args.run:
+        times, x, _, _ = fault_b.run_rupture(args.out, args.np)
+        report_rupture({args.barrier: (times, x)}, summary["vp"], pathlib.Path(args.out))
+
+
+def report_rupture(cases, vp, outdir):
+    """Print and save the rupture velocity of each case, before the barrier region (x < 750 m)
+    and in it, how far the front got, and plot the fronts."""
+    middle = 0.5 * fault_b.PER_ROW * 2 * fault_b.RADIUS
+    results = {}
+    for label, (times, x) in cases.items():
+        entry = {"failures": len(times), "reach_m": float(max(x, default=0.0))}
+        for part, x_range in (("before_barrier", (0.0, middle)), ("in_barrier", (middle, 2 * middle))):
+            try:
+                velocity, _ = rupture.rupture_velocity(times, x, x_range=x_range)
+                entry[part] = {"velocity_m_s": velocity, "velocity_over_vp": velocity / vp}
+            except ParameterError:
+                entry[part] = None
+        results[label] = entry
+        speeds = ", ".join(f"{part.replace('_', ' ')} {v['velocity_m_s']:.0f} m/s = "
+                           f"{v['velocity_over_vp']:.2f} Vp" if v else f"{part.replace('_', ' ')}: stopped"
+                           for part, v in ((p, entry[p]) for p in ("before_barrier", "in_barrier")))
+        print(f"{label}: {len(times)} failures, front reaches x = {entry['reach_m']:.0f} m; {speeds}")
+    (outdir / "rupture.json").write_text(json.dumps({"vp": vp, "cases": results}, indent=2) + "\n")
+    rupture.plot_front(outdir / "rupture-front.png", cases, vp, "Fault Model B: crack location")
+    print(f"wrote {outdir / 'rupture.json'} and {outdir / 'rupture-front.png'}")
+
+
+def run_rupture_report(args):
+    cases, vp = {}, None
+    for folder in args.scenes:
+        summary = json.loads((pathlib.Path(folder) / "scene.json").read_text())
+        times, x, _, _ = fault_b.failures(folder, summary["dt"])
+        cases[summary["scene"]["barrier"] + " %" if summary["scene"]["barrier"] != "random"
+              else "random"] = (times, x)
+        vp = summary["vp"]
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    report_rupture(cases, vp, out)
+
+
 def parser():
     top = argparse.ArgumentParser(prog="edemgen", description="EDEM scene generator for LAMMPS")
     sub = top.add_subparsers(dest="command", required=True)
@@ -44,7 +97,7 @@ def parser():
     p = sub.add_parser("materials", help="spring constants, dashpots and time step from E, nu, rho")
     add_material_options(p)
     p.add_argument("--dim", type=int, default=3, choices=(2, 3))
-    p.set_defaults(run=run_materials)
+    p.set_defaults(handler=run_materials)
 
     p = sub.add_parser("block", help="a bonded lattice block (optionally on a base, with gravity and shaking)")
     add_material_options(p)
@@ -60,7 +113,25 @@ def parser():
                    help="sine base acceleration (inertial), Hz and m/s^2")
     p.add_argument("--steps", type=int, default=1000)
     p.add_argument("--out", required=True, help="output folder (new or empty)")
-    p.set_defaults(run=run_block)
+    p.set_defaults(handler=run_block)
+
+    p = sub.add_parser("fault-b", help="seed 003 Model B: stressed strip, rupture incited at the bottom left")
+    p.add_argument("--barrier", default="0", help="right-half strength increase: 0, 10, 20, 30 or random (0-50 %%)")
+    p.add_argument("--strength-ratio", type=float, default=0.85,
+                   help="load / strength of the most loaded spring of each class when stressed")
+    p.add_argument("--compression", type=float, default=1e-3, help="wall strain of the compression stage")
+    p.add_argument("--shear", type=float, default=4e-3, help="shear strain of the shear stage")
+    p.add_argument("--rupture-time", type=float, default=0.8, help="simulated time of the rupture run (s)")
+    p.add_argument("--seed", type=int, default=2003, help="random barrier seed")
+    p.add_argument("--np", type=int, default=1, help="MPI ranks for the runs")
+    p.add_argument("--run", action="store_true", help="also run the rupture and report its velocity")
+    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    p.set_defaults(handler=run_fault_b)
+
+    p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
+    p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")
+    p.add_argument("--out", required=True, help="folder for rupture.json and rupture-front.png")
+    p.set_defaults(handler=run_rupture_report)
     return top
 
 
@@ -68,7 +139,7 @@ def main(argv=None):
     cli = parser()
     args = cli.parse_args(argv)
     try:
-        args.run(args)
+        args.handler(args)
     except ParameterError as error:
         cli.exit(2, f"edemgen {args.command}: error: {error}\n")
     return 0

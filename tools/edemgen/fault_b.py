@@ -1,0 +1,311 @@
+"""Fault Model B of seed 003: rupture incited at the bottom-left corner of a stressed strip.
+
+1500 disks of r = 2.5 m in 5 rows of 300 (model length 1500 m), rows offset by half a disk
+(a hexagonal packing, row spacing 5 sqrt(3)/2 m). Boundary elements: the top and bottom rows
+(the walls) and the two end elements of each of the three inner rows, held in place as end
+walls so that the strip is confined: 606; inner elements: 894. Stages (seed 003 section 2):
+  1. compress: the walls move towards each other, viscous damping brings the strip to rest;
+  2. shear: the bottom row moves along x, damping again;
+  3. rupture: damping off, the friction of the bottom-left pore spring drops to zero, and every
+     failure is recorded with its time and place.
+The two end columns of the inner rows are held as end walls; the 30 m next to each end, where
+they concentrate the stress, form end zones with strengths of their own, and the incited
+spring is the bottom-left one of the region between them (at x = 35 m).
+The strengths are calibrated on the stressed state (the seed found them "after a few
+trials"): the cohesion C is set so that the most loaded standard spring is at `strength_ratio`
+of its Mohr-Coulomb strength C + mu Fn. The incited spring loses its friction (seed 003) and,
+so that it fails at once whatever its normal force, its cohesion.
+Barriers (the right half, x > 750 m): C and mu raised by 10, 20 or 30 %, or by a uniformly
+random 0-50 % per spring.
+"""
+import json
+import math
+import os
+import pathlib
+import shutil
+import tempfile
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from . import lammps_run, lattices, materials
+from .lammps_data import write_data
+from .materials import ParameterError
+
+ROWS, PER_ROW, RADIUS = 5, 300, 2.5
+INNER, TOP, BOTTOM, END = 1, 2, 3, 4
+END_ZONE_LENGTH = 12 * RADIUS    # the stress concentration at the held ends decays over it
+BARRIERS = ("0", "10", "20", "30", "random")
+RANDOM_LEVELS = tuple(range(0, 55, 5))    # % increase of a random-barrier spring
+
+
+@dataclass
+class FaultB:
+    E: float = 2.0e10          # Pa: with nu and rho, Vp = 2981 m/s (the seed's rupture 2.67 km/s = 0.9 Vp)
+    nu: float = 0.25
+    rho: float = 2700.0
+    s_n: float = 1.0
+    s_s: float = 1.0
+    beta: float = 1.01
+    mu: float = 0.6
+    compression: float = 1.0e-3     # wall strain of stage 1
+    shear: float = 4.0e-3           # shear strain of stage 2 (bottom-row displacement / height)
+    strength_ratio: float = 0.85
+    barrier: str = "0"
+    seed: int = 2003
+    safety: float = 0.1
+    rupture_time: float = 0.8       # s of stage 3
+
+    def validate(self):
+        materials.Material(self.E, self.nu, self.rho)
+        if self.barrier not in BARRIERS:
+            raise ParameterError(f"barrier {self.barrier!r} must be one of {', '.join(BARRIERS)}")
+        if not 0 < self.strength_ratio < 1:
+            raise ParameterError(f"strength_ratio {self.strength_ratio} must be in (0, 1)")
+        if not self.beta > 1:
+            raise ParameterError(f"beta = {self.beta} must be > 1")
+        for name in ("compression", "shear", "rupture_time"):
+            if not getattr(self, name) > 0:
+                raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+
+    def levels(self):
+        """The % strength increases in use: 0 (standard) and the barrier's."""
+        if self.barrier == "0":
+            return (0,)
+        if self.barrier == "random":
+            return RANDOM_LEVELS
+        return (0, int(self.barrier))
+
+
+def elements():
+    """(points, types): 5 offset rows of 300 disks; types INNER, TOP, BOTTOM, END."""
+    points = lattices.lattice_points("hex", (PER_ROW, ROWS), 2 * RADIUS)
+    row = np.repeat(np.arange(ROWS), PER_ROW)
+    column = np.tile(np.arange(PER_ROW), ROWS)
+    types = np.full(len(points), INNER)
+    types[(column == 0) | (column == PER_ROW - 1)] = END
+    types[row == 0] = BOTTOM
+    types[row == ROWS - 1] = TOP
+    return points, types
+
+
+def spring_classes(points, pairs):
+    """Springs that carry the same load in the stressed strip, away from its ends, form a class:
+    the same height (row or pair of rows) and orientation (along x, or one of the two diagonals),
+    and whether they lie in an end zone. Returns (class index per spring, number of classes)."""
+    a, b = points[pairs[:, 0]], points[pairs[:, 1]]
+    height = np.round(0.5 * (a[:, 1] + b[:, 1]) / (RADIUS * math.sqrt(3) / 2)).astype(int)
+    d = b - a
+    orientation = np.where(np.abs(d[:, 1]) < 1e-6, 0, np.where(d[:, 0] * d[:, 1] > 0, 1, 2))
+    x = 0.5 * (a[:, 0] + b[:, 0])
+    length = PER_ROW * 2 * RADIUS
+    end_zone = ((x < END_ZONE_LENGTH) | (x > length - END_ZONE_LENGTH)).astype(int)
+    keys = end_zone * 10000 + height * 10 + orientation
+    unique, index = np.unique(keys, return_inverse=True)
+    return index, len(unique)
+
+
+def springs_and_types(points, scene):
+    """Pore springs (i < j, 0-based), their bond types and the type of the incited spring.
+    Bond type = 1 + class * nlevels + level; the incited spring has the last type."""
+    pairs = lattices.pore_spring_pairs(points, RADIUS, 1.05)
+    classes, nclasses = spring_classes(points, pairs)
+    levels = scene.levels()
+    level = np.zeros(len(pairs), dtype=int)
+    if scene.barrier != "0":
+        midpoint = 0.5 * (points[pairs[:, 0], 0] + points[pairs[:, 1], 0])
+        in_barrier = midpoint > 0.5 * PER_ROW * 2 * RADIUS
+        if scene.barrier == "random":
+            rng = np.random.default_rng(scene.seed)
+            level[in_barrier] = rng.integers(0, len(levels), in_barrier.sum())
+        else:
+            level[in_barrier] = 1
+    types = 1 + classes * len(levels) + level
+    incited_type = 1 + nclasses * len(levels)
+    types[incited_spring(points, pairs)] = incited_type
+    return pairs, types, incited_type
+
+
+def incited_spring(points, pairs):
+    """Index of the spring that incites the rupture: from the bottom-left element of the
+    calibrated region (the first bottom-row element past the left end zone) to its neighbour in
+    the row above. In the end zone itself the held end wall concentrates the stress, the
+    springs are calibrated on the peak at the wall, and a rupture started there stops."""
+    first = int(math.ceil(END_ZONE_LENGTH / (2 * RADIUS)))
+    above = [k for k, (i, j) in enumerate(pairs) if first in (i, j)
+             and points[i + j - first, 1] > points[first, 1]]
+    return above[0]
+
+
+# -- the input scripts -----------------------------------------------------------------------
+
+def header(scene, springs, data_name):
+    height = (ROWS - 1) * 2 * RADIUS * math.sqrt(3) / 2
+    lines = [f"# Fault Model B (seed 003), generated by edemgen fault-b: {json.dumps(asdict(scene))}",
+             f"# Vp = {springs.vp:.1f} m/s, K_N = pi/4 rho Vp^2 = {springs.KN:.6g} N/m per m thickness",
+             "units           si", "dimension       2", "atom_style      bpm/sphere",
+             "atom_modify     map array", "boundary        s s p", "newton          on off",
+             f"comm_modify     vel yes cutoff {4.4 * RADIUS:g}", "special_bonds   lj/coul 1 1 1"]
+    return lines, height
+
+
+def prestress_script(scene, springs, data_name):
+    lines, height = header(scene, springs, data_name)
+    dt = springs.dt
+    stage = 0.05    # s per loading and damping stage: the strip is 17 m high, 2 wave transits are 12 ms
+    v_wall = 0.5 * scene.compression * height / stage
+    v_shear = scene.shear * height / stage
+    damp = 2.0 * springs.mass * (2 * math.pi * springs.vs / (4 * height))    # about the first shear mode
+    lines += [f"read_data       {data_name} extra/special/per/atom 20",
+              f"set             group all density/disc {scene.rho!r}",
+              "pair_style      edem",
+              f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
+              f"neighbor        {0.4 * RADIUS:g} bin",
+              "bond_style      edem",
+              # stages 1-2 with strengths no load reaches; the rupture input sets the calibrated ones
+              f"bond_coeff      * {springs.kn_pore:.10g} {springs.ks_pore:.10g} {scene.beta!r} 1e30 {scene.mu!r} 0 0",
+              f"group           top type {TOP}", f"group           bottom type {BOTTOM}",
+              f"group           ends type {END}",
+              "group           walls union top bottom ends", "group           strip subtract all walls",
+              "fix             integrate strip nve/sphere disc", "fix             plane all enforce2d",
+              "fix             hold_ends ends move linear 0 0 0",
+              f"fix             damp strip viscous {damp:.10g}",
+              f"timestep        {dt:.10g}",
+              "thermo          500",
+              "# 1. compress: the walls approach each other, then the strip comes to rest",
+              f"fix             press_top top move linear 0 {-v_wall:.10g} 0",
+              f"fix             press_bottom bottom move linear 0 {v_wall:.10g} 0",
+              f"run             {round(stage / dt)}",
+              "unfix           press_top", "unfix           press_bottom",
+              "fix             hold_top top move linear 0 0 0",
+              "fix             hold_bottom bottom move linear 0 0 0",
+              f"run             {round(stage / dt)}",
+              "# 2. shear: the bottom row moves along x, then rest again",
+              "unfix           hold_bottom",
+              f"fix             shear_bottom bottom move linear {v_shear:.10g} 0 0",
+              f"run             {round(stage / dt)}",
+              "unfix           shear_bottom",
+              "fix             hold_bottom bottom move linear 0 0 0",
+              f"run             {round(2 * stage / dt)}",
+              "compute         forces all bond/local b2 b3 b4 dist",
+              "compute         pair_ids all property/local batom1 batom2 btype",
+              "dump            forces all local 1 prestress-springs.dump c_pair_ids[*] c_forces[*]",
+              "run             0",
+              "undump          forces",
+              "write_restart   prestressed.restart"]
+    return "\n".join(lines) + "\n"
+
+
+def rupture_script(scene, springs, cohesion):
+    """cohesion[c]: the calibrated cohesion of spring class c."""
+    lines, _ = header(scene, springs, "")
+    nsteps = round(scene.rupture_time / springs.dt)
+    levels = scene.levels()
+    lines += ["read_restart    prestressed.restart",
+              "reset_timestep  0    # the rupture starts at time zero",
+              "pair_coeff      * * " f"{springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
+              f"neighbor        {0.4 * RADIUS:g} bin",
+              # one log of every failure of the run, dumped at its end
+              f"bond_style      edem store/local failures {nsteps} id1 id2 time x y cause",
+              f"# cohesion of each spring class calibrated on the stressed state: its most loaded "
+              f"spring at {scene.strength_ratio:g} of C + mu Fn; barrier levels (%) {list(levels)}"]
+    for c, class_cohesion in enumerate(cohesion):
+        for k, percent in enumerate(levels):
+            up = 1.0 + percent / 100.0
+            lines.append(f"bond_coeff      {1 + c * len(levels) + k} {springs.kn_pore:.10g} "
+                         f"{springs.ks_pore:.10g} {scene.beta!r} {class_cohesion * up:.10g} "
+                         f"{scene.mu * up:.10g} 0 0")
+    # 3. incite: the bottom-left spring loses its friction (seed 003) and its cohesion, so that
+    # it fails at the first step whatever its normal force
+    lines += [f"bond_coeff      {1 + len(cohesion) * len(levels)} {springs.kn_pore:.10g} "
+              f"{springs.ks_pore:.10g} {scene.beta!r} 0 0 0 0",
+              f"group           top type {TOP}", f"group           bottom type {BOTTOM}",
+              f"group           ends type {END}",
+              "group           walls union top bottom ends", "group           strip subtract all walls",
+              "fix             integrate strip nve/sphere disc", "fix             plane all enforce2d",
+              "fix             hold_ends ends move linear 0 0 0",
+              "fix             hold_top top move linear 0 0 0",
+              "fix             hold_bottom bottom move linear 0 0 0",
+              "compute         springs all edem/springs",
+              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4]",
+              "thermo          200",
+              f"dump            cracks all local {nsteps} failures.dump f_failures[*]",
+              f"run             {nsteps}"]
+    return "\n".join(lines) + "\n"
+
+
+# -- generation: write, run the stressing stages, calibrate, write the rupture input -----------
+
+def calibrate_cohesion(dump_path, scene, nclasses):
+    """The cohesion of each spring class such that, in the stressed state, its most loaded
+    spring has |Fs| / (C + mu Fn) = strength_ratio (0 where friction alone keeps the class
+    below that). Springs of one class carry the same load away from the ends, so the whole
+    strip starts equally close to failure; the end zones, where the held end walls concentrate
+    the stress, are classes of their own."""
+    rows = np.array(lammps_run.read_local_dump(dump_path))    # id1 id2 type fn |fs| state dist
+    fn, fs, btype = rows[:, 3], rows[:, 4], rows[:, 2].astype(int)
+    spring_class = (btype - 1) // len(scene.levels())
+    cohesion = np.zeros(nclasses)
+    for c in range(nclasses):
+        chosen = spring_class == c
+        cohesion[c] = max(0.0, float(np.max(fs[chosen] / scene.strength_ratio - scene.mu * fn[chosen])))
+    return cohesion
+
+
+def generate(scene, outdir, nprocs=1):
+    """Write the scene into outdir (all or nothing); returns a summary dict."""
+    scene.validate()
+    material = materials.Material(scene.E, scene.nu, scene.rho)
+    springs = materials.springs_for(material, RADIUS, 2, scene.s_n, scene.s_s, 0.0, scene.safety)
+    points, types = elements()
+    pairs, bond_types, incited_type = springs_and_types(points, scene)
+    nclasses = (incited_type - 1) // len(scene.levels())
+    outdir = pathlib.Path(outdir)
+    if outdir.exists() and any(outdir.iterdir()):
+        raise ParameterError(f"output folder {outdir} exists and is not empty")
+    outdir.parent.mkdir(parents=True, exist_ok=True)
+    staging = pathlib.Path(tempfile.mkdtemp(prefix=".edemgen-", dir=outdir.parent))
+    try:
+        lo, hi = points.min(axis=0) - 3 * RADIUS, points.max(axis=0) + 3 * RADIUS
+        lo[2], hi[2] = -RADIUS, RADIUS
+        atoms = [(1, int(t), 2 * RADIUS, scene.rho, *p) for t, p in zip(types, points)]
+        write_data(staging / "fault-b.data", "Fault Model B (seed 003)", tuple(zip(lo, hi)),
+                   "bpm/sphere", 4, atoms, nbondtypes=incited_type,
+                   bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(bond_types, pairs)])
+        (staging / "in.prestress").write_text(prestress_script(scene, springs, "fault-b.data"))
+        lammps_run.run("in.prestress", staging, nprocs, log="log.prestress")
+        cohesion = calibrate_cohesion(staging / "prestress-springs.dump", scene, nclasses)
+        if not cohesion.max() > 0:
+            raise ParameterError("the stressed strip needs no cohesion to hold: lower --mu or "
+                                 "raise --shear")
+        (staging / "in.rupture").write_text(rupture_script(scene, springs, cohesion))
+        summary = {"scene": asdict(scene), "elements": len(points),
+                   "inner": int((types == INNER).sum()), "boundary": int((types != INNER).sum()),
+                   "pore_springs": len(pairs), "vp": springs.vp, "dt": springs.dt,
+                   "spring_classes": nclasses, "cohesion_range": [float(cohesion.min()), float(cohesion.max())]}
+        (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
+        (staging / "run.sh").write_text("#!/bin/sh\n# the stressed state is in prestressed.restart\n"
+                                        'mpirun -np ${NP:-2} ${LMP:-lmp} -in in.rupture\n')
+        if outdir.exists():
+            outdir.rmdir()
+        os.replace(staging, outdir)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return summary
+
+
+# -- the rupture run and its report ------------------------------------------------------------
+
+def run_rupture(outdir, nprocs=2):
+    """Run in.rupture of a generated scene; returns (times, x, y, causes) of every failure."""
+    outdir = pathlib.Path(outdir)
+    summary = json.loads((outdir / "scene.json").read_text())
+    lammps_run.run("in.rupture", outdir, nprocs, log="log.rupture")
+    return failures(outdir, summary["dt"])
+
+
+def failures(outdir, dt):
+    rows = np.array(lammps_run.read_local_dump(pathlib.Path(outdir) / "failures.dump")).reshape(-1, 6)
+    # id1 id2 step x y cause
+    return rows[:, 2] * dt, rows[:, 3], rows[:, 4], rows[:, 5].astype(int)

@@ -1,0 +1,117 @@
+"""Fault Model B (seed 003): element counts, the rupture-velocity fit, the generated scene
+running in build/lmp, the barrier results, and bad parameters."""
+import json
+import os
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from edemgen import fault_b, lattices, materials, rupture
+from edemgen.materials import ParameterError
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def test_element_and_boundary_counts_are_the_seeds():
+    points, types = fault_b.elements()
+    assert len(points) == 1500
+    assert (types == fault_b.INNER).sum() == 894
+    assert (types != fault_b.INNER).sum() == 606
+    assert np.ptp(points[:, 0]) + 2 * fault_b.RADIUS == pytest.approx(1502.5)    # 1500 m + the row offset
+
+
+def test_every_neighbour_pair_gets_a_pore_spring():
+    points, _ = fault_b.elements()
+    pairs, types, incited_type = fault_b.springs_and_types(points, fault_b.FaultB())
+    assert len(pairs) == lattices.nearest_neighbour_bond_count("hex", (300, 5))
+    assert (types == incited_type).sum() == 1
+
+
+def test_random_barrier_levels_only_in_the_right_half():
+    points, _ = fault_b.elements()
+    scene = fault_b.FaultB(barrier="random")
+    pairs, types, incited_type = fault_b.springs_and_types(points, scene)
+    level = (types - 1) % len(scene.levels())
+    x = 0.5 * (points[pairs[:, 0], 0] + points[pairs[:, 1], 0])
+    assert set(level[(x < 750) & (types != incited_type)]) == {0}
+    assert len(set(level[x > 750])) == len(fault_b.RANDOM_LEVELS)
+
+
+def test_velocity_fit_recovers_a_known_speed():
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0, 1500, 4000)
+    t = x / 2670.0 + rng.uniform(0, 0.004, x.size)    # failures at and behind the front
+    velocity, _ = rupture.rupture_velocity(t, x)
+    assert velocity == pytest.approx(2670.0, rel=0.01)
+    with pytest.raises(ParameterError):
+        rupture.rupture_velocity(t[:2], x[:2])
+
+
+def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
+    summary = fault_b.generate(fault_b.FaultB(rupture_time=0.05), tmp_path / "b")
+    assert summary["inner"] == 894 and summary["boundary"] == 606
+    script = (tmp_path / "b" / "in.rupture").read_text()
+    assert script.count("bond_coeff") == summary["spring_classes"] + 1
+    assert " gravity " not in script and "edem/excite" not in script    # only what it needs
+    times, x, _, causes = fault_b.run_rupture(tmp_path / "b", nprocs=2)
+    log = (tmp_path / "b" / "log.rupture").read_text().splitlines()
+    loop = [line for line in log if line.startswith("Loop time")][-1]
+    assert loop.endswith("with 1500 atoms")    # none lost
+    thermo = [line.split() for line in log if len(line.split()) == 5 and all(map(is_number, line.split()))]
+    assert len(thermo) > 5
+    for _, _, intact, tension, shear in thermo:
+        assert int(float(intact)) + int(float(tension)) + int(float(shear)) == summary["pore_springs"]
+    assert len(times) > 1 and x.max() > 100.0    # the rupture has started from the incitement
+    assert set(causes) <= {1, 2}
+
+
+def is_number(word):
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False
+
+
+@pytest.fixture(scope="module")
+def barrier_runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("barriers")
+    runs = {}
+    for barrier in ("0", "10", "30"):
+        folder = base / barrier
+        fault_b.generate(fault_b.FaultB(barrier=barrier, rupture_time=0.7), folder, nprocs=2)
+        runs[barrier] = fault_b.run_rupture(folder, nprocs=2)
+    return runs
+
+
+def test_barriers_slow_and_stop_the_rupture(barrier_runs):
+    """Seed 003 Fig. 9: the rupture runs through the standard strip at about Vp, slows in a
+    10 % stronger right half and cannot penetrate a 30 % stronger one."""
+    scene = fault_b.FaultB()
+    vp = materials.Material(scene.E, scene.nu, scene.rho).vp
+    speed = {}
+    for barrier, (times, x, _, _) in barrier_runs.items():
+        speed[barrier], _ = rupture.rupture_velocity(times, x, x_range=(750.0, 1500.0)) \
+            if x.max() > 1000 else (None, None)
+    assert barrier_runs["0"][1].max() > 1400 and barrier_runs["10"][1].max() > 1400
+    assert 0.8 * vp < speed["0"] < 1.2 * vp
+    assert speed["10"] < 0.9 * speed["0"]
+    assert barrier_runs["30"][1].max() < 1000    # stopped in the barrier
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "edemgen", *args], capture_output=True, text=True,
+                          cwd=ROOT / "tools", env={**os.environ, "PYTHONPATH": str(ROOT / "tools")})
+
+
+@pytest.mark.parametrize("args, message", [(["--barrier", "40"], "barrier"),
+                                           (["--strength-ratio", "1.5"], "strength_ratio"),
+                                           (["--shear", "-1"], "shear")])
+def test_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
+    done = run_cli("fault-b", *args, "--out", str(tmp_path / "b"))
+    assert done.returncode == 2
+    assert message in done.stderr
+    assert list(tmp_path.iterdir()) == []
