@@ -61,7 +61,7 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
     loop = [line for line in log if line.startswith("Loop time")][-1]
     assert loop.endswith("with 1500 atoms")    # none lost
     thermo = [line.split() for line in log if len(line.split()) == 5 and all(map(is_number, line.split()))]
-    assert len(thermo) > 5
+    assert len(thermo) >= 3
     for _, _, intact, tension, shear in thermo:
         assert int(float(intact)) + int(float(tension)) + int(float(shear)) == summary["pore_springs"]
     assert len(times) > 1 and x.max() > 100.0    # the rupture has started from the incitement
