@@ -5,7 +5,7 @@ import sys
 import json
 import pathlib
 
-from . import fault_b, materials, rupture, scenes
+from . import fault_a, fault_b, materials, rupture, scenes
 from .materials import ParameterError
 
 
@@ -52,6 +52,24 @@ def run_fault_b(args):
     if args.run:
         times, x, _, _ = fault_b.run_rupture(args.out, args.np)
         report_rupture({args.barrier: (times, x)}, summary["vp"], pathlib.Path(args.out))
+
+
+def run_fault_a(args):
+    scene = fault_a.FaultA(cohesion=args.cohesion, mu=args.mu, pressure=args.pressure,
+                           shear_rate=args.shear_rate, shear_strain=args.shear_strain, seed=args.seed)
+    summary = fault_a.generate(scene, args.out, args.np)
+    print(f"wrote {args.out}: {summary['elements']} log-normal disks (r = {summary['radius_min']:.2f} "
+          f"to {summary['radius_max']:.2f} m) packed under {scene.pressure:g} Pa, in packed.restart")
+    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.shear")
+    if args.run:
+        fault_a.run_shear(args.out, args.np)
+        history = fault_a.plot_report(args.out)
+        dilatancy = history["dilatancy"]
+        print(f"dilatancy: least {dilatancy.min():.4f} m at shear displacement "
+              f"{history['shear_displacement'][dilatancy.argmin()]:.3f} m, final {dilatancy[-1]:.4f} m; "
+              f"friction force up to {history['friction_force'].max():.4g} N/m; failed springs: "
+              f"{history['tension'][-1]:.0f} by tension, {history['shear'][-1]:.0f} by shear")
+        print(f"wrote {args.out}/dilatancy-friction.png and {args.out}/crack-map.png")
 
 
 def report_rupture(cases, vp, outdir):
@@ -127,6 +145,18 @@ def parser():
     p.add_argument("--run", action="store_true", help="also run the rupture and report its velocity")
     p.add_argument("--out", required=True, help="output folder (new or empty)")
     p.set_defaults(handler=run_fault_b)
+
+    p = sub.add_parser("fault-a", help="seed 003 Model A: log-normal packing under pressure, sheared sides")
+    p.add_argument("--cohesion", type=float, default=1.0e8, help="pore-spring cohesion (N per m thickness)")
+    p.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
+    p.add_argument("--pressure", type=float, default=2.0e7, help="all-round and normal pressure (Pa)")
+    p.add_argument("--shear-rate", type=float, default=0.02, help="top-side speed / height (1/s)")
+    p.add_argument("--shear-strain", type=float, default=0.04, help="final top-side displacement / height")
+    p.add_argument("--seed", type=int, default=1800, help="seed of the radii")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
+    p.add_argument("--run", action="store_true", help="also run the shear and plot seed 003 Fig. 5 and 6")
+    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    p.set_defaults(handler=run_fault_a)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

@@ -161,7 +161,9 @@ def prestress_script(scene, springs, data_name):
               "pair_style      edem",
               f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
               f"neighbor        {0.4 * RADIUS:g} bin",
-              "bond_style      edem",
+              # the failure log of the rupture run is defined here: it goes with the restart file
+              # (issuing bond_style again would start new springs)
+              f"bond_style      edem store/local failures {rupture_steps(scene, springs)} id1 id2 time x y cause",
               # stages 1-2 with strengths no load reaches; the rupture input sets the calibrated ones
               f"bond_coeff      * {springs.kn_pore:.10g} {springs.ks_pore:.10g} {scene.beta!r} 1e30 {scene.mu!r} 0 0",
               f"group           top type {TOP}", f"group           bottom type {BOTTOM}",
@@ -196,17 +198,19 @@ def prestress_script(scene, springs, data_name):
     return "\n".join(lines) + "\n"
 
 
+def rupture_steps(scene, springs):
+    return round(scene.rupture_time / springs.dt)
+
+
 def rupture_script(scene, springs, cohesion):
     """cohesion[c]: the calibrated cohesion of spring class c."""
     lines, _ = header(scene, springs, "")
-    nsteps = round(scene.rupture_time / springs.dt)
+    nsteps = rupture_steps(scene, springs)
     levels = scene.levels()
     lines += ["read_restart    prestressed.restart",
               "reset_timestep  0    # the rupture starts at time zero",
               "pair_coeff      * * " f"{springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
               f"neighbor        {0.4 * RADIUS:g} bin",
-              # one log of every failure of the run, dumped at its end
-              f"bond_style      edem store/local failures {nsteps} id1 id2 time x y cause",
               f"# cohesion of each spring class calibrated on the stressed state: its most loaded "
               f"spring at {scene.strength_ratio:g} of C + mu Fn; barrier levels (%) {list(levels)}"]
     for c, class_cohesion in enumerate(cohesion):
@@ -229,6 +233,8 @@ def rupture_script(scene, springs, cohesion):
               "compute         springs all edem/springs",
               "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4]",
               "thermo          200",
+              "run             0 post no    # defines the failure log again from the restart file",
+              # one log of every failure of the run, dumped at its end
               f"dump            cracks all local {nsteps} failures.dump f_failures[*]",
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"

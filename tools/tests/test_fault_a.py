@@ -1,0 +1,46 @@
+"""Fault Model A (seed 003): log-normal radii, the packing under pressure, and a short
+displacement-controlled shear that keeps every disk and accounts for every spring."""
+import numpy as np
+import pytest
+
+from edemgen import fault_a
+from edemgen.materials import ParameterError
+
+
+def test_radii_are_log_normal_with_the_given_median_and_spread():
+    scene = fault_a.FaultA()
+    r = fault_a.radii(scene)
+    assert len(r) == 1800
+    assert np.median(r) == pytest.approx(scene.radius, rel=0.05)
+    assert np.std(np.log(r)) == pytest.approx(scene.sigma, rel=0.1)
+
+
+def test_loose_start_has_no_overlaps():
+    r = fault_a.radii(fault_a.FaultA())
+    points, _ = fault_a.loose_packing(r, 2.0)
+    spacing = np.min(np.diff(np.unique(points[:, 0])))
+    assert spacing > 2 * r.max()
+
+
+def test_bad_parameters():
+    with pytest.raises(ParameterError, match="sigma"):
+        fault_a.FaultA(sigma=1.5).validate()
+    with pytest.raises(ParameterError, match="pressure"):
+        fault_a.FaultA(pressure=-1).validate()
+
+
+def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
+    summary = fault_a.generate(fault_a.FaultA(shear_strain=0.004), tmp_path / "a", nprocs=2)
+    packing_log = (tmp_path / "a" / "log.packing").read_text()
+    springs = int(packing_log.split("added ")[1].split()[0])
+    assert springs > 1.5 * 1800    # a dense packing: most disks touch 3 or more others
+    history = fault_a.run_shear(tmp_path / "a", nprocs=2)
+    log = (tmp_path / "a" / "log.shear").read_text().splitlines()
+    assert [line for line in log if line.startswith("Loop time")][-1].endswith("with 1800 atoms")
+    total = history["intact"] + history["tension"] + history["shear"]
+    assert np.all(total == springs)
+    assert history["friction_force"][-1] > 0    # the sample resists the shear
+    fault_a.plot_report(tmp_path / "a")
+    assert (tmp_path / "a" / "dilatancy-friction.png").stat().st_size > 1000
+    assert (tmp_path / "a" / "crack-map.png").stat().st_size > 1000
+    assert summary["elements"] == 1800
