@@ -44,7 +44,7 @@ def run_fault_b(args):
     scene = fault_b.FaultB(barrier=args.barrier, strength_ratio=args.strength_ratio,
                            compression=args.compression, shear=args.shear,
                            rupture_time=args.rupture_time, seed=args.seed)
-    summary = fault_b.generate(scene, args.out, args.np)
+    summary = fault_b.generate(scene, args.out)
     print(f"wrote {args.out}: {summary['elements']} elements ({summary['inner']} inner, "
           f"{summary['boundary']} boundary), {summary['pore_springs']} pore springs, "
           f"Vp = {summary['vp']:.0f} m/s; stressed state in prestressed.restart")
@@ -57,7 +57,7 @@ def run_fault_b(args):
 def run_fault_a(args):
     scene = fault_a.FaultA(cohesion=args.cohesion, mu=args.mu, pressure=args.pressure,
                            shear_rate=args.shear_rate, shear_strain=args.shear_strain, seed=args.seed)
-    summary = fault_a.generate(scene, args.out, args.np)
+    summary = fault_a.generate(scene, args.out)
     print(f"wrote {args.out}: {summary['elements']} log-normal disks (r = {summary['radius_min']:.2f} "
           f"to {summary['radius_max']:.2f} m) packed under {scene.pressure:g} Pa, in packed.restart")
     print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.shear")
@@ -141,7 +141,7 @@ def parser():
     p.add_argument("--shear", type=float, default=4e-3, help="shear strain of the shear stage")
     p.add_argument("--rupture-time", type=float, default=0.8, help="simulated time of the rupture run (s)")
     p.add_argument("--seed", type=int, default=2003, help="random barrier seed")
-    p.add_argument("--np", type=int, default=1, help="MPI ranks for the runs")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the rupture run")
     p.add_argument("--run", action="store_true", help="also run the rupture and report its velocity")
     p.add_argument("--out", required=True, help="output folder (new or empty)")
     p.set_defaults(handler=run_fault_b)
@@ -153,7 +153,7 @@ def parser():
     p.add_argument("--shear-rate", type=float, default=0.02, help="top-side speed / height (1/s)")
     p.add_argument("--shear-strain", type=float, default=0.04, help="final top-side displacement / height")
     p.add_argument("--seed", type=int, default=1800, help="seed of the radii")
-    p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the shear run")
     p.add_argument("--run", action="store_true", help="also run the shear and plot seed 003 Fig. 5 and 6")
     p.add_argument("--out", required=True, help="output folder (new or empty)")
     p.set_defaults(handler=run_fault_a)

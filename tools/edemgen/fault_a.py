@@ -163,7 +163,7 @@ def shear_script(scene, springs, dt, band):
     return "\n".join(lines) + "\n"
 
 
-def generate(scene, outdir, nprocs=1):
+def generate(scene, outdir):
     """Write and pack the scene (all or nothing); returns a summary dict."""
     scene.validate()
     r = radii(scene)
@@ -179,7 +179,7 @@ def generate(scene, outdir, nprocs=1):
         write_data(staging / "packing.data", "Fault Model A (seed 003), loose",
                    ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=1)
         (staging / "in.packing").write_text(packing_script(scene, springs, dt))
-        lammps_run.run("in.packing", staging, nprocs, log="log.packing")
+        lammps_run.run_in_library("in.packing", staging, log="log.packing")
         (staging / "in.shear").write_text(shear_script(scene, springs, dt, BAND * 2 * scene.radius))
         summary = {"scene": asdict(scene), "elements": NDISKS, "dt": dt, "vp": springs.vp,
                    "radius_min": float(r.min()), "radius_max": float(r.max())}

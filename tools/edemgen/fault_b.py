@@ -258,7 +258,7 @@ def calibrate_cohesion(dump_path, scene, nclasses):
     return cohesion
 
 
-def generate(scene, outdir, nprocs=1):
+def generate(scene, outdir):
     """Write the scene into outdir (all or nothing); returns a summary dict."""
     scene.validate()
     material = materials.Material(scene.E, scene.nu, scene.rho)
@@ -279,7 +279,7 @@ def generate(scene, outdir, nprocs=1):
                    "bpm/sphere", 4, atoms, nbondtypes=incited_type,
                    bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(bond_types, pairs)])
         (staging / "in.prestress").write_text(prestress_script(scene, springs, "fault-b.data"))
-        lammps_run.run("in.prestress", staging, nprocs, log="log.prestress")
+        lammps_run.run_in_library("in.prestress", staging, log="log.prestress")
         cohesion = calibrate_cohesion(staging / "prestress-springs.dump", scene, nclasses)
         if not cohesion.max() > 0:
             raise ParameterError("the stressed strip needs no cohesion to hold: lower --mu or "

@@ -1,10 +1,36 @@
-"""Running build/lmp from the generator (calibration runs, scene runs) and reading its output."""
+"""Running LAMMPS from the generator and reading its output: the packing and stressing runs
+of scene generation drive this build's library through the LAMMPS Python module (one rank);
+scene runs use build/lmp under mpirun."""
 import os
 import pathlib
 import shutil
 import subprocess
+import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+# A child Python process runs the library, so that this process never initialises MPI (an
+# MPI-initialised parent cannot start mpirun for the scene runs).
+LIBRARY_RUNNER = """
+import sys
+from lammps import lammps
+lmp = lammps(cmdargs=["-nocite", "-log", sys.argv[2], "-screen", "none"])
+try:
+    lmp.file(sys.argv[1])
+finally:
+    lmp.close()
+"""
+
+
+def run_in_library(input_name, folder, log="log.lammps"):
+    """Run an input of `folder` through the LAMMPS Python module of this build."""
+    build_python = ROOT / "build" / "python"
+    path = os.pathsep.join(p for p in (str(build_python), os.environ.get("PYTHONPATH", "")) if p)
+    done = subprocess.run([sys.executable, "-c", LIBRARY_RUNNER, input_name, log], cwd=folder,
+                          capture_output=True, text=True, env={**os.environ, "PYTHONPATH": path})
+    if done.returncode != 0:
+        raise RuntimeError(f"LAMMPS (Python module) failed on {input_name} in {folder}:\n"
+                           f"{done.stderr[-3000:]}")
 
 
 def lmp_path():

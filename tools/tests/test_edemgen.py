@@ -137,3 +137,12 @@ def test_cli_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
 def test_cli_unknown_scene_exits_2():
     done = run_cli("bridge-of-nowhere")
     assert done.returncode == 2
+
+
+def test_clipping_a_block_to_a_shape():
+    """An L-shaped column-and-beam cut from a square lattice keeps exactly the sites inside."""
+    points = lattices.lattice_points("square", (10, 10), 1.0)
+    shape = lambda x, y, z: x < 2.5 or y > 6.5    # noqa: E731
+    kept = lattices.clip(points, shape)
+    assert len(kept) == 3 * 10 + 7 * 3
+    assert all(shape(*p) for p in kept)

@@ -30,7 +30,7 @@ def test_bad_parameters():
 
 
 def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
-    summary = fault_a.generate(fault_a.FaultA(shear_strain=0.004), tmp_path / "a", nprocs=2)
+    summary = fault_a.generate(fault_a.FaultA(shear_strain=0.004), tmp_path / "a")
     packing_log = (tmp_path / "a" / "log.packing").read_text()
     springs = int(packing_log.split("added ")[1].split()[0])
     assert springs > 1.5 * 1800    # a dense packing: most disks touch 3 or more others

@@ -82,7 +82,7 @@ def barrier_runs(tmp_path_factory):
     runs = {}
     for barrier in ("0", "10", "30"):
         folder = base / barrier
-        fault_b.generate(fault_b.FaultB(barrier=barrier, rupture_time=0.7), folder, nprocs=2)
+        fault_b.generate(fault_b.FaultB(barrier=barrier, rupture_time=0.7), folder)
         runs[barrier] = fault_b.run_rupture(folder, nprocs=2)
     return runs
 
