@@ -21,7 +21,7 @@ import tempfile
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 from edemgen.lammps_data import write_data    # noqa: E402
-from edemgen.packings import granular_column    # noqa: E402
+from edemgen.packings import COLUMN_DYNAMICS, granular_column    # noqa: E402
 
 LMP = pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
@@ -39,13 +39,7 @@ boundary p p f
 comm_modify vel yes
 read_data column.data
 {pair}
-group floor type 2
-group grains type 1
-neighbor 0.2 bin
-neigh_modify delay 0
-fix move grains nve/sphere
-fix weight grains gravity 9.81 vector 0 0 -1
-timestep 1e-4
+{dynamics}
 thermo 1000
 run {settle}
 run {steps}
@@ -62,7 +56,8 @@ def write_column(path):
 
 
 def loop_time(model, workdir, nprocs, steps, settle):
-    (workdir / "in.bench").write_text(INPUT.format(pair=PAIRS[model], steps=steps, settle=settle))
+    (workdir / "in.bench").write_text(INPUT.format(pair=PAIRS[model], dynamics=COLUMN_DYNAMICS,
+                                                   steps=steps, settle=settle))
     command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(LMP),
                "-in", "in.bench", "-log", "none", "-nocite", "-echo", "none"]
     out = subprocess.run(command, cwd=workdir, capture_output=True, text=True, check=True).stdout

@@ -10,10 +10,7 @@ control) and, servo-controlled, along y so that it keeps the normal pressure. Re
 """
 import json
 import math
-import os
 import pathlib
-import shutil
-import tempfile
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -21,6 +18,7 @@ import numpy as np
 from . import lammps_run, materials
 from .lammps_data import write_data
 from .materials import ParameterError
+from .output import staged_folder, write_run_line
 
 NDISKS = 1800
 BAND = 2    # sides: the disks within BAND median diameters of the top and bottom
@@ -169,12 +167,7 @@ def generate(scene, outdir):
     r = radii(scene)
     springs, dt = springs_for(scene, r)
     points, (lx, ly) = loose_packing(r, scene.aspect)
-    outdir = pathlib.Path(outdir)
-    if outdir.exists() and any(outdir.iterdir()):
-        raise ParameterError(f"output folder {outdir} exists and is not empty")
-    outdir.parent.mkdir(parents=True, exist_ok=True)
-    staging = pathlib.Path(tempfile.mkdtemp(prefix=".edemgen-", dir=outdir.parent))
-    try:
+    with staged_folder(outdir) as staging:
         atoms = [(1, 1, 2 * ri, scene.rho, *p) for ri, p in zip(r, points)]
         write_data(staging / "packing.data", "Fault Model A (seed 003), loose",
                    ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=1)
@@ -184,14 +177,7 @@ def generate(scene, outdir):
         summary = {"scene": asdict(scene), "elements": NDISKS, "dt": dt, "vp": springs.vp,
                    "radius_min": float(r.min()), "radius_max": float(r.max())}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
-        (staging / "run.sh").write_text("#!/bin/sh\n# the packed state is in packed.restart\n"
-                                        'mpirun -np ${NP:-2} ${LMP:-lmp} -in in.shear\n')
-        if outdir.exists():
-            outdir.rmdir()
-        os.replace(staging, outdir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+        write_run_line(staging, "in.shear", "the packed state is in packed.restart")
     return summary
 
 
@@ -206,15 +192,9 @@ def shear_history(outdir):
     """Columns of the shear run's thermo output: shear displacement, dilatancy (height of the
     top side above its start), friction force (x force the top side needs), intact springs,
     failed by tension, by shear."""
-    lines = (pathlib.Path(outdir) / "log.shear").read_text().splitlines()
-    start = [k for k, line in enumerate(lines) if line.split()[:3] == ["Step", "Time", "v_shear_displacement"]][-1]
-    rows = []
-    for line in lines[start + 1:]:
-        words = line.split()
-        if len(words) != 8:
-            break
-        rows.append([float(w) for w in words])
-    rows = np.array(rows)
+    text = (pathlib.Path(outdir) / "log.shear").read_text()
+    # the shear run's thermo: step time shear_displacement y_top fx_top intact tension shear
+    rows = np.array(lammps_run.thermo_rows(text.split("v_shear_displacement")[-1], 8))
     return {"shear_displacement": rows[:, 2], "dilatancy": rows[:, 3] - rows[0, 3],
             "friction_force": -rows[:, 4], "intact": rows[:, 5], "tension": rows[:, 6],
             "shear": rows[:, 7]}

@@ -20,10 +20,7 @@ random 0-50 % per spring.
 """
 import json
 import math
-import os
 import pathlib
-import shutil
-import tempfile
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -31,6 +28,7 @@ import numpy as np
 from . import lammps_run, lattices, materials
 from .lammps_data import write_data
 from .materials import ParameterError
+from .output import staged_folder, write_run_line
 
 ROWS, PER_ROW, RADIUS = 5, 300, 2.5
 INNER, TOP, BOTTOM, END = 1, 2, 3, 4
@@ -266,12 +264,7 @@ def generate(scene, outdir):
     points, types = elements()
     pairs, bond_types, incited_type = springs_and_types(points, scene)
     nclasses = (incited_type - 1) // len(scene.levels())
-    outdir = pathlib.Path(outdir)
-    if outdir.exists() and any(outdir.iterdir()):
-        raise ParameterError(f"output folder {outdir} exists and is not empty")
-    outdir.parent.mkdir(parents=True, exist_ok=True)
-    staging = pathlib.Path(tempfile.mkdtemp(prefix=".edemgen-", dir=outdir.parent))
-    try:
+    with staged_folder(outdir) as staging:
         lo, hi = points.min(axis=0) - 3 * RADIUS, points.max(axis=0) + 3 * RADIUS
         lo[2], hi[2] = -RADIUS, RADIUS
         atoms = [(1, int(t), 2 * RADIUS, scene.rho, *p) for t, p in zip(types, points)]
@@ -290,14 +283,7 @@ def generate(scene, outdir):
                    "pore_springs": len(pairs), "vp": springs.vp, "dt": springs.dt,
                    "spring_classes": nclasses, "cohesion_range": [float(cohesion.min()), float(cohesion.max())]}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
-        (staging / "run.sh").write_text("#!/bin/sh\n# the stressed state is in prestressed.restart\n"
-                                        'mpirun -np ${NP:-2} ${LMP:-lmp} -in in.rupture\n')
-        if outdir.exists():
-            outdir.rmdir()
-        os.replace(staging, outdir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+        write_run_line(staging, "in.rupture", "the stressed state is in prestressed.restart")
     return summary
 
 

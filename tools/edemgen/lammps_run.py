@@ -61,3 +61,21 @@ def read_local_dump(path):
         if reading and line.strip():
             rows.append([float(w) for w in line.split()])
     return rows
+
+
+def thermo_rows(text, ncolumns):
+    """The rows of thermo output with ncolumns numeric values, as lists of floats."""
+    rows = []
+    for line in text.splitlines():
+        words = line.split()
+        if len(words) == ncolumns and all(map(_is_number, words)):
+            rows.append([float(w) for w in words])
+    return rows
+
+
+def _is_number(word):
+    try:
+        float(word)
+        return True
+    except ValueError:
+        return False

@@ -23,3 +23,16 @@ def granular_column(n_floor, nx, layers, radii, spacing, jitter, seed, density=2
     height = 2.0 + spacing * layers
     box = ((0.0, float(n_floor)), (0.0, float(n_floor)), (-1.0, height))
     return atoms, velocities, box
+
+
+# LAMMPS commands that settle a granular_column(): the floor (type 2) held, the grains under
+# gravity; the pair style and the run lines are the caller's.
+COLUMN_DYNAMICS = """
+group floor type 2
+group grains type 1
+neighbor 0.2 bin
+neigh_modify delay 0
+fix move grains nve/sphere
+fix weight grains gravity 9.81 vector 0 0 -1
+timestep 1e-4
+"""

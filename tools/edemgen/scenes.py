@@ -2,10 +2,6 @@
 
 Every number in the script comes from the scene's parameters (the script header lists them)
 or from the material table derived from them (materials.springs_for)."""
-import os
-import pathlib
-import shutil
-import tempfile
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -13,6 +9,7 @@ import numpy as np
 from . import lattices, materials
 from .lammps_data import write_data
 from .materials import ParameterError
+from .output import staged_folder, write_run_line
 
 
 @dataclass
@@ -120,29 +117,17 @@ def block_script(scene, springs, data_name):
 def write_block(scene, outdir):
     """Write block.data, in.block and run.sh into outdir, all or nothing."""
     points, types, springs = build_block(scene)
-    outdir = pathlib.Path(outdir)
-    if outdir.exists() and any(outdir.iterdir()):
-        raise ParameterError(f"output folder {outdir} exists and is not empty")
-    outdir.parent.mkdir(parents=True, exist_ok=True)
-    staging = pathlib.Path(tempfile.mkdtemp(prefix=".edemgen-", dir=outdir.parent))
-    try:
+    with staged_folder(outdir) as staging:
         r = scene.radius
         lo, hi = points.min(axis=0) - 2 * r, points.max(axis=0) + 2 * r
         if scene.dim == 2:
             lo[2], hi[2] = -r, r
-        atoms = [(1, int(t), 2 * r, scene.rho, *p) for t, p in zip(types, points)]
         # bpm/sphere columns: molecule type diameter density x y z
+        atoms = [(1, int(t), 2 * r, scene.rho, *p) for t, p in zip(types, points)]
         write_data(staging / "block.data", "edemgen block", tuple(zip(lo, hi)), "bpm/sphere", 2,
-                   [(a[0], a[1], a[2], a[3], a[4], a[5], a[6]) for a in atoms], nbondtypes=1)
+                   atoms, nbondtypes=1)
         (staging / "in.block").write_text(block_script(scene, springs, "block.data"))
-        (staging / "run.sh").write_text("#!/bin/sh\n# run from this folder; LMP is the EDEM build's lmp\n"
-                                        'mpirun -np ${NP:-2} ${LMP:-lmp} -in in.block\n')
-        if outdir.exists():
-            outdir.rmdir()
-        os.replace(staging, outdir)
-    except BaseException:
-        shutil.rmtree(staging, ignore_errors=True)
-        raise
+        write_run_line(staging, "in.block", "run from this folder")
     return springs, len(points)
 
 

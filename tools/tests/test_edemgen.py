@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from edemgen import lattices, materials, scenes
+from edemgen import lammps_run, lattices, materials, scenes
 from edemgen.materials import Material, ParameterError
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -73,21 +73,12 @@ def test_fcc_interior_sites_have_twelve_neighbours():
     assert set(count[interior]) == {12}
 
 
-def is_number(word):
-    try:
-        float(word)
-        return True
-    except ValueError:
-        return False
-
-
 def spring_counts_of_run(folder):
     out = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", LMP,
                           "-in", "in.block", "-log", "none", "-nocite"], cwd=folder,
                          capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
-    rows = [line.split() for line in out.stdout.splitlines()]
-    thermo = [r for r in rows if len(r) == 5 and all(is_number(w) for w in r)]
+    thermo = lammps_run.thermo_rows(out.stdout, 5)
     loop = [line for line in out.stdout.splitlines() if line.startswith("Loop time")][-1]
     return thermo, int(loop.split("with")[1].split()[0])
 
@@ -101,7 +92,7 @@ def test_generated_block_runs_without_losing_atoms(tmp_path, kind, counts, extra
     springs, natoms = scenes.write_block(scene, tmp_path / "scene")
     thermo, atoms_at_end = spring_counts_of_run(tmp_path / "scene")
     assert atoms_at_end == natoms
-    assert int(float(thermo[0][2])) == lattices.nearest_neighbour_bond_count(kind, counts)
+    assert int(thermo[0][2]) == lattices.nearest_neighbour_bond_count(kind, counts)
     script = (tmp_path / "scene" / "in.block").read_text()
     commands = "\n".join(line for line in script.splitlines() if not line.startswith("#"))
     # only what the scene needs

@@ -1,6 +1,5 @@
 """Fault Model B (seed 003): element counts, the rupture-velocity fit, the generated scene
 running in build/lmp, the barrier results, and bad parameters."""
-import json
 import os
 import pathlib
 import subprocess
@@ -9,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from edemgen import fault_b, lattices, materials, rupture
+from edemgen import fault_b, lammps_run, lattices, materials, rupture
 from edemgen.materials import ParameterError
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -57,23 +56,15 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
     assert script.count("bond_coeff") == summary["spring_classes"] + 1
     assert " gravity " not in script and "edem/excite" not in script    # only what it needs
     times, x, _, causes = fault_b.run_rupture(tmp_path / "b", nprocs=2)
-    log = (tmp_path / "b" / "log.rupture").read_text().splitlines()
-    loop = [line for line in log if line.startswith("Loop time")][-1]
+    log = (tmp_path / "b" / "log.rupture").read_text()
+    loop = [line for line in log.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith("with 1500 atoms")    # none lost
-    thermo = [line.split() for line in log if len(line.split()) == 5 and all(map(is_number, line.split()))]
+    thermo = lammps_run.thermo_rows(log, 5)
     assert len(thermo) >= 3
     for _, _, intact, tension, shear in thermo:
-        assert int(float(intact)) + int(float(tension)) + int(float(shear)) == summary["pore_springs"]
+        assert intact + tension + shear == summary["pore_springs"]
     assert len(times) > 1 and x.max() > 100.0    # the rupture has started from the incitement
     assert set(causes) <= {1, 2}
-
-
-def is_number(word):
-    try:
-        float(word)
-        return True
-    except ValueError:
-        return False
 
 
 @pytest.fixture(scope="module")

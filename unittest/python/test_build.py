@@ -2,7 +2,7 @@
 import os
 import subprocess
 
-from conftest import BUILD_DIR, LMP
+from conftest import BUILD_DIR
 
 
 def test_lmp_help_lists_edem_package_and_styles(lmp_exe):

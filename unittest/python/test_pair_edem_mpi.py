@@ -10,7 +10,7 @@ import pytest
 
 from conftest import read_sorted_dump, run_lmp
 from edemgen.lammps_data import write_data
-from edemgen.packings import granular_column
+from edemgen.packings import COLUMN_DYNAMICS, granular_column
 
 KN, KS, MU, GAMMA_N, GAMMA_S = 2e6, 1e6, 0.5, 300.0, 150.0
 PAIRS = {
@@ -35,16 +35,7 @@ newton {newton}
 comm_modify vel yes
 read_data column.data
 """
-RUN = """
-group floor type 2
-group grains type 1
-neighbor 0.2 bin
-neigh_modify delay 0
-fix move grains nve/sphere
-fix weight grains gravity 9.81 vector 0 0 -1
-timestep 1e-4
-thermo 500
-"""
+RUN = COLUMN_DYNAMICS + "thermo 500\n"
 DUMP = ("write_dump all custom final.dump id x y z vx vy vz omegax omegay omegaz "
         "modify sort id format float %.17g\n")
 
