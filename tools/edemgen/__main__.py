@@ -5,7 +5,7 @@ import sys
 import json
 import pathlib
 
-from . import fault_a, fault_b, materials, rupture, scenes
+from . import bridge, fault_a, fault_b, lammps_run, materials, rupture, scenes
 from .materials import ParameterError
 
 
@@ -70,6 +70,22 @@ def run_fault_a(args):
               f"friction force up to {history['friction_force'].max():.4g} N/m; failed springs: "
               f"{history['tension'][-1]:.0f} by tension, {history['shear'][-1]:.0f} by shear")
         print(f"wrote {args.out}/dilatancy-friction.png and {args.out}/crack-map.png")
+
+
+def run_bridge(args):
+    scene = bridge.Bridge(radius=args.radius, duration=args.duration, amplitude_g=args.amplitude,
+                          frequency=args.frequency)
+    summary = bridge.generate(scene, args.out)
+    print(f"wrote {args.out}: {summary['elements']} elements of r = {scene.radius:g} m "
+          f"({', '.join(f'{k} {v}' for k, v in summary['by_part'].items())}), pore springs "
+          f"{', '.join(f'{k} {v}' for k, v in summary['springs'].items())}; dt = {summary['dt']:.3g} s, "
+          f"{summary['steps']} steps")
+    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.bridge")
+    if args.run:
+        lammps_run.run_streaming("in.bridge", args.out, args.np, log="log.bridge")
+        report = bridge.failure_sequence(args.out, summary["dt"])
+        (pathlib.Path(args.out) / "failure-sequence.json").write_text(json.dumps(report, indent=2) + "\n")
+        print(bridge.summary_text(report))
 
 
 def report_rupture(cases, vp, outdir):
@@ -157,6 +173,16 @@ def parser():
     p.add_argument("--run", action="store_true", help="also run the shear and plot seed 003 Fig. 5 and 6")
     p.add_argument("--out", required=True, help="output folder (new or empty)")
     p.set_defaults(handler=run_fault_a)
+
+    p = sub.add_parser("bridge", help="seed 000: the SR-14 / I-5 south-end frame under gravity and 3 Hz shaking")
+    p.add_argument("--radius", type=float, default=0.5, help="element radius (m): the resolution")
+    p.add_argument("--duration", type=float, default=6.0, help="simulated time (s)")
+    p.add_argument("--amplitude", type=float, default=0.5, help="sine amplitude in x, y, z (g)")
+    p.add_argument("--frequency", type=float, default=3.0, help="sine frequency (Hz)")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks")
+    p.add_argument("--run", action="store_true", help="also run it and print the failure sequence")
+    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    p.set_defaults(handler=run_bridge)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

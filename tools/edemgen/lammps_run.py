@@ -51,6 +51,18 @@ def run(input_name, folder, nprocs=1, log="log.lammps"):
     return done.stdout
 
 
+def run_streaming(input_name, folder, nprocs=2, log="log.lammps"):
+    """Like run(), with LAMMPS's screen output going to this process's standard output as it
+    comes (progress of long scene runs)."""
+    lmp = lmp_path()
+    mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
+    command = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
+               "-in", input_name, "-log", log, "-nocite"]
+    done = subprocess.run(command, cwd=folder, stdin=subprocess.DEVNULL)
+    if done.returncode != 0:
+        raise RuntimeError(f"lmp failed on {input_name} in {folder} (see {folder}/{log})")
+
+
 def read_local_dump(path):
     """The rows of every snapshot of a 'dump local' file, as lists of floats."""
     rows, reading = [], False

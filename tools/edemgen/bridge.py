@@ -1,0 +1,323 @@
+"""The SR-14 / I-5 south-end frame of seed 000: abutment, pier 2, pier 3, hinge to pier 4.
+
+Geometry (x along the bridge, y across, z up; ground at z = 0). Dimensions the seed gives:
+pier 2 9.00 m and pier 3 12.25 m high, a five-cell box deck 16.8 m x 2.15 m, seats at the
+abutment and the hinge, hinge restrainers of 1382 t axial resistance, pier 2 shear strength
+830 t, pier 3 1390 t (the FEM demand was 3110 t and 1390 t peak). Chosen, as the seed gives no
+drawing dimensions: span 1 (abutment seat to pier 2) 50 m and span 2 (pier 2 to pier 3)
+55 m, typical of 1970s Caltrans connectors, and 30 m from pier 3 to the hinge (in-span
+hinges sat at about a fifth to a quarter of the next span; 30 m also brings the default
+model to the seed's element count); columns 2 m along the bridge and 3 m
+across; the deck's grade follows from the pier heights. At the default resolution (r =
+0.5 m) the 2.15 m box is two element layers deep and its cells are not resolved.
+
+Members and their pore springs (bond types): deck, pier 2, pier 3, the monolithic pier-deck
+joints, the hinge restrainers. The deck rests on the abutment seat and on the hinge seat with
+contacts only (the seed: simply supported), the abutment, the hinge-pier 4 part and the pier
+bases are fixed elements. Member strengths come from the seed's capacities: a pier's springs
+across a horizontal section share its shear strength, C = (capacity - mu N) / n, with N the
+deck weight the pier carries; the restrainers share 1382 t in tension; the deck and the joints
+get concrete strengths on the area of one element (the deck an effective tensile strength for
+its prestress).
+"""
+import json
+import math
+import pathlib
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from . import lammps_run, materials
+from .lammps_data import write_data
+from .materials import ParameterError
+from .output import staged_folder, write_run_line
+
+G = 9.80665
+TONNE_FORCE = 1000.0 * G
+FREE, FIXED = 1, 2                                    # atom types
+HINGE_GAP = 0.1                                       # in element diameters
+RESTRAINER_STRETCH = 0.05                             # elongation at the restrainers' capacity
+MEMBERS = ("deck", "pier2", "pier3", "joints", "restrainers")    # bond types 1..5
+
+
+@dataclass
+class Bridge:
+    radius: float = 0.5
+    E: float = 30e9
+    nu: float = 0.2
+    rho: float = 2400.0
+    damping: float = 0.05
+    safety: float = 0.1
+    span1: float = 50.0
+    span2: float = 55.0
+    hinge_offset: float = 30.0       # pier 3 to hinge
+    deck_width: float = 16.8
+    deck_depth: float = 2.15
+    pier2_height: float = 9.00
+    pier3_height: float = 12.25
+    column: tuple = (2.0, 3.0)      # along, across (m)
+    pier2_capacity_t: float = 830.0
+    pier3_capacity_t: float = 1390.0
+    restrainer_capacity_t: float = 1382.0
+    mu: float = 0.5
+    pier_mu: float = 0.1
+    concrete_tension: float = 3.0e6    # Pa, piers
+    concrete_shear: float = 6.0e6      # Pa, piers
+    deck_tension: float = 2.0e7        # Pa: effective, the box is prestressed (see member_coefficients)
+    deck_shear: float = 1.0e7          # Pa
+    frequency: float = 3.0
+    amplitude_g: float = 0.5
+    duration: float = 6.0
+
+    def validate(self):
+        materials.Material(self.E, self.nu, self.rho)
+        for name in ("radius", "span1", "span2", "hinge_offset", "pier2_height", "pier3_height",
+                     "duration", "frequency"):
+            if not getattr(self, name) > 0:
+                raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+        if self.pier2_height >= self.pier3_height:
+            raise ParameterError("pier 2 must be lower than pier 3 (the deck rises towards the hinge)")
+
+
+class Geometry:
+    """Element centres, atom types, member of each element, and the pore springs."""
+
+    def __init__(self, scene):
+        self.scene = scene
+        d = 2.0 * scene.radius
+        self.d = d
+        self.grade = (scene.pier3_height - scene.pier2_height) / scene.span2
+        self.ncol = int(round((scene.span1 + scene.span2 + scene.hinge_offset) / d))
+        self.ny = int(round(scene.deck_width / d))
+        self.nz = max(1, int(round(scene.deck_depth / d)))
+        self.x_pier2 = scene.span1
+        self.x_pier3 = scene.span1 + scene.span2
+        self.points, self.kind = [], []
+        self._deck()
+        self._pier("pier2", self.x_pier2, scene.pier2_height)
+        self._pier("pier3", self.x_pier3, scene.pier3_height)
+        self._support("abutment", -3, 0)
+        self._support("hinge", self.ncol - 1, self.ncol)
+        self.points = np.array(self.points)
+        self.kind = np.array(self.kind)
+
+    def soffit(self, x):
+        """Height of the deck's underside at x."""
+        return self.scene.pier2_height + self.grade * (x - self.x_pier2)
+
+    def y_values(self, n):
+        return (np.arange(n) - 0.5 * (n - 1)) * self.d
+
+    def _add(self, x, y, z, kind):
+        self.points.append((x, y, z))
+        self.kind.append(kind)
+
+    def _deck(self):
+        for i in range(self.ncol):
+            x = i * self.d
+            for y in self.y_values(self.ny):
+                for k in range(self.nz):
+                    self._add(x, y, self.soffit(x) + (k + 0.5) * self.d, "deck")
+
+    def _pier(self, name, x_axis, height):
+        n_along = max(1, int(round(self.scene.column[0] / self.d)))
+        n_across = max(1, int(round(self.scene.column[1] / self.d)))
+        nz = int(round(height / self.d))
+        first = int(math.floor(x_axis / self.d - 0.5 * (n_along - 1) + 0.5))
+        for a in range(n_along):
+            x = (first + a) * self.d
+            for y in self.y_values(n_across):
+                for k in range(nz):
+                    self._add(x, y, self.soffit(x) - (k + 0.5) * self.d, name if k < nz - 1 else "base")
+
+    def _support(self, name, first, last):
+        """A fixed block under (and, at the hinge, beside) the deck: columns first..last. The
+        hinge block's part beside the deck stands HINGE_GAP element diameters off the deck's end
+        (the hinge opens and closes; the restrainers bridge it)."""
+        for i in range(first, last + 1):
+            beside_deck = name == "hinge" and i >= self.ncol
+            x = (i + (HINGE_GAP if beside_deck else 0.0)) * self.d
+            top = self.soffit(x) + (self.nz * self.d if beside_deck else 0.0)
+            nz = int(math.floor(top / self.d))
+            for y in self.y_values(self.ny):
+                for k in range(nz):
+                    z = top - (k + 0.5) * self.d
+                    if z > 0:
+                        self._add(x, y, z, name)
+
+    def springs(self):
+        """(pairs, member index 0..4): nearest neighbours within each member, pier tops to the
+        deck above them, and the restrainers from the deck's end to the hinge block."""
+        from scipy.spatial import cKDTree
+
+        tree = cKDTree(self.points)
+        pairs = tree.query_pairs(1.3 * self.d, output_type="ndarray")
+        kinds = self.kind[pairs]
+        delta = self.points[pairs[:, 1]] - self.points[pairs[:, 0]]
+        axis_aligned = np.sum(np.abs(delta) > 0.3 * self.d, axis=1) == 1
+        members = np.full(len(pairs), -1)
+        same = kinds[:, 0] == kinds[:, 1]
+        near = np.linalg.norm(delta, axis=1) < 1.05 * self.d
+        for m, name in enumerate(("deck", "pier2", "pier3")):
+            members[same & near & (kinds[:, 0] == name)] = m
+        for pier in ("pier2", "pier3"):    # piers into their bases (a base element holds the column)
+            chosen = near & axis_aligned & (np.sort(kinds, axis=1) == sorted(("base", pier))).all(axis=1)
+            members[chosen] = MEMBERS.index(pier)
+        deck_pier = axis_aligned & np.isin(kinds, ("pier2", "pier3")).any(axis=1) & (kinds == "deck").any(axis=1)
+        members[deck_pier & (np.abs(delta[:, 2]) > 0.3 * self.d)] = MEMBERS.index("joints")
+        end_x = (self.ncol - 1) * self.d
+        across_hinge = np.linalg.norm(delta, axis=1) < (1.05 + HINGE_GAP) * self.d
+        restrainer = (np.sort(kinds, axis=1) == ["deck", "hinge"]).all(axis=1) & axis_aligned & across_hinge
+        restrainer &= np.abs(delta[:, 0]) > 0.5 * self.d
+        restrainer &= np.isclose(np.minimum(self.points[pairs[:, 0], 0], self.points[pairs[:, 1], 0]), end_x)
+        members[restrainer] = MEMBERS.index("restrainers")
+        keep = members >= 0
+        return pairs[keep], members[keep]
+
+
+# -- strengths, script, generation -------------------------------------------------------------
+
+def member_coefficients(scene, geometry, springs):
+    """(kn, ks, beta, C, mu) of each member: see the module's doc."""
+    d = geometry.d
+    area = d * d
+    m = springs.mass
+    deck_weight_per_m = geometry.ny * geometry.nz * m * G / d
+    concrete_beta = 1.0 + scene.concrete_tension * area / (springs.kn_pore * d)
+    # the prestressed box carries its own weight over 55 m uncracked; two element layers of
+    # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 14 MPa > 3 MPa), so
+    # the deck and its joints get an effective tensile strength that stands for the prestress
+    deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
+    deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
+    concrete = (springs.kn_pore, springs.ks_pore, concrete_beta, scene.concrete_shear * area, scene.mu)
+    n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
+    tributary = {"pier2": 0.5 * (scene.span1 + scene.span2),
+                 "pier3": 0.5 * scene.span2 + 0.5 * scene.hinge_offset}
+    capacity = {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t}
+    # the joints are plain concrete around the column heads: where the slab punches through
+    coefficients = {"deck": deck, "joints": concrete}
+    for pier in ("pier2", "pier3"):
+        axial = tributary[pier] * deck_weight_per_m
+        cohesion = (capacity[pier] * TONNE_FORCE - scene.pier_mu * axial) / n_section
+        if cohesion <= 0:
+            raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
+                                 f"exceeds its shear capacity; lower pier_mu")
+        coefficients[pier] = (springs.kn_pore, springs.ks_pore, concrete_beta, cohesion, scene.pier_mu)
+    n_restrainers = geometry.ny * geometry.nz
+    pull = scene.restrainer_capacity_t * TONNE_FORCE / n_restrainers
+    # steel cables: no shear stiffness, soft enough that their share of 1382 t is reached at an
+    # elongation of RESTRAINER_STRETCH of their length (they ride out the deck's settling under
+    # its own weight, not the hinge opening under shaking)
+    length = (1.0 + HINGE_GAP) * d
+    kn = pull / (RESTRAINER_STRETCH * length)
+    coefficients["restrainers"] = (kn, 0.0, 1.0 + RESTRAINER_STRETCH, 1e30, 0.0)
+    return coefficients
+
+
+def bridge_script(scene, geometry, springs, coefficients, nsteps):
+    d = geometry.d
+    reach = 4.0 * d
+    gamma_n, gamma_s = springs.gamma_n_pore, springs.gamma_s_pore
+    lines = [f"# SR-14 / I-5 south-end frame (seed 000), generated by edemgen bridge: {json.dumps(asdict(scene))}",
+             "units           si", "atom_style      bpm/sphere", "atom_modify     map array",
+             "boundary        s s s", "newton          on off",
+             f"comm_modify     vel yes cutoff {reach:.6g}", "special_bonds   lj/coul 1 1 1",
+             "read_data       bridge.data extra/special/per/atom 60",
+             "pair_style      edem",
+             f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} "
+             f"{springs.gamma_n_element:.10g} {springs.gamma_s_element:.10g}",
+             f"neighbor        {0.2 * d:.6g} bin",
+             f"bond_style      edem store/local failures {nsteps} id1 id2 time x y z cause"]
+    for t, member in enumerate(MEMBERS, start=1):
+        kn, ks, beta, cohesion, mu = coefficients[member]
+        lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
+                     f"{gamma_n:.10g} {gamma_s if ks > 0 else 0.0:.10g}    # {member}")
+    lines += [f"group           fixed type {FIXED}", f"group           free type {FREE}",
+              "fix             integrate free nve/sphere",
+              f"fix             weight free gravity {G!r} vector 0 0 -1",
+              f"fix             shake free edem/excite sine {scene.frequency!r} "
+              + " ".join([f"{scene.amplitude_g * G:.6g}"] * 3) + f" ramp {1.0 / scene.frequency:.6g}",
+              # the ground, with the element springs' contact law (pair granular's equivalent)
+              f"fix             ground free wall/gran granular hooke {springs.kn_element:.6g} "
+              f"{springs.gamma_n_element:.6g} tangential linear_history {springs.ks_element:.6g} "
+              f"{springs.gamma_s_element / springs.gamma_n_element if springs.gamma_n_element > 0 else 0.0:.6g} "
+              f"{scene.mu!r} damping velocity limit_damping zplane 0.0 NULL",
+              "compute         springs all edem/springs",
+              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] cpuremain",
+              f"thermo          {max(1, nsteps // 60)}",
+              f"timestep        {springs.dt:.10g}",
+              "run             0 post no",
+              f"dump            failures all local {nsteps} failures.dump f_failures[*]",
+              f"dump            frames all custom {max(1, nsteps // 24)} frames.dump id type x y z",
+              f"run             {nsteps}"]
+    return "\n".join(lines) + "\n"
+
+
+def generate(scene, outdir):
+    scene.validate()
+    geometry = Geometry(scene)
+    material = materials.Material(scene.E, scene.nu, scene.rho)
+    springs = materials.springs_for(material, scene.radius, 3, 1.0, 1.0, scene.damping, scene.safety)
+    pairs, members = geometry.springs()
+    coefficients = member_coefficients(scene, geometry, springs)
+    nsteps = round(scene.duration / springs.dt)
+    fixed = np.isin(geometry.kind, ("abutment", "hinge", "base"))
+    with staged_folder(outdir) as staging:
+        lo = geometry.points.min(axis=0) - 2 * geometry.d
+        hi = geometry.points.max(axis=0) + 2 * geometry.d
+        lo[2] = -geometry.d
+        atoms = [(1, FIXED if f else FREE, geometry.d, scene.rho, *p) for f, p in zip(fixed, geometry.points)]
+        write_data(staging / "bridge.data", "SR-14 / I-5 south-end frame (seed 000)", tuple(zip(lo, hi)),
+                   "bpm/sphere", 2, atoms, nbondtypes=len(MEMBERS),
+                   bonds=[(int(m) + 1, int(i) + 1, int(j) + 1) for m, (i, j) in zip(members, pairs)])
+        (staging / "in.bridge").write_text(bridge_script(scene, geometry, springs, coefficients, nsteps))
+        np.savez(staging / "members.npz", pairs=pairs + 1, members=members, kind=geometry.kind,
+                 points=geometry.points)
+        summary = {"scene": asdict(scene), "elements": len(geometry.points),
+                   "by_part": {k: int((geometry.kind == k).sum()) for k in sorted(set(geometry.kind))},
+                   "springs": {name: int((members == m).sum()) for m, name in enumerate(MEMBERS)},
+                   "dt": springs.dt, "steps": nsteps,
+                   "cohesion_N": {name: coefficients[name][3] for name in MEMBERS},
+                   "beta": {name: coefficients[name][2] for name in MEMBERS}}
+        (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
+        write_run_line(staging, "in.bridge", "the bridge under gravity and the 3 Hz shaking")
+    return summary
+
+
+# -- the failure sequence ------------------------------------------------------------------------
+
+def failure_sequence(outdir, dt):
+    """Per member: springs, failures over the run, and the times at which it had lost 10 % and
+    50 % of its springs (None if it never did)."""
+    outdir = pathlib.Path(outdir)
+    saved = np.load(outdir / "members.npz")
+    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+    rows = np.array(lammps_run.read_local_dump(outdir / "failures.dump")).reshape(-1, 7)
+    # id1 id2 step x y z cause
+    failed_member = np.array([member_of.get((int(min(a, b)), int(max(a, b))), -1) for a, b in rows[:, :2]])
+    times = rows[:, 2] * dt
+    report = {}
+    for m, name in enumerate(MEMBERS):
+        total = int((saved["members"] == m).sum())
+        t = np.sort(times[failed_member == m])
+        entry = {"springs": total, "failed": len(t), "first_failure_s": float(t[0]) if len(t) else None}
+        for fraction in (0.1, 0.5):
+            k = int(math.ceil(fraction * total)) - 1
+            entry[f"lost_{int(fraction * 100)}pc_s"] = float(t[k]) if len(t) > k >= 0 else None
+        report[name] = entry
+    return report
+
+
+def summary_text(report):
+    """One screen: the members in the order they lost 10 % of their springs."""
+    order = sorted(report, key=lambda name: (report[name]["lost_10pc_s"] is None,
+                                             report[name]["lost_10pc_s"] or 0.0))
+    lines = [f"{'member':12s} {'springs':>8s} {'failed':>8s} {'first (s)':>10s} {'10 % (s)':>9s} {'50 % (s)':>9s}"]
+    for name in order:
+        e = report[name]
+        fmt = lambda v: f"{v:9.2f}" if v is not None else f"{'-':>9s}"    # noqa: E731
+        lines.append(f"{name:12s} {e['springs']:8d} {e['failed']:8d} {fmt(e['first_failure_s']):>10s} "
+                     f"{fmt(e['lost_10pc_s'])} {fmt(e['lost_50pc_s'])}")
+    sequence = [name for name in order if report[name]["lost_10pc_s"] is not None]
+    lines.append("failure sequence (10 % of springs lost): " + (" -> ".join(sequence) or "none"))
+    return "\n".join(lines)

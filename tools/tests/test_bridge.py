@@ -1,0 +1,62 @@
+"""The SR-14 / I-5 bridge scene (seed 000): element and spring counts, the member strengths
+derived from the seed's capacities, a short run that keeps every element, and the failure
+summary."""
+import json
+
+import numpy as np
+import pytest
+
+from edemgen import bridge, lammps_run
+from edemgen.materials import ParameterError
+
+
+def test_default_resolution_is_close_to_the_seeds_5578_spheres():
+    geometry = bridge.Geometry(bridge.Bridge())
+    assert abs(len(geometry.points) - 5578) < 0.01 * 5578
+    assert len(np.unique(np.round(geometry.points, 6), axis=0)) == len(geometry.points)    # no two alike
+    counts = {k: int((geometry.kind == k).sum()) for k in set(geometry.kind)}
+    assert counts["pier2"] + counts["base"] // 2 == 2 * 3 * 9      # 2 x 3 columns, 9.00 m
+    assert counts["deck"] == geometry.ncol * 17 * 2                # 16.8 m x 2.15 m at d = 1 m
+
+
+def test_springs_by_member():
+    geometry = bridge.Geometry(bridge.Bridge())
+    pairs, members = geometry.springs()
+    count = np.bincount(members, minlength=len(bridge.MEMBERS))
+    assert count[bridge.MEMBERS.index("restrainers")] == 17 * 2    # every deck-end element to the hinge
+    assert count[bridge.MEMBERS.index("joints")] == 2 * 6          # column heads into the deck
+    assert (pairs[:, 0] != pairs[:, 1]).all()
+
+
+def test_pier_strengths_add_up_to_the_seeds_capacities():
+    scene = bridge.Bridge()
+    geometry = bridge.Geometry(scene)
+    from edemgen import materials
+    springs = materials.springs_for(materials.Material(scene.E, scene.nu, scene.rho), 0.5, 3)
+    coefficients = bridge.member_coefficients(scene, geometry, springs)
+    weight_per_m = 17 * 2 * springs.mass * bridge.G
+    for pier, capacity, tributary in (("pier2", 830.0, 52.5), ("pier3", 1390.0, 42.5)):
+        _, _, _, cohesion, mu = coefficients[pier]
+        assert 6 * cohesion + mu * tributary * weight_per_m == pytest.approx(capacity * bridge.TONNE_FORCE)
+    kn, ks, beta, _, _ = coefficients["restrainers"]
+    assert ks == 0.0
+    assert 34 * kn * (beta - 1) * 1.1 == pytest.approx(1382.0 * bridge.TONNE_FORCE)
+
+
+def test_a_short_coarse_run_keeps_every_element(tmp_path):
+    summary = bridge.generate(bridge.Bridge(radius=1.0, duration=0.01), tmp_path / "bridge")
+    screen = lammps_run.run("in.bridge", tmp_path / "bridge", nprocs=2, log="log.bridge")
+    loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
+    assert loop.endswith(f"with {summary['elements']} atoms")
+    report = bridge.failure_sequence(tmp_path / "bridge", summary["dt"])
+    assert sum(entry["springs"] for entry in report.values()) == sum(summary["springs"].values())
+    assert "failure sequence" in bridge.summary_text(report)
+    script = (tmp_path / "bridge" / "in.bridge").read_text()
+    assert "edem/excite sine 3.0" in script and " gravity " in script
+
+
+def test_bad_parameters():
+    with pytest.raises(ParameterError, match="pier 2"):
+        bridge.Bridge(pier2_height=13.0).validate()
+    with pytest.raises(ParameterError, match="radius"):
+        bridge.Bridge(radius=-1).validate()
