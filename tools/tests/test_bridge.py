@@ -1,7 +1,6 @@
 """The SR-14 / I-5 bridge scene (seed 000): element and spring counts, the member strengths
 derived from the seed's capacities, a short run that keeps every element, and the failure
 summary."""
-import json
 
 import numpy as np
 import pytest
