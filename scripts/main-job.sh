@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
-# The main job. It will run the SR-14 / I-5 bridge collapse (seed 000) at its default
-# resolution on 2 MPI ranks once the bridge scene lands (the structure-scenes issue).
-# Until then it sets up and builds, then runs the shaking example examples/edem/excite
-# (a granular heap on a base moved by the project's synthetic accelerogram) on 2 ranks.
+# The main job: set-up and build, then the SR-14 / I-5 bridge collapse of seed 000 at its
+# default resolution (5566 spheres of r = 0.5 m) on 2 MPI ranks: damped settling under
+# gravity, then 6 s of the 3 Hz sine in x, y and z. Prints LAMMPS's progress and ends with
+# the failure-sequence summary; everything is written under one output folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
-out=${OUT_DIR:-out/main-job}
-mkdir -p "$out"
-cp examples/edem/excite/in.excite examples/edem/excite/synthetic.AT2 "$out/"
-echo "main-job: the bridge scene is not in the project yet; running examples/edem/excite instead"
+out=${OUT_DIR:-out/bridge}
+if [ -e "$out" ]; then
+  echo "main-job: $out exists; remove it or set OUT_DIR" >&2
+  exit 2
+fi
 echo "main-job: output folder $out"
-cd "$out"
-mpirun --allow-run-as-root --oversubscribe -np 2 "$OLDPWD/${BUILD_DIR:-build}/lmp" \
-  -in in.excite -log log.lammps -nocite
+cd tools
+EDEM_LMP="$OLDPWD/${BUILD_DIR:-build}/lmp" /usr/bin/python3 -m edemgen bridge --run --np 2 --out "$OLDPWD/$out"

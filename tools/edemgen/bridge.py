@@ -67,7 +67,8 @@ class Bridge:
     deck_shear: float = 1.0e7          # Pa
     frequency: float = 3.0
     amplitude_g: float = 0.5
-    duration: float = 6.0
+    duration: float = 6.0            # s of shaking
+    settle_time: float = 1.0         # s of damped settling under gravity first
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
@@ -232,11 +233,10 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
         kn, ks, beta, cohesion, mu = coefficients[member]
         lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
                      f"{gamma_n:.10g} {gamma_s if ks > 0 else 0.0:.10g}    # {member}")
+    settle = round(scene.settle_time / springs.dt)
     lines += [f"group           fixed type {FIXED}", f"group           free type {FREE}",
               "fix             integrate free nve/sphere",
               f"fix             weight free gravity {G!r} vector 0 0 -1",
-              f"fix             shake free edem/excite sine {scene.frequency!r} "
-              + " ".join([f"{scene.amplitude_g * G:.6g}"] * 3) + f" ramp {1.0 / scene.frequency:.6g}",
               # the ground, with the element springs' contact law (pair granular's equivalent)
               f"fix             ground free wall/gran granular hooke {springs.kn_element:.6g} "
               f"{springs.gamma_n_element:.6g} tangential linear_history {springs.ks_element:.6g} "
@@ -246,11 +246,28 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] cpuremain",
               f"thermo          {max(1, nsteps // 60)}",
               f"timestep        {springs.dt:.10g}",
+              # 1. the bridge settles under its own weight, damped, before the shaking
+              f"fix             settle free viscous {settle_damping(springs, scene):.6g}",
+              f"run             {settle}",
+              "unfix           settle",
+              "velocity        free set 0 0 0",
+              "reset_timestep  0",
+              # 2. the shaking: seed 000's 3 Hz sine in x, y and z
+              f"fix             shake free edem/excite sine {scene.frequency!r} "
+              + " ".join([f"{scene.amplitude_g * G:.6g}"] * 3) + f" ramp {1.0 / scene.frequency:.6g}",
               "run             0 post no",
               f"dump            failures all local {nsteps} failures.dump f_failures[*]",
               f"dump            frames all custom {max(1, nsteps // 24)} frames.dump id type x y z",
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"
+
+
+def settle_damping(springs, scene):
+    """Viscous damping (force per velocity) that damps the deck's first bending mode, of period
+    about 2 L^2 / (pi c h) for span L, depth h and wave speed c, within a few periods."""
+    span = max(scene.span1, scene.span2)
+    omega = math.pi * springs.vp * scene.deck_depth / (2.0 * span * span) * math.pi
+    return 2.0 * springs.mass * omega
 
 
 def generate(scene, outdir):
