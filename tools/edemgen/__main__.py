@@ -124,6 +124,13 @@ def run_rupture_report(args):
     report_rupture(cases, vp, out)
 
 
+def add_run_options(parser, run_help):
+    """--np, --run and --out of the scenes that can run themselves."""
+    parser.add_argument("--np", type=int, default=2, help="MPI ranks for the scene run")
+    parser.add_argument("--run", action="store_true", help=run_help)
+    parser.add_argument("--out", required=True, help="output folder (new or empty)")
+
+
 def parser():
     top = argparse.ArgumentParser(prog="edemgen", description="EDEM scene generator for LAMMPS")
     sub = top.add_subparsers(dest="command", required=True)
@@ -157,9 +164,7 @@ def parser():
     p.add_argument("--shear", type=float, default=4e-3, help="shear strain of the shear stage")
     p.add_argument("--rupture-time", type=float, default=0.8, help="simulated time of the rupture run (s)")
     p.add_argument("--seed", type=int, default=2003, help="random barrier seed")
-    p.add_argument("--np", type=int, default=2, help="MPI ranks for the rupture run")
-    p.add_argument("--run", action="store_true", help="also run the rupture and report its velocity")
-    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    add_run_options(p, "also run the rupture and report its velocity")
     p.set_defaults(handler=run_fault_b)
 
     p = sub.add_parser("fault-a", help="seed 003 Model A: log-normal packing under pressure, sheared sides")
@@ -169,9 +174,7 @@ def parser():
     p.add_argument("--shear-rate", type=float, default=0.02, help="top-side speed / height (1/s)")
     p.add_argument("--shear-strain", type=float, default=0.04, help="final top-side displacement / height")
     p.add_argument("--seed", type=int, default=1800, help="seed of the radii")
-    p.add_argument("--np", type=int, default=2, help="MPI ranks for the shear run")
-    p.add_argument("--run", action="store_true", help="also run the shear and plot seed 003 Fig. 5 and 6")
-    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    add_run_options(p, "also run the shear and plot seed 003 Fig. 5 and 6")
     p.set_defaults(handler=run_fault_a)
 
     p = sub.add_parser("bridge", help="seed 000: the SR-14 / I-5 south-end frame under gravity and 3 Hz shaking")
@@ -179,9 +182,7 @@ def parser():
     p.add_argument("--duration", type=float, default=6.0, help="simulated time (s)")
     p.add_argument("--amplitude", type=float, default=0.5, help="sine amplitude in x, y, z (g)")
     p.add_argument("--frequency", type=float, default=3.0, help="sine frequency (Hz)")
-    p.add_argument("--np", type=int, default=2, help="MPI ranks")
-    p.add_argument("--run", action="store_true", help="also run it and print the failure sequence")
-    p.add_argument("--out", required=True, help="output folder (new or empty)")
+    add_run_options(p, "also run it and print the failure sequence")
     p.set_defaults(handler=run_bridge)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
