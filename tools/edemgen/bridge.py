@@ -258,6 +258,12 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               "run             0 post no",
               f"dump            failures all local {nsteps} failures.dump f_failures[*]",
               f"dump            frames all custom {max(1, nsteps // 24)} frames.dump id type x y z",
+              # snapshots: elements coloured by their intact pore springs (red: none left; the
+              # fixed supports have none),
+              # intact springs drawn as bonds, so cracks show as gaps
+              f"dump            snapshots all image {max(1, nsteps // 12)} snapshot.*.png c_springs[1] "
+              "diameter view 70 -70 zoom 3.0 size 1400 600 bond atom 0.3 box no 0.0 center s 0.5 0.5 0.3",
+              "dump_modify     snapshots amap 0 6 ca 0.0 2 min red max white backcolor black",
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"
 
