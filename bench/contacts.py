@@ -10,20 +10,18 @@ one invocation, several repetitions; reports the median loop time of each and th
 """
 import argparse
 import json
-import os
 import pathlib
 import re
 import statistics
-import subprocess
 import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
+from edemgen import lammps_run    # noqa: E402
 from edemgen.lammps_data import write_data    # noqa: E402
 from edemgen.packings import COLUMN_DYNAMICS, granular_column    # noqa: E402
 
-LMP = pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 PAIRS = {
     "edem": "pair_style edem\npair_coeff * * 2e6 1e6 0.5 300 150\n",
@@ -58,9 +56,7 @@ def write_column(path):
 def loop_time(model, workdir, nprocs, steps, settle):
     (workdir / "in.bench").write_text(INPUT.format(pair=PAIRS[model], dynamics=COLUMN_DYNAMICS,
                                                    steps=steps, settle=settle))
-    command = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(LMP),
-               "-in", "in.bench", "-log", "none", "-nocite", "-echo", "none"]
-    out = subprocess.run(command, cwd=workdir, capture_output=True, text=True, check=True).stdout
+    out = lammps_run.run("in.bench", workdir, nprocs, log="none")
     times = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+)", out)]
     return times[-1]    # the timed run, after the settling run
 

@@ -64,7 +64,8 @@ std::uint64_t pair_key(tagint a, tagint b)
 BondEDEM::BondEDEM(LAMMPS *_lmp) :
     BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
     gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
-    failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), slots_built_at(-1),
+    failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), index_history(-1),
+    slots_built_at(-1),
     slots_stale(true)
 {
   partial_flag = 1;
@@ -303,9 +304,7 @@ void BondEDEM::write_history_to_atoms()
   if (slots_stale || slots_built_at != neighbor->lastcall ||
       static_cast<int>(slot_i.size()) != neighbor->nbondlist)
     rebuild_slots();
-  int flag, cols;
-  const int index = atom->find_custom(id_fix_bond_history, flag, cols);
-  double **stored = atom->darray[index];
+  double **stored = atom->darray[index_history];
   double **bondstore = fix_bond_history->bondstore;
   int **bondlist = neighbor->bondlist;
   for (int n = 0; n < neighbor->nbondlist; n++) {
@@ -478,6 +477,10 @@ void BondEDEM::init_style()
 
   setup_failure_log();
   setup_failure_counts();
+  // FixBondHistory's per-atom array ("d2_" + its ID), which exists once BondBPM's init has run
+  int flag, cols;
+  index_history = atom->find_custom(id_fix_bond_history, flag, cols);
+  if (index_history < 0) error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
   slots_stale = true;
 }
 

@@ -66,6 +66,7 @@ class BondEDEM : public BondBPM {
   // the evolving history is written back to the atoms every step (restart files and
   // exchanges then always carry the current history); rebuilt after reneighboring or breaks.
   std::vector<int> slot_i, slot_j;
+  int index_history;    // atom->darray index of FixBondHistory's per-atom copies
   bigint slots_built_at;
   bool slots_stale;
   // single(): bond-list entry of a pair of atom IDs, rebuilt with the slots

@@ -243,7 +243,7 @@ void FixEDEMExcite::check_z_motion_in_2d(bool has_z_motion)
 
 int FixEDEMExcite::setmask()
 {
-  // apply is known only after the constructor has parsed the arguments, which it has
+  // apply inertial: a force on the group; apply base: the group's time integration
   if (apply == BASE) return INITIAL_INTEGRATE | INITIAL_INTEGRATE_RESPA;
   return POST_FORCE | POST_FORCE_RESPA;
 }

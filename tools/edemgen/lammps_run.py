@@ -37,28 +37,31 @@ def lmp_path():
     return pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 
-def run(input_name, folder, nprocs=1, log="log.lammps"):
-    """Run an input of `folder` with build/lmp on nprocs ranks; returns its screen output."""
+def mpirun_command(input_name, nprocs, log="log.lammps"):
+    """The command line that runs an input with build/lmp on nprocs MPI ranks (as root,
+    oversubscribing where there are fewer cores)."""
     lmp = lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
-    command = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
-               "-in", input_name, "-log", log, "-nocite"]
-    done = subprocess.run(command, cwd=folder, capture_output=True, text=True)
+    return [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
+            "-in", input_name, "-log", log, "-nocite"]
+
+
+def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None):
+    """Run an input of `folder` with build/lmp on nprocs ranks; returns its screen output."""
+    done = subprocess.run(mpirun_command(input_name, nprocs, log), cwd=folder, capture_output=True,
+                          text=True, stdin=subprocess.DEVNULL, timeout=timeout)
     if done.returncode != 0:
-        raise RuntimeError(f"lmp failed on {input_name} in {folder}:\n{done.stdout[-4000:]}\n{done.stderr[-2000:]}")
+        raise RuntimeError(f"lmp failed on {input_name} in {folder} ({nprocs} ranks):\n"
+                           f"{done.stdout[-4000:]}\n{done.stderr[-2000:]}")
     return done.stdout
 
 
 def run_streaming(input_name, folder, nprocs=2, log="log.lammps"):
     """Like run(), with LAMMPS's screen output going to this process's standard output as it
     comes (progress of long scene runs)."""
-    lmp = lmp_path()
-    mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
-    command = [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
-               "-in", input_name, "-log", log, "-nocite"]
-    done = subprocess.run(command, cwd=folder, stdin=subprocess.DEVNULL)
+    done = subprocess.run(mpirun_command(input_name, nprocs, log), cwd=folder, stdin=subprocess.DEVNULL)
     if done.returncode != 0:
         raise RuntimeError(f"lmp failed on {input_name} in {folder} (see {folder}/{log})")
 

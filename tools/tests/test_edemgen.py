@@ -13,7 +13,6 @@ from edemgen import lammps_run, lattices, materials, scenes
 from edemgen.materials import Material, ParameterError
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-LMP = os.environ.get("EDEM_LMP", str(ROOT / "build" / "lmp"))
 CONCRETE = Material(E=30e9, nu=0.2, rho=2400.0)
 
 
@@ -74,12 +73,9 @@ def test_fcc_interior_sites_have_twelve_neighbours():
 
 
 def spring_counts_of_run(folder):
-    out = subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", LMP,
-                          "-in", "in.block", "-log", "none", "-nocite"], cwd=folder,
-                         capture_output=True, text=True, timeout=300)
-    assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-2000:]
-    thermo = lammps_run.thermo_rows(out.stdout, 5)
-    loop = [line for line in out.stdout.splitlines() if line.startswith("Loop time")][-1]
+    screen = lammps_run.run("in.block", folder, nprocs=2, log="none", timeout=300)
+    thermo = lammps_run.thermo_rows(screen, 5)
+    loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     return thermo, int(loop.split("with")[1].split()[0])
 
 

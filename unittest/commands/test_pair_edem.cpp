@@ -30,31 +30,33 @@ double restitution(double kn, double gamma, double meff)
 
 class PairEDEMTest : public LAMMPSTest {
 protected:
-    // two unit spheres (density 1000) approaching along x at speed v each
-    void collision(const std::string &coeff, double v)
+    // two unit spheres (density 1000) approaching along x at speed v each; with disks = true
+    // two disks in 2d (mass per unit thickness rho pi r^2)
+    void collision(const std::string &coeff, double v, bool disks = false)
     {
         HIDE_OUTPUT([&] {
+            if (disks) command("dimension 2");
             command("units si");
             command("atom_style sphere");
             command("atom_modify map array");
-            command("boundary f f f");
+            command(disks ? "boundary f f p" : "boundary f f f");
             command("comm_modify vel yes");
-            command("region box block -5 5 -5 5 -5 5");
+            command(disks ? "region box block -5 5 -5 5 -0.5 0.5" : "region box block -5 5 -5 5 -5 5");
             command("create_box 1 box");
             command("create_atoms 1 single -0.6 0 0");
             command("create_atoms 1 single 0.6 0 0");
             command("set group all diameter 1.0");
-            command("set group all density 1000");
+            command(disks ? "set group all density/disc 1000" : "set group all density 1000");
             command("pair_style edem");
             command("pair_coeff 1 1 " + coeff);
             command("neighbor 0.5 bin");
             command("neigh_modify delay 0");
-            command("velocity all set 0 0 0");
             command("group left id 1");
             command("group right id 2");
             command(fmt::format("velocity left set {} 0 0", v));
             command(fmt::format("velocity right set {} 0 0", -v));
-            command("fix move all nve/sphere");
+            command(disks ? "fix move all nve/sphere disc" : "fix move all nve/sphere");
+            if (disks) command("fix plane all enforce2d");
             command("timestep 1e-5");
         });
     }
@@ -227,31 +229,8 @@ TEST_F(PairEDEMTest, BadInputGivesErrorsNamingTheProblem)
 TEST_F(PairEDEMTest, DisksIn2dCollideWithTheSameRestitution)
 {
     const double kn = 1e6, gamma = 2000.0, v = 1.0;
-    HIDE_OUTPUT([&] {
-        command("dimension 2");
-        command("units si");
-        command("atom_style sphere");
-        command("atom_modify map array");
-        command("boundary f f p");
-        command("comm_modify vel yes");
-        command("region box block -5 5 -5 5 -0.5 0.5");
-        command("create_box 1 box");
-        command("create_atoms 1 single -0.6 0 0");
-        command("create_atoms 1 single 0.6 0 0");
-        command("set group all diameter 1.0");
-        command("set group all density/disc 1000");    // mass per unit thickness: rho pi r^2
-        command("pair_style edem");
-        command(fmt::format("pair_coeff 1 1 {} 5e5 0.5 {} 0", kn, gamma));
-        command("neighbor 0.5 bin");
-        command("group left id 1");
-        command("group right id 2");
-        command(fmt::format("velocity left set {} 0 0", v));
-        command(fmt::format("velocity right set {} 0 0", -v));
-        command("fix move all nve/sphere disc");
-        command("fix plane all enforce2d");
-        command("timestep 1e-5");
-        command("run 25000 post no");
-    });
+    collision(fmt::format("{} 5e5 0.5 {} 0", kn, gamma), v, true);
+    HIDE_OUTPUT([&] { command("run 25000 post no"); });
     const double mass = 1000.0 * PI * 0.25;
     const double e = (v_of(2)[0] - v_of(1)[0]) / (2 * v);
     EXPECT_NEAR(e, restitution(kn, gamma, 0.5 * mass), 2e-3);
