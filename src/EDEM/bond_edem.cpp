@@ -80,7 +80,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // bond list after write_restart has exchanged atoms between runs, so it stays off.
   update_flag = 0;
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
-  single_extra = 4;
+  single_extra = 7;
   svector = new double[single_extra];
 }
 
@@ -571,7 +571,8 @@ void BondEDEM::read_restart_settings(FILE *fp)
    for compute bond/local: returns the energy, sets fforce (the normal force / R, so that
    fforce * del is the normal force on i); svector: strain R/R0 - 1, normal force
    (compression positive), magnitude of the tangential force, state (0 intact, 1 cracked in
-   tension, 2 cracked in shear)
+   tension, 2 cracked in shear), and the tangential force on i (x, y, z), so that
+   fforce * del + (svector[4..6]) is the whole spring force on i (section forces)
 ------------------------------------------------------------------------- */
 
 double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
@@ -579,7 +580,10 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   fforce = 0.0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   if (type <= 0) return 0.0;
-  if (atom->tag[j] < atom->tag[i]) std::swap(i, j);
+  // the history is kept for the lower ID first; the tangential force is reported on the
+  // caller's i either way
+  const bool swapped = atom->tag[j] < atom->tag[i];
+  if (swapped) std::swap(i, j);
   const int n = find_bond(i, j);
   if (n < 0) return 0.0;
 
@@ -605,6 +609,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   svector[1] = fn;
   svector[2] = MathExtra::len3(fs);
   svector[3] = state;
+  for (int d = 0; d < 3; ++d) svector[4 + d] = swapped ? -fs[d] : fs[d];
   const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
   return 0.5 * kn[type] * stretch * stretch + 0.5 * ks[type] * MathExtra::lensq3(h);
 }

@@ -281,6 +281,35 @@ TEST_F(BondEDEMTest, SingleReportsStrainForcesAndState)
     EXPECT_NEAR(row[1], 0.5 * 1e6 * (r - 1) * (r - 1) + 0.5 * row[5] * row[5] / 5e5, 1e-9);
 }
 
+// normal (fx fy fz) plus tangential (b5 b6 b7) force on compute bond/local's first atom is the
+// whole spring force on that atom, also when the bond is stored with the higher ID (newton
+// bond on, created as 2 1), where the history's order and the caller's differ
+TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
+{
+    for (const char *order : {"1 2", "2 1"}) {
+        two_spheres(1.0, "edem break no", "1e6 5e5 1.5 1e9 0.5 0 0", "on", false);
+        HIDE_OUTPUT([&] {
+            command(std::string("create_bonds single/bond 1 ") + order + " special yes");
+            command("fix pull right move linear 0.01 0.002 0");
+            command("compute bl all bond/local force fx fy fz b5 b6 b7");
+            command("compute ids all property/local batom1");
+            command("run 100 post no");
+        });
+        auto bl = lmp->modify->get_compute_by_id("bl");
+        auto ids = lmp->modify->get_compute_by_id("ids");
+        bl->compute_local();
+        ids->compute_local();
+        ASSERT_EQ(bl->size_local_rows, 1);
+        const double *row = bl->array_local[0];
+        const int first = static_cast<int>(ids->vector_local[0]);
+        EXPECT_EQ(first, order[0] - '0');
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(row[1 + k] + row[4 + k], force_on(first)[k], 1e-9 * std::fabs(row[0]))
+                << "order " << order << ", component " << k;
+        EXPECT_GT(std::hypot(row[4], row[5]), 1e-3 * std::fabs(row[0]));    // a real shear part
+    }
+}
+
 TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
 {
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
