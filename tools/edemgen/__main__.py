@@ -5,7 +5,7 @@ import sys
 import json
 import pathlib
 
-from . import bridge, fault_a, fault_b, lammps_run, materials, rupture, scenes
+from . import bridge, fault_a, fault_b, frames, lammps_run, materials, rupture, scenes
 from .materials import ParameterError
 
 
@@ -83,9 +83,24 @@ def run_bridge(args):
     print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.bridge")
     if args.run:
         lammps_run.run_streaming("in.bridge", args.out, args.np, log="log.bridge")
-        report = bridge.failure_sequence(args.out, summary["dt"])
-        (pathlib.Path(args.out) / "failure-sequence.json").write_text(json.dumps(report, indent=2) + "\n")
-        print(bridge.summary_text(report))
+        print(bridge.report(args.out, scene, summary["dt"], scene.duration))
+        print(f"wrote {args.out}: failure-sequence.json, intact-springs.png, pier-shear.png, "
+              f"snapshot.*.png, log.bridge")
+
+
+def run_frame(args):
+    frame = frames.Frame(kind=args.kind, element=args.element, duration=args.duration,
+                         amplitude_g=args.amplitude, story_height=args.story_height, bay=args.bay)
+    summary = frames.generate(frame, args.out)
+    print(f"wrote {args.out}: {args.kind} frame, {summary['elements']} elements of d = {frame.element:g} m, "
+          f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz "
+          f"(the input sine's frequency); dt = {summary['dt']:.3g} s "
+          f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
+    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.frame")
+    if args.run:
+        frames.run(args.out, args.np)
+        print(frames.report(args.out, summary["dt"], frame.duration, args.kind))
+        print(f"wrote {args.out}: collapse.json, intact-springs.png, snapshot.*.png, log.frame")
 
 
 def report_rupture(cases, vp, outdir):
@@ -184,6 +199,17 @@ def parser():
     p.add_argument("--frequency", type=float, default=3.0, help="sine frequency (Hz)")
     add_run_options(p, "also run it and print the failure sequence")
     p.set_defaults(handler=run_bridge)
+
+    p = sub.add_parser("frame", help="seeds 001/002: a 2D concrete frame shaken at resonance into a collapse mode")
+    p.add_argument("--kind", default="pancake", choices=sorted(frames.KINDS),
+                   help="pancake, soft-story, weak-floor, slender, tumbling or cypress (see the module's doc)")
+    p.add_argument("--element", type=float, default=0.4, help="element diameter (m): half a section")
+    p.add_argument("--story-height", type=float, default=None, help="floor to floor (m), default the kind's")
+    p.add_argument("--bay", type=float, default=None, help="column spacing (m), default the kind's")
+    p.add_argument("--duration", type=float, default=6.0, help="simulated time of shaking (s)")
+    p.add_argument("--amplitude", type=float, default=0.4, help="horizontal sine amplitude (g)")
+    add_run_options(p, "also run it and report the failure sequence and the collapse mode")
+    p.set_defaults(handler=run_frame)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

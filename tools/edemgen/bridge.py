@@ -27,7 +27,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import lammps_run, materials
+from . import lammps_run, materials, members
 from .lammps_data import write_data
 from .materials import ParameterError
 from .output import staged_folder, write_run_line
@@ -36,8 +36,11 @@ G = 9.80665
 TONNE_FORCE = 1000.0 * G
 FREE, FIXED = 1, 2                                    # atom types
 HINGE_GAP = 0.1                                       # in element diameters
-RESTRAINER_STRETCH = 0.05                             # elongation at the restrainers' capacity
-MEMBERS = ("deck", "pier2", "pier3", "joints", "restrainers")    # bond types 1..5
+RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
+MEMBERS = ("deck", "pier2", "pier3", "joints", "restrainers")
+# bond types: the members, then the piers' horizontal springs (their own strength, see
+# member_coefficients)
+BOND_TYPES = MEMBERS + ("pier2 horizontal", "pier3 horizontal")
 
 
 @dataclass
@@ -59,9 +62,10 @@ class Bridge:
     pier2_capacity_t: float = 830.0
     pier3_capacity_t: float = 1390.0
     restrainer_capacity_t: float = 1382.0
+    restrainer_elongation: float = 0.005    # m at their capacity (see member_coefficients)
     mu: float = 0.5
     pier_mu: float = 0.1
-    concrete_tension: float = 3.0e6    # Pa, piers
+    pier_tension: float = 2.5e7        # Pa: effective, the columns' reinforcement (see member_coefficients)
     concrete_shear: float = 6.0e6      # Pa, piers
     deck_tension: float = 2.0e7        # Pa: effective, the box is prestressed (see member_coefficients)
     deck_shear: float = 1.0e7          # Pa
@@ -93,7 +97,7 @@ class Geometry:
         self.nz = max(1, int(round(scene.deck_depth / d)))
         self.x_pier2 = scene.span1
         self.x_pier3 = scene.span1 + scene.span2
-        self.points, self.kind = [], []
+        self.points, self.kind, self.layer = [], [], []    # layer: a pier element's level from the top
         self._deck()
         self._pier("pier2", self.x_pier2, scene.pier2_height)
         self._pier("pier3", self.x_pier3, scene.pier3_height)
@@ -101,6 +105,7 @@ class Geometry:
         self._support("hinge", self.ncol - 1, self.ncol)
         self.points = np.array(self.points)
         self.kind = np.array(self.kind)
+        self.layer = np.array(self.layer)
 
     def soffit(self, x):
         """Height of the deck's underside at x."""
@@ -109,9 +114,10 @@ class Geometry:
     def y_values(self, n):
         return (np.arange(n) - 0.5 * (n - 1)) * self.d
 
-    def _add(self, x, y, z, kind):
+    def _add(self, x, y, z, kind, layer=-1):
         self.points.append((x, y, z))
         self.kind.append(kind)
+        self.layer.append(layer)
 
     def _deck(self):
         for i in range(self.ncol):
@@ -129,7 +135,7 @@ class Geometry:
             x = (first + a) * self.d
             for y in self.y_values(n_across):
                 for k in range(nz):
-                    self._add(x, y, self.soffit(x) - (k + 0.5) * self.d, name if k < nz - 1 else "base")
+                    self._add(x, y, self.soffit(x) - (k + 0.5) * self.d, name if k < nz - 1 else "base", k)
 
     def _support(self, name, first, last):
         """A fixed block under (and, at the hinge, beside) the deck: columns first..last. The
@@ -145,6 +151,25 @@ class Geometry:
                     z = top - (k + 0.5) * self.d
                     if z > 0:
                         self._add(x, y, z, name)
+
+    def ids(self, selected):
+        """Atom IDs (1-based, the data file's order) of the selected elements."""
+        return np.flatnonzero(selected) + 1
+
+    def pier_section(self, pier):
+        """(IDs below, IDs above) the horizontal section at the pier's mid-height: the two element
+        layers whose springs cross it carry the pier's shear."""
+        of_pier = self.kind == pier
+        middle = (self.layer[of_pier].max() + 1) // 2    # layers count down from the deck
+        return self.ids(of_pier & (self.layer == middle)), self.ids(of_pier & (self.layer == middle - 1))
+
+    def hinge_sides(self):
+        """(IDs of the deck's end column, IDs of the hinge block's face opposite it)."""
+        x = self.points[:, 0]
+        deck_end = (self.kind == "deck") & np.isclose(x, (self.ncol - 1) * self.d)
+        face = (self.kind == "hinge") & np.isclose(x, (self.ncol + HINGE_GAP) * self.d)
+        face &= self.points[:, 2] > self.soffit(x)
+        return self.ids(deck_end), self.ids(face)
 
     def springs(self):
         """(pairs, member index 0..4): nearest neighbours within each member, pier tops to the
@@ -178,41 +203,84 @@ class Geometry:
 
 # -- strengths, script, generation -------------------------------------------------------------
 
+def bond_types(geometry, pairs, spring_members):
+    """Bond type (1-based) of each spring: its member's, or a pier's horizontal springs' type."""
+    names = np.array(MEMBERS)[spring_members]
+    dz = np.abs(geometry.points[pairs[:, 1], 2] - geometry.points[pairs[:, 0], 2])
+    horizontal = np.isin(names, ("pier2", "pier3")) & (dz < 0.3 * geometry.d)
+    names = np.where(horizontal, np.char.add(names, " horizontal"), names)
+    return np.array([BOND_TYPES.index(str(name)) + 1 for name in names])
+
+
 def member_coefficients(scene, geometry, springs):
     """(kn, ks, beta, C, mu) of each member: see the module's doc."""
     d = geometry.d
     area = d * d
     m = springs.mass
     deck_weight_per_m = geometry.ny * geometry.nz * m * G / d
-    concrete_beta = 1.0 + scene.concrete_tension * area / (springs.kn_pore * d)
+    # the piers are reinforced: with plain concrete's 3 MPa the 2 x 3 element columns would
+    # crack in bending at a fifth of their shear capacity, whereas the seed's piers failed in
+    # shear. 25 MPa on the springs gives pier 2 a flexural capacity (about 3 d^2 sigma_t per
+    # metre of lever arm, 75 MN m) near that of a 2 x 3 m column with 2 % of steel (80 MN m),
+    # above its 830 t shear capacity times half its height.
+    pier_beta = 1.0 + scene.pier_tension * area / (springs.kn_pore * d)
     # the prestressed box carries its own weight over 55 m uncracked; two element layers of
     # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 14 MPa > 3 MPa), so
-    # the deck and its joints get an effective tensile strength that stands for the prestress
+    # the deck gets an effective tensile strength that stands for the prestress
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
-    concrete = (springs.kn_pore, springs.ks_pore, concrete_beta, scene.concrete_shear * area, scene.mu)
+    # the joints: the column bars run into the deck (tension as the piers), the slab around the
+    # column heads is plain concrete in shear: where the slab punches through
+    joints = (springs.kn_pore, springs.ks_pore, pier_beta, scene.concrete_shear * area, scene.mu)
     n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
     tributary = {"pier2": 0.5 * (scene.span1 + scene.span2),
                  "pier3": 0.5 * scene.span2 + 0.5 * scene.hinge_offset}
     capacity = {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t}
-    # the joints are plain concrete around the column heads: where the slab punches through
-    coefficients = {"deck": deck, "joints": concrete}
+    coefficients = {"deck": deck, "joints": joints}
     for pier in ("pier2", "pier3"):
         axial = tributary[pier] * deck_weight_per_m
         cohesion = (capacity[pier] * TONNE_FORCE - scene.pier_mu * axial) / n_section
         if cohesion <= 0:
             raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
                                  f"exceeds its shear capacity; lower pier_mu")
-        coefficients[pier] = (springs.kn_pore, springs.ks_pore, concrete_beta, cohesion, scene.pier_mu)
-    n_restrainers = geometry.ny * geometry.nz
-    pull = scene.restrainer_capacity_t * TONNE_FORCE / n_restrainers
-    # steel cables: no shear stiffness, soft enough that their share of 1382 t is reached at an
-    # elongation of RESTRAINER_STRETCH of their length (they ride out the deck's settling under
-    # its own weight, not the hinge opening under shaking)
+        coefficients[pier] = (springs.kn_pore, springs.ks_pore, pier_beta, cohesion, scene.pier_mu)
+        # inside the column the horizontal springs carry the vertical shear of spreading the
+        # deck's weight and its vertical shaking over the section; the pier's shear capacity
+        # is that of a horizontal section, so they get the concrete's shear strength
+        coefficients[f"{pier} horizontal"] = (springs.kn_pore, springs.ks_pore, pier_beta,
+                                              scene.concrete_shear * area, scene.mu)
+    # steel cables, no shear stiffness, installed taut once the deck has settled: they share
+    # 1382 t at an opening of the hinge of restrainer_elongation. 5 mm: taut high-strength
+    # cables about a metre long at their 0.5 % yield strain; stiffer than pier 2 (about 1e9 N/m
+    # laterally, 830 t at ~8 mm), as the seed's sequence (restrainers first) needs.
+    pull = scene.restrainer_capacity_t * TONNE_FORCE / (geometry.ny * geometry.nz)
     length = (1.0 + HINGE_GAP) * d
-    kn = pull / (RESTRAINER_STRETCH * length)
-    coefficients["restrainers"] = (kn, 0.0, 1.0 + RESTRAINER_STRETCH, 1e30, 0.0)
+    kn = pull / scene.restrainer_elongation
+    coefficients["restrainers"] = (kn, 0.0, 1.0 + scene.restrainer_elongation / length, 1e30, 0.0)
     return coefficients
+
+
+def id_group(name, ids):
+    return f"group           {name} id " + " ".join(str(i) for i in ids)
+
+
+def section_lines(geometry):
+    """Groups and computes of the pier sections (see pier_shear) and the hinge gap."""
+    lines = []
+    for pier in ("pier2", "pier3"):
+        below, above = geometry.pier_section(pier)
+        lines += [id_group(f"section_{pier}", np.r_[below, above]),
+                  f"compute         force_{pier} section_{pier} bond/local fx fy fz b5 b6 b7",
+                  f"compute         ids_{pier} section_{pier} property/local batom1 batom2"]
+    deck_end, face = geometry.hinge_sides()
+    lines += [id_group("deck_end", deck_end), id_group("hinge_face", face),
+              "variable        hinge_gap equal xcm(hinge_face,x)-xcm(deck_end,x)"]
+    return lines
+
+
+def section_dumps(every):
+    return [f"dump            section_{pier} section_{pier} local {every} section_{pier}.dump "
+            f"c_ids_{pier}[*] c_force_{pier}[*]" for pier in ("pier2", "pier3")]
 
 
 def bridge_script(scene, geometry, springs, coefficients, nsteps):
@@ -223,13 +291,13 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
              "units           si", "atom_style      bpm/sphere", "atom_modify     map array",
              "boundary        s s s", "newton          on off",
              f"comm_modify     vel yes cutoff {reach:.6g}", "special_bonds   lj/coul 1 1 1",
-             "read_data       bridge.data extra/special/per/atom 60",
+             "read_data       bridge.data extra/bond/per/atom 2 extra/special/per/atom 60",
              "pair_style      edem",
              f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} "
              f"{springs.gamma_n_element:.10g} {springs.gamma_s_element:.10g}",
              f"neighbor        {0.2 * d:.6g} bin",
              f"bond_style      edem store/local failures {nsteps} id1 id2 time x y z cause"]
-    for t, member in enumerate(MEMBERS, start=1):
+    for t, member in enumerate(BOND_TYPES, start=1):
         kn, ks, beta, cohesion, mu = coefficients[member]
         lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
                      f"{gamma_n:.10g} {gamma_s if ks > 0 else 0.0:.10g}    # {member}")
@@ -243,7 +311,8 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               f"{springs.gamma_s_element / springs.gamma_n_element if springs.gamma_n_element > 0 else 0.0:.6g} "
               f"{scene.mu!r} damping velocity limit_damping zplane 0.0 NULL",
               "compute         springs all edem/springs",
-              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] cpuremain",
+              *section_lines(geometry),
+              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] v_hinge_gap cpuremain",
               f"thermo          {max(1, nsteps // 60)}",
               f"timestep        {springs.dt:.10g}",
               # 1. the bridge settles under its own weight, damped, before the shaking
@@ -251,12 +320,16 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               f"run             {settle}",
               "unfix           settle",
               "velocity        free set 0 0 0",
+              # the restrainers, taut on the settled deck
+              f"create_pore_springs deck_end hinge_face {MEMBERS.index('restrainers') + 1} "
+              f"{RESTRAINER_REACH * (1.0 + HINGE_GAP) * d / (2.0 * scene.radius):.6g}",
               "reset_timestep  0",
               # 2. the shaking: seed 000's 3 Hz sine in x, y and z
               f"fix             shake free edem/excite sine {scene.frequency!r} "
               + " ".join([f"{scene.amplitude_g * G:.6g}"] * 3) + f" ramp {1.0 / scene.frequency:.6g}",
               "run             0 post no",
               f"dump            failures all local {nsteps} failures.dump f_failures[*]",
+              *section_dumps(section_every(nsteps)),
               f"dump            frames all custom {max(1, nsteps // 24)} frames.dump id type x y z",
               # snapshots: elements coloured by their intact pore springs (red: none left; the
               # fixed supports have none),
@@ -281,7 +354,8 @@ def generate(scene, outdir):
     geometry = Geometry(scene)
     material = materials.Material(scene.E, scene.nu, scene.rho)
     springs = materials.springs_for(material, scene.radius, 3, 1.0, 1.0, scene.damping, scene.safety)
-    pairs, members = geometry.springs()
+    pairs, spring_members = geometry.springs()
+    types = bond_types(geometry, pairs, spring_members)
     coefficients = member_coefficients(scene, geometry, springs)
     nsteps = round(scene.duration / springs.dt)
     fixed = np.isin(geometry.kind, ("abutment", "hinge", "base"))
@@ -291,56 +365,87 @@ def generate(scene, outdir):
         lo[2] = -geometry.d
         atoms = [(1, FIXED if f else FREE, geometry.d, scene.rho, *p) for f, p in zip(fixed, geometry.points)]
         write_data(staging / "bridge.data", "SR-14 / I-5 south-end frame (seed 000)", tuple(zip(lo, hi)),
-                   "bpm/sphere", 2, atoms, nbondtypes=len(MEMBERS),
-                   bonds=[(int(m) + 1, int(i) + 1, int(j) + 1) for m, (i, j) in zip(members, pairs)])
+                   "bpm/sphere", 2, atoms, nbondtypes=len(BOND_TYPES),
+                   bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(types, pairs)
+                          if BOND_TYPES[t - 1] != "restrainers"])
         (staging / "in.bridge").write_text(bridge_script(scene, geometry, springs, coefficients, nsteps))
-        np.savez(staging / "members.npz", pairs=pairs + 1, members=members, kind=geometry.kind,
-                 points=geometry.points)
+        members.save(staging / "members.npz", pairs + 1, spring_members, MEMBERS, kind=geometry.kind,
+                            points=geometry.points, spacing=geometry.d)
         summary = {"scene": asdict(scene), "elements": len(geometry.points),
                    "by_part": {k: int((geometry.kind == k).sum()) for k in sorted(set(geometry.kind))},
-                   "springs": {name: int((members == m).sum()) for m, name in enumerate(MEMBERS)},
+                   "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(MEMBERS)},
                    "dt": springs.dt, "steps": nsteps,
-                   "cohesion_N": {name: coefficients[name][3] for name in MEMBERS},
-                   "beta": {name: coefficients[name][2] for name in MEMBERS}}
+                   "cohesion_N": {name: coefficients[name][3] for name in BOND_TYPES},
+                   "beta": {name: coefficients[name][2] for name in BOND_TYPES}}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
         write_run_line(staging, "in.bridge", "the bridge under gravity and the 3 Hz shaking")
     return summary
 
 
-# -- the failure sequence ------------------------------------------------------------------------
+# -- what the run shows ----------------------------------------------------------------------------
 
-def failure_sequence(outdir, dt):
-    """Per member: springs, failures over the run, and the times at which it had lost 10 % and
-    50 % of its springs (None if it never did)."""
+def section_every(nsteps):
+    """Steps between section-force records: about 3000 over the shaking (2 ms by default)."""
+    return max(1, nsteps // 3000)
+
+
+def pier_shear(outdir, dt):
+    """(times, {pier: horizontal shear force across its mid-height section, in tonnes-force}):
+    the sum over the springs crossing the section of their horizontal force on the element
+    above it (normal plus tangential part, compute bond/local fx fy fz b5 b6 b7)."""
     outdir = pathlib.Path(outdir)
     saved = np.load(outdir / "members.npz")
-    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
-    rows = np.array(lammps_run.read_local_dump(outdir / "failures.dump")).reshape(-1, 7)
-    # id1 id2 step x y z cause
-    failed_member = np.array([member_of.get((int(min(a, b)), int(max(a, b))), -1) for a, b in rows[:, :2]])
-    times = rows[:, 2] * dt
-    report = {}
-    for m, name in enumerate(MEMBERS):
-        total = int((saved["members"] == m).sum())
-        t = np.sort(times[failed_member == m])
-        entry = {"springs": total, "failed": len(t), "first_failure_s": float(t[0]) if len(t) else None}
-        for fraction in (0.1, 0.5):
-            k = int(math.ceil(fraction * total)) - 1
-            entry[f"lost_{int(fraction * 100)}pc_s"] = float(t[k]) if len(t) > k >= 0 else None
-        report[name] = entry
-    return report
+    height = saved["points"][:, 2]
+    times, shear = None, {}
+    for pier in ("pier2", "pier3"):
+        snapshots = lammps_run.read_local_dump_snapshots(outdir / f"section_{pier}.dump")
+        times = np.array([step for step, _ in snapshots]) * dt
+        values = []
+        for _, rows in snapshots:
+            rows = np.array(rows).reshape(-1, 8)
+            id1, id2 = rows[:, 0].astype(int), rows[:, 1].astype(int)
+            crossing = np.abs(height[id1 - 1] - height[id2 - 1]) > 0.5 * saved["spacing"]
+            # force on the first atom; on the upper element it is the same with the sign of
+            # (first atom above)
+            sign = np.where(height[id1 - 1] > height[id2 - 1], 1.0, -1.0)
+            force = (rows[:, 2:5] + rows[:, 5:8]) * (sign * crossing)[:, None]
+            values.append(np.hypot(*force[:, :2].sum(axis=0)) / TONNE_FORCE)
+        shear[pier] = np.array(values)
+    return times, shear
 
 
-def summary_text(report):
-    """One screen: the members in the order they lost 10 % of their springs."""
-    order = sorted(report, key=lambda name: (report[name]["lost_10pc_s"] is None,
-                                             report[name]["lost_10pc_s"] or 0.0))
-    lines = [f"{'member':12s} {'springs':>8s} {'failed':>8s} {'first (s)':>10s} {'10 % (s)':>9s} {'50 % (s)':>9s}"]
-    for name in order:
-        e = report[name]
-        fmt = lambda v: f"{v:9.2f}" if v is not None else f"{'-':>9s}"    # noqa: E731
-        lines.append(f"{name:12s} {e['springs']:8d} {e['failed']:8d} {fmt(e['first_failure_s']):>10s} "
-                     f"{fmt(e['lost_10pc_s'])} {fmt(e['lost_50pc_s'])}")
-    sequence = [name for name in order if report[name]["lost_10pc_s"] is not None]
-    lines.append("failure sequence (10 % of springs lost): " + (" -> ".join(sequence) or "none"))
-    return "\n".join(lines)
+def plot_pier_shear(path, times, shear, scene):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for pier, capacity in (("pier2", scene.pier2_capacity_t), ("pier3", scene.pier3_capacity_t)):
+        line, = ax.plot(times, shear[pier], label=f"{pier} (capacity {capacity:.0f} t)")
+        ax.axhline(capacity, color=line.get_color(), ls=":")
+    ax.set_xlabel("time of shaking (s)")
+    ax.set_ylabel("horizontal shear at mid-height (t)")
+    ax.set_title("SR-14 / I-5: pier shear (seed 000 Fig. 4 FEM peaks 3110 t and 1390 t)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def report(outdir, scene, dt, duration):
+    """Writes failure-sequence.json, intact-springs.png and pier-shear.png; returns the text
+    summary: the failure sequence, the peak pier shears and their ratio."""
+    outdir = pathlib.Path(outdir)
+    sequence = members.failure_sequence(outdir, dt)
+    times, shear = pier_shear(outdir, dt)
+    peaks = {pier: float(values.max()) if len(values) else 0.0 for pier, values in shear.items()}
+    (outdir / "failure-sequence.json").write_text(json.dumps(
+        {"members": sequence, "peak_shear_t": peaks}, indent=2) + "\n")
+    grid = np.linspace(0.0, duration, 301)
+    members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
+                        "SR-14 / I-5: pore springs intact per member")
+    plot_pier_shear(outdir / "pier-shear.png", times, shear, scene)
+    ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
+    return (members.summary_text(sequence) + "\n" +
+            f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
+            f"ratio {ratio:.2f} (seed 000 FEM: 3110 t / 1390 t = 2.24)")

@@ -66,16 +66,23 @@ def run_streaming(input_name, folder, nprocs=2, log="log.lammps"):
         raise RuntimeError(f"lmp failed on {input_name} in {folder} (see {folder}/{log})")
 
 
-def read_local_dump(path):
-    """The rows of every snapshot of a 'dump local' file, as lists of floats."""
-    rows, reading = [], False
+def read_local_dump_snapshots(path):
+    """The snapshots of a 'dump local' file: a list of (timestep, rows as lists of floats)."""
+    snapshots, item = [], None
     for line in pathlib.Path(path).read_text().splitlines():
         if line.startswith("ITEM:"):
-            reading = line.startswith("ITEM: ENTRIES")
+            item = line.split()[1]
             continue
-        if reading and line.strip():
-            rows.append([float(w) for w in line.split()])
-    return rows
+        if item == "TIMESTEP":
+            snapshots.append((int(line), []))
+        elif item == "ENTRIES" and line.strip():
+            snapshots[-1][1].append([float(w) for w in line.split()])
+    return snapshots
+
+
+def read_local_dump(path):
+    """The rows of every snapshot of a 'dump local' file, as lists of floats."""
+    return [row for _, rows in read_local_dump_snapshots(path) for row in rows]
 
 
 def thermo_rows(text, ncolumns):

@@ -5,7 +5,7 @@ summary."""
 import numpy as np
 import pytest
 
-from edemgen import bridge, lammps_run
+from edemgen import bridge, lammps_run, members
 from edemgen.materials import ParameterError
 
 
@@ -47,11 +47,52 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     screen = lammps_run.run("in.bridge", tmp_path / "bridge", nprocs=2, log="log.bridge")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
-    report = bridge.failure_sequence(tmp_path / "bridge", summary["dt"])
+    report = members.failure_sequence(tmp_path / "bridge", summary["dt"])
     assert sum(entry["springs"] for entry in report.values()) == sum(summary["springs"].values())
-    assert "failure sequence" in bridge.summary_text(report)
+    text = bridge.report(tmp_path / "bridge", bridge.Bridge(radius=1.0), summary["dt"], 0.01)
+    assert "failure sequence" in text and "peak shear" in text
+    for picture in ("intact-springs.png", "pier-shear.png"):
+        assert (tmp_path / "bridge" / picture).stat().st_size > 1000
+    # the restrainers are installed on the settled deck: every deck-end element to the hinge
+    log = (tmp_path / "bridge" / "log.bridge").read_text()
+    assert f"added {summary['springs']['restrainers']} pore springs of type 5" in log
     script = (tmp_path / "bridge" / "in.bridge").read_text()
     assert "edem/excite sine 3.0" in script and " gravity " in script
+
+
+def test_pier_sections_are_the_two_layers_at_mid_height():
+    geometry = bridge.Geometry(bridge.Bridge())
+    for pier, layers in (("pier2", 9), ("pier3", 12)):
+        below, above = geometry.pier_section(pier)
+        assert len(below) == len(above) == 2 * 3                         # the whole 2 x 3 section
+        dz = geometry.points[above - 1, 2] - geometry.points[below - 1, 2]
+        assert np.allclose(dz, geometry.d)                               # one layer apart, all columns
+        assert (geometry.kind[np.r_[below, above] - 1] == pier).all()
+    deck_end, face = geometry.hinge_sides()
+    assert len(deck_end) == len(face) == 17 * 2
+    gap = geometry.points[face - 1, 0].mean() - geometry.points[deck_end - 1, 0].mean()
+    assert gap == pytest.approx((1 + bridge.HINGE_GAP) * geometry.d)
+
+
+def test_pier_shear_sums_the_force_across_the_section(tmp_path):
+    """A synthetic section record: two springs crossing the cut, one listed from below, one from
+    above, and a spring within a layer that must not count."""
+    folder = tmp_path / "bridge"
+    folder.mkdir()
+    points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0], [1, 0, 1]], dtype=float)
+    members.save(folder / "members.npz", [[1, 2], [3, 4], [1, 3]], [1, 1, 1], bridge.MEMBERS,
+                 points=points, spacing=1.0)
+    t = bridge.TONNE_FORCE
+    rows = [f"1 2 {t} 0 0 {t} {2 * t} 0",          # first atom below: the upper one feels the opposite
+            f"4 3 {3 * t} 0 0 0 {t} 0",            # first atom above
+            f"1 3 {50 * t} 0 0 0 0 0"]            # horizontal: no crossing
+    for pier in ("pier2", "pier3"):
+        (folder / f"section_{pier}.dump").write_text(
+            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES a b c d e f g h\n" + "\n".join(rows) + "\n")
+    times, shear = bridge.pier_shear(folder, 0.5)
+    assert times.tolist() == [5.0]
+    # on the upper atoms: -(2, 2) + (3, 1) = (1, -1) tonnes
+    assert shear["pier2"][0] == pytest.approx(np.hypot(1.0, -1.0))
 
 
 def test_bad_parameters():

@@ -1,0 +1,355 @@
+"""2D concrete frames of seeds 001 and 002 shaken into their collapse modes.
+
+A frame is a plane of disks on a square grid of spacing d (the element diameter), two elements
+across every column and beam section, as in the seeds. Per unit thickness out of plane, like
+every 2D EDEM model. Rows from the ground up: one fixed footing row, then per story the
+column rows and two rows of floor beam. Pore springs join nearest neighbours (a square
+lattice); each belongs to a member (bond type): the foundation, the columns of each story,
+each floor, and the kinds' special members (the Cypress viaduct's hinges). Members get
+concrete strengths times a factor, which is how the kinds differ:
+
+  pancake      5 stories, 3 bays, columns weaker upwards (seed 001 Fig. 3, seed 002 Fig. 9)
+  soft-story   5 stories, 3 bays, a taller and weaker first story (seed 002 Fig. 7)
+  weak-floor   7 stories, 3 bays, a weak fourth story (seed 002 Fig. 6)
+  slender      10 stories, 1 bay, strong columns on anchors that pull out (seed 002 Fig. 5)
+  tumbling     12 stories, 2 bays, the fourth story weak along one column line (Hyatt Terrace
+               type, seed 002 Fig. 8)
+  cypress      double deck, 1 bay, heavy decks, hinges (weak, moment-free joints) at the
+               bottom ends of the upper-deck columns (seed 002 Fig. 4)
+
+The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
+wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
+excites resonance (seed 001: "the input seismic waves ... excite resonance of the model").
+"""
+import json
+import math
+import pathlib
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from . import lammps_run, materials, members, modes
+from .lammps_data import write_data
+from .materials import ParameterError
+from .output import staged_folder, write_run_line
+
+G = 9.80665
+FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
+
+# what every kind has unless it says otherwise: story height and bay (m), first-story height
+# factor, strength factors of the foundation and hinges, the weak column line (story from 1,
+# column line from 0, factor), floor mass factor
+DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None,
+                  "weak_line": None, "floor_mass": 3.0}
+# kind: stories, bays, the column strength factor of each story (from the ground), and what
+# differs from DEFAULT_LAYOUT
+KINDS = {
+    "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3)),
+    "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
+    "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
+    "slender": dict(stories=10, bays=1, bay=4.8, columns=(3.0,) * 10, foundation=0.02),
+    "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 12, weak_line=(4, 0, 0.2)),
+    "cypress": dict(stories=2, bays=1, bay=16.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15,
+                    floor_mass=6.0),
+}
+
+
+@dataclass
+class Frame:
+    kind: str = "pancake"
+    element: float = 0.4             # element diameter (m): columns and beams 2 elements deep
+    story_height: float = None       # m, floor to floor (None: the kind's)
+    bay: float = None                # m, column axis to column axis (None: the kind's)
+    E: float = 30e9
+    nu: float = 0.2
+    rho: float = 2400.0
+    tension: float = 8.0e6           # Pa: effective tensile strength of a reinforced member
+    shear: float = 6.0e6             # Pa
+    mu: float = 0.5
+    floor_mass: float = None         # floor elements' mass factor (None: the kind's)
+    damping: float = 0.05
+    safety: float = 0.2
+    amplitude_g: float = 0.4
+    duration: float = 6.0            # s of shaking
+    settle_time: float = 0.5         # s of damped settling under gravity first
+
+    def validate(self):
+        if self.kind not in KINDS:
+            raise ParameterError(f"unknown frame {self.kind!r} (choose from {', '.join(KINDS)})")
+        materials.Material(self.E, self.nu, self.rho)
+        for name in ("element", "story_height", "bay", "duration", "amplitude_g", "floor_mass"):
+            value = getattr(self, name)
+            if value is not None and not value > 0:
+                raise ParameterError(f"{name} = {value} must be > 0")
+        layout = self.layout()
+        story = min(np.atleast_1d(layout["story"]))
+        if story < 4 * self.element or layout["bay"] < 4 * self.element:
+            raise ParameterError(f"element {self.element} m is too coarse for stories of {story} m and bays of "
+                                 f"{layout['bay']} m (two elements per section and a clear span)")
+
+    def layout(self):
+        """The kind's layout with this frame's story height, bay and floor mass where given."""
+        given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass}
+        return {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
+
+
+class FrameGeometry:
+    """Grid cells of the frame: points, atom types and each element's part."""
+
+    def __init__(self, frame):
+        layout = frame.layout()
+        d = frame.element
+        self.frame, self.layout, self.d = frame, layout, d
+        stories = layout["stories"]
+        story = layout["story"]
+        heights = list(story) if isinstance(story, tuple) else [story] * stories
+        heights[0] *= layout["first_story"]
+        self.rows = [max(4, round(h / d)) for h in heights]        # rows per story, 2 of them beam
+        self.bay_cells = max(4, round(layout["bay"] / d))
+        self.width_cells = layout["bays"] * self.bay_cells + 2
+        self.cells = {}                                            # (i, k) -> (part, story, line)
+        for i in range(-1, self.width_cells + 1):
+            self.cells[(i, 0)] = ("ground", -1, -1)
+        bottom = 1
+        for s, rows in enumerate(self.rows):
+            for k in range(bottom, bottom + rows - 2):
+                for line in range(layout["bays"] + 1):
+                    for i in (line * self.bay_cells, line * self.bay_cells + 1):
+                        self.cells[(i, k)] = ("column", s, line)
+            for k in (bottom + rows - 2, bottom + rows - 1):
+                for i in range(self.width_cells):
+                    self.cells[(i, k)] = ("floor", s, -1)
+            bottom += rows
+        keys = sorted(self.cells)
+        self.points = np.array([(i * d, k * d, 0.0) for i, k in keys])
+        self.part = [self.cells[key] for key in keys]
+        kind = np.array([p[0] for p in self.part])
+        self.types = np.where(kind == "ground", GROUND, np.where(kind == "floor", FLOOR, FREE))
+        self.story = np.array([p[1] for p in self.part])
+        self.kind = kind
+
+    def member_names(self):
+        n = self.layout["stories"]
+        names = ["foundation"] + [f"story {s + 1} columns" for s in range(n)] + [f"floor {s + 1}" for s in range(n)]
+        if self.layout["hinges"] is not None:
+            names.append("hinges")
+        return names
+
+    def springs(self):
+        """(pairs, member index) of the nearest-neighbour pore springs."""
+        names = self.member_names()
+        pairs = cKDTree(self.points).query_pairs(1.05 * self.d, output_type="ndarray")
+        result = []
+        for i, j in pairs:
+            member = self._member(self.part[i], self.part[j], names)
+            if member is not None:
+                result.append((i, j, member))
+        result = np.array(result, dtype=int)
+        return result[:, :2], result[:, 2]
+
+    def _member(self, a, b, names):
+        kinds = {a[0], b[0]}
+        if kinds == {"ground"}:
+            return None
+        if "ground" in kinds:
+            return names.index("foundation")
+        if kinds == {"floor"}:
+            return names.index(f"floor {a[1] + 1}") if a[1] == b[1] else None
+        column = a if a[0] == "column" else b
+        other = b if column is a else a
+        if other[0] == "floor" and other[1] < column[1] and self.layout["hinges"] is not None and column[1] > 0:
+            return names.index("hinges")    # the bottom end of an upper-deck column
+        return names.index(f"story {column[1] + 1} columns")
+
+    def strength_factors(self):
+        """{member name: factor on the tensile and shear strength}, and the weak column line."""
+        layout = self.layout
+        factors = {"foundation": layout["foundation"]}
+        for s, factor in enumerate(layout["columns"]):
+            factors[f"story {s + 1} columns"] = factor
+            factors[f"floor {s + 1}"] = 1.0
+        if layout["hinges"] is not None:
+            factors["hinges"] = layout["hinges"]
+        return factors
+
+    def weak_line_pairs(self, pairs):
+        """Springs of the weak column line (tumbling): (mask, factor) or (None, 1)."""
+        if self.layout["weak_line"] is None:
+            return None, 1.0
+        story, line, factor = self.layout["weak_line"]
+        a = np.array([self.part[i][1:] for i in pairs[:, 0]])
+        b = np.array([self.part[j][1:] for j in pairs[:, 1]])
+        on_line = ((a[:, 0] == story - 1) & (a[:, 1] == line)) | ((b[:, 0] == story - 1) & (b[:, 1] == line))
+        return on_line, factor
+
+
+def frame_springs(frame):
+    material = materials.Material(frame.E, frame.nu, frame.rho)
+    return materials.springs_for(material, 0.5 * frame.element, 2, 1.0, 1.0, frame.damping, frame.safety)
+
+
+def member_table(frame, geometry, springs, pairs, spring_members):
+    """Bond types: one per member, and the weak line (if any) as one more type. Returns
+    (bond type of each spring, [(name, kn, ks, beta, C, mu)])."""
+    names = geometry.member_names()
+    factors = geometry.strength_factors()
+
+    def coefficients(name, factor):
+        # beta from the tensile strength on a section of one element (d per unit thickness)
+        return (name, springs.kn_pore, springs.ks_pore, 1.0 + factor * frame.tension / springs.kn_pore,
+                factor * frame.shear * frame.element, frame.mu)
+
+    table = [coefficients(name, factors[name]) for name in names]
+    types = spring_members + 1
+    weak, factor = geometry.weak_line_pairs(pairs)
+    if weak is not None:
+        table.append(coefficients("weak column line", factor))
+        types = np.where(weak, len(table), types)
+    return types, table
+
+
+def first_frequency(frame, geometry, springs, pairs):
+    """First sway frequency (Hz) and omega_max / 2 pi of the gravity-loaded frame."""
+    mass = np.where(geometry.types == FLOOR, geometry.layout["floor_mass"], 1.0) * springs.mass
+    structure = modes.Structure(geometry.points, pairs, springs.kn_pore, springs.ks_pore, springs.kn_element,
+                                springs.ks_element, mass, 0.5 * frame.element, geometry.types == GROUND)
+    return structure.first_sway_frequency(), structure.highest_frequency()
+
+
+def frame_script(frame, geometry, springs, table, frequency, nsteps):
+    d = frame.element
+    gamma_n, gamma_s = springs.gamma_n_pore, springs.gamma_s_pore
+    settle = round(frame.settle_time / springs.dt)
+    lines = [f"# {frame.kind} frame, generated by edemgen frame: {json.dumps(asdict(frame))}",
+             "units           si", "dimension       2", "atom_style      bpm/sphere", "atom_modify     map array",
+             "boundary        s s p", "newton          on off",
+             f"comm_modify     vel yes cutoff {4.0 * d:.6g}", "special_bonds   lj/coul 1 1 1",
+             "read_data       frame.data extra/special/per/atom 30",
+             f"set             type {FREE} density/disc {frame.rho!r}",
+             f"set             type {GROUND} density/disc {frame.rho!r}",
+             f"set             type {FLOOR} density/disc {frame.rho * geometry.layout['floor_mass']!r}",
+             "pair_style      edem",
+             f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {frame.mu!r} "
+             f"{springs.gamma_n_element:.10g} {springs.gamma_s_element:.10g}",
+             f"neighbor        {0.2 * d:.6g} bin",
+             f"bond_style      edem store/local failures {nsteps} id1 id2 time x y z cause"]
+    for t, (name, kn, ks, beta, cohesion, mu) in enumerate(table, start=1):
+        lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
+                     f"{gamma_n:.10g} {gamma_s:.10g}    # {name}")
+    ground_y = 0.5 * d
+    lines += [f"group           ground type {GROUND}", f"group           free type {FREE} {FLOOR}",
+              "fix             integrate free nve/sphere disc", "fix             plane all enforce2d",
+              f"fix             weight free gravity {G!r} vector 0 -1 0",
+              # debris lands on the ground: a wall at the footing's top, with the element springs' law
+              f"fix             floor free wall/gran granular hooke {springs.kn_element:.6g} "
+              f"{springs.gamma_n_element:.6g} tangential linear_history {springs.ks_element:.6g} "
+              f"{springs.gamma_s_element / springs.gamma_n_element if springs.gamma_n_element > 0 else 0.0:.6g} "
+              f"{frame.mu!r} damping velocity limit_damping yplane {ground_y:.6g} NULL",
+              "compute         springs all edem/springs",
+              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] cpuremain",
+              f"thermo          {max(1, nsteps // 30)}", f"timestep        {springs.dt:.10g}",
+              # 1. damped settling under the frame's own weight, critical for its first mode
+              f"fix             settle free viscous {2.0 * springs.mass * 2.0 * math.pi * frequency:.6g}",
+              f"run             {settle}", "unfix           settle", "velocity        free set 0 0 0",
+              "reset_timestep  0",
+              # 2. the horizontal sine at the first sway frequency: resonance
+              f"fix             shake free edem/excite sine {frequency:.6g} {frame.amplitude_g * G:.6g} 0 NULL "
+              f"ramp {1.0 / frequency:.6g}",
+              "run             0 post no",
+              f"dump            failures all local {nsteps} failures.dump f_failures[*]",
+              f"dump            frames all custom {max(1, nsteps // 60)} frames.dump id type x y",
+              f"dump            snapshots all image {max(1, nsteps // 12)} snapshot.*.png c_springs[1] diameter "
+              "zoom 1.6 size 900 900 bond atom 0.3 box no 0.0",
+              "dump_modify     snapshots amap 0 4 ca 0.0 2 min red max white backcolor black",
+              f"run             {nsteps}"]
+    return "\n".join(lines) + "\n"
+
+
+def generate(frame, outdir):
+    frame.validate()
+    geometry = FrameGeometry(frame)
+    springs = frame_springs(frame)
+    pairs, spring_members = geometry.springs()
+    types, table = member_table(frame, geometry, springs, pairs, spring_members)
+    frequency, highest = first_frequency(frame, geometry, springs, pairs)
+    nsteps = round(frame.duration / springs.dt)
+    with staged_folder(outdir) as staging:
+        d = frame.element
+        lo, hi = geometry.points.min(axis=0) - 2 * d, geometry.points.max(axis=0) + 2 * d
+        lo[2], hi[2] = -0.5 * d, 0.5 * d
+        atoms = [(1, int(t), d, frame.rho, *p) for t, p in zip(geometry.types, geometry.points)]
+        write_data(staging / "frame.data", f"{frame.kind} frame (seeds 001, 002)", tuple(zip(lo, hi)),
+                   "bpm/sphere", 3, atoms, nbondtypes=len(table),
+                   bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(types, pairs)])
+        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, nsteps))
+        members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
+                     points=geometry.points, story=geometry.story, kind=geometry.kind)
+        summary = {"frame": asdict(frame), "elements": len(geometry.points),
+                   "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(geometry.member_names())},
+                   "rows_per_story": geometry.rows, "first_sway_hz": frequency,
+                   "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
+                   "steps": nsteps, "bond_types": [row[0] for row in table]}
+        (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
+        write_run_line(staging, "in.frame", f"the {frame.kind} frame under gravity and resonant shaking")
+    return summary
+
+
+# -- what the run shows --------------------------------------------------------------------------
+
+def final_positions(outdir):
+    """Positions (by atom ID order) in the last snapshot of frames.dump."""
+    lines = (pathlib.Path(outdir) / "frames.dump").read_text().splitlines()
+    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
+    rows = np.array([[float(w) for w in line.split()] for line in lines[start + 1:] if line.strip()])
+    rows = rows[np.argsort(rows[:, 0])]
+    return rows[:, 2:4]
+
+
+def collapse_mode(outdir):
+    """The collapse mode the run shows, from where the floors ended up: each story's height
+    (distance between the centroids of the floors above and below it) against its initial
+    height, and the tilt of the whole frame (ground to roof) and of the roof beam."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    start, end = saved["points"][:, :2], final_positions(outdir)
+    story, kind = saved["story"], saved["kind"]
+    floors = [kind == "ground"] + [(kind == "floor") & (story == s) for s in range(story.max() + 1)]
+    before = np.array([start[f].mean(axis=0) for f in floors])
+    after = np.array([end[f].mean(axis=0) for f in floors])
+    height_before = np.linalg.norm(np.diff(before, axis=0), axis=1)
+    height_after = np.linalg.norm(np.diff(after, axis=0), axis=1)
+    ratio = height_after / height_before
+    collapsed = [s + 1 for s in np.flatnonzero(ratio < 0.5)]
+    axis = after[-1] - after[0]
+    tilt = math.degrees(math.atan2(abs(axis[0]), axis[1]))
+    roof = end[floors[-1]]
+    roof_tilt = math.degrees(abs(math.atan(np.polyfit(roof[:, 0], roof[:, 1], 1)[0]))) if np.ptp(roof[:, 0]) > 0 else 0.0
+    if len(collapsed) >= 2:
+        mode = f"pancake: stories {', '.join(map(str, collapsed))} crushed"
+    elif len(collapsed) == 1 and max(tilt, roof_tilt) > 30.0:
+        mode = f"tumbling: story {collapsed[0]} failed and the part above it toppled"
+    elif len(collapsed) == 1:
+        mode = f"story collapse: story {collapsed[0]} crushed, the rest on top of it"
+    elif tilt > 30.0:
+        mode = "overturning: the frame fell over in one piece"
+    else:
+        mode = "standing"
+    return {"mode": mode, "story_height_ratio": [round(float(r), 3) for r in ratio],
+            "tilt_deg": round(tilt, 1), "roof_tilt_deg": round(roof_tilt, 1)}
+
+
+def report(outdir, dt, duration, kind):
+    outdir = pathlib.Path(outdir)
+    sequence = members.failure_sequence(outdir, dt)
+    grid = np.linspace(0.0, duration, 301)
+    members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
+                        f"{kind} frame: pore springs intact per member")
+    mode = collapse_mode(outdir)
+    (outdir / "collapse.json").write_text(json.dumps({"members": sequence, **mode}, indent=2) + "\n")
+    return (members.summary_text(sequence) + "\n" + f"collapse mode: {mode['mode']} (story heights now "
+            f"{', '.join(f'{r:.2f}' for r in mode['story_height_ratio'])} of their initial; tilt "
+            f"{mode['tilt_deg']:.0f} deg, roof {mode['roof_tilt_deg']:.0f} deg)")
+
+
+def run(outdir, nprocs):
+    lammps_run.run_streaming("in.frame", outdir, nprocs, log="log.frame")

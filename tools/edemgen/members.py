@@ -1,0 +1,96 @@
+"""Members of a structure scene and how they lose their pore springs.
+
+A scene saves members.npz: `pairs` (atom IDs of each pore spring), `members` (index of the
+member each spring belongs to) and `names` (the members' names, in index order). With the
+failure log of bond_style edem (dump local of id1 id2 time x y z cause, time in steps), these
+functions give the fraction of each member's springs still intact over time, the failure
+sequence and a one-screen summary."""
+import math
+import pathlib
+
+import numpy as np
+
+from . import lammps_run
+
+
+def save(path, pairs, members, names, **extra):
+    np.savez(path, pairs=np.asarray(pairs), members=np.asarray(members), names=np.asarray(names), **extra)
+
+
+def first_failures(outdir, log="failures.dump"):
+    """(member index, step) of each spring's first failure record (a crack, or a removal
+    without one), each spring once."""
+    outdir = pathlib.Path(outdir)
+    saved = np.load(outdir / "members.npz")
+    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+    first = {}
+    for id1, id2, step, *_ in lammps_run.read_local_dump(outdir / log):
+        key = (int(min(id1, id2)), int(max(id1, id2)))
+        if key in member_of and (key not in first or step < first[key]):
+            first[key] = step
+    members = np.array([member_of[key] for key in first], dtype=int)
+    return members, np.array(list(first.values()), dtype=float)
+
+
+def intact_fraction(outdir, dt, times):
+    """{member name: fraction of its springs intact at each of `times`}."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    failed_member, steps = first_failures(outdir)
+    history = {}
+    for m, name in enumerate(saved["names"]):
+        total = int((saved["members"] == m).sum())
+        failed_at = np.sort(steps[failed_member == m] * dt)
+        lost = np.searchsorted(failed_at, times, side="right")
+        history[str(name)] = 1.0 - lost / total if total else np.ones_like(times)
+    return history
+
+
+def failure_sequence(outdir, dt):
+    """Per member: springs, springs failed over the run, and the times at which it had lost
+    its first spring, 10 % and 50 % of them (None if it never did)."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    failed_member, steps = first_failures(outdir)
+    report = {}
+    for m, name in enumerate(saved["names"]):
+        total = int((saved["members"] == m).sum())
+        t = np.sort(steps[failed_member == m] * dt)
+        entry = {"springs": total, "failed": len(t), "first_failure_s": float(t[0]) if len(t) else None}
+        for fraction in (0.1, 0.5):
+            k = int(math.ceil(fraction * total)) - 1
+            entry[f"lost_{int(fraction * 100)}pc_s"] = float(t[k]) if len(t) > k >= 0 else None
+        report[str(name)] = entry
+    return report
+
+
+def summary_text(report):
+    """One screen: the members in the order they lost 10 % of their springs."""
+    order = sorted(report, key=lambda name: (report[name]["lost_10pc_s"] is None,
+                                             report[name]["lost_10pc_s"] or 0.0))
+    lines = [f"{'member':14s} {'springs':>8s} {'failed':>8s} {'first (s)':>10s} {'10 % (s)':>9s} {'50 % (s)':>9s}"]
+    for name in order:
+        e = report[name]
+        fmt = lambda v: f"{v:9.2f}" if v is not None else f"{'-':>9s}"    # noqa: E731
+        lines.append(f"{name:14s} {e['springs']:8d} {e['failed']:8d} {fmt(e['first_failure_s']):>10s} "
+                     f"{fmt(e['lost_10pc_s'])} {fmt(e['lost_50pc_s'])}")
+    sequence = [name for name in order if report[name]["lost_10pc_s"] is not None]
+    lines.append("failure sequence (10 % of springs lost): " + (" -> ".join(sequence) or "none"))
+    return "\n".join(lines)
+
+
+def plot_intact(path, times, history, title):
+    """Fraction of springs intact against time, one curve per member."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, fraction in history.items():
+        ax.plot(times, fraction, label=name)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("pore springs intact (fraction)")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title(title)
+    ax.legend(loc="lower left", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

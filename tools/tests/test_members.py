@@ -1,0 +1,40 @@
+"""Per-member failure bookkeeping of structure scenes (edemgen.members) on a synthetic record."""
+import numpy as np
+import pytest
+
+from edemgen import members
+
+DUMP = """ITEM: TIMESTEP
+{step}
+ITEM: NUMBER OF ENTRIES
+{n}
+ITEM: ENTRIES id1 id2 time x y z cause
+{rows}
+"""
+
+
+def write_case(folder):
+    # four springs: two of "beam", two of "column"; spring 1-2 cracks at step 100 and is removed
+    # at step 300 (one failure, at 100), spring 4-3 (IDs reversed in the log) fails at step 200
+    members.save(folder / "members.npz", [[1, 2], [2, 3], [3, 4], [4, 5]], [0, 0, 1, 1], ["beam", "column"])
+    rows = ["1 2 100 0 0 0 1", "4 3 200 0 0 0 2", "2 1 300 0 0 0 3"]
+    (folder / "failures.dump").write_text(DUMP.format(step=300, n=len(rows), rows="\n".join(rows)))
+
+
+def test_each_spring_fails_once_at_its_first_record(tmp_path):
+    write_case(tmp_path)
+    report = members.failure_sequence(tmp_path, dt=0.01)
+    assert report["beam"] == {"springs": 2, "failed": 1, "first_failure_s": 1.0, "lost_10pc_s": 1.0,
+                              "lost_50pc_s": 1.0}
+    assert report["column"]["failed"] == 1 and report["column"]["first_failure_s"] == pytest.approx(2.0)
+    text = members.summary_text(report)
+    assert text.splitlines()[-1] == "failure sequence (10 % of springs lost): beam -> column"
+
+
+def test_intact_fraction_steps_down_at_the_failures(tmp_path):
+    write_case(tmp_path)
+    history = members.intact_fraction(tmp_path, 0.01, np.array([0.5, 1.0, 1.5, 2.5, 4.0]))
+    assert history["beam"].tolist() == [1.0, 0.5, 0.5, 0.5, 0.5]
+    assert history["column"].tolist() == [1.0, 1.0, 1.0, 0.5, 0.5]
+    members.plot_intact(tmp_path / "intact.png", np.linspace(0, 4, 5), history, "test")
+    assert (tmp_path / "intact.png").stat().st_size > 1000
