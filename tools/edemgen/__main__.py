@@ -5,7 +5,7 @@ import sys
 import json
 import pathlib
 
-from . import bridge, fault_a, fault_b, frames, lammps_run, materials, rupture, scenes
+from . import beam, bridge, fault_a, fault_b, frames, lammps_run, materials, pictures, rupture, scenes
 from .materials import ParameterError
 
 
@@ -84,8 +84,9 @@ def run_bridge(args):
     if args.run:
         lammps_run.run_streaming("in.bridge", args.out, args.np, log="log.bridge")
         print(bridge.report(args.out, scene, summary["dt"], scene.duration))
+        write_pictures(args, summary["dt"], "SR-14 / I-5 south-end frame: elements by intact pore springs")
         print(f"wrote {args.out}: failure-sequence.json, intact-springs.png, pier-shear.png, "
-              f"snapshot.*.png, log.bridge")
+              f"snapshots.png, log.bridge")
 
 
 def run_frame(args):
@@ -100,7 +101,36 @@ def run_frame(args):
     if args.run:
         frames.run(args.out, args.np)
         print(frames.report(args.out, summary["dt"], frame.duration, args.kind))
-        print(f"wrote {args.out}: collapse.json, intact-springs.png, snapshot.*.png, log.frame")
+        write_pictures(args, summary["dt"], f"{args.kind} frame: elements by intact pore springs")
+        print(f"wrote {args.out}: collapse.json, intact-springs.png, snapshots.png, log.frame")
+
+
+def run_beam(args):
+    specimen = beam.Beam(reinforced=args.reinforced, element=args.element, rate=args.rate,
+                         deflection=args.deflection)
+    summary = beam.generate(specimen, args.out)
+    print(f"wrote {args.out}: {'reinforced' if args.reinforced else 'plain'} specimen, {summary['elements']} "
+          f"elements, springs {', '.join(f'{k} {v}' for k, v in summary['springs'].items())}; "
+          f"dt = {summary['dt']:.3g} s, {summary['steps']} steps")
+    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in in.beam")
+    if args.run:
+        beam.run(args.out, args.np)
+        print(beam.report(args.out, specimen))
+        write_pictures(args, summary["dt"], "concrete specimen: elements by intact pore springs")
+        print(f"wrote {args.out}: cracks.json, crack-map.png, load-deflection.png, snapshots.png, log.beam")
+
+
+def write_pictures(args, dt, title):
+    """snapshots.png (every snapshot, with its time) and, with --movie, movie.mp4."""
+    pictures.contact_sheet(args.out, dt, pathlib.Path(args.out) / "snapshots.png", title)
+    if args.movie:
+        pictures.movie(args.out, pathlib.Path(args.out) / "movie.mp4")
+        print(f"wrote {args.out}/movie.mp4")
+
+
+def add_picture_options(parser):
+    parser.add_argument("--movie", action="store_true",
+                        help="also write movie.mp4 of the snapshots (needs ffmpeg: apt-get install ffmpeg)")
 
 
 def report_rupture(cases, vp, outdir):
@@ -198,6 +228,7 @@ def parser():
     p.add_argument("--amplitude", type=float, default=0.5, help="sine amplitude in x, y, z (g)")
     p.add_argument("--frequency", type=float, default=3.0, help="sine frequency (Hz)")
     add_run_options(p, "also run it and print the failure sequence")
+    add_picture_options(p)
     p.set_defaults(handler=run_bridge)
 
     p = sub.add_parser("frame", help="seeds 001/002: a 2D concrete frame shaken at resonance into a collapse mode")
@@ -209,7 +240,17 @@ def parser():
     p.add_argument("--duration", type=float, default=6.0, help="simulated time of shaking (s)")
     p.add_argument("--amplitude", type=float, default=0.4, help="horizontal sine amplitude (g)")
     add_run_options(p, "also run it and report the failure sequence and the collapse mode")
+    add_picture_options(p)
     p.set_defaults(handler=run_frame)
+
+    p = sub.add_parser("beam", help="seed 001 Case 1: a concrete specimen in four-point bending, plain or reinforced")
+    p.add_argument("--reinforced", action="store_true", help="a steel bar one row above the bottom face")
+    p.add_argument("--element", type=float, default=0.01, help="element diameter (m)")
+    p.add_argument("--rate", type=float, default=0.02, help="speed of the loading heads (m/s)")
+    p.add_argument("--deflection", type=float, default=0.4e-3, help="how far the heads travel (m)")
+    add_run_options(p, "also run it and report the crack types and the peak load")
+    add_picture_options(p)
+    p.set_defaults(handler=run_beam)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import lammps_run, materials
+from . import lammps_run, materials, pictures
 from .lammps_data import write_data
 from .materials import ParameterError
 from .output import staged_folder, write_run_line
@@ -221,16 +221,6 @@ def plot_report(outdir):
     plt.close(fig)
 
     rows = np.array(lammps_run.read_local_dump(outdir / "failures.dump")).reshape(-1, 6)
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for cause, colour, label in ((1, "tab:blue", "tension"), (2, "tab:red", "shear")):
-        chosen = rows[:, 5] == cause
-        ax.plot(rows[chosen, 3], rows[chosen, 4], ".", ms=3, color=colour, label=label)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title("Fault Model A: cracks (failed pore springs)")
-    ax.legend(markerscale=4)
-    fig.tight_layout()
-    fig.savefig(outdir / "crack-map.png", dpi=120)
-    plt.close(fig)
+    pictures.crack_map(outdir / "crack-map.png", rows[:, 3], rows[:, 4], rows[:, 5],
+                       "Fault Model A: cracks (failed pore springs)")
     return history

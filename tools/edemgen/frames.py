@@ -48,10 +48,9 @@ KINDS = {
     "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3)),
     "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
     "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
-    "slender": dict(stories=10, bays=1, bay=4.8, columns=(3.0,) * 10, foundation=0.02),
+    "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3),
     "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 12, weak_line=(4, 0, 0.2)),
-    "cypress": dict(stories=2, bays=1, bay=16.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15,
-                    floor_mass=6.0),
+    "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15),
 }
 
 
@@ -297,45 +296,71 @@ def generate(frame, outdir):
 
 # -- what the run shows --------------------------------------------------------------------------
 
-def final_positions(outdir):
-    """Positions (by atom ID order) in the last snapshot of frames.dump."""
-    lines = (pathlib.Path(outdir) / "frames.dump").read_text().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    rows = np.array([[float(w) for w in line.split()] for line in lines[start + 1:] if line.strip()])
-    rows = rows[np.argsort(rows[:, 0])]
-    return rows[:, 2:4]
+def snapshots(outdir):
+    """[(step, positions (N, 2) in atom ID order)] of frames.dump."""
+    result, lines = [], (pathlib.Path(outdir) / "frames.dump").read_text().splitlines()
+    k = 0
+    while k < len(lines):
+        step, count = int(lines[k + 1]), int(lines[k + 3])
+        rows = np.array([[float(w) for w in line.split()] for line in lines[k + 9:k + 9 + count]])
+        result.append((step, rows[np.argsort(rows[:, 0])][:, 2:4]))
+        k += 9 + count
+    return result
 
 
-def collapse_mode(outdir):
-    """The collapse mode the run shows, from where the floors ended up: each story's height
-    (distance between the centroids of the floors above and below it) against its initial
-    height, and the tilt of the whole frame (ground to roof) and of the roof beam."""
+def story_history(outdir, dt):
+    """(times, story height ratios (snapshots x stories), tilt in degrees): each story's height
+    is the distance between the centroids of the floors above and below it (the ground for the
+    first), over its initial height; the tilt is that of the line from the ground to the roof."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
-    start, end = saved["points"][:, :2], final_positions(outdir)
     story, kind = saved["story"], saved["kind"]
     floors = [kind == "ground"] + [(kind == "floor") & (story == s) for s in range(story.max() + 1)]
-    before = np.array([start[f].mean(axis=0) for f in floors])
-    after = np.array([end[f].mean(axis=0) for f in floors])
-    height_before = np.linalg.norm(np.diff(before, axis=0), axis=1)
-    height_after = np.linalg.norm(np.diff(after, axis=0), axis=1)
-    ratio = height_after / height_before
-    collapsed = [s + 1 for s in np.flatnonzero(ratio < 0.5)]
-    axis = after[-1] - after[0]
-    tilt = math.degrees(math.atan2(abs(axis[0]), axis[1]))
-    roof = end[floors[-1]]
-    roof_tilt = math.degrees(abs(math.atan(np.polyfit(roof[:, 0], roof[:, 1], 1)[0]))) if np.ptp(roof[:, 0]) > 0 else 0.0
-    if len(collapsed) >= 2:
-        mode = f"pancake: stories {', '.join(map(str, collapsed))} crushed"
-    elif len(collapsed) == 1 and max(tilt, roof_tilt) > 30.0:
-        mode = f"tumbling: story {collapsed[0]} failed and the part above it toppled"
-    elif len(collapsed) == 1:
-        mode = f"story collapse: story {collapsed[0]} crushed, the rest on top of it"
-    elif tilt > 30.0:
-        mode = "overturning: the frame fell over in one piece"
-    else:
+
+    def levels(points):
+        return np.array([points[f].mean(axis=0) for f in floors])
+
+    initial = np.linalg.norm(np.diff(levels(saved["points"][:, :2]), axis=0), axis=1)
+    times, ratios, tilts = [], [], []
+    for step, points in snapshots(outdir):
+        centres = levels(points)
+        times.append(step * dt)
+        ratios.append(np.linalg.norm(np.diff(centres, axis=0), axis=1) / initial)
+        axis = centres[-1] - centres[0]
+        tilts.append(math.degrees(math.atan2(abs(axis[0]), axis[1])))
+    return np.array(times), np.array(ratios), np.array(tilts)
+
+
+def collapse_mode(outdir, dt, crushed=0.5, toppled=30.0):
+    """The collapse mode, from the order of events: the time each story is crushed (its height
+    below `crushed` of the initial) and the time the frame tilts past `toppled` degrees.
+    Overturning: it tilts before any story is crushed; otherwise where the first crushed story
+    is (the first story: a soft story; the middle or upper third), whether the others followed
+    (pancake) and whether the part above toppled within a second of it (tumbling)."""
+    times, ratios, tilts = story_history(outdir, dt)
+    crushed_at = {}
+    for s in range(ratios.shape[1]):
+        below = np.flatnonzero(ratios[:, s] < crushed)
+        if len(below):
+            crushed_at[s + 1] = float(times[below[0]])
+    tilted = np.flatnonzero(tilts > toppled)
+    tilt_time = float(times[tilted[0]]) if len(tilted) else None
+    order = sorted(crushed_at, key=crushed_at.get)
+    stories = ratios.shape[1]
+    if tilt_time is not None and (not order or tilt_time < crushed_at[order[0]]):
+        mode = "overturning: the frame fell over before any story was crushed"
+    elif not order:
         mode = "standing"
-    return {"mode": mode, "story_height_ratio": [round(float(r), 3) for r in ratio],
-            "tilt_deg": round(tilt, 1), "roof_tilt_deg": round(roof_tilt, 1)}
+    else:
+        first = order[0]
+        where = ("the first story" if first == 1 else "an upper story" if first > 2 * stories / 3
+                 else "a middle story" if first > stories / 3 else "a lower story")
+        mode = f"story {first} ({where}) crushed first"
+        if tilt_time is not None and tilt_time - crushed_at[first] < 1.0:
+            mode += ", the part above it toppled (tumbling)"
+        elif len(order) == stories and stories > 2:
+            mode += ", then every other story (pancake)"
+    return {"mode": mode, "crushed_s": {str(s): round(crushed_at[s], 2) for s in order},
+            "toppled_s": tilt_time}
 
 
 def report(outdir, dt, duration, kind):
@@ -344,11 +369,22 @@ def report(outdir, dt, duration, kind):
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         f"{kind} frame: pore springs intact per member")
-    mode = collapse_mode(outdir)
-    (outdir / "collapse.json").write_text(json.dumps({"members": sequence, **mode}, indent=2) + "\n")
-    return (members.summary_text(sequence) + "\n" + f"collapse mode: {mode['mode']} (story heights now "
-            f"{', '.join(f'{r:.2f}' for r in mode['story_height_ratio'])} of their initial; tilt "
-            f"{mode['tilt_deg']:.0f} deg, roof {mode['roof_tilt_deg']:.0f} deg)")
+    mode = collapse_mode(outdir, dt)
+    settling = settling_failures(outdir, sum(entry["springs"] for entry in sequence.values()))
+    (outdir / "collapse.json").write_text(json.dumps({"members": sequence, "failed_while_settling": settling,
+                                                      **mode}, indent=2) + "\n")
+    order = ", ".join(f"{s} at {t:.1f} s" for s, t in mode["crushed_s"].items()) or "none"
+    toppled = f"{mode['toppled_s']:.1f} s" if mode["toppled_s"] is not None else "never"
+    return (members.summary_text(sequence) + "\n" +
+            f"stories crushed: {order}; tilted past 30 deg: {toppled}\n" + f"collapse mode: {mode['mode']}" +
+            (f"\nwarning: {settling} springs failed while settling under gravity" if settling else ""))
+
+
+def settling_failures(outdir, springs):
+    """Springs lost before the shaking: the frame could not carry its own weight."""
+    rows = lammps_run.thermo_rows((pathlib.Path(outdir) / "log.frame").read_text(), 6)
+    start_of_shaking = [row for row in rows if row[0] == 0][-1]
+    return int(springs - start_of_shaking[2])
 
 
 def run(outdir, nprocs):

@@ -17,19 +17,24 @@ def save(path, pairs, members, names, **extra):
     np.savez(path, pairs=np.asarray(pairs), members=np.asarray(members), names=np.asarray(names), **extra)
 
 
-def first_failures(outdir, log="failures.dump"):
-    """(member index, step) of each spring's first failure record (a crack, or a removal
-    without one), each spring once."""
-    outdir = pathlib.Path(outdir)
-    saved = np.load(outdir / "members.npz")
-    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+def first_failure_rows(outdir, log="failures.dump"):
+    """{(lower ID, higher ID): the spring's first row of the failure log (a crack, or a removal
+    without one): id1 id2 step x y z cause}."""
     first = {}
-    for id1, id2, step, *_ in lammps_run.read_local_dump(outdir / log):
-        key = (int(min(id1, id2)), int(max(id1, id2)))
-        if key in member_of and (key not in first or step < first[key]):
-            first[key] = step
-    members = np.array([member_of[key] for key in first], dtype=int)
-    return members, np.array(list(first.values()), dtype=float)
+    for row in lammps_run.read_local_dump(pathlib.Path(outdir) / log):
+        key = (int(min(row[0], row[1])), int(max(row[0], row[1])))
+        if key not in first or row[2] < first[key][2]:
+            first[key] = row
+    return first
+
+
+def first_failures(outdir, log="failures.dump"):
+    """(member index, step) of each spring's first failure, each spring once."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+    first = {key: row[2] for key, row in first_failure_rows(outdir, log).items() if key in member_of}
+    return (np.array([member_of[key] for key in first], dtype=int),
+            np.array(list(first.values()), dtype=float))
 
 
 def intact_fraction(outdir, dt, times):

@@ -57,7 +57,11 @@ class Structure:
         gravity_load = np.zeros(3 * len(points))
         gravity_load[1::3] = -np.asarray(mass) * 9.80665
         u = np.zeros(3 * len(points))
-        u[self.free] = sparse_linalg.spsolve(self._reduce(pore).tocsc(), gravity_load[self.free])
+        reduced = self._reduce(pore)
+        # a whisker on the diagonal keeps the solve defined where pore springs alone leave a
+        # mechanism (a disk rolling on a single spring); it does not change which pairs compress
+        regular = reduced + sparse.diags(1e-9 * reduced.diagonal().mean() * np.ones(reduced.shape[0]))
+        u[self.free] = sparse_linalg.spsolve(regular.tocsc(), gravity_load[self.free])
         compressed = self.normal_stretch(u) < 0.0
         element = stiffness(points, pairs[compressed], kn_element, ks_element)
         self.k = self._reduce(pore + element).tocsc()

@@ -1,0 +1,73 @@
+"""Pictures of a scene run: a contact sheet of its dump-image snapshots, and the movie."""
+import pathlib
+import re
+import shutil
+import subprocess
+
+from .materials import ParameterError
+
+
+def snapshots(folder, pattern=r"snapshot\.(\d+)\.png"):
+    """[(step, path)] of the snapshot images in folder, in step order."""
+    found = []
+    for path in pathlib.Path(folder).iterdir():
+        match = re.fullmatch(pattern, path.name)
+        if match:
+            found.append((int(match.group(1)), path))
+    return sorted(found)
+
+
+def contact_sheet(folder, dt, out, title, columns=4):
+    """One PNG with every snapshot, labelled with its time (s)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    images = snapshots(folder)
+    if not images:
+        raise ParameterError(f"no snapshot.*.png in {folder}")
+    rows = -(-len(images) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.0 * rows), squeeze=False)
+    for ax in axes.ravel():
+        ax.axis("off")
+    for ax, (step, path) in zip(axes.ravel(), images):
+        ax.imshow(plt.imread(path))
+        ax.set_title(f"t = {step * dt:.2f} s", fontsize=9)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+
+
+def crack_map(path, x, y, cause, title):
+    """Failed pore springs at their positions: tension cracks blue, shear cracks red."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for code, colour, label in ((1, "tab:blue", "tension"), (2, "tab:red", "shear")):
+        chosen = cause == code
+        ax.plot(x[chosen], y[chosen], ".", ms=3, color=colour, label=f"{label} ({int(chosen.sum())})")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title)
+    ax.legend(markerscale=4)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def movie(folder, out, frame_rate=4):
+    """An MP4 of the snapshots with ffmpeg (Debian's ffmpeg package)."""
+    ffmpeg = shutil.which("ffmpeg")
+    if ffmpeg is None:
+        raise ParameterError("--movie needs ffmpeg: apt-get install ffmpeg")
+    images = snapshots(folder)
+    listing = pathlib.Path(folder) / "movie-frames.txt"
+    listing.write_text("".join(f"file '{path.name}'\nduration {1.0 / frame_rate}\n" for _, path in images))
+    subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-f", "concat", "-i", listing.name, "-vf",
+                    "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", pathlib.Path(out).name],
+                   cwd=folder, check=True)
+    listing.unlink()

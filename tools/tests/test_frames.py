@@ -1,0 +1,121 @@
+"""The 2D frames of seeds 001/002, the concrete specimen of seed 001 Case 1, and the linear
+modes the frames' input frequency comes from."""
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from edemgen import beam, frames, lammps_run, modes, pictures
+from edemgen.materials import ParameterError
+
+
+def test_two_disk_modes_match_the_closed_forms():
+    """A free disk bonded to a fixed one, side by side (gravity does not load the spring):
+    axial omega^2 = kn / m; shear and rotation coupled through the lever arm l = d / 2:
+    omega^2 = ks (1 / m + l^2 / I), I = m r^2 / 2; and the free rolling about the contact
+    point, omega = 0 (a pore spring has no bending stiffness)."""
+    r, m, kn, ks = 0.5, 3.0, 1.0e6, 4.0e5
+    points = np.array([[0.0, 0.0, 0.0], [2 * r, 0.0, 0.0]])
+    structure = modes.Structure(points, np.array([[0, 1]]), kn, ks, 7.0e5, 2.0e5, [m, m], r,
+                                np.array([True, False]))
+    omega = np.sort(np.sqrt(np.abs(np.linalg.eigvalsh(
+        (structure.k.toarray() / np.sqrt(structure.m)[:, None]) / np.sqrt(structure.m)[None, :]))))
+    expected = [0.0, math.sqrt(kn / m), math.sqrt(ks * (1 / m + r ** 2 / (0.5 * m * r ** 2)))]
+    assert omega == pytest.approx(sorted(expected), abs=1e-6 * max(expected))
+    assert not structure.compressed.any()
+
+
+def test_gravity_compression_engages_the_element_spring():
+    """A disk standing on a fixed one: the static deflection compresses the pair, so the
+    vertical frequency is that of kn + kn_element."""
+    r, m, kn, kn_e = 0.5, 2.0, 1.0e6, 3.0e6
+    points = np.array([[0.0, 0.0, 0.0], [0.0, 2 * r, 0.0]])
+    structure = modes.Structure(points, np.array([[0, 1]]), kn, 0.0, kn_e, 0.0, [m, m], r,
+                                np.array([True, False]))
+    assert structure.compressed.all()
+    assert structure.highest_frequency() == pytest.approx(math.sqrt((kn + kn_e) / m) / (2 * math.pi))
+
+
+@pytest.mark.parametrize("kind", sorted(frames.KINDS))
+def test_frame_layouts(kind):
+    frame = frames.Frame(kind=kind)
+    geometry = frames.FrameGeometry(frame)
+    layout = frame.layout()
+    n_stories, bays = layout["stories"], layout["bays"]
+    width = bays * geometry.bay_cells + 2
+    column_rows = sum(rows - 2 for rows in geometry.rows)
+    # footing row, two elements across every column line, two rows of floor per story
+    assert len(geometry.points) == (width + 2) + (bays + 1) * 2 * column_rows + n_stories * 2 * width
+    assert (geometry.types == frames.GROUND).sum() == width + 2
+    pairs, member = geometry.springs()
+    names = geometry.member_names()
+    assert len(pairs) == len(set(map(tuple, pairs)))
+    assert ("hinges" in names) == (kind == "cypress")
+    for s in range(n_stories):
+        assert (member == names.index(f"story {s + 1} columns")).sum() > 0
+
+
+def test_member_strengths_follow_the_kind():
+    frame = frames.Frame(kind="pancake")
+    geometry = frames.FrameGeometry(frame)
+    pairs, member = geometry.springs()
+    _, table = frames.member_table(frame, geometry, frames.frame_springs(frame), pairs, member)
+    cohesion = {name: c for name, _, _, _, c, _ in table}
+    column = [cohesion[f"story {s} columns"] for s in range(1, 6)]
+    assert column == sorted(column, reverse=True) and column[0] > column[-1]     # weaker upwards
+    tumbling = frames.Frame(kind="tumbling")
+    geometry = frames.FrameGeometry(tumbling)
+    pairs, member = geometry.springs()
+    types, table = frames.member_table(tumbling, geometry, frames.frame_springs(tumbling), pairs, member)
+    assert table[-1][0] == "weak column line" and (types == len(table)).sum() > 0
+    soft = frames.FrameGeometry(frames.Frame(kind="soft-story"))
+    assert soft.rows[0] > soft.rows[1]
+
+
+def test_a_short_frame_run_keeps_every_element(tmp_path):
+    summary = frames.generate(frames.Frame(kind="pancake", duration=0.02, settle_time=0.01), tmp_path / "f")
+    assert 0.5 < summary["first_sway_hz"] < 5.0
+    assert summary["dt"] < summary["dt_limit_2_over_omega_max"]
+    screen = lammps_run.run("in.frame", tmp_path / "f", nprocs=2, log="log.frame")
+    loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
+    assert loop.endswith(f"with {summary['elements']} atoms")
+    text = frames.report(tmp_path / "f", summary["dt"], 0.02, "pancake")
+    assert "collapse mode: standing" in text and "warning" not in text
+    steps = [step for step, _ in pictures.snapshots(tmp_path / "f")]
+    assert steps[0] == 0 and steps == sorted(steps) and len(steps) == 13
+    pictures.contact_sheet(tmp_path / "f", summary["dt"], tmp_path / "f" / "snapshots.png", "pancake")
+    assert (tmp_path / "f" / "snapshots.png").stat().st_size > 10000
+    if shutil.which("ffmpeg") is None:
+        with pytest.raises(ParameterError, match="apt-get install ffmpeg"):
+            pictures.movie(tmp_path / "f", tmp_path / "f" / "movie.mp4")
+    else:
+        pictures.movie(tmp_path / "f", tmp_path / "f" / "movie.mp4")
+        assert (tmp_path / "f" / "movie.mp4").stat().st_size > 1000
+
+
+def test_beam_specimens(tmp_path):
+    plain, reinforced = beam.Beam(), beam.Beam(reinforced=True)
+    pairs, member = beam.BeamGeometry(plain).springs(plain)
+    assert (member == 1).sum() == 0
+    pairs, member = beam.BeamGeometry(reinforced).springs(reinforced)
+    assert (member == 1).sum() == round(reinforced.length / reinforced.element) - 1    # one row, end to end
+    summary = beam.generate(beam.Beam(reinforced=True, deflection=5e-6), tmp_path / "b")
+    screen = lammps_run.run("in.beam", tmp_path / "b", nprocs=2, log="log.beam")
+    loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
+    assert loop.endswith(f"with {summary['elements'] + 4} atoms")
+    counts, _, history = beam.crack_types(tmp_path / "b", beam.Beam(reinforced=True))
+    assert counts["tension"] == counts["shear"] == 0               # 5 micrometres: elastic
+    assert history[-1, 3] > 0                                      # the heads are pushed back
+    text = beam.report(tmp_path / "b", beam.Beam(reinforced=True))
+    assert "0 springs failed in tension, 0 in shear" in text and "no failure" in text
+    assert (tmp_path / "b" / "crack-map.png").exists() and (tmp_path / "b" / "load-deflection.png").exists()
+
+
+def test_bad_parameters():
+    with pytest.raises(ParameterError, match="unknown frame"):
+        frames.Frame(kind="igloo").validate()
+    with pytest.raises(ParameterError, match="too coarse"):
+        frames.Frame(element=1.5).validate()
+    with pytest.raises(ParameterError, match="span"):
+        beam.Beam(span=0.5).validate()
