@@ -127,9 +127,7 @@ def beam_script(beam, springs, nsteps):
               "thermo_style    custom step time v_deflection c_load c_springs[1] c_springs[3] c_springs[4]",
               f"thermo          {max(1, nsteps // 200)}", f"timestep        {springs.dt:.10g}",
               f"dump            failures all local {max(1, nsteps // 50)} failures.dump f_failures[*]",
-              f"dump            snapshots all image {max(1, nsteps // 4)} snapshot.*.png c_springs[1] diameter "
-              "zoom 1.2 size 900 300 bond atom 0.3 box no 0.0",
-              "dump_modify     snapshots amap 0 6 ca 0.0 2 min red max white backcolor black",
+              *pictures.snapshot_dump(max(1, nsteps // 4), "zoom 1.2 size 900 300", 6),
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"
 

@@ -27,7 +27,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from . import lammps_run, materials, members
+from . import lammps_run, materials, members, pictures
 from .lammps_data import write_data
 from .materials import ParameterError
 from .output import staged_folder, write_run_line
@@ -331,12 +331,7 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               f"dump            failures all local {nsteps} failures.dump f_failures[*]",
               *section_dumps(section_every(nsteps)),
               f"dump            frames all custom {max(1, nsteps // 24)} frames.dump id type x y z",
-              # snapshots: elements coloured by their intact pore springs (red: none left; the
-              # fixed supports have none),
-              # intact springs drawn as bonds, so cracks show as gaps
-              f"dump            snapshots all image {max(1, nsteps // 12)} snapshot.*.png c_springs[1] "
-              "diameter view 70 -70 zoom 3.0 size 1400 600 bond atom 0.3 box no 0.0 center s 0.5 0.5 0.3",
-              "dump_modify     snapshots amap 0 6 ca 0.0 2 min red max white backcolor black",
+              *pictures.snapshot_dump(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"
 

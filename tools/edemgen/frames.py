@@ -29,7 +29,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from . import lammps_run, materials, members, modes
+from . import lammps_run, materials, members, modes, pictures
 from .lammps_data import write_data
 from .materials import ParameterError
 from .output import staged_folder, write_run_line
@@ -258,9 +258,7 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
               "run             0 post no",
               f"dump            failures all local {nsteps} failures.dump f_failures[*]",
               f"dump            frames all custom {max(1, nsteps // 60)} frames.dump id type x y",
-              f"dump            snapshots all image {max(1, nsteps // 12)} snapshot.*.png c_springs[1] diameter "
-              "zoom 1.6 size 900 900 bond atom 0.3 box no 0.0",
-              "dump_modify     snapshots amap 0 4 ca 0.0 2 min red max white backcolor black",
+              *pictures.snapshot_dump(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4),
               f"run             {nsteps}"]
     return "\n".join(lines) + "\n"
 

@@ -37,33 +37,33 @@ def first_failures(outdir, log="failures.dump"):
             np.array(list(first.values()), dtype=float))
 
 
-def intact_fraction(outdir, dt, times):
-    """{member name: fraction of its springs intact at each of `times`}."""
+def failure_times(outdir, dt):
+    """[(member name, its number of springs, the sorted times its springs failed)]."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     failed_member, steps = first_failures(outdir)
+    return [(str(name), int((saved["members"] == m).sum()), np.sort(steps[failed_member == m] * dt))
+            for m, name in enumerate(saved["names"])]
+
+
+def intact_fraction(outdir, dt, times):
+    """{member name: fraction of its springs intact at each of `times`}."""
     history = {}
-    for m, name in enumerate(saved["names"]):
-        total = int((saved["members"] == m).sum())
-        failed_at = np.sort(steps[failed_member == m] * dt)
+    for name, total, failed_at in failure_times(outdir, dt):
         lost = np.searchsorted(failed_at, times, side="right")
-        history[str(name)] = 1.0 - lost / total if total else np.ones_like(times)
+        history[name] = 1.0 - lost / total if total else np.ones_like(times)
     return history
 
 
 def failure_sequence(outdir, dt):
     """Per member: springs, springs failed over the run, and the times at which it had lost
     its first spring, 10 % and 50 % of them (None if it never did)."""
-    saved = np.load(pathlib.Path(outdir) / "members.npz")
-    failed_member, steps = first_failures(outdir)
     report = {}
-    for m, name in enumerate(saved["names"]):
-        total = int((saved["members"] == m).sum())
-        t = np.sort(steps[failed_member == m] * dt)
+    for name, total, t in failure_times(outdir, dt):
         entry = {"springs": total, "failed": len(t), "first_failure_s": float(t[0]) if len(t) else None}
         for fraction in (0.1, 0.5):
             k = int(math.ceil(fraction * total)) - 1
             entry[f"lost_{int(fraction * 100)}pc_s"] = float(t[k]) if len(t) > k >= 0 else None
-        report[str(name)] = entry
+        report[name] = entry
     return report
 
 

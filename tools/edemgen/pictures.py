@@ -7,6 +7,15 @@ import subprocess
 from .materials import ParameterError
 
 
+def snapshot_dump(every, camera, most_springs):
+    """The dump image lines of a scene's snapshots: elements coloured by their intact pore
+    springs (red: none left, white: most_springs), intact springs drawn as bonds so that
+    cracks show as gaps. camera: dump image's view/zoom/size/center keywords."""
+    return [f"dump            snapshots all image {every} snapshot.*.png c_springs[1] diameter {camera} "
+            "bond atom 0.3 box no 0.0",
+            f"dump_modify     snapshots amap 0 {most_springs} ca 0.0 2 min red max white backcolor black"]
+
+
 def snapshots(folder, pattern=r"snapshot\.(\d+)\.png"):
     """[(step, path)] of the snapshot images in folder, in step order."""
     found = []
