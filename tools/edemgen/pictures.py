@@ -36,7 +36,10 @@ def contact_sheet(folder, dt, out, title, columns=4):
     if not images:
         raise ParameterError(f"no snapshot.*.png in {folder}")
     rows = -(-len(images) // columns)
-    fig, axes = plt.subplots(rows, columns, figsize=(3.2 * columns, 3.0 * rows), squeeze=False)
+    height, width = plt.imread(images[0][1]).shape[:2]
+    panel = 3.2    # inches per snapshot across
+    fig, axes = plt.subplots(rows, columns, figsize=(panel * columns, (panel * height / width + 0.35) * rows),
+                             squeeze=False)
     for ax in axes.ravel():
         ax.axis("off")
     for ax, (step, path) in zip(axes.ravel(), images):
