@@ -65,19 +65,21 @@ bond_style      edem
 bond_coeff      1 {KN} {KS} 1.1 1e12 0.5 {GAMMA} {GAMMA}
 create_pore_springs all all 1 1.05
 fix             integrate free nve/sphere""",
-    "bpm": f"""special_bonds   lj 0 1 1 coul 1 1 1
+    "bpm": f"""special_bonds   lj 0 1 1 coul 0 1 1
 pair_style      bpm/spring
 pair_coeff      * * {KN} 1.0 {GAMMA}
+create_bonds    many all all 1 0.0 1.05
+special_bonds   lj 0 1 1 coul 1 1 1
 bond_style      bpm/rotational
 bond_coeff      1 {KN} {KS} {KS} {KS} 1e12 1e12 1e12 1e12 {GAMMA} {GAMMA} {GAMMA} {GAMMA}
-create_bonds    many all all 1 0.0 1.05
 fix             integrate free nve/bpm/sphere""",
-    "harmonic": f"""special_bonds   lj/coul 1 1 1
+    "harmonic": f"""special_bonds   lj/coul 0 1 1
 pair_style      edem
 pair_coeff      * * {KN} {KS} 0.5 {GAMMA} {GAMMA}
+create_bonds    many all all 1 0.0 1.05
+special_bonds   lj/coul 1 1 1
 bond_style      harmonic
 bond_coeff      1 {0.5 * KN} 1.0
-create_bonds    many all all 1 0.0 1.05
 fix             integrate free nve/sphere""",
 }
 

@@ -39,6 +39,7 @@ const char *const STYLE = "bond_style edem";
 const char *const TENSION_COUNT = "edem_tension_failures";
 const char *const SHEAR_COUNT = "edem_shear_failures";
 const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
+const char *const HISTORY_SYNC_FIX = "EDEM_HISTORY_SYNC";
 
 // store/local values: the BPM ones (id1 id2 time x y z) and the cause of the failure
 const char *const LOG_VALUE_NAMES[] = {"id1", "id2", "time", "x", "y", "z", "cause"};
@@ -65,8 +66,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
     BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
     gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
     failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), index_history(-1),
-    slots_built_at(-1),
-    slots_stale(true)
+    index_built_at(-1), index_stale(true)
 {
   partial_flag = 1;
   // the element springs (pair style) act between bonded elements too, as in the seeds
@@ -75,9 +75,9 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // come from a data file's Bond Coeffs section; write_data leaves them out
   writedata = 0;
   nhistory = NHISTORY;
-  // The history evolves, but this style writes it back to the atoms itself every step
-  // (write_history_to_atoms); FixBondHistory's own copy-back at pre_exchange would use a stale
-  // bond list after write_restart has exchanged atoms between runs, so it stays off.
+  // The history evolves, but FixBondHistory's own copy-back to the atoms stays off: at a run's
+  // setup it would use a stale bond list after write_restart has migrated atoms. Fix
+  // EDEM_HISTORY_SYNC copies instead (see fix_edem_history_sync.cpp).
   update_flag = 0;
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
   single_extra = 7;
@@ -87,6 +87,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
 BondEDEM::~BondEDEM()
 {
   delete[] svector;
+  if (modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->delete_fix(HISTORY_SYNC_FIX);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(kn);
@@ -160,8 +161,7 @@ void BondEDEM::compute(int eflag, int vflag)
     double *h = &history[HX];
     const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
     if (evolving) {
-      // negligible normal component: relative to the spring's own tangential force
-      rotate_into_tangent_plane(h, m.n, ks[type], ks[type] * MathExtra::len3(h));
+      keep_tangent(h, m.n);
       accumulate_tangential(h, m.vtr, dt);
     }
 
@@ -171,7 +171,7 @@ void BondEDEM::compute(int eflag, int vflag)
       Cause cause = TENSION;
       bool failed = r > beta[type] * r0;
       if (!failed) {
-        failed = ks[type] * MathExtra::len3(h) > shear_limit;
+        failed = exceeds(ks[type], MathExtra::lensq3(h), shear_limit);
         cause = SHEAR;
       }
       if (failed) {
@@ -222,8 +222,6 @@ void BondEDEM::compute(int eflag, int vflag)
     }
   }
 
-  // also during setup: natural lengths stored now must reach the atoms before the next run
-  write_history_to_atoms();
   if (hybrid_flag) fix_bond_history->uncompress_history();
 }
 
@@ -236,7 +234,7 @@ void BondEDEM::break_spring(int n, int i, int j, Cause cause)
   if (cause == SEPARATION) record_failure(i, j, cause);
   neighbor->bondlist[n][2] = 0;
   process_broken(i, j);
-  slots_stale = true;
+  index_stale = true;
 }
 
 /* ----------------------------------------------------------------------
@@ -271,54 +269,42 @@ void BondEDEM::record_failure(int i, int j, Cause cause)
 }
 
 /* ----------------------------------------------------------------------
-   per-atom copies of the history (FixBondHistory's arrays) kept current every step
+   per-atom copies of the history (FixBondHistory's arrays), found by the partner's ID in the
+   owned atom's bond list (the slots shift as springs break)
 ------------------------------------------------------------------------- */
-
-void BondEDEM::rebuild_slots()
-{
-  const int nbondlist = neighbor->nbondlist;
-  int **bondlist = neighbor->bondlist;
-  const tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
-  auto slot_of = [&](int a, int b) {
-    if (a >= nlocal) return -1;
-    for (int m = 0; m < atom->num_bond[a]; m++)
-      if (atom->bond_atom[a][m] == tag[b] && setflag[atom->bond_type[a][m]]) return m;
-    return -1;
-  };
-  slot_i.resize(nbondlist);
-  slot_j.resize(nbondlist);
-  bond_index.clear();
-  for (int n = 0; n < nbondlist; n++) {
-    const int i = bondlist[n][0], j = bondlist[n][1];
-    slot_i[n] = slot_of(i, j);
-    slot_j[n] = slot_of(j, i);
-    bond_index[pair_key(tag[i], tag[j])] = n;
-  }
-  slots_built_at = neighbor->lastcall;
-  slots_stale = false;
-}
 
 void BondEDEM::write_history_to_atoms()
 {
-  if (slots_stale || slots_built_at != neighbor->lastcall ||
-      static_cast<int>(slot_i.size()) != neighbor->nbondlist)
-    rebuild_slots();
-  double **stored = atom->darray[index_history];
-  double **bondstore = fix_bond_history->bondstore;
+  if (!fix_bond_history || !fix_bond_history->stored_flag) return;
   int **bondlist = neighbor->bondlist;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     if (bondlist[n][2] <= 0) continue;
-    for (int d = 0; d < NHISTORY; d++) {
-      if (slot_i[n] >= 0) stored[bondlist[n][0]][slot_i[n] * NHISTORY + d] = bondstore[n][d];
-      if (slot_j[n] >= 0) stored[bondlist[n][1]][slot_j[n] * NHISTORY + d] = bondstore[n][d];
-    }
+    copy_history_to_atom(n, bondlist[n][0], bondlist[n][1]);
+    copy_history_to_atom(n, bondlist[n][1], bondlist[n][0]);
   }
+}
+
+void BondEDEM::copy_history_to_atom(int n, int a, int partner)
+{
+  if (a >= atom->nlocal) return;
+  const tagint partner_tag = atom->tag[partner];
+  for (int m = 0; m < atom->num_bond[a]; m++)
+    if (atom->bond_atom[a][m] == partner_tag && setflag[atom->bond_type[a][m]]) {
+      double *stored = &atom->darray[index_history][a][m * NHISTORY];
+      for (int d = 0; d < NHISTORY; d++) stored[d] = fix_bond_history->bondstore[n][d];
+      return;
+    }
 }
 
 int BondEDEM::find_bond(int i, int j)
 {
-  if (slots_stale || slots_built_at != neighbor->lastcall) rebuild_slots();
+  if (index_stale || index_built_at != neighbor->lastcall) {
+    bond_index.clear();
+    for (int n = 0; n < neighbor->nbondlist; n++)
+      bond_index[pair_key(atom->tag[neighbor->bondlist[n][0]], atom->tag[neighbor->bondlist[n][1]])] = n;
+    index_built_at = neighbor->lastcall;
+    index_stale = false;
+  }
   auto found = bond_index.find(pair_key(atom->tag[i], atom->tag[j]));
   return (found == bond_index.end()) ? -1 : found->second;
 }
@@ -481,7 +467,8 @@ void BondEDEM::init_style()
   int flag, cols;
   index_history = atom->find_custom(id_fix_bond_history, flag, cols);
   if (index_history < 0) error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
-  slots_stale = true;
+  index_stale = true;
+  if (!modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->add_fix(fmt::format("{} all EDEM_HISTORY_SYNC", HISTORY_SYNC_FIX));
 }
 
 /* ----------------------------------------------------------------------

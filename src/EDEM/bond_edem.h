@@ -44,6 +44,9 @@ class BondEDEM : public BondBPM {
   // for compute edem/springs: state of bond-list entry n, and per-atom failure counts
   int bond_state(int n) const;
   const int *failures_by(Cause cause) const;
+  // copies the evolving history into FixBondHistory's per-atom arrays (fix EDEM_HISTORY_SYNC
+  // calls it before atoms migrate, before restarts and at the end of runs)
+  void write_history_to_atoms();
 
  protected:
   double *kn, *ks, *beta, *cohesion, *mu, *gamma_n, *gamma_s;
@@ -62,15 +65,11 @@ class BondEDEM : public BondBPM {
   // per-atom counts of failed springs by cause (fix property/atom, kept in restarts)
   int index_tension_count, index_shear_count;
 
-  // Slots of each bond-list entry in its atoms' per-atom bond arrays (-1: ghost atom), so that
-  // the evolving history is written back to the atoms every step (restart files and
-  // exchanges then always carry the current history); rebuilt after reneighboring or breaks.
-  std::vector<int> slot_i, slot_j;
   int index_history;    // atom->darray index of FixBondHistory's per-atom copies
-  bigint slots_built_at;
-  bool slots_stale;
-  // single(): bond-list entry of a pair of atom IDs, rebuilt with the slots
+  // single(): bond-list entry of a pair of atom IDs, rebuilt after reneighboring or breaks
   std::unordered_map<std::uint64_t, int> bond_index;
+  bigint index_built_at;
+  bool index_stale;
 
   void allocate();
   void parse_failure_log(int narg, char **arg, int &iarg);
@@ -79,8 +78,7 @@ class BondEDEM : public BondBPM {
   void store_natural_length(int n, int i, int j);
   void record_failure(int i, int j, Cause cause);
   void break_spring(int n, int i, int j, Cause cause);
-  void rebuild_slots();
-  void write_history_to_atoms();
+  void copy_history_to_atom(int n, int atom_index, int partner);
   int find_bond(int i, int j);
 };
 

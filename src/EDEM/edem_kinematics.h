@@ -60,6 +60,26 @@ inline void rotate_into_tangent_plane(double h[3], const double n[3], double k, 
   MathExtra::scale3(plen > 0.0 ? length / plen : 0.0, projected, h);
 }
 
+// The same rotation for a pore spring, with one square root: h <- (h - (h.n) n) |h| / |h - (h.n) n|,
+// where |h - (h.n) n|^2 = |h|^2 - (h.n)^2. Skipped while (h.n)^2 <= 1e-20 |h|^2 (the relative
+// threshold above, squared). The element spring keeps the form above, whose rounding is that
+// of pair granular.
+inline void keep_tangent(double h[3], const double n[3])
+{
+  const double hn = MathExtra::dot3(h, n);
+  const double h2 = MathExtra::lensq3(h);
+  if (hn * hn <= 1.0e-20 * h2) return;
+  const double projected2 = h2 - hn * hn;
+  const double scale = projected2 > 0.0 ? std::sqrt(h2 / projected2) : 0.0;
+  for (int d = 0; d < 3; ++d) h[d] = (h[d] - hn * n[d]) * scale;
+}
+
+// k |h| > limit without a square root (a negative limit is always exceeded).
+inline bool exceeds(double k, double h2, double limit)
+{
+  return limit < 0.0 || k * k * h2 > limit * limit;
+}
+
 // Advances h by the tangential relative displacement of one step.
 inline void accumulate_tangential(double h[3], const double vtr[3], double dt)
 {

@@ -132,3 +132,19 @@ def test_restart_in_the_middle_equals_uninterrupted_run(reference, tmp_path, das
     assert spring_counts(screen)[-1][1:] == counts[-1][1:]
     restarted = np.array(read_sorted_dump(workdir / "final.dump"))
     assert np.abs(restarted - positions).max() < tolerance
+
+
+def test_restart_written_during_a_run_equals_uninterrupted_run(reference, tmp_path):
+    """A restart file written by the restart command in the middle of a run (step 1000 of
+    1500) carries the history of that step: continued from it, the run ends where the
+    uninterrupted one does (no dashpots: to round-off)."""
+    model = reference[0]
+    positions, counts = uninterrupted(tmp_path, model, 1, "0 0")
+    workdir, _ = run_block(tmp_path, "restart-during", model, 2,
+                           RUN + "restart 1000 mid.restart\nrun 1500\n", "0 0")
+    second = ("read_restart mid.restart.1000\npair_coeff * *\nneighbor 0.3 bin\n"
+              "comm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP)
+    screen = run_lmp(second, workdir, 2, name="in.second")
+    assert spring_counts(screen)[-1][1:] == counts[-1][1:]
+    restarted = np.array(read_sorted_dump(workdir / "final.dump"))
+    assert np.abs(restarted - positions).max() < 1e-10

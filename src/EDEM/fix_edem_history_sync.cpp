@@ -1,0 +1,57 @@
+/* ----------------------------------------------------------------------
+   EDEM for LAMMPS: fix EDEM_HISTORY_SYNC (internal, created by bond_style edem).
+
+   The pore springs' history evolves every step in FixBondHistory's per-bond array, which is
+   rebuilt from the atoms' copy after every neighbor list build. FixBondHistory's own
+   copy-back (its update flag) runs at pre_exchange, including the one of a run's setup, where
+   the bond list may be stale (write_restart between runs migrates atoms): bond_style edem
+   keeps it off and this fix copies instead, on the steps whose atoms' copy will be read:
+     pre_exchange   a reneighbor step: atoms are about to migrate, the list is current
+     end_of_step    a step at whose end a restart file is written
+     post_run       the end of a run (write_restart, write_data, the next run's setup)
+------------------------------------------------------------------------- */
+
+#include "fix_edem_history_sync.h"
+
+#include "bond_edem.h"
+#include "error.h"
+#include "force.h"
+#include "output.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixEDEMHistorySync::FixEDEMHistorySync(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix EDEM_HISTORY_SYNC command: internal fix of bond_style edem");
+  nevery = 1;
+}
+
+int FixEDEMHistorySync::setmask()
+{
+  return PRE_EXCHANGE | END_OF_STEP | POST_RUN;
+}
+
+void FixEDEMHistorySync::pre_exchange()
+{
+  sync();
+}
+
+void FixEDEMHistorySync::end_of_step()
+{
+  if (output->restart_flag && update->ntimestep == output->next_restart) sync();
+}
+
+void FixEDEMHistorySync::post_run()
+{
+  sync();
+}
+
+void FixEDEMHistorySync::sync()
+{
+  auto bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  if (bond) bond->write_history_to_atoms();
+}

@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   EDEM for LAMMPS: internal fix of bond_style edem that copies the pore springs' history
+   (natural length, tangential displacement, state) from FixBondHistory's per-bond array to
+   the atoms whenever the atoms' copy is about to be needed: before atoms migrate (reneighbor
+   steps), before a restart file is written during a run, and at the end of every run.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(EDEM_HISTORY_SYNC,FixEDEMHistorySync);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_EDEM_HISTORY_SYNC_H
+#define LMP_FIX_EDEM_HISTORY_SYNC_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixEDEMHistorySync : public Fix {
+ public:
+  FixEDEMHistorySync(class LAMMPS *, int, char **);
+  int setmask() override;
+  void pre_exchange() override;
+  void end_of_step() override;
+  void post_run() override;
+
+ private:
+  void sync();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
