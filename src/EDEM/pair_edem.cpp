@@ -111,8 +111,10 @@ void PairEDEM::compute(int eflag, int vflag)
       const double rsq = MathExtra::lensq3(del);
       const double radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) {    // apart: the contact and its history are gone
-        touch[jj] = 0;
-        h[0] = h[1] = h[2] = 0.0;
+        if (touch[jj]) {
+          touch[jj] = 0;
+          h[0] = h[1] = h[2] = 0.0;
+        }
         continue;
       }
       touch[jj] = 1;
