@@ -27,10 +27,16 @@ from edemgen import bridge, fault_b, lammps_run    # noqa: E402
 
 
 def timed_runs(out):
-    """(loop time, output time, steps) of every run in a LAMMPS screen output."""
-    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", out)
-    outputs = re.findall(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", out, re.M)
-    return [(float(t), float(o), int(n)) for (t, n), o in zip(loops, outputs)]
+    """(loop time, output time, steps) of every run of more than 0 steps in a LAMMPS screen
+    output (a run's Output line follows its Loop time line; "post no" runs have none)."""
+    blocks = re.split(r"(?=Loop time of )", out)[1:]
+    runs = []
+    for block in blocks:
+        loop, steps = re.match(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", block).groups()
+        output = re.search(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", block, re.M)
+        if int(steps) > 0:
+            runs.append((float(loop), float(output.group(1)) if output else 0.0, int(steps)))
+    return runs
 
 
 def bridge_case(fraction):
@@ -42,7 +48,7 @@ def bridge_case(fraction):
 def run_bridge(scene, folder, nprocs):
     bridge.generate(scene, folder)
     runs = timed_runs(lammps_run.run("in.bridge", folder, nprocs, log="none"))
-    return {"settle": runs[0], "shake": runs[-1]}    # the run 0 between them sets the log up
+    return {"settle": runs[0], "shake": runs[1]}
 
 
 def run_fault_b(scene, folder, nprocs):
@@ -77,7 +83,7 @@ def main(argv=None):
             for n, runs in samples.items():
                 stages = {stage: tuple(statistics.median(r[stage][i] for r in runs) for i in range(3))
                           for stage in runs[0]}
-                steps = sum(s[2] for s in stages.values())
+                steps = int(sum(s[2] for s in stages.values()))
                 loop = sum(s[0] for s in stages.values())
                 results.append({"scene": name, "nprocs": n, "repeats": args.repeats, "timed_steps": steps,
                                 "steps_per_s": steps / loop, "stages": stages,

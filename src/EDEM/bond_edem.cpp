@@ -25,6 +25,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
 #include <cmath>
@@ -66,7 +67,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
     BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
     gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
     failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), index_history(-1),
-    index_built_at(-1), index_stale(true)
+    index_built_at(-1), index_stale(true), warned_time_step(false)
 {
   partial_flag = 1;
   // the element springs (pair style) act between bonded elements too, as in the seeds
@@ -135,6 +136,7 @@ void BondEDEM::compute(int eflag, int vflag)
   // no history update and no failure while setup computes the forces of the current state
   const bool evolving = !update->setupflag;
   double **bondstore = fix_bond_history->bondstore;
+  if (!evolving) check_time_step();
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -223,6 +225,51 @@ void BondEDEM::compute(int eflag, int vflag)
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
+}
+
+/* ----------------------------------------------------------------------
+   time-step check at every run's setup. The stiffest pore spring as a two-body oscillator:
+   normal omega^2 = K (1/m_i + 1/m_j), K = kn plus the element spring's kn (pair edem acts
+   between touching bonded elements), tangential omega^2 = ks (1/m_i + 1/m_j + r_i^2/I_i +
+   r_j^2/I_j) (the contact point turns with the elements, I = 2/5 m r^2, or 1/2 m r^2 for 2d
+   disks). Velocity Verlet is unstable above dt = 2 / omega_max, and omega_max of a lattice is
+   at least that of any of its pairs, so a larger dt is an error. A lattice, whose elements
+   have several springs, is unstable sooner (the 2d square lattice at 0.64 of the two-body
+   limit): above half of it, a warning.
+------------------------------------------------------------------------- */
+
+void BondEDEM::check_time_step()
+{
+  int dim = 0;
+  auto kn_element = force->pair ? static_cast<double **>(force->pair->extract("kn", dim)) : nullptr;
+  if (dim != 2) kn_element = nullptr;
+  const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const int *atype = atom->type;
+  int **bondlist = neighbor->bondlist;
+  double omega2 = 0.0;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int type = bondlist[n][2], i = bondlist[n][0], j = bondlist[n][1];
+    if (type <= 0) continue;
+    const double translation = 1.0 / rmass[i] + 1.0 / rmass[j];
+    const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);
+    const double k_normal = kn[type] + (kn_element ? kn_element[atype[i]][atype[j]] : 0.0);
+    omega2 = MAX(omega2, MAX(k_normal * translation, ks[type] * (translation + turning)));
+  }
+  double omega2_all = 0.0;
+  MPI_Allreduce(&omega2, &omega2_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (omega2_all <= 0.0) return;
+  const double limit = 2.0 / sqrt(omega2_all), dt = update->dt;
+  if (dt > limit)
+    error->all(FLERR, "{}: timestep {} exceeds the stability limit {} of the stiffest pore spring "
+                      "(2 / omega, the spring and the two elements it joins as an oscillator): "
+                      "reduce the timestep", STYLE, dt, limit);
+  if (dt > 0.5 * limit && !warned_time_step && comm->me == 0) {
+    error->warning(FLERR, "{}: timestep {} is {:.2f} of the two-body stability limit {} of the "
+                          "stiffest pore spring; a lattice is unstable from about 0.6 of it",
+                   STYLE, dt, dt / limit, limit);
+    warned_time_step = true;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -79,6 +79,8 @@ class BondEDEM : public BondBPM {
   void record_failure(int i, int j, Cause cause);
   void break_spring(int n, int i, int j, Cause cause);
   void copy_history_to_atom(int n, int atom_index, int partner);
+  void check_time_step();
+  bool warned_time_step;
   int find_bond(int i, int j);
 };
 

@@ -329,6 +329,16 @@ const double *PairEDEM::history_of(int i, int j)
    magnitude of the tangential force, overlap
 ------------------------------------------------------------------------- */
 
+void *PairEDEM::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "kn") == 0) return (void *) kn;
+  if (strcmp(name, "ks") == 0) return (void *) ks;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
                         double /*factor_lj*/, double &fforce)
 {

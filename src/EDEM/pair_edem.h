@@ -31,6 +31,7 @@ class PairEDEM : public Pair {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
   double memory_usage() override;
   double atom2cut(int) override;
   double radii2cut(double, double) override;

@@ -310,6 +310,43 @@ TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
     }
 }
 
+// Two spheres of mass m = 1000 pi / 6 joined by kn = 1e6, ks = 5e5: the tangential mode is the
+// stiffest, omega^2 = ks (2 / m) (1 + 1 / 0.4), so dt must stay below 2 / omega = 0.02446 s;
+// with pair edem's kn = 4e6 touching as well, omega^2 = (kn + 4e6) 2 / m, 2 / omega = 0.01447 s.
+TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
+{
+    const double m = 1000.0 * M_PI / 6.0;
+    const double limit = 2.0 / std::sqrt(5e5 * (2.0 / m) * (1.0 + 2.5));
+    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * limit)); });
+    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds the stability limit 0.0244.*",
+                 command("run 1 post no"););
+
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(0.6 * limit)); });
+    ::testing::internal::CaptureStdout();
+    command("run 1 post no");
+    std::string text = ::testing::internal::GetCapturedStdout();
+    EXPECT_THAT(text, ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* is 0.60 of the "
+                                               "two-body stability limit"));
+
+    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(0.4 * limit)); });
+    ::testing::internal::CaptureStdout();
+    command("run 1 post no");
+    text = ::testing::internal::GetCapturedStdout();
+    EXPECT_THAT(text, ::testing::Not(::testing::HasSubstr("stability limit")));
+
+    // the element spring between the touching bonded spheres counts too
+    const double with_pair = 2.0 / std::sqrt(5e6 * 2.0 / m);
+    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("pair_style edem");
+        command("pair_coeff * * 4e6 1e6 0.5 0 0");
+        command("timestep " + std::to_string(1.01 * with_pair));
+    });
+    TEST_FAILURE(".*exceeds the stability limit 0.0144.*", command("run 1 post no"););
+}
+
 TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
 {
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
