@@ -228,48 +228,64 @@ void BondEDEM::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   time-step check at every run's setup. The stiffest pore spring as a two-body oscillator:
-   normal omega^2 = K (1/m_i + 1/m_j), K = kn plus the element spring's kn (pair edem acts
-   between touching bonded elements), tangential omega^2 = ks (1/m_i + 1/m_j + r_i^2/I_i +
-   r_j^2/I_j) (the contact point turns with the elements, I = 2/5 m r^2, or 1/2 m r^2 for 2d
-   disks). Velocity Verlet is unstable above dt = 2 / omega_max, and omega_max of a lattice is
-   at least that of any of its pairs, so a larger dt is an error. A lattice, whose elements
-   have several springs, is unstable sooner (the 2d square lattice at 0.64 of the two-body
-   limit): above half of it, a warning.
+   time-step check at every run's setup. In mass-weighted coordinates a pore spring (with the
+   element spring of pair edem, which acts between touching bonded elements) has two
+   frequencies: normal omega_n^2 = K_N (1/m_i + 1/m_j), K_N = kn + kn_element, and tangential
+   omega_s^2 = K_S (1/m_i + 1/m_j + r_i^2/I_i + r_j^2/I_j), K_S = ks + ks_element (the contact
+   point turns with the elements; I = 2/5 m r^2, or 1/2 m r^2 for 2d disks). With omega_b the
+   larger of the two for spring b, velocity Verlet is stable for dt < 2 / omega_max, and
+     omega_b <= omega_max <= max over elements i of sqrt(sum of omega_b^2 over i's springs)
+   (the left: the lattice's highest mode is at least a pair's; the right: x.Ax = sum_b x.A_b x
+   <= sum_b omega_b^2 |x_b|^2). A dt above 2 / max omega_b is certainly unstable: an error.
+   Between the two bounds it may be: a warning. Element springs between elements that are not
+   bonded (granular contacts) are not counted.
 ------------------------------------------------------------------------- */
 
 void BondEDEM::check_time_step()
 {
-  int dim = 0;
-  auto kn_element = force->pair ? static_cast<double **>(force->pair->extract("kn", dim)) : nullptr;
-  if (dim != 2) kn_element = nullptr;
+  double **kn_element = element_spring("kn"), **ks_element = element_spring("ks");
   const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
-  const double *rmass = atom->rmass, *radius = atom->radius;
+  const double *rmass = atom->rmass;
   const int *atype = atom->type;
+  const int nlocal = atom->nlocal;
   int **bondlist = neighbor->bondlist;
-  double omega2 = 0.0;
+  std::vector<double> per_element(nlocal, 0.0);
+  double highest_pair = 0.0;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2], i = bondlist[n][0], j = bondlist[n][1];
     if (type <= 0) continue;
     const double translation = 1.0 / rmass[i] + 1.0 / rmass[j];
-    const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);
-    const double k_normal = kn[type] + (kn_element ? kn_element[atype[i]][atype[j]] : 0.0);
-    omega2 = MAX(omega2, MAX(k_normal * translation, ks[type] * (translation + turning)));
+    const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // r^2 / I
+    const int ti = atype[i], tj = atype[j];
+    const double k_normal = kn[type] + (kn_element ? kn_element[ti][tj] : 0.0);
+    const double k_shear = ks[type] + (ks_element ? ks_element[ti][tj] : 0.0);
+    const double omega2 = MAX(k_normal * translation, k_shear * (translation + turning));
+    highest_pair = MAX(highest_pair, omega2);
+    if (i < nlocal) per_element[i] += omega2;
+    if (j < nlocal) per_element[j] += omega2;
   }
-  double omega2_all = 0.0;
-  MPI_Allreduce(&omega2, &omega2_all, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (omega2_all <= 0.0) return;
-  const double limit = 2.0 / sqrt(omega2_all), dt = update->dt;
-  if (dt > limit)
-    error->all(FLERR, "{}: timestep {} exceeds the stability limit {} of the stiffest pore spring "
-                      "(2 / omega, the spring and the two elements it joins as an oscillator): "
-                      "reduce the timestep", STYLE, dt, limit);
-  if (dt > 0.5 * limit && !warned_time_step && comm->me == 0) {
-    error->warning(FLERR, "{}: timestep {} is {:.2f} of the two-body stability limit {} of the "
-                          "stiffest pore spring; a lattice is unstable from about 0.6 of it",
-                   STYLE, dt, dt / limit, limit);
+  double local[2] = {highest_pair, 0.0}, global[2];
+  for (double value : per_element) local[1] = MAX(local[1], value);
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (global[0] <= 0.0) return;
+  const double unstable = 2.0 / sqrt(global[0]), stable = 2.0 / sqrt(global[1]), dt = update->dt;
+  if (dt > unstable)
+    error->all(FLERR, "{}: timestep {} exceeds {}, above which the stiffest pore spring and the "
+                      "two elements it joins are unstable on their own: reduce the timestep "
+                      "(below {} is certainly stable)", STYLE, dt, unstable, stable);
+  if (dt > stable && !warned_time_step && comm->me == 0) {
+    error->warning(FLERR, "{}: timestep {} may be unstable: it is above {}, below which the "
+                          "pore springs are certainly stable (unstable above {})",
+                   STYLE, dt, stable, unstable);
     warned_time_step = true;
   }
+}
+
+double **BondEDEM::element_spring(const char *name)
+{
+  int dim = 0;
+  auto values = force->pair ? static_cast<double **>(force->pair->extract(name, dim)) : nullptr;
+  return (dim == 2) ? values : nullptr;
 }
 
 /* ----------------------------------------------------------------------

@@ -80,6 +80,7 @@ class BondEDEM : public BondBPM {
   void break_spring(int n, int i, int j, Cause cause);
   void copy_history_to_atom(int n, int atom_index, int partner);
   void check_time_step();
+  double **element_spring(const char *name);
   bool warned_time_step;
   int find_bond(int i, int j);
 };

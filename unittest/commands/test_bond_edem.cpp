@@ -310,41 +310,52 @@ TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
     }
 }
 
-// Two spheres of mass m = 1000 pi / 6 joined by kn = 1e6, ks = 5e5: the tangential mode is the
-// stiffest, omega^2 = ks (2 / m) (1 + 1 / 0.4), so dt must stay below 2 / omega = 0.02446 s;
-// with pair edem's kn = 4e6 touching as well, omega^2 = (kn + 4e6) 2 / m, 2 / omega = 0.01447 s.
+// Three spheres in a row, each of mass m = 1000 pi / 6, joined by kn = 1e6, ks = 5e5: the
+// tangential mode of a pair is the stiffest, omega_b^2 = ks (2 / m) (1 + 1 / 0.4), so a time
+// step above 2 / omega_b = 0.02446 s is certainly unstable (error); the middle sphere has two
+// springs, so below 2 / sqrt(2 omega_b^2) it is certainly stable, in between a warning. With
+// pair edem (kn 4e6, ks 1e6) acting between the touching spheres the springs add:
+// omega_b^2 = max((1e6 + 4e6) 2 / m, (5e5 + 1e6) (2 / m) 3.5), the tangential one again.
 TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
 {
     const double m = 1000.0 * M_PI / 6.0;
-    const double limit = 2.0 / std::sqrt(5e5 * (2.0 / m) * (1.0 + 2.5));
-    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
-    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * limit)); });
-    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds the stability limit 0.0244.*",
+    const double omega2 = 5e5 * (2.0 / m) * (1.0 + 2.5);
+    const double unstable = 2.0 / std::sqrt(omega2), stable = 2.0 / std::sqrt(2.0 * omega2);
+    auto three_spheres = [&](const std::string &pair) {
+        two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);
+        HIDE_OUTPUT([&] {
+            command("create_atoms 1 single 2.0 0 0");
+            command("set group all diameter 1.0");
+            command("set group all density 1000");
+            if (!pair.empty()) {
+                command("pair_style edem");
+                command("pair_coeff * * " + pair);
+            }
+            command("create_pore_springs all all 1 1.05");
+        });
+    };
+    auto setup_output = [&](double dt) {
+        HIDE_OUTPUT([&] { command("timestep " + std::to_string(dt)); });
+        ::testing::internal::CaptureStdout();
+        command("run 1 post no");
+        return ::testing::internal::GetCapturedStdout();
+    };
+
+    three_spheres("");
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * unstable)); });
+    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds 0.0244.*, above which the stiffest "
+                 "pore spring .* unstable.*below 0.0172.* is certainly stable.*",
                  command("run 1 post no"););
+    EXPECT_THAT(setup_output(0.5 * (stable + unstable)),
+                ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* may be unstable: it "
+                                         "is above 0.0172.*unstable above 0.0244"));
+    three_spheres("");
+    EXPECT_THAT(setup_output(0.95 * stable), ::testing::Not(::testing::HasSubstr("may be unstable")));
 
-    HIDE_OUTPUT([&] { command("timestep " + std::to_string(0.6 * limit)); });
-    ::testing::internal::CaptureStdout();
-    command("run 1 post no");
-    std::string text = ::testing::internal::GetCapturedStdout();
-    EXPECT_THAT(text, ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* is 0.60 of the "
-                                               "two-body stability limit"));
-
-    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
-    HIDE_OUTPUT([&] { command("timestep " + std::to_string(0.4 * limit)); });
-    ::testing::internal::CaptureStdout();
-    command("run 1 post no");
-    text = ::testing::internal::GetCapturedStdout();
-    EXPECT_THAT(text, ::testing::Not(::testing::HasSubstr("stability limit")));
-
-    // the element spring between the touching bonded spheres counts too
-    const double with_pair = 2.0 / std::sqrt(5e6 * 2.0 / m);
-    two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
-    HIDE_OUTPUT([&] {
-        command("pair_style edem");
-        command("pair_coeff * * 4e6 1e6 0.5 0 0");
-        command("timestep " + std::to_string(1.01 * with_pair));
-    });
-    TEST_FAILURE(".*exceeds the stability limit 0.0144.*", command("run 1 post no"););
+    // the element springs between the touching bonded spheres count too
+    three_spheres("4e6 1e6 0.5 0 0");
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * 2.0 / std::sqrt(1.5e6 * 3.5 * 2.0 / m))); });
+    TEST_FAILURE(".*exceeds 0.014123.*", command("run 1 post no"););
 }
 
 TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
