@@ -5,7 +5,7 @@ import sys
 import json
 import pathlib
 
-from . import beam, bridge, fault_a, fault_b, frames, lammps_run, materials, pictures, rupture, scenes
+from . import beam, bridge, fault_a, fault_b, frames, lammps_run, materials, pictures, rupture, scenes, validation
 from .materials import ParameterError
 
 
@@ -118,6 +118,13 @@ def run_beam(args):
         print(beam.report(args.out, specimen))
         write_pictures(args, summary["dt"], "concrete specimen: elements by intact pore springs")
         print(f"wrote {args.out}: cracks.json, crack-map.png, load-deflection.png, snapshots.png, log.beam")
+
+
+def run_validate(args):
+    import tempfile
+    with tempfile.TemporaryDirectory(prefix="edem-validation-") as work:
+        report = validation.write_report(args.out, work, args.np)
+    print(f"wrote {report} and its figures in {pathlib.Path(args.out) / 'validation'}")
 
 
 def write_pictures(args, dt, title):
@@ -251,6 +258,11 @@ def parser():
     add_run_options(p, "also run it and report the crack types and the peak load")
     add_picture_options(p)
     p.set_defaults(handler=run_beam)
+
+    p = sub.add_parser("validate", help="verification against closed forms: writes validation.md and its figures")
+    p.add_argument("--out", required=True, help="folder for validation.md (the project keeps it in doc/)")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
+    p.set_defaults(handler=run_validate)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

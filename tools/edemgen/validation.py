@@ -1,0 +1,376 @@
+"""Verification of the EDEM springs against closed forms (the project's validation report).
+
+Wave speed (seed 001's "impulsive numerical experiment"): the first layer of a long bonded
+chain or lattice is pushed at a small constant speed v0; the compression front reaches two
+probe layers, and the time at which each layer's mean velocity passes v0 / 2 (the middle of
+the front, which travels at the long-wave speed even though the discrete lattice spreads it)
+gives the front's speed between them. Lateral boundaries are periodic, so that the wave is
+plane. Expected:
+  chain:    c = d sqrt(K_N / m) = Vp, the chain argument the materials module is built on
+            (in compression the element and the pore spring act together, K_N = k_e + k_p);
+  lattices: the long-wave longitudinal speed of the lattice's springs, from
+            m c^2 = 1/2 sum over neighbours (K_N cos^4 t + K_S cos^2 t sin^2 t) d^2, t the angle
+            between a neighbour and the propagation direction. Along a cubic or square axis
+            only the two neighbours on the axis count and c = Vp; in the hexagonal lattice
+            c / Vp = sqrt((9 + 3 K_S / K_N) / 8) (1.125 at nu = 0.2); in fcc along a cube edge
+            c / Vp = sqrt(1 + K_S / K_N) (1.173): computed from the neighbours (lattice_factor).
+
+Energy: an intact lattice without dashpots vibrating freely keeps its total energy (kinetic,
+rotational, spring); velocity Verlet's energy error is bounded, O((omega dt)^2), with no drift.
+With dashpots, two bonded elements: the energy decays as the damped oscillator's closed form.
+"""
+import math
+import pathlib
+
+import numpy as np
+
+from . import lammps_run, materials
+
+CONCRETE = materials.Material(30e9, 0.2, 2400.0)
+
+# neighbour unit vectors of the lattices, and the LAMMPS lattice command giving nearest
+# distance d (sc, sq: a = d; hex: a = d; fcc: a = d sqrt 2)
+LATTICES = {
+    "chain": (1, None),
+    "square": (2, "sq"),
+    "hex": (2, "hex"),
+    "sc": (3, "sc"),
+    "fcc": (3, "fcc"),
+}
+
+
+def neighbour_directions(kind):
+    if kind == "chain":
+        return np.array([[1.0, 0, 0], [-1.0, 0, 0]])
+    if kind in ("square", "sc"):
+        dim = 2 if kind == "square" else 3
+        return np.vstack([np.eye(3)[:dim], -np.eye(3)[:dim]])
+    if kind == "hex":
+        angles = np.radians(np.arange(0, 360, 60))
+        return np.c_[np.cos(angles), np.sin(angles), np.zeros(6)]
+    vectors = [v for v in np.array(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1])).reshape(3, -1).T
+               if np.abs(v).sum() == 2]
+    return np.array(vectors) / math.sqrt(2.0)
+
+
+def lattice_factor(kind, KN, KS):
+    """Long-wave longitudinal speed along x over d sqrt(K_N / m) (see the module's doc)."""
+    cos = neighbour_directions(kind)[:, 0]
+    sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * (1.0 - cos ** 2))
+    return math.sqrt(sum_terms / KN)
+
+
+def wave_input(kind, springs, cells, probes, v0, steps):
+    """A LAMMPS input: `cells` lattice cells along x, pushed at v0 from the left."""
+    dim, lattice = LATTICES[kind]
+    d = 2 * springs.radius
+    scale = d * math.sqrt(2.0) if kind == "fcc" else d
+    # periodic cross-section: wide enough that no spring reaches half of it
+    across = {"square": "0 4 -0.5 0.5", "hex": "0 4 -0.5 0.5", "sc": "0 3 0 3", "fcc": "0 2 0 2"}.get(kind)
+    if kind == "chain":
+        region = f"region box block -1 {cells + 1} -1 1 -1 1 units lattice"
+        boundary = "s f f"
+        lines = [f"lattice sc {scale!r}"]
+    elif dim == 2:
+        region = f"region box block -1 {cells + 1} {across} units lattice"
+        boundary = "s p p"
+        lines = [f"lattice {lattice} {scale!r}"]
+    else:
+        region = f"region box block -1 {cells + 1} {across} units lattice"
+        boundary = "s p p"
+        lines = [f"lattice {lattice} {scale!r}"]
+    body_hi = cells - 0.5
+    body = ("region body block -0.25 {hi} -0.25 0.25 -0.25 0.25 units lattice".format(hi=body_hi)
+            if kind == "chain" else f"region body block -0.25 {body_hi} INF INF INF INF units lattice")
+    x1, x2 = probes
+    mass_set = (f"set group all density/disc {CONCRETE.rho!r}" if dim == 2 else
+                f"set group all density {CONCRETE.rho!r}")
+    return "\n".join(
+        ["units si", f"dimension {2 if dim == 2 else 3}", "atom_style bpm/sphere", "atom_modify map array",
+         f"boundary {boundary}", "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
+         "special_bonds lj/coul 1 1 1"] + lines +
+        [region, "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
+         body, "create_atoms 1 region body", f"set group all diameter {d!r}", mass_set,
+         "pair_style edem",
+         f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} 0.5 0 0",
+         f"neighbor {0.2 * d!r} bin", "bond_style edem break no",
+         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} 1.1 1e30 0.5 0 0",
+         "create_pore_springs all all 1 1.05",
+         f"region pusher block INF 0.25 INF INF INF INF units lattice",
+         f"region probe1 block {x1 - 0.25} {x1 + 0.25} INF INF INF INF units lattice",
+         f"region probe2 block {x2 - 0.25} {x2 + 0.25} INF INF INF INF units lattice",
+         "group pusher region pusher", "group probe1 region probe1", "group probe2 region probe2",
+         "group rest subtract all pusher",
+         f"fix push pusher move linear {v0!r} 0 0 units box", "fix integrate rest nve/sphere" + (" disc" if dim == 2 else ""),
+         *(["fix plane all enforce2d"] if dim == 2 else []),
+         "compute v1 probe1 reduce ave vx", "compute v2 probe2 reduce ave vx",
+         "thermo_style custom step c_v1 c_v2", "thermo_modify format float %.10g", "thermo 2",
+         f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+
+
+def crossing_time(times, values, level):
+    """Linear interpolation of the first time values reach level."""
+    above = np.flatnonzero(values >= level)
+    if not len(above) or above[0] == 0:
+        raise ValueError("the front never reached the probe")
+    k = above[0]
+    return times[k - 1] + (level - values[k - 1]) / (values[k] - values[k - 1]) * (times[k] - times[k - 1])
+
+
+def wave_speed(kind, folder, cells=120, radius=0.5, nprocs=1, safety=0.1):
+    """{measured front speed, expected (long-wave) speed, Vp, and the probes' mean velocity
+    against time} of a lattice of concrete elements."""
+    dim = LATTICES[kind][0] if kind != "chain" else 3
+    springs = materials.springs_for(CONCRETE, radius, dim, safety=safety)
+    d = 2 * radius
+    cell = d * (math.sqrt(2.0) if kind == "fcc" else 1.0)
+    probes = (cells // 4, 3 * cells // 4)
+    distance = (probes[1] - probes[0]) * cell
+    steps = int(1.3 * (probes[1] + 2) * cell / springs.vp / springs.dt)
+    v0 = 1.0e-3
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "in.wave").write_text(wave_input(kind, springs, cells, probes, v0, steps))
+    out = lammps_run.run("in.wave", folder, nprocs, log="log.wave")
+    rows = np.array(lammps_run.thermo_rows(out, 3))
+    times = rows[:, 0] * springs.dt
+    t1, t2 = (crossing_time(times, rows[:, k], 0.5 * v0) for k in (1, 2))
+    KN, KS = springs.KN, springs.KS
+    expected = springs.vp * lattice_factor(kind, KN, KS)
+    return {"measured": distance / (t2 - t1), "expected": expected, "vp": springs.vp,
+            "times": times, "probes": rows[:, 1:3] / v0}
+
+
+def block_input(lattice_kind, springs, counts, dt, steps, pair, dashpots=False, every=100):
+    """A free block (boundary s) of a lattice, released from random displacements of about
+    1e-4 d off the natural lengths (set by a run 0 first); thermo prints the energies: kinetic,
+    rotational, springs (ebond), element springs (evdwl)."""
+    dim = 2 if lattice_kind in ("square", "hex") else 3
+    d = 2 * springs.radius
+    scale = d * math.sqrt(2.0) if lattice_kind == "fcc" else d
+    nx, ny = counts[0], counts[1]
+    nz = counts[2] if dim == 3 else None
+    zrange = f"0 {nz}" if dim == 3 else "-0.5 0.5"
+    gamma = (springs.gamma_n_pore, springs.gamma_s_pore) if dashpots else (0.0, 0.0)
+    pair_lines = (["pair_style zero " + repr(1.2 * d), "pair_coeff * *"] if pair == "none" else
+                  ["pair_style edem", f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} 0.5 0 0"])
+    return "\n".join(
+        ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
+         "boundary s s " + ("s" if dim == 3 else "p"), "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
+         "special_bonds lj/coul 1 1 1", f"lattice {LATTICES[lattice_kind][1]} {scale!r}",
+         f"region box block -1 {nx + 1} -1 {ny + 1} {zrange} units lattice",
+         "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
+         f"region body block -0.25 {nx - 0.5} -0.25 {ny - 0.5} " + (f"-0.25 {nz - 0.5}" if dim == 3 else "INF INF") +
+         " units lattice", "create_atoms 1 region body", f"set group all diameter {d!r}",
+         f"set group all density{'/disc' if dim == 2 else ''} {CONCRETE.rho!r}", *pair_lines,
+         f"neighbor {0.2 * d!r} bin", "bond_style edem break no",
+         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} 1.1 1e30 0.5 {gamma[0]!r} {gamma[1]!r}",
+         "create_pore_springs all all 1 1.05", "run 0 post no",
+         f"displace_atoms all random {1e-4 * d!r} {1e-4 * d!r} {1e-4 * d if dim == 3 else 0.0!r} 4928 units box",
+         "fix integrate all nve/sphere" + (" disc" if dim == 2 else ""),
+         *(["fix plane all enforce2d"] if dim == 2 else []),
+         # erotate/sphere takes I = 2/5 m r^2; the disks of nve/sphere disc turn with 1/2 m r^2
+         "compute rot all erotate/sphere",
+         f"variable total equal ke+{1.25 if dim == 2 else 1.0}*c_rot+ebond+evdwl",
+         "thermo_style custom step ke c_rot ebond evdwl v_total", "thermo_modify format float %.15g norm no",
+         f"thermo {every}", f"timestep {dt!r}", f"run {steps}"]) + "\n"
+
+
+def energy_history(lattice_kind, folder, counts=(8, 6, 6), steps=10000, pair="none", safety=0.1, nprocs=1):
+    """(steps, total energy) of a freely vibrating intact block without dashpots."""
+    dim = 2 if lattice_kind in ("square", "hex") else 3
+    springs = materials.springs_for(CONCRETE, 0.5, dim, safety=safety)
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "in.energy").write_text(block_input(lattice_kind, springs, counts, springs.dt, steps, pair))
+    rows = np.array(lammps_run.thermo_rows(lammps_run.run("in.energy", folder, nprocs, log="log.energy"), 6))
+    return rows[:, 0], rows[:, 5]
+
+
+def damped_pair_decay(folder, zeta=0.05, periods=5, stretch=1.0e-4):
+    """Two elements joined by a pore spring with a normal dashpot, released from a stretch:
+    (measured stretch after `periods` damped periods / initial, closed form exp(-zeta omega0
+    periods T_d)). Reduced mass m/2: omega0 = sqrt(2 kn / m), gamma = 2 zeta sqrt(kn m / 2)
+    (materials.dashpot), T_d = 2 pi / (omega0 sqrt(1 - zeta^2))."""
+    springs = materials.springs_for(CONCRETE, 0.5, 3, damping=zeta)
+    omega0 = math.sqrt(2.0 * springs.kn_pore / springs.mass)
+    period = 2.0 * math.pi / (omega0 * math.sqrt(1.0 - zeta ** 2))
+    dt = period / 2000.0
+    steps = round(periods * period / dt)
+    d = 2 * springs.radius
+    script = "\n".join(
+        ["units si", "atom_style bpm/sphere", "atom_modify map array", "boundary f f f", "newton on off",
+         "comm_modify vel yes", "special_bonds lj/coul 1 1 1", "region box block -2 4 -2 2 -2 2",
+         "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4",
+         "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0", f"set group all diameter {d!r}",
+         f"set group all density {CONCRETE.rho!r}", f"pair_style zero {1.2 * d!r}", "pair_coeff * *",
+         "neighbor 0.2 bin", "bond_style edem break no",
+         f"bond_coeff 1 {springs.kn_pore!r} 0 1.1 1e30 0.5 {springs.gamma_n_pore!r} 0",
+         "create_pore_springs all all 1 1.05", "run 0 post no",
+         f"displace_atoms all move 0 0 0", f"group right id 2", f"displace_atoms right move {stretch!r} 0 0",
+         "fix integrate all nve/sphere", "variable r equal x[2]-x[1]", f"timestep {dt!r}",
+         "thermo_style custom step v_r", "thermo_modify format float %.15g", f"thermo {steps}",
+         f"run {steps}"]) + "\n"
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "in.damped").write_text(script)
+    rows = lammps_run.thermo_rows(lammps_run.run("in.damped", folder, 1, log="log.damped"), 2)
+    measured = (rows[-1][1] - d) / (rows[0][1] - d)
+    return measured, math.exp(-zeta * omega0 * periods * period)
+
+
+def square_block_limit(counts, springs):
+    """2 / omega_max of a free square-lattice block of pore springs (modes.Structure, ARPACK's
+    Lanczos on the mass-weighted stiffness)."""
+    from . import modes
+    from scipy.spatial import cKDTree
+
+    d = 2 * springs.radius
+    grid = np.mgrid[0:counts[0], 0:counts[1]].reshape(2, -1).T * d
+    points = np.c_[grid, np.zeros(len(grid))]
+    pairs = cKDTree(points).query_pairs(1.05 * d, output_type="ndarray")
+    structure = modes.Structure(points, pairs, springs.kn_pore, springs.ks_pore, 0.0, 0.0,
+                                np.full(len(points), springs.mass), springs.radius, np.zeros(len(points), bool))
+    return 1.0 / (math.pi * structure.highest_frequency())
+
+
+def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps=4000):
+    """The square block at time steps of `factors` times its true limit 2 / omega_max: for each,
+    the energy's largest relative change, and what LAMMPS said (the style's check)."""
+    springs = materials.springs_for(CONCRETE, 0.5, 2)
+    limit = square_block_limit(counts, springs)
+    results = []
+    for factor in factors:
+        case = pathlib.Path(folder) / f"dt-{factor:g}"
+        case.mkdir(parents=True, exist_ok=True)
+        (case / "in.energy").write_text(block_input("square", springs, counts, factor * limit, steps, "none"))
+        try:
+            out = lammps_run.run("in.energy", case, 1, log="log.energy")
+            rows = np.array(lammps_run.thermo_rows(out, 6))
+            change = float(np.nanmax(np.abs(rows[:, 5] / rows[0, 5] - 1.0))) if np.isfinite(rows[:, 5]).all() else math.inf
+            said = next((line for line in out.splitlines() if "WARNING: bond_style edem" in line), "")
+        except RuntimeError as error:
+            lines = str(error).splitlines()
+            change = None
+            said = " / ".join(line for line in lines if line.startswith(("WARNING: bond_style edem", "ERROR")))
+        results.append({"factor": factor, "dt": factor * limit, "energy_change": change, "lammps": said.strip()})
+    return limit, springs, results
+
+
+# -- the report --------------------------------------------------------------------------------
+
+WAVE_CASES = ("chain", "square", "hex", "sc", "fcc")
+ENERGY_CASES = (("square", (12, 10)), ("hex", (12, 10)), ("sc", (8, 6, 6)), ("fcc", (5, 4, 4)))
+
+
+def _plot(path, draw, xlabel, ylabel, title):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    draw(ax)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_report(doc, work, nprocs=2):
+    """Runs every case and writes doc/validation.md with its figures in doc/validation/."""
+    doc, work = pathlib.Path(doc), pathlib.Path(work)
+    figures = doc / "validation"
+    figures.mkdir(parents=True, exist_ok=True)
+    waves = {kind: wave_speed(kind, work / f"wave-{kind}", nprocs=nprocs) for kind in WAVE_CASES}
+    _plot(figures / "wave-fronts.png",
+          lambda ax: [ax.plot(w["times"] * 1e3, w["probes"][:, k], label=f"{kind}, probe {k + 1}")
+                      for kind, w in waves.items() for k in (0, 1)],
+          "time (ms)", "mean velocity of the probe layer / v0", "Compression fronts (first layer pushed at v0)")
+    energies = {}
+    for kind, counts in ENERGY_CASES:
+        for safety in (0.1, 0.05):
+            steps, total = energy_history(kind, work / f"energy-{kind}-{safety:g}", counts=counts,
+                                          steps=int(1000 / safety), safety=safety, nprocs=nprocs)
+            energies[(kind, safety)] = (steps, total / total[0] - 1.0)
+    _, element_total = energy_history("sc", work / "energy-sc-element", counts=(8, 6, 6), steps=10000,
+                                      pair="edem", nprocs=nprocs)
+    _plot(figures / "energy.png",
+          lambda ax: [ax.plot(steps, change, label=f"{kind}, dt = {safety:g} Dmin/Vp")
+                      for (kind, safety), (steps, change) in energies.items()],
+          "step", "(E - E0) / E0", "Free vibration of intact blocks, no dashpots, pore springs only")
+    decay, closed = damped_pair_decay(work / "damped")
+    limit, springs, stability = stability_cases(work / "stability")
+    lines = ["# Validation", "",
+             "Regenerated by `cd tools && /usr/bin/python3 -m edemgen validate --out ../doc` "
+             "(every number and figure here comes from that command; concrete E = 30 GPa, "
+             "nu = 0.2, rho = 2400 kg/m^3, elements of r = 0.5 m, springs from `edemgen.materials`).", "",
+             "## Wave speed (the impulsive numerical experiment)", "",
+             "The first layer of a long chain or lattice (periodic across) is pushed at a constant "
+             "1 mm/s; the time at which two probe layers reach half that speed gives the front speed "
+             "between them. Expected: the long-wave longitudinal speed of the lattice's springs, "
+             "`m c^2 = 1/2 sum_k (K_N cos^4 t_k + K_S cos^2 t_k sin^2 t_k) d^2` over the neighbours "
+             "(module `edemgen.validation`), which is Vp (the chain argument of the materials module) "
+             "along a cubic or square axis and exceeds it in the hexagonal and fcc lattices.", "",
+             "| lattice | measured (m/s) | expected (m/s) | measured / expected | measured / Vp | lattice factor |",
+             "|---|---|---|---|---|---|"]
+    for kind, w in waves.items():
+        lines.append(f"| {kind} | {w['measured']:.0f} | {w['expected']:.0f} | {w['measured'] / w['expected']:.4f} | "
+                     f"{w['measured'] / w['vp']:.4f} | {w['expected'] / w['vp']:.4f} |")
+    lines += ["", "Tolerance of the test (`tools/tests/test_validation.py`): 1.5 %. The front's middle lags "
+              "behind c by a dispersive spreading that grows as t^(1/3), a little more at the far probe: "
+              "that is the measured deficit. The hexagonal lattice of Fault Model B carries P waves "
+              f"{waves['hex']['expected'] / waves['hex']['vp']:.3f} times the chain-formula Vp: `edemgen rupture` "
+              "quotes rupture speeds against Vp, so the standard case's 0.98 Vp (measured when Model B "
+              f"was built) is {0.98 * waves['hex']['vp'] / waves['hex']['expected']:.2f} of the lattice's own P speed.", "",
+              "![fronts](validation/wave-fronts.png)", "",
+              "## Energy", "",
+              "An intact block without dashpots, pore springs only (`pair_style zero`), released from "
+              "random displacements of 1e-4 d, 10^4 steps at dt = 0.1 Dmin/Vp (and 2 x 10^4 at 0.05):", "",
+              "| lattice | max abs (E - E0)/E0, dt = 0.1 Dmin/Vp | at 0.05 Dmin/Vp | ratio |", "|---|---|---|---|"]
+    for kind, _ in ENERGY_CASES:
+        a = np.abs(energies[(kind, 0.1)][1]).max()
+        b = np.abs(energies[(kind, 0.05)][1]).max()
+        lines.append(f"| {kind} | {a:.2e} | {b:.2e} | {a / b:.1f} |")
+    lines += ["", "The error is bounded, with no drift, and falls as dt^2 (ratio about 4): velocity Verlet's "
+              "shadow-energy error. Test: below 5e-3 at 0.1 Dmin/Vp for 10^4 steps.", "",
+              "![energy](validation/energy.png)", "",
+              f"With the element springs acting between the bonded elements (pair edem, the seeds' model), "
+              f"the same sc block keeps {100 * element_total[-1] / element_total[0]:.0f} % of its energy after 10^4 "
+              "steps: at touching distance the element spring's normal force, hence its Coulomb cap mu Fn, "
+              "is near zero, so its tangential spring slides and its history is dropped whenever the "
+              "elements part. The element springs damp a vibrating lattice even without dashpots.", "",
+              "Dashpots: two elements joined by a pore spring with a normal dashpot of damping ratio 0.05, "
+              "released from a stretch: after 5 damped periods the stretch is "
+              f"{decay:.6f} of the initial against exp(-zeta omega0 t) = {closed:.6f} "
+              f"(relative difference {abs(decay / closed - 1):.1e}).", "",
+              "## Time step and stability", "",
+              f"A free 12 x 10 square block of pore springs: its true limit 2 / omega_max = {limit:.4g} s "
+              "(largest eigenvalue of the mass-weighted stiffness with rotations, `edemgen.modes`, "
+              f"ARPACK's Lanczos), seed 000's Dmin / Vp = {2 * springs.radius / springs.vp:.4g} s "
+              f"({2 * springs.radius / springs.vp / limit:.2f} of it). bond_style edem's check at each run's setup "
+              "(doc/src/bond_edem.rst): certainly stable below its per-element bound, an error above the "
+              "two-body limit, a warning between.", "",
+              "| dt / true limit | dt (s) | largest energy change | what LAMMPS said |", "|---|---|---|---|"]
+    for case in stability:
+        change = "stopped" if case["energy_change"] is None else f"{case['energy_change']:.3g}"
+        lines.append(f"| {case['factor']:g} | {case['dt']:.4g} | {change} | {case['lammps'] or '(nothing)'} |")
+    lines += ["", "At 1.1 times the true limit the run is unstable and warned about, not stopped: the check "
+              "cannot tell from the springs alone (between its bounds) and the energy grows until the "
+              "elements fly apart (LAMMPS then stops on the neighbor bins). At 2 times it is stopped "
+              "before the first step.", "",
+              "## Break thresholds", "",
+              "Asserted by the tests in `unittest/commands/test_bond_edem.cpp` (run by `scripts/test.sh`): "
+              "the first step past beta R0 fails in tension (and within one step of (beta - 1) R0 / 2v); "
+              "shear failure at (C + mu N) / (k_s v) within 0.5 %; the two-stage crack's tau then sliding "
+              "at mu Fn to 1e-9; a cracked spring pushes back with k_n and carries no tension; removal at "
+              "remove R0; rigid-body motion gives zero force and torque to 1e-10.", "",
+              "## Not here yet", "",
+              "The cantilever (tip deflection and first frequency against beam theory, convergence with "
+              "element size), the calibration subcommand, error against run time, the extreme cases "
+              "(steel with small elements, 10 g, beta = 1.0001, a single or isolated or coincident "
+              "element) and the cost of unused features: the verification issue stays open for them."]
+    (doc / "validation.md").write_text("\n".join(lines) + "\n")
+    return doc / "validation.md"

@@ -1,0 +1,43 @@
+"""Verification cases of doc/validation.md that are fast enough for the test suite: wave
+speeds against the chain formula and the lattice's long-wave speed, energy conservation of a
+free intact block, the damped pair's closed-form decay."""
+import math
+
+import numpy as np
+import pytest
+
+from edemgen import validation
+
+
+def test_lattice_factors_are_the_closed_forms():
+    KN, KS = 1.0, 0.375
+    assert validation.lattice_factor("chain", KN, KS) == pytest.approx(1.0)
+    assert validation.lattice_factor("sc", KN, KS) == pytest.approx(1.0)
+    assert validation.lattice_factor("square", KN, KS) == pytest.approx(1.0)
+    assert validation.lattice_factor("hex", KN, KS) == pytest.approx(math.sqrt((9 + 3 * KS) / 8))
+    assert validation.lattice_factor("fcc", KN, KS) == pytest.approx(math.sqrt(1 + KS))
+
+
+@pytest.mark.parametrize("kind", ["chain", "hex", "fcc"])
+def test_compression_front_travels_at_the_long_wave_speed(kind, tmp_path):
+    """Within 1.5 %: the front's middle lags c by a dispersive spreading (t^(1/3)), measured
+    at 0.5 to 1.2 % with these probes."""
+    wave = validation.wave_speed(kind, tmp_path / kind, cells=80, nprocs=2)
+    assert wave["measured"] == pytest.approx(wave["expected"], rel=0.015)
+    assert wave["measured"] <= wave["expected"] * 1.001                 # a lag, never ahead
+
+
+def test_free_intact_block_keeps_its_energy(tmp_path):
+    """Velocity Verlet's energy error is bounded, O((omega dt)^2): below 5e-3 at dt = 0.1 Dmin/Vp
+    for 10^4 steps (measured 1.9e-3), and four times smaller at half the step (ratio 3.7)."""
+    _, coarse = validation.energy_history("sc", tmp_path / "coarse", counts=(6, 4, 4), steps=10000)
+    _, fine = validation.energy_history("sc", tmp_path / "fine", counts=(6, 4, 4), steps=20000, safety=0.05)
+    coarse_error = np.abs(coarse / coarse[0] - 1).max()
+    fine_error = np.abs(fine / fine[0] - 1).max()
+    assert coarse_error < 5e-3
+    assert 2.5 < coarse_error / fine_error < 5.5
+
+
+def test_damped_pair_decays_as_the_closed_form(tmp_path):
+    measured, closed = validation.damped_pair_decay(tmp_path)
+    assert measured == pytest.approx(closed, rel=1e-3)
