@@ -3,6 +3,7 @@ of scene generation drive this build's library through the LAMMPS Python module 
 scene runs use build/lmp under mpirun."""
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -83,6 +84,11 @@ def read_local_dump_snapshots(path):
 def read_local_dump(path):
     """The rows of every snapshot of a 'dump local' file, as lists of floats."""
     return [row for _, rows in read_local_dump_snapshots(path) for row in rows]
+
+
+def loop_times(text):
+    """The loop time (s) of every run in a LAMMPS screen output."""
+    return [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+)", text)]
 
 
 def thermo_rows(text, ncolumns):

@@ -77,6 +77,13 @@ class Structure:
         du = u.reshape(-1, 3)[j, :2] - u.reshape(-1, 3)[i, :2]
         return np.sum(du * n, axis=1)
 
+    def static_displacement(self, load):
+        """Displacements (3N: u_x, u_y, theta per disk; zero for the held ones) under `load`
+        (forces and moments, 3N)."""
+        u = np.zeros(len(self.free))
+        u[self.free] = sparse_linalg.spsolve(self.k, np.asarray(load)[self.free])
+        return u
+
     def lowest_modes(self, count):
         """(frequencies in Hz, mode shapes as columns over the free dofs), lowest first."""
         count = min(count, len(self.m) - 2)

@@ -41,3 +41,16 @@ def test_free_intact_block_keeps_its_energy(tmp_path):
 def test_damped_pair_decays_as_the_closed_form(tmp_path):
     measured, closed = validation.damped_pair_decay(tmp_path)
     assert measured == pytest.approx(closed, rel=1e-3)
+
+
+def test_cantilever_converges_to_beam_theory(tmp_path):
+    """LAMMPS's tip deflection equals the lattice's linear stiffness solution (relaxed to 1e-6),
+    and the lattice's deflection and first frequency approach Timoshenko and Euler-Bernoulli as
+    the elements shrink (measured 33 % -> 6.6 % and 18 % -> 6.8 % from 2 to 4 elements deep)."""
+    coarse, fine = (validation.cantilever(rows, tmp_path / str(rows), nprocs=2) for rows in (2, 4))
+    for beam in (coarse, fine):
+        assert beam["lammps"] == pytest.approx(beam["lattice"], rel=1e-4)
+    deflection_error = [abs(b["lattice"] / b["timoshenko"] - 1) for b in (coarse, fine)]
+    frequency_error = [abs(b["frequency"] / b["frequency_euler_bernoulli"] - 1) for b in (coarse, fine)]
+    assert deflection_error[1] < deflection_error[0] / 3 and deflection_error[1] < 0.1
+    assert frequency_error[1] < frequency_error[0] / 2 and frequency_error[1] < 0.1
