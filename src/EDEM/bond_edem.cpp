@@ -153,6 +153,9 @@ void BondEDEM::compute(int eflag, int vflag)
     double del[3];
     MathExtra::sub3(x[i], x[j], del);
     const double r = MathExtra::len3(del);
+    if (r == 0.0)
+      error->one(FLERR, "{}: the elements of the spring between atoms {} and {} are at the same "
+                        "place: a pore spring needs a direction", STYLE, tag[i], tag[j]);
     const double overlap = radius[i] + radius[j] - r;
     const double lever_i = radius[i] - 0.5 * overlap, lever_j = radius[j] - 0.5 * overlap;
     RelativeMotion m;

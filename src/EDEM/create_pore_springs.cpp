@@ -22,6 +22,8 @@ using namespace LAMMPS_NS;
 
 namespace {
 const char *const STYLE = "create_pore_springs";
+// centre distances below this fraction of r_i + r_j are taken as coincident elements
+constexpr double COINCIDENT = 1.0e-6;
 }
 
 CreatePoreSprings::CreatePoreSprings(LAMMPS *lmp) :
@@ -138,7 +140,13 @@ bigint CreatePoreSprings::add_springs()
       const int lo = (tag[i] < tag[j]) ? i : j, hi = (lo == i) ? j : i;
       const double dx = x[lo][0] - x[hi][0], dy = x[lo][1] - x[hi][1], dz = x[lo][2] - x[hi][2];
       const double reach = alpha * (radius[lo] + radius[hi]);
-      if (dx * dx + dy * dy + dz * dz >= reach * reach) continue;
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= reach * reach) continue;
+      // a spring needs a direction: elements at (nearly) the same place have none
+      const double touching = radius[lo] + radius[hi];
+      if (rsq <= COINCIDENT * COINCIDENT * touching * touching)
+        error->one(FLERR, "{}: atoms {} and {} coincide (distance {}): a pore spring needs two "
+                          "elements apart", STYLE, tag[lo], tag[hi], sqrt(rsq));
       if (newton_bond && tag[i] > tag[j]) continue;
       if (atom->num_bond[i] == atom->bond_per_atom)
         error->one(FLERR, "{}: atom {} would exceed {} bonds per atom (raise extra/bond/per/atom)",

@@ -118,6 +118,9 @@ void PairEDEM::compute(int eflag, int vflag)
         continue;
       }
       touch[jj] = 1;
+      if (rsq == 0.0)
+        error->one(FLERR, "pair_style edem: atoms {} and {} are at the same place: a contact needs "
+                          "a direction", atom->tag[i], atom->tag[j]);
 
       const int itype = type[i], jtype = type[j];
       const double r = sqrt(rsq), overlap = radsum - r;

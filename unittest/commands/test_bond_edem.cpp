@@ -358,6 +358,24 @@ TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
     TEST_FAILURE(".*exceeds 0.014123.*", command("run 1 post no"););
 }
 
+// Elements at the same place have no direction for a spring or a contact: an error naming the
+// atoms, never NaN forces.
+TEST_F(BondEDEMTest, CoincidentElementsAreAnError)
+{
+    two_spheres(0.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);
+    TEST_FAILURE(".*create_pore_springs: atoms 1 and 2 coincide \\(distance 0\\).*",
+                 command("create_pore_springs all all 1 1.05"););
+    HIDE_OUTPUT([&] {
+        command("pair_style edem");
+        command("pair_coeff * * 1e6 5e5 0.5 0 0");
+    });
+    TEST_FAILURE(".*pair_style edem: atoms 1 and 2 are at the same place.*", command("run 1 post no"););
+    two_spheres(0.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);
+    HIDE_OUTPUT([&] { command("create_bonds single/bond 1 1 2"); });
+    TEST_FAILURE(".*bond_style edem: the elements of the spring between atoms 1 and 2 are at the same place.*",
+                 command("run 1 post no"););
+}
+
 TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
 {
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
