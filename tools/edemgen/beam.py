@@ -194,15 +194,6 @@ def report(outdir, beam):
 
 
 def plot_load(path, history, label):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(history[:, 2] * 1e3, history[:, 3] / 1e3)
-    ax.set_xlabel("deflection of the loading heads (mm)")
-    ax.set_ylabel("load (kN per m of thickness)")
-    ax.set_title(f"{label} specimen in four-point bending")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    pictures.plot(path, lambda ax: ax.plot(history[:, 2] * 1e3, history[:, 3] / 1e3),
+                  "deflection of the loading heads (mm)", "load (kN per m of thickness)",
+                  f"{label} specimen in four-point bending", size=(6, 4), legend=False)

@@ -410,21 +410,13 @@ def pier_shear(outdir, dt):
 
 
 def plot_pier_shear(path, times, shear, scene):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    def draw(ax):
+        for pier, capacity in (("pier2", scene.pier2_capacity_t), ("pier3", scene.pier3_capacity_t)):
+            line, = ax.plot(times, shear[pier], label=f"{pier} (capacity {capacity:.0f} t)")
+            ax.axhline(capacity, color=line.get_color(), ls=":")
 
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for pier, capacity in (("pier2", scene.pier2_capacity_t), ("pier3", scene.pier3_capacity_t)):
-        line, = ax.plot(times, shear[pier], label=f"{pier} (capacity {capacity:.0f} t)")
-        ax.axhline(capacity, color=line.get_color(), ls=":")
-    ax.set_xlabel("time of shaking (s)")
-    ax.set_ylabel("horizontal shear at mid-height (t)")
-    ax.set_title("SR-14 / I-5: pier shear (seed 000 Fig. 4 FEM peaks 3110 t and 1390 t)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    pictures.plot(path, draw, "time of shaking (s)", "horizontal shear at mid-height (t)",
+                  "SR-14 / I-5: pier shear (seed 000 Fig. 4 FEM peaks 3110 t and 1390 t)")
 
 
 def report(outdir, scene, dt, duration):

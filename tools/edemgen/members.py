@@ -10,7 +10,7 @@ import pathlib
 
 import numpy as np
 
-from . import lammps_run
+from . import lammps_run, pictures
 
 
 def save(path, pairs, members, names, **extra):
@@ -84,18 +84,9 @@ def summary_text(report):
 
 def plot_intact(path, times, history, title):
     """Fraction of springs intact against time, one curve per member."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    def draw(ax):
+        for name, fraction in history.items():
+            ax.plot(times, fraction, label=name)
+        ax.set_ylim(-0.02, 1.02)
 
-    fig, ax = plt.subplots(figsize=(7, 4))
-    for name, fraction in history.items():
-        ax.plot(times, fraction, label=name)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("pore springs intact (fraction)")
-    ax.set_ylim(-0.02, 1.02)
-    ax.set_title(title)
-    ax.legend(loc="lower left", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    pictures.plot(path, draw, "time (s)", "pore springs intact (fraction)", title)

@@ -7,6 +7,24 @@ import subprocess
 from .materials import ParameterError
 
 
+def plot(path, draw, xlabel, ylabel, title, size=(7, 4), legend=True):
+    """One matplotlib figure: draw(ax) draws the data, the rest is the frame around it."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=size)
+    draw(ax)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    if legend:
+        ax.legend(fontsize=8, markerscale=4 if legend == "markers" else 1)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def snapshot_dump(every, camera, most_springs):
     """The dump image lines of a scene's snapshots: elements coloured by their intact pore
     springs (red: none left, white: most_springs), intact springs drawn as bonds so that
@@ -53,22 +71,13 @@ def contact_sheet(folder, dt, out, title, columns=4):
 
 def crack_map(path, x, y, cause, title):
     """Failed pore springs at their positions: tension cracks blue, shear cracks red."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    def draw(ax):
+        for code, colour, label in ((1, "tab:blue", "tension"), (2, "tab:red", "shear")):
+            chosen = cause == code
+            ax.plot(x[chosen], y[chosen], ".", ms=3, color=colour, label=f"{label} ({int(chosen.sum())})")
+        ax.set_aspect("equal")
 
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for code, colour, label in ((1, "tab:blue", "tension"), (2, "tab:red", "shear")):
-        chosen = cause == code
-        ax.plot(x[chosen], y[chosen], ".", ms=3, color=colour, label=f"{label} ({int(chosen.sum())})")
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.set_title(title)
-    ax.legend(markerscale=4)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    plot(path, draw, "x (m)", "y (m)", title, size=(8, 4.5), legend="markers")
 
 
 def movie(folder, out, frame_rate=4):

@@ -24,7 +24,7 @@ import pathlib
 
 import numpy as np
 
-from . import lammps_run, materials
+from . import lammps_run, materials, pictures
 
 CONCRETE = materials.Material(30e9, 0.2, 2400.0)
 
@@ -265,29 +265,13 @@ WAVE_CASES = ("chain", "square", "hex", "sc", "fcc")
 ENERGY_CASES = (("square", (12, 10)), ("hex", (12, 10)), ("sc", (8, 6, 6)), ("fcc", (5, 4, 4)))
 
 
-def _plot(path, draw, xlabel, ylabel, title):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 4))
-    draw(ax)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
 def write_report(doc, work, nprocs=2):
     """Runs every case and writes doc/validation.md with its figures in doc/validation/."""
     doc, work = pathlib.Path(doc), pathlib.Path(work)
     figures = doc / "validation"
     figures.mkdir(parents=True, exist_ok=True)
     waves = {kind: wave_speed(kind, work / f"wave-{kind}", nprocs=nprocs) for kind in WAVE_CASES}
-    _plot(figures / "wave-fronts.png",
+    pictures.plot(figures / "wave-fronts.png",
           lambda ax: [ax.plot(w["times"] * 1e3, w["probes"][:, k], label=f"{kind}, probe {k + 1}")
                       for kind, w in waves.items() for k in (0, 1)],
           "time (ms)", "mean velocity of the probe layer / v0", "Compression fronts (first layer pushed at v0)")
@@ -299,7 +283,7 @@ def write_report(doc, work, nprocs=2):
             energies[(kind, safety)] = (steps, total / total[0] - 1.0)
     _, element_total = energy_history("sc", work / "energy-sc-element", counts=(8, 6, 6), steps=10000,
                                       pair="edem", nprocs=nprocs)
-    _plot(figures / "energy.png",
+    pictures.plot(figures / "energy.png",
           lambda ax: [ax.plot(steps, change, label=f"{kind}, dt = {safety:g} Dmin/Vp")
                       for (kind, safety), (steps, change) in energies.items()],
           "step", "(E - E0) / E0", "Free vibration of intact blocks, no dashpots, pore springs only")
@@ -307,7 +291,7 @@ def write_report(doc, work, nprocs=2):
     beams = [cantilever(rows, work / f"cantilever-{rows}", nprocs=nprocs) for rows in (2, 4, 8)]
     steps_sweep = [wave_speed("hex", work / f"wave-hex-{safety:g}", nprocs=nprocs, safety=safety)
                    for safety in (0.8, 0.4, 0.2, 0.1, 0.05)]
-    _plot(figures / "error-runtime.png",
+    pictures.plot(figures / "error-runtime.png",
           lambda ax: (ax.loglog([b["loop_s"] for b in beams], [abs(b["lattice"] / b["timoshenko"] - 1) for b in beams],
                                 "o-", label="cantilever deflection, 2 / 4 / 8 elements deep"),
                       ax.loglog([b["loop_s"] for b in beams],
