@@ -5,7 +5,8 @@ import sys
 import json
 import pathlib
 
-from . import beam, bridge, fault_a, fault_b, frames, lammps_run, materials, pictures, rupture, scenes, validation
+from . import (beam, bridge, calibration, fault_a, fault_b, frames, lammps_run, materials, pictures, rupture,
+               scenes, validation)
 from .materials import ParameterError
 
 
@@ -43,7 +44,7 @@ def run_block(args):
 def run_fault_b(args):
     scene = fault_b.FaultB(barrier=args.barrier, strength_ratio=args.strength_ratio,
                            compression=args.compression, shear=args.shear,
-                           rupture_time=args.rupture_time, seed=args.seed)
+                           rupture_time=args.rupture_time, seed=args.seed, radius=args.radius)
     summary = fault_b.generate(scene, args.out)
     print(f"wrote {args.out}: {summary['elements']} elements ({summary['inner']} inner, "
           f"{summary['boundary']} boundary), {summary['pore_springs']} pore springs, "
@@ -120,6 +121,25 @@ def run_beam(args):
         print(f"wrote {args.out}: cracks.json, crack-map.png, load-deflection.png, snapshots.png, log.beam")
 
 
+def run_calibrate(args):
+    import tempfile
+    targets = calibration.Targets(lattice=args.lattice, radius=args.radius, E=args.E, nu=args.nu, rho=args.rho,
+                                  tension=args.tension, shear=args.shear, mu=args.mu)
+    with tempfile.TemporaryDirectory(prefix="edem-calibration-") as work:
+        result = calibration.calibrate(targets, work, args.np)
+    runs = result["runs"]
+    print(f"{args.lattice} lattice, r = {args.radius:g} m: {sum(runs.values())} LAMMPS runs "
+          f"(wave {runs['wave']}, tension {runs['tension']}, shear {runs['shear']})")
+    print(f"  stiffness scale {result['stiffness_scale']:.5f}: kn = {result['kn_pore']:.6g}, ks = {result['ks_pore']:.6g} "
+          f"(pore and element springs); impulse-test wave speed {result['wave_speed']:.1f} m/s, Vp {result['vp']:.1f} m/s")
+    print(f"  beta = {result['beta']:.8g}: direct tension strength {result['tensile_strength']:.4g} Pa "
+          f"(target {args.tension:g})")
+    print(f"  C = {result['cohesion']:.6g} N: direct shear strength {result['shear_strength']:.4g} Pa "
+          f"(target {args.shear:g})")
+    if args.json:
+        pathlib.Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
+
+
 def run_validate(args):
     import tempfile
     with tempfile.TemporaryDirectory(prefix="edem-validation-") as work:
@@ -143,7 +163,7 @@ def add_picture_options(parser):
 def report_rupture(cases, vp, outdir):
     """Print and save the rupture velocity of each case, before the barrier region (x < 750 m)
     and in it, how far the front got, and plot the fronts."""
-    middle = 0.5 * fault_b.PER_ROW * 2 * fault_b.RADIUS
+    middle = 0.5 * fault_b.LENGTH
     results = {}
     for label, (times, x) in cases.items():
         entry = {"failures": len(times), "reach_m": float(max(x, default=0.0))}
@@ -216,6 +236,8 @@ def parser():
     p.add_argument("--shear", type=float, default=4e-3, help="shear strain of the shear stage")
     p.add_argument("--rupture-time", type=float, default=0.8, help="simulated time of the rupture run (s)")
     p.add_argument("--seed", type=int, default=2003, help="random barrier seed")
+    p.add_argument("--radius", type=float, default=2.5,
+                   help="disk radius (m): 2.5 is the seed's 5 rows of 300; smaller keeps the 1500 m strip")
     add_run_options(p, "also run the rupture and report its velocity")
     p.set_defaults(handler=run_fault_b)
 
@@ -258,6 +280,19 @@ def parser():
     add_run_options(p, "also run it and report the crack types and the peak load")
     add_picture_options(p)
     p.set_defaults(handler=run_beam)
+
+    p = sub.add_parser("calibrate", help="fit the stiffness scale, beta and C to Vp and target strengths by virtual tests")
+    p.add_argument("--lattice", default="hex", choices=sorted(calibration.TEST_BLOCK))
+    p.add_argument("--radius", type=float, default=0.5, help="element radius (m)")
+    p.add_argument("--E", type=float, default=30e9, help="Young's modulus (Pa)")
+    p.add_argument("--nu", type=float, default=0.2, help="Poisson's ratio")
+    p.add_argument("--rho", type=float, default=2400.0, help="density (kg/m^3)")
+    p.add_argument("--tension", type=float, default=3.0e6, help="target tensile strength (Pa)")
+    p.add_argument("--shear", type=float, default=6.0e6, help="target shear strength (Pa)")
+    p.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
+    p.add_argument("--json", help="also write the result to this file")
+    p.set_defaults(handler=run_calibrate)
 
     p = sub.add_parser("validate", help="verification against closed forms: writes validation.md and its figures")
     p.add_argument("--out", required=True, help="folder for validation.md (the project keeps it in doc/)")

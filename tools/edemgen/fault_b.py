@@ -30,9 +30,11 @@ from .lammps_data import write_data
 from .materials import ParameterError
 from .output import staged_folder, write_run_line
 
-ROWS, PER_ROW, RADIUS = 5, 300, 2.5
+# the seed's strip: 1500 m long, 5 offset rows of 300 disks of r = 2.5 m (17.3 m between the
+# bottom and top rows); a finer resolution keeps the strip and its end zones
+LENGTH, HEIGHT = 1500.0, 4 * 2.5 * math.sqrt(3)
 INNER, TOP, BOTTOM, END = 1, 2, 3, 4
-END_ZONE_LENGTH = 12 * RADIUS    # the stress concentration at the held ends decays over it
+END_ZONE_LENGTH = 30.0    # m: the stress concentration at the held ends decays over it
 BARRIERS = ("0", "10", "20", "30", "random")
 RANDOM_LEVELS = tuple(range(0, 55, 5))    # % increase of a random-barrier spring
 
@@ -53,6 +55,15 @@ class FaultB:
     seed: int = 2003
     safety: float = 0.1
     rupture_time: float = 0.8       # s of stage 3
+    radius: float = 2.5             # m: the resolution (the seed's 1500 disks at 2.5 m)
+
+    @property
+    def rows(self):
+        return int(round(HEIGHT / (self.radius * math.sqrt(3)))) + 1
+
+    @property
+    def per_row(self):
+        return int(round(LENGTH / (2 * self.radius)))
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
@@ -62,6 +73,8 @@ class FaultB:
             raise ParameterError(f"strength_ratio {self.strength_ratio} must be in (0, 1)")
         if not self.beta > 1:
             raise ParameterError(f"beta = {self.beta} must be > 1")
+        if not 0 < self.radius <= 2.5:
+            raise ParameterError(f"radius {self.radius} must be in (0, 2.5] (2.5 m: the seed's 5 rows)")
         for name in ("compression", "shear", "rupture_time"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
@@ -75,29 +88,29 @@ class FaultB:
         return (0, int(self.barrier))
 
 
-def elements():
-    """(points, types): 5 offset rows of 300 disks; types INNER, TOP, BOTTOM, END."""
-    points = lattices.lattice_points("hex", (PER_ROW, ROWS), 2 * RADIUS)
-    row = np.repeat(np.arange(ROWS), PER_ROW)
-    column = np.tile(np.arange(PER_ROW), ROWS)
+def elements(scene):
+    """(points, types): offset rows of disks (5 of 300 at the seed's r = 2.5 m); types INNER,
+    TOP, BOTTOM, END."""
+    points = lattices.lattice_points("hex", (scene.per_row, scene.rows), 2 * scene.radius)
+    row = np.repeat(np.arange(scene.rows), scene.per_row)
+    column = np.tile(np.arange(scene.per_row), scene.rows)
     types = np.full(len(points), INNER)
-    types[(column == 0) | (column == PER_ROW - 1)] = END
+    types[(column == 0) | (column == scene.per_row - 1)] = END
     types[row == 0] = BOTTOM
-    types[row == ROWS - 1] = TOP
+    types[row == scene.rows - 1] = TOP
     return points, types
 
 
-def spring_classes(points, pairs):
+def spring_classes(points, pairs, radius):
     """Springs that carry the same load in the stressed strip, away from its ends, form a class:
     the same height (row or pair of rows) and orientation (along x, or one of the two diagonals),
     and whether they lie in an end zone. Returns (class index per spring, number of classes)."""
     a, b = points[pairs[:, 0]], points[pairs[:, 1]]
-    height = np.round(0.5 * (a[:, 1] + b[:, 1]) / (RADIUS * math.sqrt(3) / 2)).astype(int)
+    height = np.round(0.5 * (a[:, 1] + b[:, 1]) / (radius * math.sqrt(3) / 2)).astype(int)
     d = b - a
     orientation = np.where(np.abs(d[:, 1]) < 1e-6, 0, np.where(d[:, 0] * d[:, 1] > 0, 1, 2))
     x = 0.5 * (a[:, 0] + b[:, 0])
-    length = PER_ROW * 2 * RADIUS
-    end_zone = ((x < END_ZONE_LENGTH) | (x > length - END_ZONE_LENGTH)).astype(int)
+    end_zone = ((x < END_ZONE_LENGTH) | (x > LENGTH - END_ZONE_LENGTH)).astype(int)
     keys = end_zone * 10000 + height * 10 + orientation
     unique, index = np.unique(keys, return_inverse=True)
     return index, len(unique)
@@ -106,13 +119,13 @@ def spring_classes(points, pairs):
 def springs_and_types(points, scene):
     """Pore springs (i < j, 0-based), their bond types and the type of the incited spring.
     Bond type = 1 + class * nlevels + level; the incited spring has the last type."""
-    pairs = lattices.pore_spring_pairs(points, RADIUS, 1.05)
-    classes, nclasses = spring_classes(points, pairs)
+    pairs = lattices.pore_spring_pairs(points, scene.radius, 1.05)
+    classes, nclasses = spring_classes(points, pairs, scene.radius)
     levels = scene.levels()
     level = np.zeros(len(pairs), dtype=int)
     if scene.barrier != "0":
         midpoint = 0.5 * (points[pairs[:, 0], 0] + points[pairs[:, 1], 0])
-        in_barrier = midpoint > 0.5 * PER_ROW * 2 * RADIUS
+        in_barrier = midpoint > 0.5 * LENGTH
         if scene.barrier == "random":
             rng = np.random.default_rng(scene.seed)
             level[in_barrier] = rng.integers(0, len(levels), in_barrier.sum())
@@ -120,16 +133,16 @@ def springs_and_types(points, scene):
             level[in_barrier] = 1
     types = 1 + classes * len(levels) + level
     incited_type = 1 + nclasses * len(levels)
-    types[incited_spring(points, pairs)] = incited_type
+    types[incited_spring(points, pairs, scene.radius)] = incited_type
     return pairs, types, incited_type
 
 
-def incited_spring(points, pairs):
+def incited_spring(points, pairs, radius):
     """Index of the spring that incites the rupture: from the bottom-left element of the
     calibrated region (the first bottom-row element past the left end zone) to its neighbour in
     the row above. In the end zone itself the held end wall concentrates the stress, the
     springs are calibrated on the peak at the wall, and a rupture started there stops."""
-    first = int(math.ceil(END_ZONE_LENGTH / (2 * RADIUS)))
+    first = int(math.ceil(END_ZONE_LENGTH / (2 * radius)))
     above = [k for k, (i, j) in enumerate(pairs) if first in (i, j)
              and points[i + j - first, 1] > points[first, 1]]
     return above[0]
@@ -138,12 +151,12 @@ def incited_spring(points, pairs):
 # -- the input scripts -----------------------------------------------------------------------
 
 def header(scene, springs):
-    height = (ROWS - 1) * 2 * RADIUS * math.sqrt(3) / 2
+    height = (scene.rows - 1) * scene.radius * math.sqrt(3)
     lines = [f"# Fault Model B (seed 003), generated by edemgen fault-b: {json.dumps(asdict(scene))}",
              f"# Vp = {springs.vp:.1f} m/s, K_N = pi/4 rho Vp^2 = {springs.KN:.6g} N/m per m thickness",
              "units           si", "dimension       2", "atom_style      bpm/sphere",
              "atom_modify     map array", "boundary        s s p", "newton          on off",
-             f"comm_modify     vel yes cutoff {4.4 * RADIUS:g}", "special_bonds   lj/coul 1 1 1"]
+             f"comm_modify     vel yes cutoff {4.4 * scene.radius:g}", "special_bonds   lj/coul 1 1 1"]
     return lines, height
 
 
@@ -158,7 +171,7 @@ def prestress_script(scene, springs, data_name):
               f"set             group all density/disc {scene.rho!r}",
               "pair_style      edem",
               f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
-              f"neighbor        {0.4 * RADIUS:g} bin",
+              f"neighbor        {0.4 * scene.radius:g} bin",
               # the failure log of the rupture run is defined here: it goes with the restart file
               # (issuing bond_style again would start new springs)
               f"bond_style      edem store/local failures {rupture_steps(scene, springs)} id1 id2 time x y cause",
@@ -208,7 +221,7 @@ def rupture_script(scene, springs, cohesion):
     lines += ["read_restart    prestressed.restart",
               "reset_timestep  0    # the rupture starts at time zero",
               "pair_coeff      * * " f"{springs.kn_element:.10g} {springs.ks_element:.10g} {scene.mu!r} 0 0",
-              f"neighbor        {0.4 * RADIUS:g} bin",
+              f"neighbor        {0.4 * scene.radius:g} bin",
               f"# cohesion of each spring class calibrated on the stressed state: its most loaded "
               f"spring at {scene.strength_ratio:g} of C + mu Fn; barrier levels (%) {list(levels)}"]
     for c, class_cohesion in enumerate(cohesion):
@@ -260,14 +273,15 @@ def generate(scene, outdir):
     """Write the scene into outdir (all or nothing); returns a summary dict."""
     scene.validate()
     material = materials.Material(scene.E, scene.nu, scene.rho)
-    springs = materials.springs_for(material, RADIUS, 2, scene.s_n, scene.s_s, 0.0, scene.safety)
-    points, types = elements()
+    springs = materials.springs_for(material, scene.radius, 2, scene.s_n, scene.s_s, 0.0, scene.safety)
+    points, types = elements(scene)
     pairs, bond_types, incited_type = springs_and_types(points, scene)
     nclasses = (incited_type - 1) // len(scene.levels())
     with staged_folder(outdir) as staging:
-        lo, hi = points.min(axis=0) - 3 * RADIUS, points.max(axis=0) + 3 * RADIUS
-        lo[2], hi[2] = -RADIUS, RADIUS
-        atoms = [(1, int(t), 2 * RADIUS, scene.rho, *p) for t, p in zip(types, points)]
+        r = scene.radius
+        lo, hi = points.min(axis=0) - 3 * r, points.max(axis=0) + 3 * r
+        lo[2], hi[2] = -r, r
+        atoms = [(1, int(t), 2 * r, scene.rho, *p) for t, p in zip(types, points)]
         write_data(staging / "fault-b.data", "Fault Model B (seed 003)", tuple(zip(lo, hi)),
                    "bpm/sphere", 4, atoms, nbondtypes=incited_type,
                    bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(bond_types, pairs)])

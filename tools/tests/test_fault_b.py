@@ -15,22 +15,22 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 def test_element_and_boundary_counts_are_the_seeds():
-    points, types = fault_b.elements()
+    points, types = fault_b.elements(fault_b.FaultB())
     assert len(points) == 1500
     assert (types == fault_b.INNER).sum() == 894
     assert (types != fault_b.INNER).sum() == 606
-    assert np.ptp(points[:, 0]) + 2 * fault_b.RADIUS == pytest.approx(1502.5)    # 1500 m + the row offset
+    assert np.ptp(points[:, 0]) + 2 * fault_b.FaultB().radius == pytest.approx(1502.5)    # 1500 m + the row offset
 
 
 def test_every_neighbour_pair_gets_a_pore_spring():
-    points, _ = fault_b.elements()
+    points, _ = fault_b.elements(fault_b.FaultB())
     pairs, types, incited_type = fault_b.springs_and_types(points, fault_b.FaultB())
     assert len(pairs) == lattices.nearest_neighbour_bond_count("hex", (300, 5))
     assert (types == incited_type).sum() == 1
 
 
 def test_random_barrier_levels_only_in_the_right_half():
-    points, _ = fault_b.elements()
+    points, _ = fault_b.elements(fault_b.FaultB())
     scene = fault_b.FaultB(barrier="random")
     pairs, types, incited_type = fault_b.springs_and_types(points, scene)
     level = (types - 1) % len(scene.levels())

@@ -1,0 +1,161 @@
+"""Calibration: the seeds' "trial and error" as a command.
+
+Three virtual tests on the scene's own lattice, run through build/lmp:
+  wave speed      the impulse test of edemgen.validation (front of a pushed first layer);
+                  c grows as the square root of the springs' stiffness, so the stiffness scale
+                  s = (Vp / c)^2 is found in one step and checked with a second run;
+  direct tension  a block pulled apart by its end layers at a slow rate; the peak force over
+                  the cross-section is the tensile strength, proportional to beta - 1 (the
+                  springs are linear up to R = beta R0), so beta - 1 is scaled by the ratio of
+                  target to measured and checked;
+  direct shear    the block's top layer dragged along its fixed bottom layer, with tension
+                  failure switched off (beta large) so that the shear criterion decides; the
+                  peak force over the sheared area is proportional to C (no confinement, so mu N
+                  does not enter), scaled and checked.
+Each fit is repeated (scaled again from the last measurement) until it meets its tolerance or
+runs out of tries. The result says the fitted values, what they achieve and how many LAMMPS
+runs it took.
+"""
+import math
+import pathlib
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from . import lammps_run, materials, validation
+from .materials import ParameterError
+
+# virtual test blocks: lattice cells along the pull (x) and across (y; z in 3D)
+TEST_BLOCK = {"square": (12, 8), "hex": (12, 8), "sc": (8, 5, 5), "fcc": (6, 4, 4)}
+
+
+@dataclass
+class Targets:
+    lattice: str = "hex"
+    radius: float = 0.5
+    E: float = 30e9
+    nu: float = 0.2
+    rho: float = 2400.0
+    tension: float = 3.0e6     # Pa
+    shear: float = 6.0e6       # Pa
+    mu: float = 0.5
+
+    def validate(self):
+        if self.lattice not in TEST_BLOCK:
+            raise ParameterError(f"unknown lattice {self.lattice!r} (choose from {', '.join(TEST_BLOCK)})")
+        materials.Material(self.E, self.nu, self.rho)
+        for name in ("radius", "tension", "shear"):
+            if not getattr(self, name) > 0:
+                raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+
+    @property
+    def dim(self):
+        return 2 if self.lattice in ("square", "hex") else 3
+
+
+def scaled_springs(targets, scale):
+    springs = materials.springs_for(materials.Material(targets.E, targets.nu, targets.rho), targets.radius,
+                                    targets.dim, damping=0.1)
+    stiff = {name: getattr(springs, name) * scale for name in ("KN", "KS", "kn_element", "ks_element",
+                                                               "kn_pore", "ks_pore")}
+    damp = {name: getattr(springs, name) * math.sqrt(scale) for name in ("gamma_n_element", "gamma_s_element",
+                                                                         "gamma_n_pore", "gamma_s_pore")}
+    return replace(springs, vp=springs.vp, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
+
+
+def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
+    """Peak stress (Pa; per unit thickness in 2D) of a direct tension or direct shear test."""
+    dim, lattice = validation.LATTICES[targets.lattice]
+    d = 2 * springs.radius
+    scale = d * math.sqrt(2.0) if targets.lattice == "fcc" else d
+    counts = TEST_BLOCK[targets.lattice]
+    nx, ny = counts[0], counts[1]
+    zrange = "-0.5 0.5" if dim == 2 else f"0 {counts[2]}"
+    body_z = "INF INF" if dim == 2 else f"-0.25 {counts[2] - 0.5}"
+    # the block's size: LAMMPS's hex cell is a x sqrt(3) a (two rows), the others' a per axis
+    size_x = nx * scale
+    size_y = ny * scale * (math.sqrt(3.0) if targets.lattice == "hex" else 1.0)
+    size_z = 1.0 if dim == 2 else counts[2] * scale        # per unit thickness in 2D
+    if mode == "tension":    # the end layers in x pulled apart: area normal to x
+        ends = ["region left block INF 0.25 INF INF INF INF units lattice",
+                f"region right block {nx - 1.25} INF INF INF INF INF units lattice"]
+        area, length = size_y * size_z, size_x
+    else:                    # the top layer dragged in x over the fixed bottom one: area normal to y
+        ends = ["region left block INF INF INF 0.25 INF INF units lattice",
+                f"region right block INF INF {ny - 1.25} INF INF INF units lattice"]
+        area, length = size_x * size_z, size_y
+    motion = "fix pull right move linear {v!r} 0 0 units box"
+    failure_strain = (beta - 1.0) if mode == "tension" else cohesion / (springs.ks_pore * d)
+    duration = 40.0 * length / springs.vp                    # 40 wave transits to failure: quasi-static
+    speed = 3.0 * failure_strain * length / duration         # the test runs to three times failure
+    steps = int(duration / springs.dt)
+    script = "\n".join(
+        ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
+         "boundary s s " + ("p" if dim == 2 else "s"), "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
+         "special_bonds lj/coul 1 1 1", f"lattice {lattice} {scale!r}",
+         f"region box block -1 {nx + 1} -1 {ny + 1} {zrange} units lattice",
+         "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
+         f"region body block -0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z} units lattice",
+         "create_atoms 1 region body", f"set group all diameter {d!r}",
+         f"set group all density{'/disc' if dim == 2 else ''} {targets.rho!r}", "pair_style edem",
+         f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} {targets.mu!r} "
+         f"{springs.gamma_n_element!r} {springs.gamma_s_element!r}",
+         f"neighbor {0.2 * d!r} bin", "bond_style edem",
+         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} {beta!r} {cohesion!r} {targets.mu!r} "
+         f"{springs.gamma_n_pore!r} {springs.gamma_s_pore!r}",
+         "create_pore_springs all all 1 1.05", *ends, "group left region left", "group right region right",
+         "group middle subtract all left right", "fix hold left move linear 0 0 0",
+         motion.format(v=speed), "fix integrate middle nve/sphere" + (" disc" if dim == 2 else ""),
+         *(["fix plane all enforce2d"] if dim == 2 else []),
+         "compute load right reduce sum fx", "thermo_style custom step c_load",
+         "thermo_modify format float %.12g", f"thermo {max(1, steps // 400)}",
+         f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "in.test").write_text(script)
+    rows = np.array(lammps_run.thermo_rows(lammps_run.run("in.test", folder, nprocs, log="log.test"), 2))
+    return float(np.max(np.abs(rows[:, 1]))) / area
+
+
+def fit(measure, start, target, exponent, tolerance, tries):
+    """Scale a parameter p until measure(p) is within tolerance of target, assuming
+    measure ~ p^exponent. Returns (p, achieved, runs)."""
+    value, runs = start, 0
+    for _ in range(tries):
+        achieved = measure(value)
+        runs += 1
+        if abs(achieved / target - 1.0) <= tolerance:
+            break
+        value *= (target / achieved) ** (1.0 / exponent)
+    return value, achieved, runs
+
+
+def calibrate(targets, work, nprocs=2):
+    """{stiffness scale, beta, C, and what they achieve; runs}."""
+    targets.validate()
+    work = pathlib.Path(work)
+    counter = iter(range(1000))
+    vp = materials.Material(targets.E, targets.nu, targets.rho).vp
+
+    def wave(scale):
+        springs = scaled_springs(targets, scale)
+        # the impulse test's own wave_speed, with the scaled springs
+        return validation.wave_speed_with(targets.lattice, springs, work / f"wave-{next(counter)}",
+                                          nprocs=nprocs)["measured"]
+
+    scale, speed, wave_runs = fit(wave, 1.0, vp, 0.5, 0.002, 4)
+    springs = scaled_springs(targets, scale)
+    d = 2 * targets.radius
+    beta0 = 1.0 + targets.tension * d * (d if targets.dim == 3 else 1.0) / (springs.kn_pore * d)
+    beta_minus_1, tension, tension_runs = fit(
+        lambda b: strength_test(targets, springs, "tension", 1.0 + b, 1e30, work / f"tension-{next(counter)}", nprocs),
+        beta0 - 1.0, targets.tension, 1.0, 0.01, 5)
+    beta = 1.0 + beta_minus_1
+    cohesion0 = targets.shear * d * (d if targets.dim == 3 else 1.0)
+    cohesion, shear, shear_runs = fit(
+        lambda c: strength_test(targets, springs, "shear", 1.5, c, work / f"shear-{next(counter)}", nprocs),
+        cohesion0, targets.shear, 1.0, 0.02, 5)
+    return {"stiffness_scale": scale, "kn_pore": springs.kn_pore, "ks_pore": springs.ks_pore,
+            "kn_element": springs.kn_element, "ks_element": springs.ks_element, "wave_speed": speed, "vp": vp,
+            "beta": beta, "tensile_strength": tension, "cohesion": cohesion, "shear_strength": shear,
+            "runs": {"wave": wave_runs, "tension": tension_runs, "shear": shear_runs}}
