@@ -10,11 +10,15 @@ from . import (beam, bridge, calibration, fault_a, fault_b, frames, lammps_run, 
 from .materials import ParameterError
 
 
-def add_material_options(parser):
+def add_elastic_options(parser):
     parser.add_argument("--E", type=float, default=30e9, help="Young's modulus (Pa), default concrete 30e9")
     parser.add_argument("--nu", type=float, default=0.2, help="Poisson's ratio, default 0.2")
     parser.add_argument("--rho", type=float, default=2400.0, help="density (kg/m^3), default 2400")
     parser.add_argument("--radius", type=float, default=0.5, help="element radius (m), default 0.5")
+
+
+def add_material_options(parser):
+    add_elastic_options(parser)
     parser.add_argument("--s-n", type=float, default=1.0, help="pore/element normal stiffness ratio s_n")
     parser.add_argument("--s-s", type=float, default=1.0, help="pore/element shear stiffness ratio s_s")
     parser.add_argument("--damping", type=float, default=0.0, help="damping ratio of the dashpots")
@@ -283,10 +287,7 @@ def parser():
 
     p = sub.add_parser("calibrate", help="fit the stiffness scale, beta and C to Vp and target strengths by virtual tests")
     p.add_argument("--lattice", default="hex", choices=sorted(calibration.TEST_BLOCK))
-    p.add_argument("--radius", type=float, default=0.5, help="element radius (m)")
-    p.add_argument("--E", type=float, default=30e9, help="Young's modulus (Pa)")
-    p.add_argument("--nu", type=float, default=0.2, help="Poisson's ratio")
-    p.add_argument("--rho", type=float, default=2400.0, help="density (kg/m^3)")
+    add_elastic_options(p)
     p.add_argument("--tension", type=float, default=3.0e6, help="target tensile strength (Pa)")
     p.add_argument("--shear", type=float, default=6.0e6, help="target shear strength (Pa)")
     p.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
