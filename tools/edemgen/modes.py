@@ -15,33 +15,58 @@ import scipy.sparse as sparse
 import scipy.sparse.linalg as sparse_linalg
 
 
-def stiffness(points, pairs, kn, ks):
-    """Sparse 3N x 3N stiffness of springs on `pairs` (kn, ks: one value or one per pair)."""
-    n_dof = 3 * len(points)
+def dofs_per_element(dim):
+    return 3 if dim == 2 else 6
+
+
+def stiffness(points, pairs, kn, ks, dim=2):
+    """Sparse stiffness of springs on `pairs` (kn, ks: one value or one per pair): 3 dofs per
+    disk in 2D (module doc), 6 per sphere in 3D (u, theta), where the tangential stretch is
+    P_t (u_j - u_i) + n x (l_i theta_i + l_j theta_j), P_t = 1 - n n^T: the contact point of
+    i moves by theta_i x (l_i n), that of j by theta_j x (-l_j n) (2D: the z-rotation case)."""
+    per = dofs_per_element(dim)
     i, j = pairs[:, 0], pairs[:, 1]
-    delta = points[j, :2] - points[i, :2]
+    delta = points[j, :dim] - points[i, :dim]
     length = np.linalg.norm(delta, axis=1)
     n = delta / length[:, None]
-    t = np.c_[-n[:, 1], n[:, 0]]
     lever = 0.5 * length
-    zero = np.zeros(len(pairs))
-    dofs = np.c_[3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2]
-    b_normal = np.c_[-n, zero, n, zero]
-    b_tangent = np.c_[-t, -lever, t, -lever]
-    kn = np.broadcast_to(kn, (len(pairs),))
-    ks = np.broadcast_to(ks, (len(pairs),))
-    blocks = (kn[:, None, None] * b_normal[:, :, None] * b_normal[:, None, :]
-              + ks[:, None, None] * b_tangent[:, :, None] * b_tangent[:, None, :])
-    rows = np.repeat(dofs[:, :, None], 6, axis=2)
-    cols = np.repeat(dofs[:, None, :], 6, axis=1)
+    npairs = len(pairs)
+    if dim == 2:
+        t = np.c_[-n[:, 1], n[:, 0]]
+        zero = np.zeros(npairs)
+        b_normal = np.c_[-n, zero, n, zero][:, None, :]
+        b_tangent = np.c_[-t, -lever, t, -lever][:, None, :]
+    else:
+        eye = np.broadcast_to(np.eye(3), (npairs, 3, 3))
+        projector = eye - n[:, :, None] * n[:, None, :]
+        cross = np.zeros((npairs, 3, 3))          # cross @ theta = n x theta
+        cross[:, 0, 1], cross[:, 0, 2] = -n[:, 2], n[:, 1]
+        cross[:, 1, 0], cross[:, 1, 2] = n[:, 2], -n[:, 0]
+        cross[:, 2, 0], cross[:, 2, 1] = -n[:, 1], n[:, 0]
+        arm = lever[:, None, None] * cross
+        zero3 = np.zeros((npairs, 1, 3))
+        b_normal = np.concatenate([-n[:, None, :], zero3, n[:, None, :], zero3], axis=2)
+        b_tangent = np.concatenate([-projector, arm, projector, arm], axis=2)
+    dofs = np.c_[per * i[:, None] + np.arange(per), per * j[:, None] + np.arange(per)]
+    kn = np.broadcast_to(kn, (npairs,))
+    ks = np.broadcast_to(ks, (npairs,))
+    blocks = (kn[:, None, None] * np.einsum("pki,pkj->pij", b_normal, b_normal)
+              + ks[:, None, None] * np.einsum("pki,pkj->pij", b_tangent, b_tangent))
+    size = 2 * per
+    rows = np.repeat(dofs[:, :, None], size, axis=2)
+    cols = np.repeat(dofs[:, None, :], size, axis=1)
+    n_dof = per * len(points)
     return sparse.csr_matrix((blocks.ravel(), (rows.ravel(), cols.ravel())), shape=(n_dof, n_dof))
 
 
-def masses(mass, radius):
-    """Diagonal of the mass matrix: m, m, 1/2 m r^2 per disk."""
+def masses(mass, radius, dim=2):
+    """Diagonal of the mass matrix: m and 1/2 m r^2 per disk, m and 2/5 m r^2 per sphere."""
     mass = np.asarray(mass, dtype=float)
     radius = np.broadcast_to(np.asarray(radius, dtype=float), mass.shape)
-    return np.c_[mass, mass, 0.5 * mass * radius ** 2].ravel()
+    if dim == 2:
+        return np.c_[mass, mass, 0.5 * mass * radius ** 2].ravel()
+    inertia = 0.4 * mass * radius ** 2
+    return np.c_[mass, mass, mass, inertia, inertia, inertia].ravel()
 
 
 class Structure:
@@ -49,21 +74,22 @@ class Structure:
     with their kn, ks, element-spring kn_e, ks_e, masses and radii, `fixed` a mask of disks
     held in place."""
 
-    def __init__(self, points, pairs, kn, ks, kn_element, ks_element, mass, radius, fixed):
-        self.points, self.pairs = points, pairs
-        self.free = np.repeat(~np.asarray(fixed), 3)
-        self.m = masses(mass, radius)[self.free]
-        pore = stiffness(points, pairs, kn, ks)
-        gravity_load = np.zeros(3 * len(points))
-        gravity_load[1::3] = -np.asarray(mass) * 9.80665
-        u = np.zeros(3 * len(points))
+    def __init__(self, points, pairs, kn, ks, kn_element, ks_element, mass, radius, fixed, dim=2):
+        self.points, self.pairs, self.dim = points, pairs, dim
+        self.per = per = dofs_per_element(dim)
+        self.free = np.repeat(~np.asarray(fixed), per)
+        self.m = masses(mass, radius, dim)[self.free]
+        pore = stiffness(points, pairs, kn, ks, dim)
+        gravity_load = np.zeros(per * len(points))
+        gravity_load[dim - 1::per] = -np.asarray(mass) * 9.80665       # y in 2D, z in 3D
+        u = np.zeros(per * len(points))
         reduced = self._reduce(pore)
         # a whisker on the diagonal keeps the solve defined where pore springs alone leave a
         # mechanism (a disk rolling on a single spring); it does not change which pairs compress
         regular = reduced + sparse.diags(1e-9 * reduced.diagonal().mean() * np.ones(reduced.shape[0]))
         u[self.free] = sparse_linalg.spsolve(regular.tocsc(), gravity_load[self.free])
         compressed = self.normal_stretch(u) < 0.0
-        element = stiffness(points, pairs[compressed], kn_element, ks_element)
+        element = stiffness(points, pairs[compressed], kn_element, ks_element, dim)
         self.k = self._reduce(pore + element).tocsc()
         self.compressed = compressed
 
@@ -72,9 +98,10 @@ class Structure:
 
     def normal_stretch(self, u):
         i, j = self.pairs[:, 0], self.pairs[:, 1]
-        delta = self.points[j, :2] - self.points[i, :2]
+        dim = self.dim
+        delta = self.points[j, :dim] - self.points[i, :dim]
         n = delta / np.linalg.norm(delta, axis=1)[:, None]
-        du = u.reshape(-1, 3)[j, :2] - u.reshape(-1, 3)[i, :2]
+        du = u.reshape(-1, self.per)[j, :dim] - u.reshape(-1, self.per)[i, :dim]
         return np.sum(du * n, axis=1)
 
     def static_displacement(self, load):
@@ -99,8 +126,9 @@ class Structure:
         frequencies, shapes = self.lowest_modes(count)
         for f, shape in zip(frequencies, shapes.T):
             energy = self.m * shape ** 2
-            free_axes = np.tile([0, 1, 2], len(self.m) // 3)
-            if energy[free_axes == 0].sum() > energy[free_axes == 1].sum():
+            axes = np.tile(np.arange(self.per), len(self.m) // self.per)
+            horizontal = energy[axes < self.dim - 1].sum()
+            if horizontal > energy[axes == self.dim - 1].sum():
                 return float(f)
         raise ValueError(f"no sway mode among the lowest {count}")
 

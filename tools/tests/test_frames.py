@@ -26,6 +26,25 @@ def test_two_disk_modes_match_the_closed_forms():
     assert not structure.compressed.any()
 
 
+def test_3d_pair_modes_and_rigid_rotation():
+    """Spheres: with one held, omega^2 = kn / m (normal), ks (1 / m + r^2 / I) twice (shear with
+    rotation, I = 2/5 m r^2) and three zeros (rolling twice, twisting); a rigid rotation of a
+    free pair stores no energy."""
+    r, m, kn, ks = 0.5, 3.0, 1.0e6, 4.0e5
+    points = np.array([[0.0, 0.0, 0.0], [2 * r, 0.0, 0.0]])
+    held = modes.Structure(points, np.array([[0, 1]]), kn, ks, 0.0, 0.0, [m, m], r,
+                           np.array([True, False]), dim=3)
+    a = (held.k.toarray() / np.sqrt(held.m)[:, None]) / np.sqrt(held.m)[None, :]
+    omega2 = np.sort(np.linalg.eigvalsh(a))
+    shear = ks * (1 / m + r ** 2 / (0.4 * m * r ** 2))
+    assert omega2 == pytest.approx(sorted([0, 0, 0, shear, shear, kn / m]), abs=1e-6 * kn / m)
+    k = modes.stiffness(points, np.array([[0, 1]]), kn, ks, dim=3).toarray()
+    w = np.array([0.3, -0.7, 0.5])                         # rotation about the pair's midpoint
+    centre = points.mean(axis=0)
+    rigid = np.concatenate([np.r_[np.cross(w, x - centre), w] for x in points])
+    assert rigid @ k @ rigid == pytest.approx(0.0, abs=1e-9 * kn)
+
+
 def test_gravity_compression_engages_the_element_spring():
     """A disk standing on a fixed one: the static deflection compresses the pair, so the
     vertical frequency is that of kn + kn_element."""
