@@ -1,6 +1,7 @@
-"""Small-vibration modes of a bonded 2D structure of disks, from its linear stiffness.
+"""Small-vibration modes of a bonded structure of disks (2D) or spheres (3D), from its linear
+stiffness.
 
-Each disk has three degrees of freedom (u_x, u_y, theta). A spring between i and j, unit
+Each disk has three degrees of freedom (u_x, u_y, theta), each sphere six (stiffness()). A spring between i and j, unit
 vector n from i to j, tangent t = (-n_y, n_x), contact point at the lever arms l_i, l_j from
 the centres (half the centre distance each for equal disks), stretches by
     delta_n = (u_j - u_i) . n
