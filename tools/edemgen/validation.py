@@ -296,6 +296,11 @@ def write_report(doc, work, nprocs=2):
     beams = [cantilever(rows, work / f"cantilever-{rows}", nprocs=nprocs) for rows in (2, 4, 8)]
     steps_sweep = [wave_speed("hex", work / f"wave-hex-{safety:g}", nprocs=nprocs, safety=safety)
                    for safety in (0.8, 0.4, 0.2, 0.1, 0.05)]
+    # the element size at a fixed length: the same 80 m of hexagonal lattice in 40 to 320 cells
+    size_sweep = [wave_speed("hex", work / f"wave-hex-r{cells}", cells=cells, radius=40.0 / cells, nprocs=nprocs)
+                  for cells in (40, 80, 160, 320)]
+    beam_steps = [cantilever(4, work / f"cantilever-4-{safety:g}", nprocs=nprocs, safety=safety)
+                  for safety in (0.8, 0.4, 0.2)]
     pictures.plot(figures / "error-runtime.png",
           lambda ax: (ax.loglog([b["loop_s"] for b in beams], [abs(b["lattice"] / b["timoshenko"] - 1) for b in beams],
                                 "o-", label="cantilever deflection, 2 / 4 / 8 elements deep"),
@@ -303,7 +308,11 @@ def write_report(doc, work, nprocs=2):
                                 [abs(b["frequency"] / b["frequency_euler_bernoulli"] - 1) for b in beams],
                                 "s-", label="cantilever first frequency, 2 / 4 / 8 elements deep"),
                       ax.loglog([w["loop_s"] for w in steps_sweep], [abs(w["measured"] / w["expected"] - 1) for w in steps_sweep],
-                                "^-", label="hex wave speed, dt = 0.8 ... 0.05 Dmin/Vp")),
+                                "^-", label="hex wave speed, dt = 0.8 ... 0.05 Dmin/Vp"),
+                      ax.loglog([w["loop_s"] for w in size_sweep], [abs(w["measured"] / w["expected"] - 1) for w in size_sweep],
+                                "v-", label="hex wave speed over 80 m, 40 ... 320 cells"),
+                      ax.loglog([b["loop_s"] for b in beam_steps], [abs(b["lammps"] / b["timoshenko"] - 1) for b in beam_steps],
+                                "d-", label="cantilever deflection, 4 deep, dt = 0.8 ... 0.2 Dmin/Vp")),
           "LAMMPS loop time (s)", "relative error", "Error against run time")
     limit, springs, stability = stability_cases(work / "stability")
     extremes = extreme_cases(work / "extreme")
@@ -376,14 +385,22 @@ def write_report(doc, work, nprocs=2):
     for b in beams:
         lines.append(f"| cantilever deflection | {b['rows']} elements deep | "
                      f"{abs(b['lattice'] / b['timoshenko'] - 1):.2e} | {b['loop_s']:.2f} |")
+    for safety, b in zip((0.8, 0.4, 0.2), beam_steps):
+        lines.append(f"| cantilever deflection | 4 deep, dt = {safety:g} Dmin/Vp | "
+                     f"{abs(b['lammps'] / b['timoshenko'] - 1):.2e} | {b['loop_s']:.2f} |")
     for safety, w in zip((0.8, 0.4, 0.2, 0.1, 0.05), steps_sweep):
         lines.append(f"| hex wave speed | dt = {safety:g} Dmin/Vp | {abs(w['measured'] / w['expected'] - 1):.2e} | "
                      f"{w['loop_s']:.2f} |")
+    for cells, w in zip((40, 80, 160, 320), size_sweep):
+        lines.append(f"| hex wave speed | 80 m in {cells} cells (r = {40.0 / cells:g} m) | "
+                     f"{abs(w['measured'] / w['expected'] - 1):.2e} | {w['loop_s']:.2f} |")
     lines += ["", "The wave speed's error is set by the probes' distance (the dispersive lag), not by "
               "the time step, from 0.4 Dmin/Vp down (0.8 Dmin/Vp is above the check's certainly-stable "
               "bound in this lattice and warned about; its smaller error is the integrator's dispersion "
               "cancelling the lattice's): a step near the check's bound costs nothing in accuracy. "
-              "The cantilever needs 4 elements across its depth for 7 %, 8 for 2 %.", "",
+              "The cantilever needs 4 elements across its depth for 7 %, 8 for 2 %; its time step does "
+              "not matter (a static answer). Smaller elements over the same length shrink the wave "
+              "front's dispersive lag.", "",
               "![error against run time](validation/error-runtime.png)", "",
               "Model B's rupture speed (seed 003; the standard case, front speed fitted over the left "
               "half, `edemgen rupture`) against element count, the strip and its calibration kept:", "",
@@ -491,7 +508,7 @@ def cantilever_theory(springs, rows):
             "frequency": 1.8751 ** 2 / (2 * math.pi) * math.sqrt(E * I / (mu * L ** 4))}
 
 
-def cantilever_lattice(rows):
+def cantilever_lattice(rows, safety=0.5):
     """(springs, points, pairs, fixed mask, tip mask): a square lattice `rows` elements deep,
     clamped by its first column (held fixed), L / d columns beyond it."""
     from scipy.spatial import cKDTree
@@ -499,7 +516,7 @@ def cantilever_lattice(rows):
     h = CANTILEVER["depth"]
     d = h / rows
     columns = round(CANTILEVER["length"] / d) + 1
-    springs = materials.springs_for(CONCRETE, 0.5 * d, 2, safety=0.5)
+    springs = materials.springs_for(CONCRETE, 0.5 * d, 2, safety=safety)
     grid = np.mgrid[0:columns, 0:rows].reshape(2, -1).T.astype(float) * d
     points = np.c_[grid, np.zeros(len(grid))]
     pairs = cKDTree(points).query_pairs(1.05 * d, output_type="ndarray")
@@ -508,13 +525,13 @@ def cantilever_lattice(rows):
     return springs, points, pairs, fixed, tip
 
 
-def cantilever(rows, folder, nprocs=1, periods=6):
+def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
     """Tip deflection per unit load of LAMMPS (dynamic relaxation of the tip-loaded beam), of
     the lattice's own linear stiffness (modes.Structure) and of beam theory, and the first
     frequency of the lattice against Euler-Bernoulli."""
     from . import modes
 
-    springs, points, pairs, fixed, tip = cantilever_lattice(rows)
+    springs, points, pairs, fixed, tip = cantilever_lattice(rows, safety)
     theory = cantilever_theory(springs, rows)
     structure = modes.Structure(points, pairs, springs.kn_pore, springs.ks_pore, 0.0, 0.0,
                                 np.full(len(points), springs.mass), springs.radius, fixed)
