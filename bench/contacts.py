@@ -11,7 +11,6 @@ one invocation, several repetitions; reports the median loop time of each and th
 import argparse
 import json
 import pathlib
-import re
 import statistics
 import sys
 import tempfile
@@ -57,8 +56,7 @@ def loop_time(model, workdir, nprocs, steps, settle):
     (workdir / "in.bench").write_text(INPUT.format(pair=PAIRS[model], dynamics=COLUMN_DYNAMICS,
                                                    steps=steps, settle=settle))
     out = lammps_run.run("in.bench", workdir, nprocs, log="none")
-    times = [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+)", out)]
-    return times[-1]    # the timed run, after the settling run
+    return lammps_run.loop_times(out)[-1]    # the timed run, after the settling run
 
 
 def main(argv=None):

@@ -83,7 +83,6 @@ bond_coeff      1 {0.5 * KN} 1.0
 fix             integrate free nve/sphere""",
 }
 
-SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
 
 
 def input_text(model, counts, steps):
@@ -98,17 +97,11 @@ def input_text(model, counts, steps):
 def parse(out):
     """Loop time, atoms, bonds, the timing breakdown (avg s) and memory (avg MB per rank) of
     the run's screen output."""
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out)[-1]
+    run = lammps_run.runs(out)[-1]
     bonds = int(re.findall(r"^bench-bonds (\d+)", out, re.M)[-1])
-    breakdown = {}
-    for name in SECTIONS:
-        match = re.search(rf"^{name}\s*\|\s*([0-9.eE+-]+)\s*\|\s*([0-9.eE+-]+)", out, re.M)
-        if match:
-            breakdown[name] = float(match.group(2)) if name != "Other" else float(match.group(1))
     memory = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+) \|", out)[-1]
-    return {"loop_s": float(loop[0]), "atoms": int(loop[3]), "steps": int(loop[2]),
-            "bonds": bonds,
-            "breakdown_s": breakdown, "memory_mb_per_rank": float(memory)}
+    return {"loop_s": run["loop_s"], "atoms": run["atoms"], "steps": run["steps"], "bonds": bonds,
+            "breakdown_s": run["sections"], "memory_mb_per_rank": float(memory)}
 
 
 def run_once(model, counts, steps, nprocs, workdir):

@@ -15,7 +15,6 @@ of the whole scene and the speed-up from 1 rank, as a table and a JSON file.
 import argparse
 import json
 import pathlib
-import re
 import statistics
 import sys
 import tempfile
@@ -27,16 +26,9 @@ from edemgen import bridge, fault_b, lammps_run    # noqa: E402
 
 
 def timed_runs(out):
-    """(loop time, output time, steps) of every run of more than 0 steps in a LAMMPS screen
-    output (a run's Output line follows its Loop time line; "post no" runs have none)."""
-    blocks = re.split(r"(?=Loop time of )", out)[1:]
-    runs = []
-    for block in blocks:
-        loop, steps = re.match(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps", block).groups()
-        output = re.search(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", block, re.M)
-        if int(steps) > 0:
-            runs.append((float(loop), float(output.group(1)) if output else 0.0, int(steps)))
-    return runs
+    """(loop time, output time, steps) of every run of more than 0 steps."""
+    return [(run["loop_s"], run["sections"].get("Output", 0.0), run["steps"])
+            for run in lammps_run.runs(out) if run["steps"] > 0]
 
 
 def bridge_case(fraction):

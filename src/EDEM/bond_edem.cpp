@@ -209,14 +209,8 @@ void BondEDEM::compute(int eflag, int vflag)
     double force_i[3], torque_i[3], torque_j[3];
     contact_force_and_torques(m.n, fn, fs, lever_i, lever_j, force_i, torque_i, torque_j);
 
-    if (newton_bond || i < nlocal) {
-      MathExtra::add3(f[i], force_i, f[i]);
-      MathExtra::add3(torque[i], torque_i, torque[i]);
-    }
-    if (newton_bond || j < nlocal) {
-      MathExtra::sub3(f[j], force_i, f[j]);
-      MathExtra::add3(torque[j], torque_j, torque[j]);
-    }
+    apply_force_and_torques(f, torque, i, j, newton_bond || i < nlocal, newton_bond || j < nlocal,
+                            force_i, torque_i, torque_j);
 
     if (evflag) {
       const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);

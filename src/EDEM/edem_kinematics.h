@@ -125,6 +125,22 @@ inline void contact_force_and_torques(const double n[3], double fn, const double
   MathExtra::scale3(-lever_j, nxf, torque_j);
 }
 
+// Adds the force on i, its opposite on j, and the moments to the atoms' arrays, to i and to j
+// only where asked (an owned atom, or a ghost whose forces go back to its owner).
+inline void apply_force_and_torques(double **f, double **torque, int i, int j, bool to_i, bool to_j,
+                                    const double force_i[3], const double torque_i[3],
+                                    const double torque_j[3])
+{
+  if (to_i) {
+    MathExtra::add3(f[i], force_i, f[i]);
+    MathExtra::add3(torque[i], torque_i, torque[i]);
+  }
+  if (to_j) {
+    MathExtra::sub3(f[j], force_i, f[j]);
+    MathExtra::add3(torque[j], torque_j, torque[j]);
+  }
+}
+
 }    // namespace EDEM
 }    // namespace LAMMPS_NS
 

@@ -143,12 +143,8 @@ void PairEDEM::compute(int eflag, int vflag)
       contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
                                 force_i, torque_i, torque_j);
 
-      MathExtra::add3(f[i], force_i, f[i]);
-      MathExtra::add3(torque[i], torque_i, torque[i]);
-      if (newton_pair || j < nlocal) {
-        MathExtra::sub3(f[j], force_i, f[j]);
-        MathExtra::add3(torque[j], torque_j, torque[j]);
-      }
+      apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,
+                              torque_j);
 
       if (evflag) {
         const double evdwl = eflag ? 0.5 * kn[itype][jtype] * overlap * overlap +

@@ -11,14 +11,15 @@ model to the seed's element count); columns 2 m along the bridge and 3 m
 across; the deck's grade follows from the pier heights. At the default resolution (r =
 0.5 m) the 2.15 m box is two element layers deep and its cells are not resolved.
 
-Members and their pore springs (bond types): deck, pier 2, pier 3, the monolithic pier-deck
-joints, the hinge restrainers. The deck rests on the abutment seat and on the hinge seat with
-contacts only (the seed: simply supported), the abutment, the hinge-pier 4 part and the pier
-bases are fixed elements. Member strengths come from the seed's capacities: a pier's springs
-across a horizontal section share its shear strength, C = (capacity - mu N) / n, with N the
-deck weight the pier carries; the restrainers share 1382 t in tension; the deck and the joints
-get concrete strengths on the area of one element (the deck an effective tensile strength for
-its prestress).
+Members and their pore springs: deck, pier 2, pier 3, the monolithic pier-deck joints, the
+hinge restrainers (bond types: these, and the piers' horizontal springs). The deck rests on
+the abutment seat and on the hinge seat with contacts only (the seed: simply supported); the
+abutment, the hinge-pier 4 part and the pier bases are fixed elements; the restrainers are
+created taut once the deck has settled. Member strengths come from the seed's capacities: a
+pier's springs across a horizontal section share its shear strength, C = (capacity - mu N) / n,
+with N the deck weight the pier carries; the restrainers share 1382 t in tension; the rest get
+concrete strengths on the area of one element, with effective tensile strengths for the
+deck's prestress and the piers' reinforcement (member_coefficients gives the reasons).
 """
 import json
 import math

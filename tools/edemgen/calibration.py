@@ -60,12 +60,12 @@ def scaled_springs(targets, scale):
                                                                "kn_pore", "ks_pore")}
     damp = {name: getattr(springs, name) * math.sqrt(scale) for name in ("gamma_n_element", "gamma_s_element",
                                                                          "gamma_n_pore", "gamma_s_pore")}
-    return replace(springs, vp=springs.vp, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
+    return replace(springs, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
 
 
 def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
     """Peak stress (Pa; per unit thickness in 2D) of a direct tension or direct shear test."""
-    dim, lattice = validation.LATTICES[targets.lattice]
+    dim = targets.dim
     d = 2 * springs.radius
     scale = d * math.sqrt(2.0) if targets.lattice == "fcc" else d
     counts = TEST_BLOCK[targets.lattice]
@@ -84,32 +84,23 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
         ends = ["region left block INF INF INF 0.25 INF INF units lattice",
                 f"region right block INF INF {ny - 1.25} INF INF INF units lattice"]
         area, length = size_x * size_z, size_y
-    motion = "fix pull right move linear {v!r} 0 0 units box"
     failure_strain = (beta - 1.0) if mode == "tension" else cohesion / (springs.ks_pore * d)
     duration = 40.0 * length / springs.vp                    # 40 wave transits to failure: quasi-static
     speed = 3.0 * failure_strain * length / duration         # the test runs to three times failure
     steps = int(duration / springs.dt)
     script = "\n".join(
-        ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
-         "boundary s s " + ("p" if dim == 2 else "s"), "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
-         "special_bonds lj/coul 1 1 1", f"lattice {lattice} {scale!r}",
-         f"region box block -1 {nx + 1} -1 {ny + 1} {zrange} units lattice",
-         "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
-         f"region body block -0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z} units lattice",
-         "create_atoms 1 region body", f"set group all diameter {d!r}",
-         f"set group all density{'/disc' if dim == 2 else ''} {targets.rho!r}", "pair_style edem",
-         f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} {targets.mu!r} "
-         f"{springs.gamma_n_element!r} {springs.gamma_s_element!r}",
-         f"neighbor {0.2 * d!r} bin", "bond_style edem",
-         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} {beta!r} {cohesion!r} {targets.mu!r} "
-         f"{springs.gamma_n_pore!r} {springs.gamma_s_pore!r}",
-         "create_pore_springs all all 1 1.05", *ends, "group left region left", "group right region right",
-         "group middle subtract all left right", "fix hold left move linear 0 0 0",
-         motion.format(v=speed), "fix integrate middle nve/sphere" + (" disc" if dim == 2 else ""),
-         *(["fix plane all enforce2d"] if dim == 2 else []),
-         "compute load right reduce sum fx", "thermo_style custom step c_load",
-         "thermo_modify format float %.12g", f"thermo {max(1, steps // 400)}",
-         f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+        validation.preamble(dim, "s s " + ("p" if dim == 2 else "s"), 3 * d)
+        + validation.lattice_block(targets.lattice, d, f"-1 {nx + 1} -1 {ny + 1} {zrange}",
+                                   f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z}", targets.rho)
+        + validation.spring_lines(springs, beta=beta, cohesion=cohesion, mu=targets.mu, bond_style="edem",
+                                  pore_dashpots=(springs.gamma_n_pore, springs.gamma_s_pore),
+                                  element_dashpots=(springs.gamma_n_element, springs.gamma_s_element))
+        + [*ends, "group left region left", "group right region right", "group middle subtract all left right",
+           "fix hold left move linear 0 0 0", f"fix pull right move linear {speed!r} 0 0 units box",
+           *validation.integrate("middle", dim),
+           "compute load right reduce sum fx", "thermo_style custom step c_load",
+           "thermo_modify format float %.12g", f"thermo {max(1, steps // 400)}",
+           f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.test").write_text(script)

@@ -11,11 +11,12 @@ concrete strengths times a factor, which is how the kinds differ:
   pancake      5 stories, 3 bays, columns weaker upwards (seed 001 Fig. 3, seed 002 Fig. 9)
   soft-story   5 stories, 3 bays, a taller and weaker first story (seed 002 Fig. 7)
   weak-floor   7 stories, 3 bays, a weak fourth story (seed 002 Fig. 6)
-  slender      10 stories, 1 bay, strong columns on anchors that pull out (seed 002 Fig. 5)
+  slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that pull out
+               (seed 002 Fig. 5; at the default 0.4 g it rocks and stands: not reproduced)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line (Hyatt Terrace
                type, seed 002 Fig. 8)
-  cypress      double deck, 1 bay, heavy decks, hinges (weak, moment-free joints) at the
-               bottom ends of the upper-deck columns (seed 002 Fig. 4)
+  cypress      double deck, 1 bay of 10 m, hinges (joints at 0.15 of the concrete strength) at
+               the bottom ends of the upper-deck columns (seed 002 Fig. 4)
 
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it

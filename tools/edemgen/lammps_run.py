@@ -86,9 +86,27 @@ def read_local_dump(path):
     return [row for _, rows in read_local_dump_snapshots(path) for row in rows]
 
 
+def runs(text):
+    """Each run of a LAMMPS screen output: {"loop_s", "procs", "steps", "atoms", "sections"}, the
+    sections being the timing breakdown's average seconds (Pair, Bond, Neigh, Comm, Output,
+    Modify, Other; absent for runs with "post no")."""
+    found = []
+    for block in re.split(r"(?=Loop time of )", text)[1:]:
+        loop, procs, steps, atoms = re.match(
+            r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", block).groups()
+        sections = {}
+        for name, fields in re.findall(r"^(Pair|Bond|Kspace|Neigh|Comm|Output|Modify|Other)\s*\|(.*)$", block, re.M):
+            average = fields.split("|")[1].strip()
+            if average:
+                sections[name] = float(average)
+        found.append({"loop_s": float(loop), "procs": int(procs), "steps": int(steps), "atoms": int(atoms),
+                      "sections": sections})
+    return found
+
+
 def loop_times(text):
     """The loop time (s) of every run in a LAMMPS screen output."""
-    return [float(t) for t in re.findall(r"Loop time of ([0-9.eE+-]+)", text)]
+    return [run["loop_s"] for run in runs(text)]
 
 
 def thermo_rows(text, ncolumns):

@@ -21,6 +21,7 @@ With dashpots, two bonded elements: the energy decays as the damped oscillator's
 """
 import math
 import pathlib
+from dataclasses import replace
 
 import numpy as np
 
@@ -32,7 +33,7 @@ CONCRETE = materials.Material(30e9, 0.2, 2400.0)
 # neighbour unit vectors of the lattices, and the LAMMPS lattice command giving nearest
 # distance d (sc, sq: a = d; hex: a = d; fcc: a = d sqrt 2)
 LATTICES = {
-    "chain": (1, None),
+    "chain": (3, "sc"),
     "square": (2, "sq"),
     "hex": (2, "hex"),
     "sc": (3, "sc"),
@@ -61,52 +62,64 @@ def lattice_factor(kind, KN, KS):
     return math.sqrt(sum_terms / KN)
 
 
+def preamble(dim, boundary, cutoff=None):
+    """The lines every verification input starts with: SI units, bpm/sphere elements, newton
+    bond off, the element springs acting between bonded elements (special weights 1)."""
+    return ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
+            f"boundary {boundary}", "newton on off",
+            "comm_modify vel yes" + (f" cutoff {cutoff!r}" if cutoff else ""), "special_bonds lj/coul 1 1 1"]
+
+
+def lattice_block(kind, d, box, body, rho):
+    """Elements of diameter d on the lattice filling the region `body` of the box `box` (both
+    "xlo xhi ylo yhi zlo zhi" in lattice units; nearest distance d)."""
+    dim, lattice = LATTICES[kind]
+    scale = d * math.sqrt(2.0) if kind == "fcc" else d
+    return [f"lattice {lattice} {scale!r}", f"region box block {box} units lattice",
+            "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
+            f"region body block {body} units lattice", "create_atoms 1 region body",
+            f"set group all diameter {d!r}", f"set group all density{'/disc' if dim == 2 else ''} {rho!r}"]
+
+
+def spring_lines(springs, beta=1.1, cohesion=1e30, mu=0.5, pair="edem", bond_style="edem break no",
+                 pore_dashpots=(0.0, 0.0), element_dashpots=(0.0, 0.0)):
+    """Element springs (pair edem, or pair zero for "none"), pore springs on every nearest pair."""
+    d = 2 * springs.radius
+    pair_lines = ([f"pair_style zero {1.2 * d!r}", "pair_coeff * *"] if pair == "none" else
+                  ["pair_style edem", f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} {mu!r} "
+                                      f"{element_dashpots[0]!r} {element_dashpots[1]!r}"])
+    return pair_lines + [f"neighbor {0.2 * d!r} bin", f"bond_style {bond_style}",
+                         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} {beta!r} {cohesion!r} {mu!r} "
+                         f"{pore_dashpots[0]!r} {pore_dashpots[1]!r}", "create_pore_springs all all 1 1.05"]
+
+
+def integrate(group, dim):
+    return ["fix integrate " + group + " nve/sphere" + (" disc" if dim == 2 else "")] + \
+        (["fix plane all enforce2d"] if dim == 2 else [])
+
+
 def wave_input(kind, springs, cells, probes, v0, steps):
     """A LAMMPS input: `cells` lattice cells along x, pushed at v0 from the left."""
-    dim, lattice = LATTICES[kind]
+    dim = LATTICES[kind][0]
     d = 2 * springs.radius
-    scale = d * math.sqrt(2.0) if kind == "fcc" else d
-    # periodic cross-section: wide enough that no spring reaches half of it
-    across = {"square": "0 4 -0.5 0.5", "hex": "0 4 -0.5 0.5", "sc": "0 3 0 3", "fcc": "0 2 0 2"}.get(kind)
-    if kind == "chain":
-        region = f"region box block -1 {cells + 1} -1 1 -1 1 units lattice"
-        boundary = "s f f"
-        lines = [f"lattice sc {scale!r}"]
-    elif dim == 2:
-        region = f"region box block -1 {cells + 1} {across} units lattice"
-        boundary = "s p p"
-        lines = [f"lattice {lattice} {scale!r}"]
-    else:
-        region = f"region box block -1 {cells + 1} {across} units lattice"
-        boundary = "s p p"
-        lines = [f"lattice {lattice} {scale!r}"]
-    body_hi = cells - 0.5
-    body = ("region body block -0.25 {hi} -0.25 0.25 -0.25 0.25 units lattice".format(hi=body_hi)
-            if kind == "chain" else f"region body block -0.25 {body_hi} INF INF INF INF units lattice")
     x1, x2 = probes
-    mass_set = (f"set group all density/disc {CONCRETE.rho!r}" if dim == 2 else
-                f"set group all density {CONCRETE.rho!r}")
+    if kind == "chain":    # one line of spheres along x
+        box, body, boundary = f"-1 {cells + 1} -1 1 -1 1", f"-0.25 {cells - 0.5} -0.25 0.25 -0.25 0.25", "s f f"
+    else:                  # periodic cross-section, wide enough that no spring reaches half of it
+        across = {"square": "0 4 -0.5 0.5", "hex": "0 4 -0.5 0.5", "sc": "0 3 0 3", "fcc": "0 2 0 2"}[kind]
+        box, body, boundary = f"-1 {cells + 1} {across}", f"-0.25 {cells - 0.5} INF INF INF INF", "s p p"
     return "\n".join(
-        ["units si", f"dimension {2 if dim == 2 else 3}", "atom_style bpm/sphere", "atom_modify map array",
-         f"boundary {boundary}", "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
-         "special_bonds lj/coul 1 1 1"] + lines +
-        [region, "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
-         body, "create_atoms 1 region body", f"set group all diameter {d!r}", mass_set,
-         "pair_style edem",
-         f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} 0.5 0 0",
-         f"neighbor {0.2 * d!r} bin", "bond_style edem break no",
-         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} 1.1 1e30 0.5 0 0",
-         "create_pore_springs all all 1 1.05",
-         f"region pusher block INF 0.25 INF INF INF INF units lattice",
-         f"region probe1 block {x1 - 0.25} {x1 + 0.25} INF INF INF INF units lattice",
-         f"region probe2 block {x2 - 0.25} {x2 + 0.25} INF INF INF INF units lattice",
-         "group pusher region pusher", "group probe1 region probe1", "group probe2 region probe2",
-         "group rest subtract all pusher",
-         f"fix push pusher move linear {v0!r} 0 0 units box", "fix integrate rest nve/sphere" + (" disc" if dim == 2 else ""),
-         *(["fix plane all enforce2d"] if dim == 2 else []),
-         "compute v1 probe1 reduce ave vx", "compute v2 probe2 reduce ave vx",
-         "thermo_style custom step c_v1 c_v2", "thermo_modify format float %.10g", "thermo 2",
-         f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+        preamble(2 if dim == 2 else 3, boundary, 3 * d) + lattice_block(kind, d, box, body, CONCRETE.rho)
+        + spring_lines(springs)
+        + ["region pusher block INF 0.25 INF INF INF INF units lattice",
+           f"region probe1 block {x1 - 0.25} {x1 + 0.25} INF INF INF INF units lattice",
+           f"region probe2 block {x2 - 0.25} {x2 + 0.25} INF INF INF INF units lattice",
+           "group pusher region pusher", "group probe1 region probe1", "group probe2 region probe2",
+           "group rest subtract all pusher", f"fix push pusher move linear {v0!r} 0 0 units box",
+           *integrate("rest", dim),
+           "compute v1 probe1 reduce ave vx", "compute v2 probe2 reduce ave vx",
+           "thermo_style custom step c_v1 c_v2", "thermo_modify format float %.10g", "thermo 2",
+           f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
 
 
 def crossing_time(times, values, level):
@@ -121,8 +134,7 @@ def crossing_time(times, values, level):
 def wave_speed(kind, folder, cells=120, radius=0.5, nprocs=1, safety=0.1):
     """{measured front speed, expected (long-wave) speed, Vp, the probes' mean velocity against
     time, loop time} of a lattice of concrete elements."""
-    dim = LATTICES[kind][0] if kind != "chain" else 3
-    springs = materials.springs_for(CONCRETE, radius, dim, safety=safety)
+    springs = materials.springs_for(CONCRETE, radius, LATTICES[kind][0], safety=safety)
     return {**wave_speed_with(kind, springs, folder, cells, nprocs), "vp": springs.vp}
 
 
@@ -152,41 +164,29 @@ def block_input(lattice_kind, springs, counts, dt, steps, pair, dashpots=False, 
     """A free block (boundary s) of a lattice, released from random displacements of about
     1e-4 d off the natural lengths (set by a run 0 first); thermo prints the energies: kinetic,
     rotational, springs (ebond), element springs (evdwl)."""
-    dim = 2 if lattice_kind in ("square", "hex") else 3
+    dim = LATTICES[lattice_kind][0]
     d = 2 * springs.radius
-    scale = d * math.sqrt(2.0) if lattice_kind == "fcc" else d
     nx, ny = counts[0], counts[1]
-    nz = counts[2] if dim == 3 else None
-    zrange = f"0 {nz}" if dim == 3 else "-0.5 0.5"
+    zbox, zbody = (f"0 {counts[2]}", f"-0.25 {counts[2] - 0.5}") if dim == 3 else ("-0.5 0.5", "INF INF")
     gamma = (springs.gamma_n_pore, springs.gamma_s_pore) if dashpots else (0.0, 0.0)
-    pair_lines = (["pair_style zero " + repr(1.2 * d), "pair_coeff * *"] if pair == "none" else
-                  ["pair_style edem", f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} 0.5 0 0"])
     return "\n".join(
-        ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
-         "boundary s s " + ("s" if dim == 3 else "p"), "newton on off", f"comm_modify vel yes cutoff {3 * d!r}",
-         "special_bonds lj/coul 1 1 1", f"lattice {LATTICES[lattice_kind][1]} {scale!r}",
-         f"region box block -1 {nx + 1} -1 {ny + 1} {zrange} units lattice",
-         "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
-         f"region body block -0.25 {nx - 0.5} -0.25 {ny - 0.5} " + (f"-0.25 {nz - 0.5}" if dim == 3 else "INF INF") +
-         " units lattice", "create_atoms 1 region body", f"set group all diameter {d!r}",
-         f"set group all density{'/disc' if dim == 2 else ''} {CONCRETE.rho!r}", *pair_lines,
-         f"neighbor {0.2 * d!r} bin", f"bond_style {bond_style}",
-         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} 1.1 1e30 0.5 {gamma[0]!r} {gamma[1]!r}",
-         "create_pore_springs all all 1 1.05", "run 0 post no",
-         f"displace_atoms all random {1e-4 * d!r} {1e-4 * d!r} {1e-4 * d if dim == 3 else 0.0!r} 4928 units box",
-         "fix integrate all nve/sphere" + (" disc" if dim == 2 else ""),
-         *(["fix plane all enforce2d"] if dim == 2 else []),
-         # erotate/sphere takes I = 2/5 m r^2; the disks of nve/sphere disc turn with 1/2 m r^2
-         "compute rot all erotate/sphere",
-         f"variable total equal ke+{1.25 if dim == 2 else 1.0}*c_rot+ebond+evdwl",
-         "thermo_style custom step ke c_rot ebond evdwl v_total", "thermo_modify format float %.15g norm no",
-         f"thermo {every}", f"timestep {dt!r}", f"run {steps}"]) + "\n"
+        preamble(dim, "s s " + ("s" if dim == 3 else "p"), 3 * d)
+        + lattice_block(lattice_kind, d, f"-1 {nx + 1} -1 {ny + 1} {zbox}", f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {zbody}",
+                        CONCRETE.rho)
+        + spring_lines(springs, pair=pair, bond_style=bond_style, pore_dashpots=gamma)
+        + ["run 0 post no",
+           f"displace_atoms all random {1e-4 * d!r} {1e-4 * d!r} {1e-4 * d if dim == 3 else 0.0!r} 4928 units box",
+           *integrate("all", dim),
+           # erotate/sphere takes I = 2/5 m r^2; the disks of nve/sphere disc turn with 1/2 m r^2
+           "compute rot all erotate/sphere",
+           f"variable total equal ke+{1.25 if dim == 2 else 1.0}*c_rot+ebond+evdwl",
+           "thermo_style custom step ke c_rot ebond evdwl v_total", "thermo_modify format float %.15g norm no",
+           f"thermo {every}", f"timestep {dt!r}", f"run {steps}"]) + "\n"
 
 
 def energy_history(lattice_kind, folder, counts=(8, 6, 6), steps=10000, pair="none", safety=0.1, nprocs=1):
     """(steps, total energy) of a freely vibrating intact block without dashpots."""
-    dim = 2 if lattice_kind in ("square", "hex") else 3
-    springs = materials.springs_for(CONCRETE, 0.5, dim, safety=safety)
+    springs = materials.springs_for(CONCRETE, 0.5, LATTICES[lattice_kind][0], safety=safety)
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.energy").write_text(block_input(lattice_kind, springs, counts, springs.dt, steps, pair))
@@ -205,16 +205,15 @@ def damped_pair_decay(folder, zeta=0.05, periods=5, stretch=1.0e-4):
     dt = period / 2000.0
     steps = round(periods * period / dt)
     d = 2 * springs.radius
+    normal_only = replace(springs, ks_pore=0.0)
     script = "\n".join(
-        ["units si", "atom_style bpm/sphere", "atom_modify map array", "boundary f f f", "newton on off",
-         "comm_modify vel yes", "special_bonds lj/coul 1 1 1", "region box block -2 4 -2 2 -2 2",
-         "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4",
-         "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0", f"set group all diameter {d!r}",
-         f"set group all density {CONCRETE.rho!r}", f"pair_style zero {1.2 * d!r}", "pair_coeff * *",
-         "neighbor 0.2 bin", "bond_style edem break no",
-         f"bond_coeff 1 {springs.kn_pore!r} 0 1.1 1e30 0.5 {springs.gamma_n_pore!r} 0",
-         "create_pore_springs all all 1 1.05", "run 0 post no",
-         f"displace_atoms all move 0 0 0", f"group right id 2", f"displace_atoms right move {stretch!r} 0 0",
+        preamble(3, "f f f")
+        + ["region box block -2 4 -2 2 -2 2",
+           "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4",
+           "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0", f"set group all diameter {d!r}",
+           f"set group all density {CONCRETE.rho!r}"]
+        + spring_lines(normal_only, pair="none", pore_dashpots=(springs.gamma_n_pore, 0.0))
+        + ["run 0 post no", "group right id 2", f"displace_atoms right move {stretch!r} 0 0",
          "fix integrate all nve/sphere", "variable r equal x[2]-x[1]", f"timestep {dt!r}",
          "thermo_style custom step v_r", "thermo_modify format float %.15g", f"thermo {steps}",
          f"run {steps}"]) + "\n"
@@ -546,17 +545,14 @@ def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
     atoms = "\n".join(f"create_atoms {2 if f else 1} single {x!r} {y!r} 0 units box"
                       for f, (x, y, _) in zip(fixed, points))
     script = "\n".join(
-        ["units si", "dimension 2", "atom_style bpm/sphere", "atom_modify map array", "boundary f f p",
-         "newton on off", f"comm_modify vel yes cutoff {3 * d!r}", "special_bonds lj/coul 1 1 1",
-         f"region box block {-2 * d!r} {points[:, 0].max() + 2 * d!r} {-CANTILEVER['length'] / 2!r} "
+        preamble(2, "f f p", 3 * d) +
+        [f"region box block {-2 * d!r} {points[:, 0].max() + 2 * d!r} {-CANTILEVER['length'] / 2!r} "
          f"{CANTILEVER['length'] / 2!r} {-d / 2!r} {d / 2!r} units box",
          "create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", atoms,
          f"set group all diameter {d!r}", f"set group all density/disc {CONCRETE.rho!r}",
-         f"pair_style zero {1.2 * d!r}", "pair_coeff * *", f"neighbor {0.2 * d!r} bin",
-         "bond_style edem break no", f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} 1.1 1e30 0.5 0 0",
-         "create_pore_springs all all 1 1.05", "group beam type 1",
+         *spring_lines(springs, pair="none"), "group beam type 1",
          f"region tip block {points[:, 0].max() - 0.5 * d!r} INF INF INF INF INF units box", "group tip region tip",
-         "fix integrate beam nve/sphere disc", "fix plane all enforce2d",
+         *integrate("beam", 2),
          # damping of the first mode at 0.7 of critical: the beam settles into its static shape
          f"fix relax beam viscous {2 * 0.7 * springs.mass * omega1!r}",
          f"fix load tip addforce 0 {-pull / tip.sum()!r} 0",
@@ -568,10 +564,10 @@ def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
     (folder / "in.cantilever").write_text(script)
     out = lammps_run.run("in.cantilever", folder, nprocs, log="log.cantilever")
     rows_out = lammps_run.thermo_rows(out, 2)
-    return {"loop_s": lammps_run.loop_times(out)[-1], "rows": rows, "elements": len(points), "lammps": rows_out[-1][1] / pull, "lattice": linear,
-            "timoshenko": theory["compliance"], "euler_bernoulli": theory["bending_compliance"],
-            "frequency": frequency, "frequency_euler_bernoulli": theory["frequency"], "steps": steps,
-            "settling": abs(rows_out[-1][1] - rows_out[-2][1]) / rows_out[-1][1]}
+    return {"loop_s": lammps_run.loop_times(out)[-1], "rows": rows, "elements": len(points),
+            "lammps": rows_out[-1][1] / pull, "lattice": linear, "timoshenko": theory["compliance"],
+            "euler_bernoulli": theory["bending_compliance"], "frequency": frequency,
+            "frequency_euler_bernoulli": theory["frequency"]}
 
 
 # -- extreme cases ----------------------------------------------------------------------------
@@ -584,7 +580,7 @@ def _block_case(folder, **settings):
     _, natoms = scenes.write_block(scene, folder)
     out = lammps_run.run("in.block", folder, 1, log="log.block")
     last = lammps_run.thermo_rows(out, 5)[-1]
-    atoms = int(out.split("Loop time")[-1].split("with")[1].split()[0])
+    atoms = lammps_run.runs(out)[-1]["atoms"]
     return int(last[3]), int(last[4]), atoms, natoms
 
 
@@ -592,15 +588,15 @@ def _tiny_case(folder, atoms, extra=""):
     """A few elements given by `create_atoms` lines, pore and element springs, 100 steps."""
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
+    springs = materials.springs_for(CONCRETE, 0.5, 3)
     script = "\n".join(
-        ["units si", "atom_style bpm/sphere", "atom_modify map array", "boundary f f f", "newton on off",
-         "comm_modify vel yes", "special_bonds lj/coul 1 1 1", "region box block -10 10 -10 10 -10 10",
-         "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", *atoms,
-         "set group all diameter 1.0", "set group all density 2400", "pair_style edem",
-         "pair_coeff * * 1e9 4e8 0.5 0 0", "neighbor 0.2 bin", "bond_style edem",
-         "bond_coeff 1 1e9 4e8 1.001 1e6 0.5 0 0", "create_pore_springs all all 1 1.05",
-         "fix integrate all nve/sphere", extra, "compute springs all edem/springs",
-         "thermo_style custom step atoms c_springs[1] ke", "timestep 1e-5", "run 100"]) + "\n"
+        preamble(3, "f f f")
+        + ["region box block -10 10 -10 10 -10 10",
+           "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", *atoms,
+           "set group all diameter 1.0", f"set group all density {CONCRETE.rho!r}"]
+        + spring_lines(springs, beta=1.001, cohesion=1e6, bond_style="edem")
+        + ["fix integrate all nve/sphere", extra, "compute springs all edem/springs",
+           "thermo_style custom step atoms c_springs[1] ke", f"timestep {springs.dt!r}", "run 100"]) + "\n"
     (folder / "in.tiny").write_text(script)
     try:
         out = lammps_run.run("in.tiny", folder, 1, log="log.tiny")

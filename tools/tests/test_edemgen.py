@@ -133,3 +133,25 @@ def test_clipping_a_block_to_a_shape():
     kept = lattices.clip(points, shape)
     assert len(kept) == 3 * 10 + 7 * 3
     assert all(shape(*p) for p in kept)
+
+
+def test_runs_are_read_from_the_screen_output():
+    """A "post no" run (no breakdown) and a full one with the breakdown's average column."""
+    from edemgen import lammps_run
+
+    screen = """Loop time of 0.5 on 2 procs for 0 steps with 10 atoms
+
+Loop time of 12.25 on 2 procs for 300 steps with 1500 atoms
+
+Section |  min time  |  avg time  |  max time  |%varavg| %total
+---------------------------------------------------------------
+Pair    | 1.0        | 1.5        | 2.0        |   1.0 | 12.24
+Bond    | 3.0        | 3.25       | 3.5        |   1.0 | 26.53
+Output  | 0.1        | 0.2        | 0.3        |   1.0 |  1.63
+Other   |            | 0.75       |            |       |  6.12
+"""
+    first, second = lammps_run.runs(screen)
+    assert (first["steps"], first["atoms"], first["sections"]) == (0, 10, {})
+    assert (second["loop_s"], second["procs"], second["steps"], second["atoms"]) == (12.25, 2, 300, 1500)
+    assert second["sections"] == {"Pair": 1.5, "Bond": 3.25, "Output": 0.2, "Other": 0.75}
+    assert lammps_run.loop_times(screen) == [0.5, 12.25]
