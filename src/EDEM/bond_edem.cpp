@@ -123,105 +123,142 @@ void BondEDEM::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
-
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double **f = atom->f, **torque = atom->torque;
-  const double *radius = atom->radius;
-  const tagint *tag = atom->tag;
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const int nlocal = atom->nlocal;
-  const int newton_bond = force->newton_bond;
-  const double dt = update->dt;
   // no history update and no failure while setup computes the forces of the current state
   const bool evolving = !update->setupflag;
-  double **bondstore = fix_bond_history->bondstore;
   if (!evolving) check_time_step();
 
-  for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-
-    // the atom with the lower ID first: both ranks holding the bond compute it identically
-    int i = bondlist[n][0], j = bondlist[n][1];
-    if (tag[j] < tag[i]) std::swap(i, j);
-
-    double *history = bondstore[n];
-    if (history[R0] <= 0.0 || std::isnan(history[R0])) store_natural_length(n, i, j);
-    const double r0 = history[R0];
-
-    double del[3];
-    MathExtra::sub3(x[i], x[j], del);
-    const double r = MathExtra::len3(del);
-    if (r == 0.0)
-      error->one(FLERR, "{}: the elements of the spring between atoms {} and {} are at the same "
-                        "place: a pore spring needs a direction", STYLE, tag[i], tag[j]);
-    const double overlap = radius[i] + radius[j] - r;
-    const double lever_i = radius[i] - 0.5 * overlap, lever_j = radius[j] - 0.5 * overlap;
-    RelativeMotion m;
-    relative_motion(del, r, v[i], v[j], omega[i], omega[j], lever_i, lever_j, m);
-
-    int state = static_cast<int>(history[STATE]);
-    const double fn_elastic = kn[type] * (r0 - r);
-    double *h = &history[HX];
-    const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
-    if (evolving) {
-      keep_tangent(h, m.n);
-      accumulate_tangential(h, m.vtr, dt);
-    }
-
-    // failure of an intact spring (seed 000 eq. 5 and 6)
-    bool shear_cracked_now = false;
-    if (evolving && break_flag && state == INTACT) {
-      Cause cause = TENSION;
-      bool failed = r > beta[type] * r0;
-      if (!failed) {
-        failed = exceeds(ks[type], MathExtra::lensq3(h), shear_limit);
-        cause = SHEAR;
-      }
-      if (failed) {
-        record_failure(i, j, cause);
-        if (!two_stage) {
-          break_spring(n, i, j, cause);
-          continue;
-        }
-        state = (cause == TENSION) ? CRACKED_TENSION : CRACKED_SHEAR;
-        history[STATE] = state;
-        shear_cracked_now = (cause == SHEAR);
-      }
-    }
-    if (evolving && state != INTACT && r > remove_ratio * r0) {
-      break_spring(n, i, j, SEPARATION);
-      continue;
-    }
-
-    // normal force, compression positive; a cracked spring carries no tension
-    double fn = fn_elastic - gamma_n[type] * m.vn;
-    if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
-
-    double fs[3];
-    tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
-    // at a shear crack the tangential force becomes tau = C + mu N (seed 001); afterwards a
-    // cracked spring slides at mu Fn
-    if (shear_cracked_now) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], MAX(shear_limit, 0.0));
-    else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
-
-    double force_i[3], torque_i[3], torque_j[3];
-    contact_force_and_torques(m.n, fn, fs, lever_i, lever_j, force_i, torque_i, torque_j);
-
-    apply_force_and_torques(f, torque, i, j, newton_bond || i < nlocal, newton_bond || j < nlocal,
-                            force_i, torque_i, torque_j);
-
-    if (evflag) {
-      const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
-      const double ebond = eflag ? 0.5 * kn[type] * stretch * stretch +
-                                   0.5 * ks[type] * MathExtra::lensq3(h) : 0.0;
-      ev_tally_xyz(i, j, nlocal, newton_bond, ebond, force_i[0], force_i[1], force_i[2], del[0],
-                   del[1], del[2]);
-    }
+  if (evolving) {
+    if (evflag) compute_springs<true, true>(eflag);
+    else compute_springs<true, false>(eflag);
+  } else {
+    if (evflag) compute_springs<false, true>(eflag);
+    else compute_springs<false, false>(eflag);
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
+}
+
+/* ----------------------------------------------------------------------
+   The springs go in batches: first the geometry of every spring of a batch (a short loop in
+   which the processor overlaps one spring's square roots and divisions with the next one's;
+   in one long loop each spring waited for them), then their forces. Per spring the arithmetic
+   is that of one pass. EVOLVING: the history advances and springs may fail (not at setup).
+------------------------------------------------------------------------- */
+
+template <bool EVOLVING, bool EVFLAG> void BondEDEM::compute_springs(int eflag)
+{
+  const int nbondlist = neighbor->nbondlist;
+  SpringGeometry batch[SPRING_BATCH];
+  for (int first = 0; first < nbondlist; first += SPRING_BATCH) {
+    const int count = spring_geometry<EVOLVING>(first, MIN(first + SPRING_BATCH, nbondlist), batch);
+    for (int b = 0; b < count; b++) spring_force<EVOLVING, EVFLAG>(batch[b], eflag);
+  }
+}
+
+// Geometry of the intact or cracked springs among bond-list entries [first, last); returns how
+// many. The natural length is stored when a spring is first seen, and (EVOLVING) the tangential
+// displacement is turned into the tangent plane of the current normal.
+template <bool EVOLVING>
+int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const tagint *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  double **bondstore = fix_bond_history->bondstore;
+  int count = 0;
+  for (int n = first; n < last; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    SpringGeometry &g = batch[count++];
+    g.n = n;
+    g.type = type;
+    // the atom with the lower ID first: both ranks holding the bond compute it identically
+    g.i = bondlist[n][0];
+    g.j = bondlist[n][1];
+    if (tag[g.j] < tag[g.i]) std::swap(g.i, g.j);
+    g.history = bondstore[n];
+    if (g.history[R0] <= 0.0 || std::isnan(g.history[R0])) store_natural_length(n, g.i, g.j);
+
+    MathExtra::sub3(x[g.i], x[g.j], g.del);
+    const double r = MathExtra::len3(g.del);
+    if (r == 0.0)
+      error->one(FLERR, "{}: the elements of the spring between atoms {} and {} are at the same "
+                        "place: a pore spring needs a direction", STYLE, tag[g.i], tag[g.j]);
+    contact_normal(g.del, r, g.motion);
+    const double overlap = radius[g.i] + radius[g.j] - r;
+    g.lever_i = radius[g.i] - 0.5 * overlap;
+    g.lever_j = radius[g.j] - 0.5 * overlap;
+    if (EVOLVING) keep_tangent(&g.history[HX], g.motion.n);
+  }
+  return count;
+}
+
+template <bool EVOLVING, bool EVFLAG> void BondEDEM::spring_force(SpringGeometry &g, int eflag)
+{
+  double **v = atom->v, **omega = atom->omega;
+  const int n = g.n, i = g.i, j = g.j, type = g.type, nlocal = atom->nlocal;
+  RelativeMotion &m = g.motion;
+  relative_velocity(v[i], v[j], omega[i], omega[j], g.lever_i, g.lever_j, m);
+
+  double *history = g.history;
+  const double r = m.r, r0 = history[R0];
+  int state = static_cast<int>(history[STATE]);
+  const double fn_elastic = kn[type] * (r0 - r);
+  double *h = &history[HX];
+  const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
+  if (EVOLVING) accumulate_tangential(h, m.vtr, update->dt);
+
+  // failure of an intact spring (seed 000 eq. 5 and 6)
+  bool shear_cracked_now = false;
+  if (EVOLVING && break_flag && state == INTACT) {
+    Cause cause = TENSION;
+    bool failed = r > beta[type] * r0;
+    if (!failed) {
+      failed = exceeds(ks[type], MathExtra::lensq3(h), shear_limit);
+      cause = SHEAR;
+    }
+    if (failed) {
+      record_failure(i, j, cause);
+      if (!two_stage) {
+        break_spring(n, i, j, cause);
+        return;
+      }
+      state = (cause == TENSION) ? CRACKED_TENSION : CRACKED_SHEAR;
+      history[STATE] = state;
+      shear_cracked_now = (cause == SHEAR);
+    }
+  }
+  if (EVOLVING && state != INTACT && r > remove_ratio * r0) {
+    break_spring(n, i, j, SEPARATION);
+    return;
+  }
+
+  // normal force, compression positive; a cracked spring carries no tension
+  double fn = fn_elastic - gamma_n[type] * m.vn;
+  if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
+
+  double fs[3];
+  tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
+  // at a shear crack the tangential force becomes tau = C + mu N (seed 001); afterwards a
+  // cracked spring slides at mu Fn
+  if (shear_cracked_now) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], MAX(shear_limit, 0.0));
+  else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
+
+  double force_i[3], torque_i[3], torque_j[3];
+  contact_force_and_torques(m.n, fn, fs, g.lever_i, g.lever_j, force_i, torque_i, torque_j);
+
+  const int newton_bond = force->newton_bond;
+  apply_force_and_torques(atom->f, atom->torque, i, j, newton_bond || i < nlocal,
+                          newton_bond || j < nlocal, force_i, torque_i, torque_j);
+
+  if (EVFLAG) {
+    const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
+    const double ebond = eflag ? 0.5 * kn[type] * stretch * stretch +
+                                 0.5 * ks[type] * MathExtra::lensq3(h) : 0.0;
+    ev_tally_xyz(i, j, nlocal, newton_bond, ebond, force_i[0], force_i[1], force_i[2], g.del[0],
+                 g.del[1], g.del[2]);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -12,6 +12,7 @@ BondStyle(edem,BondEDEM);
 #define LMP_BOND_EDEM_H
 
 #include "bond_bpm.h"
+#include "edem_kinematics.h"
 
 #include <cstdint>
 #include <string>
@@ -70,6 +71,19 @@ class BondEDEM : public BondBPM {
   std::unordered_map<std::uint64_t, int> bond_index;
   bigint index_built_at;
   bool index_stale;
+
+  // one spring of a batch: its bond-list entry, atoms (lower ID first), history, geometry
+  struct SpringGeometry {
+    int n, i, j, type;
+    double *history;
+    double del[3];
+    EDEM::RelativeMotion motion;
+    double lever_i, lever_j;
+  };
+  static constexpr int SPRING_BATCH = 16;
+  template <bool EVOLVING, bool EVFLAG> void compute_springs(int eflag);
+  template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
+  template <bool EVOLVING, bool EVFLAG> void spring_force(SpringGeometry &g, int eflag);
 
   void allocate();
   void parse_failure_log(int narg, char **arg, int &iarg);

@@ -26,16 +26,20 @@ struct RelativeMotion {
   double vtr[3];    // tangential relative velocity at the contact point
 };
 
-// del = x_i - x_j, r = |del|. arm_i, arm_j: the distances from the centres at which the
-// rotation terms r_i w_i + r_j w_j are taken (the radii for a contact; for a bond with a gap
-// the distances to the contact point, which add up to r so that a rigid rotation of the pair
-// gives vtr = 0).
-inline void relative_motion(const double del[3], double r, const double vi[3], const double vj[3],
-                            const double wi[3], const double wj[3], double arm_i, double arm_j,
-                            RelativeMotion &m)
+// The unit normal n = del / r from j to i, with del = x_i - x_j and r = |del|.
+inline void contact_normal(const double del[3], double r, RelativeMotion &m)
 {
   MathExtra::scale3(1.0 / r, del, m.n);
   m.r = r;
+}
+
+// The relative velocity along the normal m.n (set before) and at the contact point. arm_i,
+// arm_j: the distances from the centres at which the rotation terms r_i w_i + r_j w_j are taken
+// (the radii for a contact; for a bond with a gap the distances to the contact point, which
+// add up to r so that a rigid rotation of the pair gives vtr = 0).
+inline void relative_velocity(const double vi[3], const double vj[3], const double wi[3],
+                              const double wj[3], double arm_i, double arm_j, RelativeMotion &m)
+{
   double vr[3], vt[3], wr[3], wxn[3];
   MathExtra::sub3(vi, vj, vr);
   m.vn = MathExtra::dot3(vr, m.n);
@@ -43,6 +47,14 @@ inline void relative_motion(const double del[3], double r, const double vi[3], c
   MathExtra::scaleadd3(arm_i, wi, arm_j, wj, wr);
   MathExtra::cross3(wr, m.n, wxn);
   MathExtra::sub3(vt, wxn, m.vtr);
+}
+
+inline void relative_motion(const double del[3], double r, const double vi[3], const double vj[3],
+                            const double wi[3], const double wj[3], double arm_i, double arm_j,
+                            RelativeMotion &m)
+{
+  contact_normal(del, r, m);
+  relative_velocity(vi, vj, wi, wj, arm_i, arm_j, m);
 }
 
 // Keeps the accumulated tangential displacement h in the tangent plane of the current normal
