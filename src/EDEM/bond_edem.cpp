@@ -26,6 +26,7 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "pair_edem.h"
 #include "update.h"
 
 #include <cmath>
@@ -67,11 +68,13 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
     BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
     gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
     failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), index_history(-1),
-    index_built_at(-1), index_stale(true), warned_time_step(false)
+    index_built_at(-1), index_stale(true), element_springs(nullptr), warned_time_step(false)
 {
   partial_flag = 1;
-  // the element springs (pair style) act between bonded elements too, as in the seeds
-  overlay_flag = 1;
+  // The element springs act between bonded elements too, as in the seeds. By default this
+  // style computes them (overlay/pair no: pair styles skip bonded pairs), which saves the pair
+  // style a second pass over the bonded pairs; with overlay/pair yes pair_style edem does.
+  overlay_flag = 0;
   // as for BPM: the style needs the box to exist (it creates fixes), so coefficients cannot
   // come from a data file's Bond Coeffs section; write_data leaves them out
   writedata = 0;
@@ -113,6 +116,9 @@ void BondEDEM::store_natural_length(int n, int i, int j)
   history[R0] = MathExtra::len3(del);
   history[HX] = history[HY] = history[HZ] = 0.0;
   history[STATE] = INTACT;
+  // a spring created between touching elements carries on their contact's history
+  if (element_springs) element_springs->contact_history(i, j, &history[EX]);
+  else history[EX] = history[EY] = history[EZ] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -127,15 +133,22 @@ void BondEDEM::compute(int eflag, int vflag)
   const bool evolving = !update->setupflag;
   if (!evolving) check_time_step();
 
+  const bool element = element_springs != nullptr;
   if (evolving) {
-    if (evflag) compute_springs<true, true>(eflag);
-    else compute_springs<true, false>(eflag);
+    if (element) dispatch_springs<true, true>(eflag);
+    else dispatch_springs<true, false>(eflag);
   } else {
-    if (evflag) compute_springs<false, true>(eflag);
-    else compute_springs<false, false>(eflag);
+    if (element) dispatch_springs<false, true>(eflag);
+    else dispatch_springs<false, false>(eflag);
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
+}
+
+template <bool EVOLVING, bool ELEMENT> void BondEDEM::dispatch_springs(int eflag)
+{
+  if (evflag) compute_springs<EVOLVING, true, ELEMENT>(eflag);
+  else compute_springs<EVOLVING, false, ELEMENT>(eflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -143,15 +156,16 @@ void BondEDEM::compute(int eflag, int vflag)
    which the processor overlaps one spring's square roots and divisions with the next one's;
    in one long loop each spring waited for them), then their forces. Per spring the arithmetic
    is that of one pass. EVOLVING: the history advances and springs may fail (not at setup).
+   ELEMENT: this style computes the element springs between bonded elements (overlay/pair no).
 ------------------------------------------------------------------------- */
 
-template <bool EVOLVING, bool EVFLAG> void BondEDEM::compute_springs(int eflag)
+template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void BondEDEM::compute_springs(int eflag)
 {
   const int nbondlist = neighbor->nbondlist;
   SpringGeometry batch[SPRING_BATCH];
   for (int first = 0; first < nbondlist; first += SPRING_BATCH) {
     const int count = spring_geometry<EVOLVING>(first, MIN(first + SPRING_BATCH, nbondlist), batch);
-    for (int b = 0; b < count; b++) spring_force<EVOLVING, EVFLAG>(batch[b], eflag);
+    for (int b = 0; b < count; b++) spring_forces<EVOLVING, EVFLAG, ELEMENT>(batch[b], eflag);
   }
 }
 
@@ -181,23 +195,55 @@ int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
     if (g.history[R0] <= 0.0 || std::isnan(g.history[R0])) store_natural_length(n, g.i, g.j);
 
     MathExtra::sub3(x[g.i], x[g.j], g.del);
-    const double r = MathExtra::len3(g.del);
+    const double rsq = MathExtra::lensq3(g.del), r = sqrt(rsq);
     if (r == 0.0)
       error->one(FLERR, "{}: the elements of the spring between atoms {} and {} are at the same "
                         "place: a pore spring needs a direction", STYLE, tag[g.i], tag[g.j]);
     contact_normal(g.del, r, g.motion);
-    const double overlap = radius[g.i] + radius[g.j] - r;
-    g.lever_i = radius[g.i] - 0.5 * overlap;
-    g.lever_j = radius[g.j] - 0.5 * overlap;
+    const double radsum = radius[g.i] + radius[g.j];
+    g.touching = rsq < radsum * radsum;    // the test of pair_style edem
+    g.overlap = radsum - r;
+    g.lever_i = radius[g.i] - 0.5 * g.overlap;
+    g.lever_j = radius[g.j] - 0.5 * g.overlap;
     if (EVOLVING) keep_tangent(&g.history[HX], g.motion.n);
   }
   return count;
 }
 
-template <bool EVOLVING, bool EVFLAG> void BondEDEM::spring_force(SpringGeometry &g, int eflag)
+// The pore spring and (ELEMENT) the element spring of one bonded pair, added to the atoms. Both
+// act at the same contact point along the same normal: their forces add before the moments.
+template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
+void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
+{
+  // the element spring first: a pore spring that is removed now hands its history over
+  SpringForce element, pore;
+  const bool touching = ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(g, element, eflag);
+  const bool pore_acts = pore_spring<EVOLVING, EVFLAG>(g, pore, eflag);
+  if (!touching && !pore_acts) return;
+  SpringForce &total = pore_acts ? pore : element;
+  if (touching && pore_acts) {
+    total.fn += element.fn;
+    for (int d = 0; d < 3; d++) total.fs[d] += element.fs[d];
+    total.energy += element.energy;
+  }
+
+  double force_i[3], torque_i[3], torque_j[3];
+  contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i,
+                            torque_i, torque_j);
+  const int nlocal = atom->nlocal, newton_bond = force->newton_bond, i = g.i, j = g.j;
+  apply_force_and_torques(atom->f, atom->torque, i, j, newton_bond || i < nlocal,
+                          newton_bond || j < nlocal, force_i, torque_i, torque_j);
+  if (EVFLAG)
+    ev_tally_xyz(i, j, nlocal, newton_bond, total.energy, force_i[0], force_i[1], force_i[2],
+                 g.del[0], g.del[1], g.del[2]);
+}
+
+// The pore spring; false when it fails and is removed now (it then makes no force).
+template <bool EVOLVING, bool EVFLAG>
+inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag)
 {
   double **v = atom->v, **omega = atom->omega;
-  const int n = g.n, i = g.i, j = g.j, type = g.type, nlocal = atom->nlocal;
+  const int n = g.n, i = g.i, j = g.j, type = g.type;
   RelativeMotion &m = g.motion;
   relative_velocity(v[i], v[j], omega[i], omega[j], g.lever_i, g.lever_j, m);
 
@@ -221,8 +267,8 @@ template <bool EVOLVING, bool EVFLAG> void BondEDEM::spring_force(SpringGeometry
     if (failed) {
       record_failure(i, j, cause);
       if (!two_stage) {
-        break_spring(n, i, j, cause);
-        return;
+        break_spring(g, cause);
+        return false;
       }
       state = (cause == TENSION) ? CRACKED_TENSION : CRACKED_SHEAR;
       history[STATE] = state;
@@ -230,35 +276,49 @@ template <bool EVOLVING, bool EVFLAG> void BondEDEM::spring_force(SpringGeometry
     }
   }
   if (EVOLVING && state != INTACT && r > remove_ratio * r0) {
-    break_spring(n, i, j, SEPARATION);
-    return;
+    break_spring(g, SEPARATION);
+    return false;
   }
 
   // normal force, compression positive; a cracked spring carries no tension
-  double fn = fn_elastic - gamma_n[type] * m.vn;
+  double &fn = out.fn, *fs = out.fs;
+  fn = fn_elastic - gamma_n[type] * m.vn;
   if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
 
-  double fs[3];
   tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
   // at a shear crack the tangential force becomes tau = C + mu N (seed 001); afterwards a
   // cracked spring slides at mu Fn
   if (shear_cracked_now) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], MAX(shear_limit, 0.0));
   else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
 
-  double force_i[3], torque_i[3], torque_j[3];
-  contact_force_and_torques(m.n, fn, fs, g.lever_i, g.lever_j, force_i, torque_i, torque_j);
-
-  const int newton_bond = force->newton_bond;
-  apply_force_and_torques(atom->f, atom->torque, i, j, newton_bond || i < nlocal,
-                          newton_bond || j < nlocal, force_i, torque_i, torque_j);
-
-  if (EVFLAG) {
+  out.energy = 0.0;
+  if (EVFLAG && eflag) {
     const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
-    const double ebond = eflag ? 0.5 * kn[type] * stretch * stretch +
-                                 0.5 * ks[type] * MathExtra::lensq3(h) : 0.0;
-    ev_tally_xyz(i, j, nlocal, newton_bond, ebond, force_i[0], force_i[1], force_i[2], g.del[0],
-                 g.del[1], g.del[2]);
+    out.energy = 0.5 * kn[type] * stretch * stretch + 0.5 * ks[type] * MathExtra::lensq3(h);
   }
+  return true;
+}
+
+// The element spring of a bonded pair while its elements touch (seed 000 eq. 8: in compression
+// K_N = k_e + k_p), as pair_style edem computes it: the spring's normal, the radii as arms, its
+// own tangential displacement in the bond's history. false when apart (the history is cleared).
+template <bool EVOLVING, bool EVFLAG>
+inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out, int eflag)
+{
+  double *h = &g.history[EX];
+  if (!g.touching) {
+    h[0] = h[1] = h[2] = 0.0;
+    return false;
+  }
+  double **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int i = g.i, j = g.j;
+  RelativeMotion contact = g.motion;
+  relative_velocity(v[i], v[j], omega[i], omega[j], radius[i], radius[j], contact);
+  const ContactCoefficients &c = element_springs->coefficients(atom->type[i], atom->type[j]);
+  out.fn = element_spring<EVOLVING>(contact, g.overlap, c, update->dt, h, out.fs);
+  out.energy = (EVFLAG && eflag) ? element_spring_energy(g.overlap, h, c) : 0.0;
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -277,7 +337,7 @@ template <bool EVOLVING, bool EVFLAG> void BondEDEM::spring_force(SpringGeometry
 
 void BondEDEM::check_time_step()
 {
-  double **kn_element = element_spring("kn"), **ks_element = element_spring("ks");
+  double **kn_element = element_spring_stiffness("kn"), **ks_element = element_spring_stiffness("ks");
   const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
   const double *rmass = atom->rmass;
   const int *atype = atom->type;
@@ -315,7 +375,7 @@ void BondEDEM::check_time_step()
   }
 }
 
-double **BondEDEM::element_spring(const char *name)
+double **BondEDEM::element_spring_stiffness(const char *name)
 {
   int dim = 0;
   auto values = force->pair ? static_cast<double **>(force->pair->extract(name, dim)) : nullptr;
@@ -326,12 +386,14 @@ double **BondEDEM::element_spring(const char *name)
    the spring is gone: BPM removes it from the atoms and the special lists
 ------------------------------------------------------------------------- */
 
-void BondEDEM::break_spring(int n, int i, int j, Cause cause)
+void BondEDEM::break_spring(const SpringGeometry &g, Cause cause)
 {
-  if (cause == SEPARATION) record_failure(i, j, cause);
-  neighbor->bondlist[n][2] = 0;
-  process_broken(i, j);
+  if (cause == SEPARATION) record_failure(g.i, g.j, cause);
+  neighbor->bondlist[g.n][2] = 0;
+  process_broken(g.i, g.j);
   index_stale = true;
+  // the pair style takes the element spring over, with its history, from the next step
+  if (element_springs) element_springs->adopt_contact(g.i, g.j, &g.history[EX], g.touching);
 }
 
 /* ----------------------------------------------------------------------
@@ -548,8 +610,6 @@ void BondEDEM::setup_failure_counts()
 
 void BondEDEM::init_style()
 {
-  BondBPM::init_style();
-
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "{} requires atoms with radius, omega and torque (atom style sphere or "
                       "bpm/sphere)", STYLE);
@@ -557,6 +617,9 @@ void BondEDEM::init_style()
     error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
   if (force->newton_bond && break_flag)
     error->all(FLERR, "{} with break yes requires newton bond off (newton on off)", STYLE);
+  check_special_weights();
+  BondBPM::init_style();
+  find_element_springs();
 
   setup_failure_log();
   setup_failure_counts();
@@ -566,6 +629,37 @@ void BondEDEM::init_style()
   if (index_history < 0) error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
   index_stale = true;
   if (!modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->add_fix(fmt::format("{} all EDEM_HISTORY_SYNC", HISTORY_SYNC_FIX));
+}
+
+// the special_bonds weights each overlay/pair choice needs, with EDEM's reasons
+void BondEDEM::check_special_weights()
+{
+  const double *lj = force->special_lj, *coul = force->special_coul;
+  const bool all_one = lj[1] == 1.0 && lj[2] == 1.0 && lj[3] == 1.0 && coul[1] == 1.0 &&
+      coul[2] == 1.0 && coul[3] == 1.0;
+  const bool bonded_skipped = lj[1] == 0.0 && lj[2] == 1.0 && lj[3] == 1.0 && coul[1] == 1.0 &&
+      coul[2] == 1.0 && coul[3] == 1.0;
+  if (!overlay_flag && !bonded_skipped)
+    error->all(FLERR, "{}: with overlay/pair no (the default) the bond style computes the element "
+                      "springs between bonded elements and the pair style must skip bonded pairs: "
+                      "use special_bonds lj 0 1 1 coul 1 1 1 (or overlay/pair yes with "
+                      "special_bonds lj/coul 1 1 1)", STYLE);
+  if (overlay_flag && !all_one)
+    error->all(FLERR, "{}: with overlay/pair yes the pair style computes the element springs "
+                      "between bonded elements: use special_bonds lj/coul 1 1 1", STYLE);
+}
+
+// with overlay/pair no and pair_style edem, this style computes the element springs of the
+// bonded elements with the pair style's coefficients and hands them to it when a spring goes
+void BondEDEM::find_element_springs()
+{
+  element_springs = nullptr;
+  if (overlay_flag || !force->pair) return;
+  auto edem = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1));
+  if (edem && edem != force->pair)
+    error->all(FLERR, "{}: pair_style edem inside pair_style {} needs overlay/pair yes (and "
+                      "special_bonds lj/coul 1 1 1)", STYLE, force->pair_style);
+  element_springs = edem;
 }
 
 /* ----------------------------------------------------------------------

@@ -23,8 +23,10 @@ namespace LAMMPS_NS {
 
 class BondEDEM : public BondBPM {
  public:
-  // per-bond history layout (FixBondHistory): natural length, tangential displacement, state
-  enum History { R0, HX, HY, HZ, STATE, NHISTORY };
+  // per-bond history layout (FixBondHistory): natural length, tangential displacement, state,
+  // and the tangential displacement of the element spring between the two elements (used when
+  // this style computes it, overlay/pair no)
+  enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, NHISTORY };
   // state of a spring; a failure is recorded with its cause
   enum State { INTACT = 0, CRACKED_TENSION = 1, CRACKED_SHEAR = 2 };
   enum Cause { TENSION = 1, SHEAR = 2, SEPARATION = 3 };
@@ -72,18 +74,32 @@ class BondEDEM : public BondBPM {
   bigint index_built_at;
   bool index_stale;
 
+  // the element springs' pair style when this style computes them between bonded elements
+  // (overlay/pair no with pair_style edem), else null
+  class PairEDEM *element_springs;
+
   // one spring of a batch: its bond-list entry, atoms (lower ID first), history, geometry
   struct SpringGeometry {
     int n, i, j, type;
     double *history;
     double del[3];
     EDEM::RelativeMotion motion;
-    double lever_i, lever_j;
+    double overlap, lever_i, lever_j;
+    bool touching;
+  };
+  // the force of a spring on its first atom: normal (compression positive) and tangential
+  // parts; its energy
+  struct SpringForce {
+    double fn, fs[3], energy;
   };
   static constexpr int SPRING_BATCH = 16;
-  template <bool EVOLVING, bool EVFLAG> void compute_springs(int eflag);
+  template <bool EVOLVING, bool ELEMENT> void dispatch_springs(int eflag);
+  template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void compute_springs(int eflag);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
-  template <bool EVOLVING, bool EVFLAG> void spring_force(SpringGeometry &g, int eflag);
+  template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void spring_forces(SpringGeometry &g, int eflag);
+  template <bool EVOLVING, bool EVFLAG> bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
+  template <bool EVOLVING, bool EVFLAG>
+  bool bonded_element_spring(SpringGeometry &g, SpringForce &out, int eflag);
 
   void allocate();
   void parse_failure_log(int narg, char **arg, int &iarg);
@@ -91,10 +107,12 @@ class BondEDEM : public BondBPM {
   void setup_failure_counts();
   void store_natural_length(int n, int i, int j);
   void record_failure(int i, int j, Cause cause);
-  void break_spring(int n, int i, int j, Cause cause);
+  void break_spring(const SpringGeometry &g, Cause cause);
   void copy_history_to_atom(int n, int atom_index, int partner);
   void check_time_step();
-  double **element_spring(const char *name);
+  void check_special_weights();
+  void find_element_springs();
+  double **element_spring_stiffness(const char *name);
   bool warned_time_step;
   int find_bond(int i, int j);
 };

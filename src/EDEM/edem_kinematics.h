@@ -153,6 +153,38 @@ inline void apply_force_and_torques(double **f, double **torque, int i, int j, b
   }
 }
 
+// Coefficients of the element spring between two atom types (pair_coeff of pair_style edem).
+struct ContactCoefficients {
+  double kn, ks, mu, gamma_n, gamma_s;
+};
+
+// The element spring between touching elements (overlap > 0; seed 000 Fig. 5): a normal spring
+// and dashpot, never attractive, and a tangential spring and dashpot on the contact's
+// displacement h, capped by Coulomb friction mu Fn. m: the normal and the relative velocity
+// taken with the radii as arms. EVOLVING: h advances by this step. Returns the normal force
+// (compression positive) and sets the tangential force fs on i; the moments follow from
+// contact_force_and_torques with the contact point at r - overlap/2 from each centre.
+template <bool EVOLVING>
+inline double element_spring(const RelativeMotion &m, double overlap, const ContactCoefficients &c,
+                             double dt, double h[3], double fs[3])
+{
+  const double elastic_and_damping = c.kn * overlap - c.gamma_n * m.vn;
+  const double fn = elastic_and_damping > 0.0 ? elastic_and_damping : 0.0;
+  const double friction_limit = c.mu * fn;
+  if (EVOLVING) {
+    rotate_into_tangent_plane(h, m.n, c.ks, friction_limit);
+    accumulate_tangential(h, m.vtr, dt);
+  }
+  tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
+  cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, friction_limit);
+  return fn;
+}
+
+inline double element_spring_energy(double overlap, const double h[3], const ContactCoefficients &c)
+{
+  return 0.5 * c.kn * overlap * overlap + 0.5 * c.ks * MathExtra::lensq3(h);
+}
+
 }    // namespace EDEM
 }    // namespace LAMMPS_NS
 

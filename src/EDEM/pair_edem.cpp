@@ -40,7 +40,7 @@ constexpr int NHISTORY = 3;    // tangential displacement
 
 PairEDEM::PairEDEM(LAMMPS *lmp) :
     Pair(lmp), kn(nullptr), ks(nullptr), mu(nullptr), gamma_n(nullptr), gamma_s(nullptr),
-    maxrad(nullptr), fix_history(nullptr)
+    maxrad(nullptr), packed_stride(0), fix_history(nullptr)
 {
   single_enable = 1;
   no_virial_fdotr_compute = 1;
@@ -80,7 +80,18 @@ PairEDEM::~PairEDEM()
 void PairEDEM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // no history update while setup computes the forces of the current state
+  if (!update->setupflag) {
+    if (evflag) compute_contacts<true, true>(eflag);
+    else compute_contacts<true, false>(eflag);
+  } else {
+    if (evflag) compute_contacts<false, true>(eflag);
+    else compute_contacts<false, false>(eflag);
+  }
+}
 
+template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
+{
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
@@ -89,8 +100,6 @@ void PairEDEM::compute(int eflag, int vflag)
   const int newton_pair = force->newton_pair;
   const double *special_lj = force->special_lj;
   const double dt = update->dt;
-  // no history update while setup computes the forces of the current state
-  const bool evolving = !update->setupflag;
 
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
@@ -102,6 +111,7 @@ void PairEDEM::compute(int eflag, int vflag)
     double *allhistory = firsthistory[i];
 
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      // weight 0: a bonded pair whose element spring bond_style edem computes, or switched off
       if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       double *h = &allhistory[NHISTORY * jj];
@@ -122,36 +132,20 @@ void PairEDEM::compute(int eflag, int vflag)
         error->one(FLERR, "pair_style edem: atoms {} and {} are at the same place: a contact needs "
                           "a direction", atom->tag[i], atom->tag[j]);
 
-      const int itype = type[i], jtype = type[j];
       const double r = sqrt(rsq), overlap = radsum - r;
       RelativeMotion m;
       relative_motion(del, r, v[i], v[j], omega[i], omega[j], radius[i], radius[j], m);
-
-      // normal spring and dashpot, never attractive
-      const double fn = MAX(kn[itype][jtype] * overlap - gamma_n[itype][jtype] * m.vn, 0.0);
-      const double friction_limit = mu[itype][jtype] * fn;
-
-      double fs[3];
-      if (evolving) {
-        rotate_into_tangent_plane(h, m.n, ks[itype][jtype], friction_limit);
-        accumulate_tangential(h, m.vtr, dt);
-      }
-      tangential_force(h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], fs);
-      cap_tangential(fs, h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], friction_limit);
-
-      double force_i[3], torque_i[3], torque_j[3];
+      const ContactCoefficients &c = coefficients(type[i], type[j]);
+      double fs[3], force_i[3], torque_i[3], torque_j[3];
+      const double fn = element_spring<EVOLVING>(m, overlap, c, dt, h, fs);
       contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
                                 force_i, torque_i, torque_j);
-
       apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,
                               torque_j);
 
-      if (evflag) {
-        const double evdwl = eflag ? 0.5 * kn[itype][jtype] * overlap * overlap +
-                                     0.5 * ks[itype][jtype] * MathExtra::lensq3(h) : 0.0;
-        ev_tally_xyz(i, j, nlocal, newton_pair, evdwl, 0.0, force_i[0], force_i[1], force_i[2],
-                     del[0], del[1], del[2]);
-      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? element_spring_energy(overlap, h, c) : 0.0,
+                     0.0, force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
     }
   }
 }
@@ -265,6 +259,10 @@ double PairEDEM::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   gamma_n[j][i] = gamma_n[i][j];
   gamma_s[j][i] = gamma_s[i][j];
+  const int np1 = atom->ntypes + 1;
+  packed.resize(np1 * np1);
+  packed_stride = np1;
+  packed[i * np1 + j] = packed[j * np1 + i] = {kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j], gamma_s[i][j]};
   return maxrad[i] + maxrad[j];
 }
 
@@ -311,16 +309,48 @@ void PairEDEM::write_data_all(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   the stored tangential displacement of contact i-j (zero if i has no such neighbor)
+   the neighbor-list slot of pair i-j: in i's list (sign +1) or in j's (sign -1: its history is
+   that of j-i, the opposite); only owned atoms have lists. false if neither holds the pair.
 ------------------------------------------------------------------------- */
 
-const double *PairEDEM::history_of(int i, int j)
+bool PairEDEM::find_contact(int i, int j, double *&history, int *&touch, double &sign)
 {
-  static const double none[NHISTORY] = {0.0, 0.0, 0.0};
-  const int *jlist = list->firstneigh[i];
-  for (int jj = 0; jj < list->numneigh[i]; jj++)
-    if ((jlist[jj] & NEIGHMASK) == j) return &fix_history->firstvalue[i][NHISTORY * jj];
-  return none;
+  for (int pass = 0; pass < 2; ++pass) {
+    const int a = pass ? j : i, b = pass ? i : j;
+    if (a >= atom->nlocal) continue;
+    const int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < list->numneigh[a]; jj++)
+      if ((jlist[jj] & NEIGHMASK) == b) {
+        history = &fix_history->firstvalue[a][NHISTORY * jj];
+        touch = &fix_history->firstflag[a][jj];
+        sign = pass ? -1.0 : 1.0;
+        return true;
+      }
+  }
+  return false;
+}
+
+// the stored tangential displacement of contact i-j (zero if no list holds the pair)
+void PairEDEM::contact_history(int i, int j, double h[3])
+{
+  double *history, sign;
+  int *touch;
+  if (!find_contact(i, j, history, touch, sign)) {
+    h[0] = h[1] = h[2] = 0.0;
+    return;
+  }
+  for (int d = 0; d < NHISTORY; d++) h[d] = sign * history[d];
+}
+
+// bond_style edem hands over the element spring of a pair whose pore spring is gone: from the
+// next step (the special bits cleared) this style computes it, with the same history
+void PairEDEM::adopt_contact(int i, int j, const double h[3], bool touching)
+{
+  double *history, sign;
+  int *touch;
+  if (!find_contact(i, j, history, touch, sign)) return;
+  *touch = touching ? 1 : 0;
+  for (int d = 0; d < NHISTORY; d++) history[d] = touching ? sign * h[d] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -339,12 +369,12 @@ void *PairEDEM::extract(const char *name, int &dim)
 /* ---------------------------------------------------------------------- */
 
 double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
-                        double /*factor_lj*/, double &fforce)
+                        double factor_lj, double &fforce)
 {
   fforce = 0.0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   const double radsum = atom->radius[i] + atom->radius[j];
-  if (rsq >= radsum * radsum) return 0.0;
+  if (factor_lj == 0.0 || rsq >= radsum * radsum) return 0.0;
 
   double del[3];
   MathExtra::sub3(atom->x[i], atom->x[j], del);
@@ -352,17 +382,16 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
   RelativeMotion m;
   relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
                   atom->radius[i], atom->radius[j], m);
-  const double fn = MAX(kn[itype][jtype] * overlap - gamma_n[itype][jtype] * m.vn, 0.0);
+  const ContactCoefficients &c = coefficients(itype, jtype);
   double h[3], fs[3];
-  MathExtra::copy3(history_of(i, j), h);
-  tangential_force(h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], fs);
-  cap_tangential(fs, h, m.vtr, ks[itype][jtype], gamma_s[itype][jtype], mu[itype][jtype] * fn);
+  contact_history(i, j, h);
+  const double fn = element_spring<false>(m, overlap, c, 0.0, h, fs);
 
   fforce = fn / r;
   svector[0] = fn;
   svector[1] = MathExtra::len3(fs);
   svector[2] = overlap;
-  return 0.5 * kn[itype][jtype] * overlap * overlap + 0.5 * ks[itype][jtype] * MathExtra::lensq3(h);
+  return element_spring_energy(overlap, h, c);
 }
 
 /* ---------------------------------------------------------------------- */

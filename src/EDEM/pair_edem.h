@@ -11,7 +11,10 @@ PairStyle(edem,PairEDEM);
 #ifndef LMP_PAIR_EDEM_H
 #define LMP_PAIR_EDEM_H
 
+#include "edem_kinematics.h"
 #include "pair.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -36,15 +39,27 @@ class PairEDEM : public Pair {
   double atom2cut(int) override;
   double radii2cut(double, double) override;
 
+  // the element spring's coefficients of a pair of atom types (after init)
+  const EDEM::ContactCoefficients &coefficients(int itype, int jtype) const
+  {
+    return packed[itype * packed_stride + jtype];
+  }
+  // for bond_style edem, which computes the element springs of bonded elements itself
+  void contact_history(int i, int j, double h[3]);
+  void adopt_contact(int i, int j, const double h[3], bool touching);
+
  protected:
   double **kn, **ks, **mu, **gamma_n, **gamma_s;
   double *maxrad;    // largest radius of each atom type
+  std::vector<EDEM::ContactCoefficients> packed;    // the coefficients by type pair, in one place
+  int packed_stride;                                // ntypes + 1
   class FixNeighHistory *fix_history;
   char *id_fix_history;
 
   void allocate();
   void find_largest_radii();
-  const double *history_of(int i, int j);
+  bool find_contact(int i, int j, double *&history, int *&touch, double &sign);
+  template <bool EVOLVING, bool EVFLAG> void compute_contacts(int eflag);
 };
 
 }    // namespace LAMMPS_NS

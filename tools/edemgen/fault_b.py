@@ -156,7 +156,7 @@ def header(scene, springs):
              f"# Vp = {springs.vp:.1f} m/s, K_N = pi/4 rho Vp^2 = {springs.KN:.6g} N/m per m thickness",
              "units           si", "dimension       2", "atom_style      bpm/sphere",
              "atom_modify     map array", "boundary        s s p", "newton          on off",
-             f"comm_modify     vel yes cutoff {4.4 * scene.radius:g}", "special_bonds   lj/coul 1 1 1"]
+             f"comm_modify     vel yes cutoff {4.4 * scene.radius:g}", "special_bonds   lj 0 1 1 coul 1 1 1"]
     return lines, height
 
 

@@ -81,7 +81,7 @@ def block_script(scene, springs, data_name):
              "newton          on off",
              # ghosts out to twice the bonding reach: a stretched pore spring stays computable
              f"comm_modify     vel yes cutoff {4 * scene.alpha * scene.radius + 0.2 * scene.radius:.10g}",
-             "special_bonds   lj/coul 1 1 1",
+             "special_bonds   lj 0 1 1 coul 1 1 1",
              f"read_data       {data_name} extra/bond/per/atom 14 extra/special/per/atom 60"]
     if dim == 2:    # disks: mass per unit thickness rho pi r^2
         lines.append(f"set             group all density/disc {scene.rho!r}")

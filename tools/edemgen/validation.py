@@ -67,7 +67,7 @@ def preamble(dim, boundary, cutoff=None):
     bond off, the element springs acting between bonded elements (special weights 1)."""
     return ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
             f"boundary {boundary}", "newton on off",
-            "comm_modify vel yes" + (f" cutoff {cutoff!r}" if cutoff else ""), "special_bonds lj/coul 1 1 1"]
+            "comm_modify vel yes" + (f" cutoff {cutoff!r}" if cutoff else ""), "special_bonds lj 0 1 1 coul 1 1 1"]
 
 
 def lattice_block(kind, d, box, body, rho):

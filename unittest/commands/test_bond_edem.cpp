@@ -33,7 +33,7 @@ set group all density 1000
 pair_style zero 2.0
 pair_coeff * *
 neighbor 0.5 bin
-special_bonds lj/coul 1 1 1
+special_bonds lj 0 1 1 coul 1 1 1
 group left id 1
 group right id 2
 timestep 1e-3
@@ -420,9 +420,17 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
     HIDE_OUTPUT([&] { command("comm_modify vel no"); });
     TEST_FAILURE(".*bond_style edem requires ghost atoms to store velocity: use comm_modify vel yes.*",
                  command("run 0 post no"););
+    HIDE_OUTPUT([&] { command("comm_modify vel yes"); });
+    HIDE_OUTPUT([&] { command("special_bonds lj/coul 1 1 1"); });
+    TEST_FAILURE(".*bond_style edem: with overlay/pair no \\(the default\\) the bond style computes "
+                 "the element springs between bonded elements and the pair style must skip "
+                 "bonded pairs: use special_bonds lj 0 1 1 coul 1 1 1.*",
+                 command("run 0 post no"););
+    HIDE_OUTPUT([&] { command("bond_style edem overlay/pair yes"); });
+    HIDE_OUTPUT([&] { command("bond_coeff * 1e6 5e5 1.01 100 0.5 0 0"); });
     HIDE_OUTPUT([&] { command("special_bonds lj 0 1 1 coul 1 1 1"); });
-    TEST_FAILURE(".*With overlay/pair yes, BPM bond styles require a value of 1.0 for all "
-                 "special_bonds weights.*",
+    TEST_FAILURE(".*bond_style edem: with overlay/pair yes the pair style computes the element "
+                 "springs between bonded elements: use special_bonds lj/coul 1 1 1.*",
                  command("run 0 post no"););
 
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "on", false);
@@ -439,7 +447,7 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
         command("mass 1 1.0");
         command("pair_style zero 2.0");
         command("pair_coeff * *");
-        command("special_bonds lj/coul 1 1 1");
+        command("special_bonds lj 0 1 1 coul 1 1 1");
         command("comm_modify vel yes");
         command("bond_style edem");
         command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0");
@@ -504,7 +512,7 @@ TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
         command("pair_style zero 2.0");
         command("pair_coeff * *");
         command("neighbor 0.5 bin");
-        command("special_bonds lj/coul 1 1 1");
+        command("special_bonds lj 0 1 1 coul 1 1 1");
         command("bond_style edem store/local fail 600 time cause");
         command("bond_coeff 1 1e6 5e5 1.01 1e9 0.5 0 0");
         command("create_pore_springs all all 1 1.05");

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -121,37 +122,43 @@ TEST_F(PairEDEMTest, BlockSlidesOnASlopeOnlyWhenTanThetaExceedsMu)
 
 TEST_F(PairEDEMTest, ElementAndPoreSpringAddUpInCompression)
 {
-    // seed 000 eq. 8: K_N = k_en + k_pn for bonded elements pressed together
-    HIDE_OUTPUT([&] {
-        command("units si");
-        command("atom_style bpm/sphere");
-        command("atom_modify map array");
-        command("boundary f f f");
-        command("newton on off");
-        command("comm_modify vel yes");
-        command("region box block -5 5 -5 5 -5 5");
-        command("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10");
-        command("create_atoms 1 single 0 0 0");
-        command("create_atoms 1 single 1.0 0 0");
-        command("set group all diameter 1.0");
-        command("set group all density 1000");
-        command("special_bonds lj/coul 1 1 1");
-        command("pair_style edem");
-        command("pair_coeff 1 1 3e5 1e5 0.5 0 0");
-        command("neighbor 0.5 bin");
-        command("bond_style edem");
-        command("bond_coeff 1 7e5 2e5 1.5 1e9 0.5 0 0");
-        command("create_pore_springs all all 1 1.01");
-        command("run 0 post no");    // natural length 1.0
-        command("set atom 2 x 0.99");
-        command("run 0 post no");
-    });
-    EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], (3e5 + 7e5) * 0.01, 1e-6);
-    HIDE_OUTPUT([&] {
-        command("set atom 2 x 1.01");    // in tension only the pore spring acts
-        command("run 0 post no");
-    });
-    EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], -7e5 * 0.01, 1e-6);
+    // seed 000 eq. 8: K_N = k_en + k_pn for bonded elements pressed together, whether the bond
+    // style computes the element spring (overlay/pair no, the default) or the pair style does
+    const std::pair<const char *, const char *> ways[] = {
+        {"lj 0 1 1 coul 1 1 1", "edem"}, {"lj/coul 1 1 1", "edem overlay/pair yes"}};
+    for (const auto &way : ways) {
+        HIDE_OUTPUT([&] {
+            command("clear");
+            command("units si");
+            command("atom_style bpm/sphere");
+            command("atom_modify map array");
+            command("boundary f f f");
+            command("newton on off");
+            command("comm_modify vel yes");
+            command("region box block -5 5 -5 5 -5 5");
+            command("create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10");
+            command("create_atoms 1 single 0 0 0");
+            command("create_atoms 1 single 1.0 0 0");
+            command("set group all diameter 1.0");
+            command("set group all density 1000");
+            command(std::string("special_bonds ") + way.first);
+            command("pair_style edem");
+            command("pair_coeff 1 1 3e5 1e5 0.5 0 0");
+            command("neighbor 0.5 bin");
+            command(std::string("bond_style ") + way.second);
+            command("bond_coeff 1 7e5 2e5 1.5 1e9 0.5 0 0");
+            command("create_pore_springs all all 1 1.01");
+            command("run 0 post no");    // natural length 1.0
+            command("set atom 2 x 0.99");
+            command("run 0 post no");
+        });
+        EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], (3e5 + 7e5) * 0.01, 1e-6) << way.second;
+        HIDE_OUTPUT([&] {
+            command("set atom 2 x 1.01");    // in tension only the pore spring acts
+            command("run 0 post no");
+        });
+        EXPECT_NEAR(lmp->atom->f[lmp->atom->map(2)][0], -7e5 * 0.01, 1e-6) << way.second;
+    }
 }
 
 TEST_F(PairEDEMTest, SingleMatchesTheForceOnTheAtoms)

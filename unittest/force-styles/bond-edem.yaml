@@ -10,6 +10,7 @@ prerequisites: ! |
 pre_commands: ! ""
 post_commands: ! |
   pair_coeff * *
+  special_bonds lj 0 1 1 coul 1 1 1
 input_file: in.edem
 bond_style: edem break no
 bond_coeff: ! |

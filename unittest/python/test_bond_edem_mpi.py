@@ -1,6 +1,9 @@
 """bond_style edem on a 3D block pulled apart: the same failures on 1, 2 and 4 MPI ranks,
 positions equal to round-off, no spring lost or doubled at rank boundaries, and a restart in
-the middle equal to the uninterrupted run; for both the removal and the two-stage model.
+the middle equal to the uninterrupted run; for the removal and the two-stage model, without
+and with the element springs of pair_style edem (between bonded elements computed by the bond
+style, which hands a contact over to the pair style when its spring goes). The element springs
+give the same run whether the bond style or the pair style computes them.
 """
 import numpy as np
 import pytest
@@ -33,10 +36,9 @@ atom_modify map array
 boundary s s s
 newton on off
 comm_modify vel yes cutoff 3.0
-special_bonds lj/coul 1 1 1
+special_bonds {special}
 read_data block.data extra/bond/per/atom 12 extra/special/per/atom 50
-pair_style zero 1.2
-pair_coeff * *
+{pair}
 neighbor 0.3 bin
 bond_style {bond_style} store/local failures 2000 id1 id2 time x y z cause
 bond_coeff 1 1e6 5e5 1.003 1400 0.4 {dashpots}
@@ -60,8 +62,21 @@ thermo 100
 """
 
 DUMP = "write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17g\n"
-MODELS = {"removal": "edem", "two-stage": "edem two-stage yes"}
+PAIR_ZERO = "pair_style zero 1.2\npair_coeff * *"
+PAIR_EDEM = "pair_style edem\npair_coeff * * 4e5 2e5 0.5 0 0"
+BONDED_SKIPPED, ALL_PAIRS = "lj 0 1 1 coul 1 1 1", "lj/coul 1 1 1"
+# bond style, pair style, special weights
+MODELS = {"removal": ("edem", PAIR_ZERO, BONDED_SKIPPED),
+          "two-stage": ("edem two-stage yes", PAIR_ZERO, BONDED_SKIPPED),
+          "removal-contacts": ("edem", PAIR_EDEM, BONDED_SKIPPED),
+          "two-stage-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED),
+          "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS)}
 DASHPOTS = "500 200"
+
+
+def after_restart(model):
+    """pair_style zero needs its coefficients again after read_restart; edem's are in the file."""
+    return "pair_coeff * *\n" if MODELS[model][1] == PAIR_ZERO else ""
 
 
 def spring_counts(screen):
@@ -74,12 +89,17 @@ def spring_counts(screen):
     return rows
 
 
-def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS):
+def run_block_script(tmp_path, name, script, nprocs):
     workdir = tmp_path / name
     workdir.mkdir()
     write_block(workdir / "block.data")
-    screen = run_lmp(SETUP.format(bond_style=MODELS[model], dashpots=dashpots) + script, workdir, nprocs)
-    return workdir, screen
+    return workdir, run_lmp(script, workdir, nprocs)
+
+
+def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS):
+    bond_style, pair, special = MODELS[model]
+    return run_block_script(tmp_path, name, SETUP.format(bond_style=bond_style, pair=pair, special=special,
+                                                         dashpots=dashpots) + script, nprocs)
 
 
 def uninterrupted(tmp_path, model, nprocs, dashpots=DASHPOTS):
@@ -95,15 +115,18 @@ def reference(request, tmp_path_factory):
     return model, positions, counts
 
 
-def test_about_a_third_fail_and_every_spring_is_accounted_for(reference):
+def test_springs_fail_and_every_spring_is_accounted_for(reference):
+    """About a third of the springs fail; with the element springs more do (they push the
+    elements apart where they overlap, so the springs carry tension sooner)."""
     model, _, counts = reference
     assert counts[0] == (0, NSPRINGS, 0, 0, 0)
     _, intact, cracked, tension, shear = counts[-1]
-    assert 0.25 * NSPRINGS < tension + shear < 0.5 * NSPRINGS
+    low, high = (0.6, 0.95) if "contacts" in model else (0.25, 0.5)
+    assert low * NSPRINGS < tension + shear < high * NSPRINGS
     assert tension > 0 and shear > 0
     for _, intact, cracked, tension, shear in counts:
         assert intact + tension + shear == NSPRINGS    # nothing lost or doubled
-        if model == "removal":
+        if model.startswith("removal"):
             assert cracked == 0
         else:
             assert cracked == tension + shear      # all still present, none apart yet
@@ -124,11 +147,14 @@ def test_restart_in_the_middle_equals_uninterrupted_run(reference, tmp_path, das
     recomputes the forces from the full-step velocities of the restart file."""
     model = reference[0]
     positions, counts = uninterrupted(tmp_path, model, 1, dashpots)
-    workdir, _ = run_block(tmp_path, "restart", model, 4, RUN + "run 1000\nwrite_restart half.restart\n",
+    # run 0 before write_restart: see test_contact_history_across_write_restart_on_four_ranks
+    nprocs = 4
+    workdir, _ = run_block(tmp_path, "restart", model, nprocs,
+                           RUN + "run 1000\nrun 0 post no\nwrite_restart half.restart\n",
                            dashpots)
-    second = ("read_restart half.restart\npair_coeff * *\nneighbor 0.3 bin\n"
+    second = ("read_restart half.restart\n" + after_restart(model) + "neighbor 0.3 bin\n"
               "comm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP)
-    screen = run_lmp(second, workdir, 4, name="in.second")
+    screen = run_lmp(second, workdir, nprocs, name="in.second")
     assert spring_counts(screen)[-1][1:] == counts[-1][1:]
     restarted = np.array(read_sorted_dump(workdir / "final.dump"))
     assert np.abs(restarted - positions).max() < tolerance
@@ -142,9 +168,44 @@ def test_restart_written_during_a_run_equals_uninterrupted_run(reference, tmp_pa
     positions, counts = uninterrupted(tmp_path, model, 1, "0 0")
     workdir, _ = run_block(tmp_path, "restart-during", model, 2,
                            RUN + "restart 1000 mid.restart\nrun 1500\n", "0 0")
-    second = ("read_restart mid.restart.1000\npair_coeff * *\nneighbor 0.3 bin\n"
+    second = ("read_restart mid.restart.1000\n" + after_restart(model) + "neighbor 0.3 bin\n"
               "comm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP)
     screen = run_lmp(second, workdir, 2, name="in.second")
     assert spring_counts(screen)[-1][1:] == counts[-1][1:]
     restarted = np.array(read_sorted_dump(workdir / "final.dump"))
     assert np.abs(restarted - positions).max() < 1e-10
+
+
+def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_path):
+    """Between bonded elements the bond style computes the element springs (overlay/pair no) or
+    pair_style edem does (overlay/pair yes): the same physics, summed in another order, so the
+    same failures and positions to round-off. A spring that cracks, then goes, hands its
+    contact's history to the pair style."""
+    by_bond, counts = uninterrupted(tmp_path, "two-stage-contacts", 2)
+    by_pair, pair_counts = uninterrupted(tmp_path, "two-stage-contacts-by-pair", 2)
+    assert pair_counts == counts
+    assert np.abs(by_bond - by_pair).max() < 1e-10
+
+
+UPSTREAM = pytest.mark.xfail(strict=True, reason="LAMMPS 4 Feb 2025: write_restart migrates atoms, then "
+                             "fix NEIGH_HISTORY packs the contacts' history with the old neighbor list")
+
+
+@pytest.mark.parametrize("before_writing", [pytest.param("", marks=UPSTREAM), "run 0 post no\n"])
+def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_writing):
+    """An upstream limitation, kept visible, and its workaround: the block with LAMMPS's own pair
+    granular and no bonds, 'run 1010' against 'run 1000', write_restart, read_restart, 'run 10' on
+    4 ranks. Straight after a run some contacts' history is garbled (on 1 to 3 ranks here it is
+    not); a 'run 0 post no' before write_restart (atoms already on their ranks, lists fresh)
+    makes it exact. Restart files written during a run (the restart command) are not affected."""
+    granular = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
+                "damping velocity limit_damping")
+    script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0")
+    script = script.replace("create_pore_springs all all 1 1.05\n", "")
+    whole, _ = run_block_script(tmp_path, "whole", script + RUN + "run 1010\n" + DUMP, 4)
+    halves, _ = run_block_script(tmp_path, "halves", script + RUN + "run 1000\n" + before_writing +
+                                 "write_restart half.restart\n", 4)
+    run_lmp("read_restart half.restart\nneighbor 0.3 bin\ncomm_modify vel yes cutoff 3.0\n" + RUN +
+            "run 10\n" + DUMP, halves, 4, name="in.second")
+    ends = [np.array(read_sorted_dump(folder / "final.dump")) for folder in (whole, halves)]
+    assert np.abs(ends[0] - ends[1]).max() < 1e-10

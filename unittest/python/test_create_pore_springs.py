@@ -21,7 +21,7 @@ set group all density 1000
 pair_style zero 1.2
 pair_coeff * *
 neighbor 0.4 bin
-special_bonds lj/coul 1 1 1
+special_bonds lj 0 1 1 coul 1 1 1
 bond_style edem
 bond_coeff * 1e6 5e5 1.01 100 0.5 0 0
 create_pore_springs all all 1 {alpha}
