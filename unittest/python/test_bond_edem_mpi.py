@@ -70,6 +70,7 @@ MODELS = {"removal": ("edem", PAIR_ZERO, BONDED_SKIPPED),
           "two-stage": ("edem two-stage yes", PAIR_ZERO, BONDED_SKIPPED),
           "removal-contacts": ("edem", PAIR_EDEM, BONDED_SKIPPED),
           "two-stage-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED),
+          "removal-contacts-by-pair": ("edem overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
           "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS)}
 DASHPOTS = "500 200"
 
@@ -108,7 +109,7 @@ def uninterrupted(tmp_path, model, nprocs, dashpots=DASHPOTS):
     return np.array(read_sorted_dump(workdir / "final.dump")), spring_counts(screen)
 
 
-@pytest.fixture(scope="module", params=sorted(MODELS))
+@pytest.fixture(scope="module", params=sorted(m for m in MODELS if not m.endswith("-by-pair")))
 def reference(request, tmp_path_factory):
     model = request.param
     positions, counts = uninterrupted(tmp_path_factory.mktemp(model), model, 1)
@@ -176,13 +177,15 @@ def test_restart_written_during_a_run_equals_uninterrupted_run(reference, tmp_pa
     assert np.abs(restarted - positions).max() < 1e-10
 
 
-def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_path):
+@pytest.mark.parametrize("model", ["removal-contacts", "two-stage-contacts"])
+def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_path, model):
     """Between bonded elements the bond style computes the element springs (overlay/pair no) or
     pair_style edem does (overlay/pair yes): the same physics, summed in another order, so the
-    same failures and positions to round-off. A spring that cracks, then goes, hands its
-    contact's history to the pair style."""
-    by_bond, counts = uninterrupted(tmp_path, "two-stage-contacts", 2)
-    by_pair, pair_counts = uninterrupted(tmp_path, "two-stage-contacts-by-pair", 2)
+    same failures and positions to round-off. A spring that goes while its elements touch
+    (removal model, shear failures in compression) hands its contact's history to the pair
+    style."""
+    by_bond, counts = uninterrupted(tmp_path, model, 2)
+    by_pair, pair_counts = uninterrupted(tmp_path, model + "-by-pair", 2)
     assert pair_counts == counts
     assert np.abs(by_bond - by_pair).max() < 1e-10
 
@@ -209,3 +212,20 @@ def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_wri
             "run 10\n" + DUMP, halves, 4, name="in.second")
     ends = [np.array(read_sorted_dump(folder / "final.dump")) for folder in (whole, halves)]
     assert np.abs(ends[0] - ends[1]).max() < 1e-10
+
+
+def test_springs_created_between_touching_elements_take_their_contact_history(tmp_path):
+    """The pore springs are created after 500 steps of contacts only (create_pore_springs
+    between runs): with overlay/pair no the bond style takes each touching pair's history from
+    pair_style edem, so the run equals the one where pair_style edem keeps computing them."""
+    ends = []
+    for model in ("two-stage-contacts", "two-stage-contacts-by-pair"):
+        bond_style, pair, special = MODELS[model]
+        script = SETUP.format(bond_style=bond_style, pair=pair, special=special, dashpots="0 0")
+        script = script.replace("create_pore_springs all all 1 1.05\n", "")
+        script += RUN + "run 500\ncreate_pore_springs all all 1 1.05\nrun 1500\n" + DUMP
+        workdir, screen = run_block_script(tmp_path, model, script, 2)
+        ends.append((np.array(read_sorted_dump(workdir / "final.dump")), spring_counts(screen)[-1][1:]))
+    (by_bond, counts), (by_pair, pair_counts) = ends
+    assert counts == pair_counts and counts[2] + counts[3] > 0    # springs failed after creation
+    assert np.abs(by_bond - by_pair).max() < 1e-10
