@@ -215,6 +215,8 @@ int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
 template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
 void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
 {
+  double **v = atom->v, **omega = atom->omega;
+  relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
   // the element spring first: a pore spring that is removed now hands its history over
   SpringForce element, pore;
   const bool touching = ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(g, element, eflag);
@@ -242,10 +244,8 @@ void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
 template <bool EVOLVING, bool EVFLAG>
 inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag)
 {
-  double **v = atom->v, **omega = atom->omega;
   const int n = g.n, i = g.i, j = g.j, type = g.type;
-  RelativeMotion &m = g.motion;
-  relative_velocity(v[i], v[j], omega[i], omega[j], g.lever_i, g.lever_j, m);
+  const RelativeMotion &m = g.motion;
 
   double *history = g.history;
   const double r = m.r, r0 = history[R0];
@@ -310,11 +310,14 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
     h[0] = h[1] = h[2] = 0.0;
     return false;
   }
-  double **v = atom->v, **omega = atom->omega;
-  const double *radius = atom->radius;
+  // the radii as arms, r = lever + overlap/2: the contact point's velocity loses
+  // (overlap/2) (w_i + w_j) x n more than the pore spring's
   const int i = g.i, j = g.j;
   RelativeMotion contact = g.motion;
-  relative_velocity(v[i], v[j], omega[i], omega[j], radius[i], radius[j], contact);
+  double spin[3], spin_x_n[3];
+  MathExtra::add3(atom->omega[i], atom->omega[j], spin);
+  MathExtra::cross3(spin, contact.n, spin_x_n);
+  MathExtra::scaleadd3(-0.5 * g.overlap, spin_x_n, contact.vtr, contact.vtr);
   const ContactCoefficients &c = element_springs->coefficients(atom->type[i], atom->type[j]);
   out.fn = element_spring<EVOLVING>(contact, g.overlap, c, update->dt, h, out.fs);
   out.energy = (EVFLAG && eflag) ? element_spring_energy(g.overlap, h, c) : 0.0;

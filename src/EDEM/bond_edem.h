@@ -92,7 +92,7 @@ class BondEDEM : public BondBPM {
   struct SpringForce {
     double fn, fs[3], energy;
   };
-  static constexpr int SPRING_BATCH = 16;
+  static constexpr int SPRING_BATCH = 64;
   template <bool EVOLVING, bool ELEMENT> void dispatch_springs(int eflag);
   template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void compute_springs(int eflag);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
