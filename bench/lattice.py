@@ -3,7 +3,9 @@
 
 The same 3D block of unit spheres on a simple cubic lattice (nearest-neighbour bonds, the end
 layers clamped, gravity, small random velocities, nothing breaks), run with
-  edem      bond_style edem + pair_style edem (overlay: element springs between bonded spheres)
+  edem      bond_style edem + pair_style edem (the element springs between bonded spheres
+            computed by the bond style, the default)
+  edem-pair the same with overlay/pair yes: pair_style edem computes them (before 2026-12-12)
   bpm       bond_style bpm/rotational + pair_style bpm/spring (what a user would otherwise pick)
   harmonic  bond_style harmonic + pair_style edem (the cheapest bond LAMMPS has: the floor for
             the bond kernel's cost)
@@ -29,6 +31,9 @@ from edemgen import lammps_run    # noqa: E402
 
 SIZES = {"small": ((28, 20, 10), 2000), "large": ((50, 40, 50), 200)}    # 5,600 and 100,000 spheres
 KN, KS, MASS_DENSITY = 1.0e7, 4.0e6, 1000.0
+# ghosts out to the longest bond a run can see (1.1 R0, edem's beta) plus the neighbor skin 0.3
+# (both ends may move skin/2 before the ghosts are renewed), and a margin
+COMM_CUTOFF = 1.45
 GAMMA = 2.0e3
 
 COMMON = """
@@ -36,7 +41,7 @@ units           si
 atom_style      bpm/sphere
 atom_modify     map array
 newton          on off
-comm_modify     vel yes cutoff 3.0
+comm_modify     vel yes cutoff {comm_cutoff}
 lattice         sc 1.0
 region          box block -2 {xb} -2 {yb} -2 {zb}
 create_box      1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 30
@@ -57,14 +62,18 @@ thermo          {steps}
 run             {steps}
 """
 
-MODELS = {
-    "edem": f"""special_bonds   lj/coul 1 1 1
+EDEM = """special_bonds   {special}
 pair_style      edem
 pair_coeff      * * {KN} {KS} 0.5 {GAMMA} {GAMMA}
-bond_style      edem
+bond_style      edem{settings}
 bond_coeff      1 {KN} {KS} 1.1 1e12 0.5 {GAMMA} {GAMMA}
 create_pore_springs all all 1 1.05
-fix             integrate free nve/sphere""",
+fix             integrate free nve/sphere"""
+
+MODELS = {
+    "edem": EDEM.format(special="lj 0 1 1 coul 1 1 1", settings="", KN=KN, KS=KS, GAMMA=GAMMA),
+    "edem-pair": EDEM.format(special="lj/coul 1 1 1", settings=" overlay/pair yes", KN=KN, KS=KS,
+                             GAMMA=GAMMA),
     "bpm": f"""special_bonds   lj 0 1 1 coul 0 1 1
 pair_style      bpm/spring
 pair_coeff      * * {KN} 1.0 {GAMMA}
@@ -91,7 +100,7 @@ def input_text(model, counts, steps):
     dt = 0.1 * (mass / KN) ** 0.5
     return COMMON.format(xb=nx + 1, yb=ny + 1, zb=nz + 1, xl=nx - 1 + 0.01, yl=ny - 1 + 0.01,
                          zl=nz - 1 + 0.01, density=MASS_DENSITY, xe0=0.5, xe1=nx - 1.5,
-                         model=MODELS[model], dt=dt, steps=steps)
+                         model=MODELS[model], dt=dt, steps=steps, comm_cutoff=COMM_CUTOFF)
 
 
 def parse(out):
@@ -128,7 +137,12 @@ def bench(size, nprocs, repeats, workdir):
             "bytes_per_element": 1e6 * runs[0]["memory_mb_per_rank"] * nprocs / atoms}
     models = result["models"]
     result["edem_over_bpm"] = models["bpm"]["median_loop_s"] / models["edem"]["median_loop_s"]
+    result["edem_pair_over_edem"] = models["edem-pair"]["median_loop_s"] / models["edem"]["median_loop_s"]
     result["bond_edem_over_harmonic"] = models["edem"]["ns_per_bond_step"] / models["harmonic"]["ns_per_bond_step"]
+    # the whole spring work (Bond + Pair sections): edem's element springs between bonded
+    # spheres are in its Bond section, harmonic's in its Pair section
+    springs = {m: models[m]["breakdown_s"]["Bond"] + models[m]["breakdown_s"]["Pair"] for m in models}
+    result["springs_edem_over_harmonic"] = springs["edem"] / springs["harmonic"]
     return result
 
 
@@ -142,6 +156,8 @@ def print_table(result):
         print(f"{model:9s} {m['atoms']:7d} {m['bonds']:7d} {m['median_loop_s']:9.3f} {m['particle_steps_per_s']:13.3e} "
               f"{m['ns_per_bond_step']:13.1f} {b.get('Pair', 0):7.3f} {b.get('Bond', 0):7.3f} {b.get('Neigh', 0):7.3f} "
               f"{b.get('Comm', 0):7.3f} {b.get('Modify', 0):7.3f} {m['bytes_per_element']:7.0f}")
+    print(f"edem is {result['edem_pair_over_edem']:.2f}x edem with overlay/pair yes (loop time); "
+          f"Bond + Pair sections edem / harmonic {result['springs_edem_over_harmonic']:.2f}x")
     print(f"edem is {result['edem_over_bpm']:.2f}x bpm/rotational + bpm/spring (loop time); "
           f"bond edem costs {result['bond_edem_over_harmonic']:.2f}x bond harmonic per bond-step")
 
