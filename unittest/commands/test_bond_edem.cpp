@@ -433,6 +433,16 @@ TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
                  "springs between bonded elements: use special_bonds lj/coul 1 1 1.*",
                  command("run 0 post no"););
 
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("pair_style hybrid/overlay edem zero 2.0");
+        command("pair_coeff * * edem 1e6 5e5 0.5 0 0");
+        command("pair_coeff * * zero");
+    });
+    TEST_FAILURE(".*bond_style edem: pair_style edem inside pair_style hybrid/overlay needs overlay/pair "
+                 "yes \\(and special_bonds lj/coul 1 1 1\\).*",
+                 command("run 0 post no"););
+
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "on", false);
     TEST_FAILURE(".*bond_style edem with break yes requires newton bond off.*",
                  command("create_pore_springs all all 1 1.05"););
