@@ -709,8 +709,12 @@ void BondEDEM::read_restart(FILE *fp)
   if (two_stage) max_stretch = MAX(max_stretch, remove_ratio);
 }
 
+// The settings begin with -NHISTORY, the history layout of the springs in the file: files
+// written before that marker (2026-12-12) begin with the two-stage flag, 0 or 1.
 void BondEDEM::write_restart_settings(FILE *fp)
 {
+  const int layout = -NHISTORY;
+  fwrite(&layout, sizeof(int), 1, fp);
   const int flags[4] = {two_stage, break_flag, log_every, static_cast<int>(log_values.size())};
   fwrite(flags, sizeof(int), 4, fp);
   fwrite(&remove_ratio, sizeof(double), 1, fp);
@@ -722,6 +726,13 @@ void BondEDEM::write_restart_settings(FILE *fp)
 
 void BondEDEM::read_restart_settings(FILE *fp)
 {
+  int layout = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &layout, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&layout, 1, MPI_INT, 0, world);
+  if (layout != -NHISTORY)
+    error->all(FLERR, "{}: the restart file keeps {} values per spring, this version {} (files "
+                      "written before 2026-12-12 keep 5): it cannot be continued, write it again "
+                      "with this version", STYLE, layout < 0 ? -layout : 5, static_cast<int>(NHISTORY));
   int flags[4];
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);

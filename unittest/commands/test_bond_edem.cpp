@@ -12,6 +12,7 @@
 #include "../testing/core.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace {
@@ -412,6 +413,29 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
                  command("bond_style edem store/local fail 10 bogus"););
     TEST_FAILURE(".*Illegal bond_style edem two-stage command: missing argument.*",
                  command("bond_style edem two-stage"););
+}
+
+TEST_F(BondEDEMTest, RestartSettingsOfAnEarlierHistoryLayoutAreAnError)
+{
+    two_spheres(1.0, "edem two-stage yes", "1e6 5e5 1.01 100 0.5 0 0");
+    auto *bond = lmp->force->bond;
+    // this version's settings read back
+    FILE *fp = tmpfile();
+    bond->write_restart_settings(fp);
+    rewind(fp);
+    bond->read_restart_settings(fp);
+    fclose(fp);
+    // the settings as files before 2026-12-12 began: two-stage, break, log frequency, values
+    fp = tmpfile();
+    const int flags[4] = {1, 1, 0, 0}, nid = 0;
+    const double remove = 1.5;
+    fwrite(flags, sizeof(int), 4, fp);
+    fwrite(&remove, sizeof(double), 1, fp);
+    fwrite(&nid, sizeof(int), 1, fp);
+    rewind(fp);
+    TEST_FAILURE(".*bond_style edem: the restart file keeps 5 values per spring, this version 8.*",
+                 bond->read_restart_settings(fp););
+    fclose(fp);
 }
 
 TEST_F(BondEDEMTest, SettingsTheStyleCannotUseAreErrors)
