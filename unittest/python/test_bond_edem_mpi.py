@@ -34,7 +34,7 @@ units si
 atom_style bpm/sphere
 atom_modify map array
 boundary s s s
-newton on off
+newton {newton}
 comm_modify vel yes cutoff 3.0
 special_bonds {special}
 read_data block.data extra/bond/per/atom 12 extra/special/per/atom 50
@@ -97,15 +97,20 @@ def run_block_script(tmp_path, name, script, nprocs):
     return workdir, run_lmp(script, workdir, nprocs)
 
 
-def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS):
+def block_setup(model, dashpots=DASHPOTS, newton="on off"):
     bond_style, pair, special = MODELS[model]
-    return run_block_script(tmp_path, name, SETUP.format(bond_style=bond_style, pair=pair, special=special,
-                                                         dashpots=dashpots) + script, nprocs)
+    return SETUP.format(bond_style=bond_style, pair=pair, special=special, dashpots=dashpots,
+                        newton=newton)
 
 
-def uninterrupted(tmp_path, model, nprocs, dashpots=DASHPOTS):
-    workdir, screen = run_block(tmp_path, f"{model}-np{nprocs}-{dashpots.replace(' ', '-')}", model,
-                                nprocs, RUN + "run 2000\n" + DUMP, dashpots)
+def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS, newton="on off"):
+    return run_block_script(tmp_path, name, block_setup(model, dashpots, newton) + script, nprocs)
+
+
+def uninterrupted(tmp_path, model, nprocs, dashpots=DASHPOTS, newton="on off"):
+    name = f"{model}-np{nprocs}-{dashpots.replace(' ', '-')}-newton-{newton.replace(' ', '-')}"
+    workdir, screen = run_block(tmp_path, name, model, nprocs, RUN + "run 2000\n" + DUMP, dashpots,
+                                newton)
     return np.array(read_sorted_dump(workdir / "final.dump")), spring_counts(screen)
 
 
@@ -177,15 +182,16 @@ def test_restart_written_during_a_run_equals_uninterrupted_run(reference, tmp_pa
     assert np.abs(restarted - positions).max() < 1e-10
 
 
+@pytest.mark.parametrize("newton", ["on off", "off"])
 @pytest.mark.parametrize("model", ["removal-contacts", "two-stage-contacts"])
-def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_path, model):
+def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_path, model, newton):
     """Between bonded elements the bond style computes the element springs (overlay/pair no) or
     pair_style edem does (overlay/pair yes): the same physics, summed in another order, so the
     same failures and positions to round-off. A spring that goes while its elements touch
     (removal model, shear failures in compression) hands its contact's history to the pair
-    style."""
-    by_bond, counts = uninterrupted(tmp_path, model, 2)
-    by_pair, pair_counts = uninterrupted(tmp_path, model + "-by-pair", 2)
+    style; with newton pair off both ranks that hold such a pair take it over."""
+    by_bond, counts = uninterrupted(tmp_path, model, 2, newton=newton)
+    by_pair, pair_counts = uninterrupted(tmp_path, model + "-by-pair", 2, newton=newton)
     assert pair_counts == counts
     assert np.abs(by_bond - by_pair).max() < 1e-10
 
@@ -203,7 +209,8 @@ def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_wri
     makes it exact. Restart files written during a run (the restart command) are not affected."""
     granular = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
                 "damping velocity limit_damping")
-    script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0")
+    script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0",
+                          newton="on off")
     script = script.replace("create_pore_springs all all 1 1.05\n", "")
     whole, _ = run_block_script(tmp_path, "whole", script + RUN + "run 1010\n" + DUMP, 4)
     halves, _ = run_block_script(tmp_path, "halves", script + RUN + "run 1000\n" + before_writing +
@@ -220,8 +227,7 @@ def test_springs_created_between_touching_elements_take_their_contact_history(tm
     pair_style edem, so the run equals the one where pair_style edem keeps computing them."""
     ends = []
     for model in ("two-stage-contacts", "two-stage-contacts-by-pair"):
-        bond_style, pair, special = MODELS[model]
-        script = SETUP.format(bond_style=bond_style, pair=pair, special=special, dashpots="0 0")
+        script = block_setup(model, "0 0")
         script = script.replace("create_pore_springs all all 1 1.05\n", "")
         script += RUN + "run 500\ncreate_pore_springs all all 1 1.05\nrun 1500\n" + DUMP
         workdir, screen = run_block_script(tmp_path, model, script, 2)
