@@ -86,6 +86,10 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
   single_extra = 7;
   svector = new double[single_extra];
+  // created with the style, so that it stands where bond_style does among the fixes: before any
+  // fix defined later that migrates atoms in pre_exchange (fix balance), as it must
+  if (!modify->get_fix_by_id(HISTORY_SYNC_FIX))
+    modify->add_fix(fmt::format("{} all EDEM_HISTORY_SYNC", HISTORY_SYNC_FIX));
 }
 
 BondEDEM::~BondEDEM()
@@ -631,7 +635,6 @@ void BondEDEM::init_style()
   index_history = atom->find_custom(id_fix_bond_history, flag, cols);
   if (index_history < 0) error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
   index_stale = true;
-  if (!modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->add_fix(fmt::format("{} all EDEM_HISTORY_SYNC", HISTORY_SYNC_FIX));
 }
 
 // the special_bonds weights each overlay/pair choice needs, with EDEM's reasons

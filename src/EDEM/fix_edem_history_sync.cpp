@@ -16,6 +16,7 @@
 #include "bond_edem.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "output.h"
 #include "update.h"
 
@@ -28,6 +29,17 @@ FixEDEMHistorySync::FixEDEMHistorySync(LAMMPS *lmp, int narg, char **arg) : Fix(
 {
   if (narg != 3) error->all(FLERR, "Illegal fix EDEM_HISTORY_SYNC command: internal fix of bond_style edem");
   nevery = 1;
+}
+
+// the copy must reach the atoms before any fix migrates them in its pre_exchange
+void FixEDEMHistorySync::init()
+{
+  for (const auto &ifix : modify->get_fix_list()) {
+    if (ifix == this) break;
+    if (ifix->pre_exchange_migrate)
+      error->all(FLERR, "bond_style edem must be defined before fix {} {}, which migrates atoms "
+                        "before the springs' history reaches them", ifix->id, ifix->style);
+  }
 }
 
 int FixEDEMHistorySync::setmask()

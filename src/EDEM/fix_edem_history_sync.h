@@ -21,6 +21,7 @@ namespace LAMMPS_NS {
 class FixEDEMHistorySync : public Fix {
  public:
   FixEDEMHistorySync(class LAMMPS *, int, char **);
+  void init() override;
   int setmask() override;
   void pre_exchange() override;
   void end_of_step() override;

@@ -235,3 +235,19 @@ def test_springs_created_between_touching_elements_take_their_contact_history(tm
     (by_bond, counts), (by_pair, pair_counts) = ends
     assert counts == pair_counts and counts[2] + counts[3] > 0    # springs failed after creation
     assert np.abs(by_bond - by_pair).max() < 1e-10
+
+
+def test_rebalancing_during_the_run_carries_the_springs_history(reference, tmp_path):
+    """fix balance (defined after bond_style edem) moves the subdomain walls and migrates atoms
+    every 200 steps: the springs' history goes with them, the run equals the 1-rank one."""
+    model, positions, counts = reference
+    balance = "fix rebalance all balance 200 1.0 shift x 10 1.0\n"
+    workdir, screen = run_block(tmp_path, "rebalanced", model, 2, RUN + balance + "run 2000\n" + DUMP)
+    assert spring_counts(screen) == counts
+    assert np.abs(np.array(read_sorted_dump(workdir / "final.dump")) - positions).max() < 1e-10
+
+
+def test_fix_balance_before_bond_style_is_an_error(tmp_path):
+    script = block_setup("removal").replace("bond_style", "fix rebalance all balance 200 1.0 shift x 10 1.0\nbond_style", 1)
+    with pytest.raises(RuntimeError, match="bond_style edem must be defined before fix rebalance balance"):
+        run_block_script(tmp_path, "balance-first", script + RUN + "run 10\n", 2)
