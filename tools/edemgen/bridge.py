@@ -302,11 +302,6 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
         kn, ks, beta, cohesion, mu = coefficients[member]
         lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
                      f"{gamma_n:.10g} {gamma_s if ks > 0 else 0.0:.10g}    # {member}")
-    # as many elements on every rank, and again by measured time as the shaking breaks the
-    # bridge apart (after the pair and bond styles, whose histories must reach the atoms before
-    # fix balance moves them)
-    lines += ["balance         1.0 shift xyz 20 1.0",
-              "fix             balance all balance 5000 1.05 shift xyz 10 1.05 weight time 1.0"]
     settle = round(scene.settle_time / springs.dt)
     lines += [f"group           fixed type {FIXED}", f"group           free type {FREE}",
               "fix             integrate free nve/sphere",
