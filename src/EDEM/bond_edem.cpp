@@ -2,10 +2,11 @@
    EDEM for LAMMPS: bond_style edem, the pore spring.
 
    Normal spring and dashpot in tension and compression, tangential spring and dashpot on
-   the accumulated tangential displacement at the contact point (edem_kinematics.h).
-   Failure (seed 000 eq. 5-6): by tension when R > beta R0, by shear when the elastic
-   tangential force exceeds C + mu Fn (Fn the elastic normal force, compression positive).
-   A failed spring is removed (seed 000) or, with two-stage yes (seed 001), cracked: it then
+   the accumulated tangential displacement at the contact point (edem_kinematics.h). The
+   coefficients, the failure criteria (tension R > beta R0, Mohr-Coulomb shear, crushing) and
+   the force law are in edem_pore_spring.h. A failed spring is removed ("Three dimensional
+   extended distinct element method applied to bridge collapse analysis") or, with two-stage
+   yes ("Simulation of concrete frame collapse due to dynamic loading"), cracked: it then
    resists compression only, its tangential force capped at mu Fn, and is removed once its
    elements are farther apart than remove_ratio R0.
 ------------------------------------------------------------------------- */
@@ -38,8 +39,6 @@ using namespace EDEM;
 namespace {
 
 const char *const STYLE = "bond_style edem";
-const char *const TENSION_COUNT = "edem_tension_failures";
-const char *const SHEAR_COUNT = "edem_shear_failures";
 const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
 const char *const HISTORY_SYNC_FIX = "EDEM_HISTORY_SYNC";
 
@@ -54,24 +53,49 @@ int log_value_index(const char *name)
   return -1;
 }
 
-std::uint64_t pair_key(tagint a, tagint b)
+// the per-atom vector counting the springs failed by a criterion: i_edem_<name>_failures
+std::string failure_count_name(const FailureCriterion &criterion)
 {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+  return fmt::format("edem_{}_failures", criterion.name);
 }
 
+int criterion_index(Cause cause)
+{
+  for (int k = 0; k < NCRITERIA; ++k)
+    if (FAILURE_CRITERIA[k].cause == cause) return k;
+  return -1;
+}
+
+// a bond's atom IDs, the lower first: the key of single()'s bond index
+std::pair<tagint, tagint> tag_pair(tagint a, tagint b)
+{
+  return (a < b) ? std::make_pair(a, b) : std::make_pair(b, a);
+}
+
+// Restart sections of bond_style edem begin with this marker and then the text of
+// BondEDEM::restart_layout(). Earlier files began with -8 (12 Dec 2026 to 15 Dec 2026) or
+// with the two-stage flag, 0 or 1 (before).
+constexpr int RESTART_MARKER = -2026;
+constexpr int MAX_RESTART_STRING = 4096;
+
 }    // namespace
+
+std::size_t BondEDEM::TagPairHash::operator()(const std::pair<tagint, tagint> &tags) const
+{
+  const std::size_t first = std::hash<tagint>()(tags.first);
+  return first ^ (std::hash<tagint>()(tags.second) + 0x9e3779b97f4a7c15ULL + (first << 6) + (first >> 2));
+}
 
 /* ---------------------------------------------------------------------- */
 
 BondEDEM::BondEDEM(LAMMPS *_lmp) :
-    BondBPM(_lmp), kn(nullptr), ks(nullptr), beta(nullptr), cohesion(nullptr), mu(nullptr),
-    gamma_n(nullptr), gamma_s(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
-    failure_log(nullptr), index_tension_count(-1), index_shear_count(-1), index_history(-1),
-    index_built_at(-1), index_stale(true), element_springs(nullptr), warned_time_step(false)
+    BondBPM(_lmp), coefficient_values(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
+    failure_log(nullptr), index_history(-1), index_built_at(-1), index_stale(true),
+    element_springs(nullptr), warned_time_step(false)
 {
+  for (int &index : index_failure_count) index = -1;
   partial_flag = 1;
-  // The element springs act between bonded elements too, as in the seeds. By default this
+  // The element springs act between bonded elements too, as in the papers. By default this
   // style computes them (overlay/pair no: pair styles skip bonded pairs), which saves the pair
   // style a second pass over the bonded pairs; with overlay/pair yes pair_style edem does.
   overlay_flag = 0;
@@ -98,13 +122,7 @@ BondEDEM::~BondEDEM()
   if (modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->delete_fix(HISTORY_SYNC_FIX);
   if (allocated) {
     memory->destroy(setflag);
-    memory->destroy(kn);
-    memory->destroy(ks);
-    memory->destroy(beta);
-    memory->destroy(cohesion);
-    memory->destroy(mu);
-    memory->destroy(gamma_n);
-    memory->destroy(gamma_s);
+    memory->destroy(coefficient_values);
   }
 }
 
@@ -248,35 +266,27 @@ void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
 template <bool EVOLVING, bool EVFLAG>
 inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag)
 {
-  const int n = g.n, i = g.i, j = g.j, type = g.type;
+  const PoreSpringCoefficients &c = coefficients[g.type];
   const RelativeMotion &m = g.motion;
-
   double *history = g.history;
   const double r = m.r, r0 = history[R0];
   int state = static_cast<int>(history[STATE]);
-  const double fn_elastic = kn[type] * (r0 - r);
+  const double fn_elastic = c.kn * (r0 - r);
   double *h = &history[HX];
-  const double shear_limit = cohesion[type] + mu[type] * fn_elastic;
   if (EVOLVING) accumulate_tangential(h, m.vtr, update->dt);
 
-  // failure of an intact spring (seed 000 eq. 5 and 6)
-  bool shear_cracked_now = false;
+  Cause cracked_now = INTACT;
   if (EVOLVING && break_flag && state == INTACT) {
-    Cause cause = TENSION;
-    bool failed = r > beta[type] * r0;
-    if (!failed) {
-      failed = exceeds(ks[type], MathExtra::lensq3(h), shear_limit);
-      cause = SHEAR;
-    }
+    const FailureCriterion *failed = failed_criterion({r, r0, fn_elastic, MathExtra::lensq3(h)}, c);
     if (failed) {
-      record_failure(i, j, cause);
+      record_failure(g.i, g.j, failed->cause);
       if (!two_stage) {
-        break_spring(g, cause);
+        break_spring(g, failed->cause);
         return false;
       }
-      state = (cause == TENSION) ? CRACKED_TENSION : CRACKED_SHEAR;
+      cracked_now = failed->cause;
+      state = cracked_now;
       history[STATE] = state;
-      shear_cracked_now = (cause == SHEAR);
     }
   }
   if (EVOLVING && state != INTACT && r > remove_ratio * r0) {
@@ -284,28 +294,15 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     return false;
   }
 
-  // normal force, compression positive; a cracked spring carries no tension
-  double &fn = out.fn, *fs = out.fs;
-  fn = fn_elastic - gamma_n[type] * m.vn;
-  if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
-
-  tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
-  // at a shear crack the tangential force becomes tau = C + mu N (seed 001); afterwards a
-  // cracked spring slides at mu Fn
-  if (shear_cracked_now) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], MAX(shear_limit, 0.0));
-  else if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
-
-  out.energy = 0.0;
-  if (EVFLAG && eflag) {
-    const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
-    out.energy = 0.5 * kn[type] * stretch * stretch + 0.5 * ks[type] * MathExtra::lensq3(h);
-  }
+  out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, h, out.fs);
+  out.energy = (EVFLAG && eflag) ? pore_spring_energy(c, state, r, r0, h) : 0.0;
   return true;
 }
 
-// The element spring of a bonded pair while its elements touch (seed 000 eq. 8: in compression
-// K_N = k_e + k_p), as pair_style edem computes it: the spring's normal, the radii as arms, its
-// own tangential displacement in the bond's history. false when apart (the history is cleared).
+// The element spring of a bonded pair while its elements touch (in compression K_N = k_e + k_p:
+// eq. 8 of "Three dimensional extended distinct element method applied to bridge collapse
+// analysis"), as pair_style edem computes it: the spring's normal, the radii as arms, its own
+// tangential displacement in the bond's history. false when apart (the history is cleared).
 template <bool EVOLVING, bool EVFLAG>
 inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out, int eflag)
 {
@@ -358,8 +355,8 @@ void BondEDEM::check_time_step()
     const double translation = 1.0 / rmass[i] + 1.0 / rmass[j];
     const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // r^2 / I
     const int ti = atype[i], tj = atype[j];
-    const double k_normal = kn[type] + (kn_element ? kn_element[ti][tj] : 0.0);
-    const double k_shear = ks[type] + (ks_element ? ks_element[ti][tj] : 0.0);
+    const double k_normal = coefficients[type].kn + (kn_element ? kn_element[ti][tj] : 0.0);
+    const double k_shear = coefficients[type].ks + (ks_element ? ks_element[ti][tj] : 0.0);
     const double omega2 = MAX(k_normal * translation, k_shear * (translation + turning));
     highest_pair = MAX(highest_pair, omega2);
     if (i < nlocal) per_element[i] += omega2;
@@ -411,8 +408,9 @@ void BondEDEM::break_spring(const SpringGeometry &g, Cause cause)
 void BondEDEM::record_failure(int i, int j, Cause cause)
 {
   const int nlocal = atom->nlocal;
-  if (cause != SEPARATION) {
-    int *count = atom->ivector[(cause == TENSION) ? index_tension_count : index_shear_count];
+  const int criterion = criterion_index(cause);
+  if (criterion >= 0) {
+    int *count = atom->ivector[index_failure_count[criterion]];
     if (i < nlocal) count[i]++;
     if (j < nlocal) count[j]++;
   }
@@ -467,11 +465,11 @@ int BondEDEM::find_bond(int i, int j)
   if (index_stale || index_built_at != neighbor->lastcall) {
     bond_index.clear();
     for (int n = 0; n < neighbor->nbondlist; n++)
-      bond_index[pair_key(atom->tag[neighbor->bondlist[n][0]], atom->tag[neighbor->bondlist[n][1]])] = n;
+      bond_index[tag_pair(atom->tag[neighbor->bondlist[n][0]], atom->tag[neighbor->bondlist[n][1]])] = n;
     index_built_at = neighbor->lastcall;
     index_stale = false;
   }
-  auto found = bond_index.find(pair_key(atom->tag[i], atom->tag[j]));
+  auto found = bond_index.find(tag_pair(atom->tag[i], atom->tag[j]));
   return (found == bond_index.end()) ? -1 : found->second;
 }
 
@@ -481,51 +479,93 @@ void BondEDEM::allocate()
 {
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
-  memory->create(kn, np1, "bond:kn");
-  memory->create(ks, np1, "bond:ks");
-  memory->create(beta, np1, "bond:beta");
-  memory->create(cohesion, np1, "bond:cohesion");
-  memory->create(mu, np1, "bond:mu");
-  memory->create(gamma_n, np1, "bond:gamma_n");
-  memory->create(gamma_s, np1, "bond:gamma_s");
+  memory->create(coefficient_values, NCOEFFICIENTS, np1, "bond:coefficient_values");
   memory->create(setflag, np1, "bond:setflag");
   for (int i = 1; i < np1; i++) setflag[i] = 0;
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff T kn ks beta C mu gamma_n gamma_s
+   bond_coeff T kn ks beta C mu gamma_n gamma_s [crush Fc]: the positional coefficients of
+   PORE_SPRING_COEFFICIENTS in their order, then its keyword ones as "name value"
 ------------------------------------------------------------------------- */
 
 void BondEDEM::coeff(int narg, char **arg)
 {
-  if (narg != 8)
-    error->all(FLERR, "bond_coeff for bond style edem: expected 8 values (T kn ks beta C mu "
-                      "gamma_n gamma_s), found {}", narg);
+  std::string positional, keywords;
+  int npositional = 0;
+  for (const CoefficientField &field : PORE_SPRING_COEFFICIENTS) {
+    std::string &names = field.keyword ? keywords : positional;
+    names += (names.empty() ? "" : " ") + std::string(field.name);
+    if (!field.keyword) npositional++;
+  }
+  if (narg < 1 + npositional)
+    error->all(FLERR, "bond_coeff for bond style edem: expected {} values (T {}) and optional "
+                      "keywords ({}), found {}", 1 + npositional, positional, keywords, narg);
   if (!allocated) allocate();
 
   int ilo, ihi;
   utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+  const std::string command = fmt::format("bond_coeff {} for bond style edem", arg[0]);
 
-  const char *const names[7] = {"kn", "ks", "beta", "C", "mu", "gamma_n", "gamma_s"};
-  double value[7];
-  read_nonnegative(lmp, fmt::format("bond_coeff {} for bond style edem", arg[0]), 7, &arg[1],
-                   names, value);
-  if (value[0] <= 0.0)
-    error->all(FLERR, "bond_coeff {} for bond style edem: kn = {} must be > 0", arg[0], arg[1]);
-  if (value[2] <= 1.0)
-    error->all(FLERR, "bond_coeff {} for bond style edem: beta = {} must be > 1 (the spring "
-                      "fails when R > beta R0)", arg[0], arg[3]);
+  // each value and the text it was given as (null: a keyword's default)
+  double values[NCOEFFICIENTS];
+  const char *given[NCOEFFICIENTS];
+  int iarg = 1;
+  for (int k = 0; k < NCOEFFICIENTS; k++) {
+    const CoefficientField &field = PORE_SPRING_COEFFICIENTS[k];
+    given[k] = field.keyword ? nullptr : arg[iarg++];
+    values[k] = given[k] ? utils::numeric(FLERR, given[k], false, lmp) : field.default_value;
+  }
+  read_keyword_coefficients(narg - iarg, &arg[iarg], command, values, given);
+  for (int k = 0; k < NCOEFFICIENTS; k++)
+    if (given[k]) check_bound(command, PORE_SPRING_COEFFICIENTS[k], values[k], given[k]);
 
   for (int t = ilo; t <= ihi; t++) {
-    kn[t] = value[0];
-    ks[t] = value[1];
-    beta[t] = value[2];
-    cohesion[t] = value[3];
-    mu[t] = value[4];
-    gamma_n[t] = value[5];
-    gamma_s[t] = value[6];
+    for (int k = 0; k < NCOEFFICIENTS; k++) coefficient_values[k][t] = values[k];
     setflag[t] = 1;
-    max_stretch = MAX(max_stretch, beta[t]);
+  }
+  pack_coefficients();
+}
+
+// an error naming the coefficient and the value given when it is out of its bound
+void BondEDEM::check_bound(const std::string &command, const CoefficientField &field, double value,
+                           const char *given)
+{
+  const bool positive = field.bound == Bound::POSITIVE, above_one = field.bound == Bound::ABOVE_ONE;
+  const bool within = above_one ? value > 1.0 : positive ? value > 0.0 : value >= 0.0;
+  if (!within)
+    error->all(FLERR, "{}: {} = {} must be {}{}", command, field.name, given,
+               above_one ? "> 1" : positive ? "> 0" : ">= 0", field.reason);
+}
+
+// "name value" pairs of the keyword coefficients
+void BondEDEM::read_keyword_coefficients(int narg, char **arg, const std::string &command,
+                                         double *values, const char **given)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    int k = 0;
+    while (k < NCOEFFICIENTS && !(PORE_SPRING_COEFFICIENTS[k].keyword &&
+                                  strcmp(arg[iarg], PORE_SPRING_COEFFICIENTS[k].name) == 0))
+      k++;
+    if (k == NCOEFFICIENTS) error->all(FLERR, "{}: unknown keyword {}", command, arg[iarg]);
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword {} needs a value", command, arg[iarg]);
+    given[k] = arg[iarg + 1];
+    values[k] = utils::numeric(FLERR, given[k], false, lmp);
+  }
+}
+
+// The coefficients per type as the kernel, single() and the time-step check read them (after
+// bond_coeff, a restart, or fix adapt's changes at init), and BondBPM's largest stretch a spring
+// reaches before it goes (its estimate of the ghost cutoff)
+void BondEDEM::pack_coefficients()
+{
+  if (!allocated) return;
+  coefficients.assign(atom->nbondtypes + 1, PoreSpringCoefficients());
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    if (!setflag[t]) continue;
+    for (int k = 0; k < NCOEFFICIENTS; k++)
+      coefficients[t].*(PORE_SPRING_COEFFICIENTS[k].member) = coefficient_values[k][t];
+    max_stretch = MAX(max_stretch, coefficients[t].beta);
   }
   if (two_stage) max_stretch = MAX(max_stretch, remove_ratio);
 }
@@ -602,15 +642,18 @@ void BondEDEM::setup_failure_log()
   log_row.assign(log_values.size(), 0.0);
 }
 
-// integer per-atom vectors, created once and carried by restart files
+// integer per-atom vectors, one per failure criterion, created once and carried by restart files
 void BondEDEM::setup_failure_counts()
 {
   int flag, cols;
-  if (atom->find_custom(TENSION_COUNT, flag, cols) < 0)
-    modify->add_fix(fmt::format("{} all property/atom i_{} i_{} ghost no", FAILURE_COUNTS_FIX,
-                                TENSION_COUNT, SHEAR_COUNT));
-  index_tension_count = atom->find_custom(TENSION_COUNT, flag, cols);
-  index_shear_count = atom->find_custom(SHEAR_COUNT, flag, cols);
+  if (atom->find_custom(failure_count_name(FAILURE_CRITERIA[0]).c_str(), flag, cols) < 0) {
+    std::string vectors;
+    for (const FailureCriterion &criterion : FAILURE_CRITERIA)
+      vectors += " i_" + failure_count_name(criterion);
+    modify->add_fix(fmt::format("{} all property/atom{} ghost no", FAILURE_COUNTS_FIX, vectors));
+  }
+  for (int k = 0; k < NCRITERIA; k++)
+    index_failure_count[k] = atom->find_custom(failure_count_name(FAILURE_CRITERIA[k]).c_str(), flag, cols);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -626,6 +669,7 @@ void BondEDEM::init_style()
     error->all(FLERR, "{} with break yes requires newton bond off (newton on off)", STYLE);
   check_special_weights();
   BondBPM::init_style();
+  pack_coefficients();
   find_element_springs();
 
   setup_failure_log();
@@ -677,9 +721,9 @@ int BondEDEM::bond_state(int n) const
   return static_cast<int>(fix_bond_history->bondstore[n][STATE]);
 }
 
-const int *BondEDEM::failures_by(Cause cause) const
+const int *BondEDEM::failures_by(int criterion) const
 {
-  const int index = (cause == TENSION) ? index_tension_count : index_shear_count;
+  const int index = index_failure_count[criterion];
   return (index < 0) ? nullptr : atom->ivector[index];
 }
 
@@ -691,8 +735,8 @@ void BondEDEM::write_restart(FILE *fp)
 {
   BondBPM::write_restart(fp);
   write_restart_settings(fp);
-  for (double *coeff : {kn, ks, beta, cohesion, mu, gamma_n, gamma_s})
-    fwrite(&coeff[1], sizeof(double), atom->nbondtypes, fp);
+  for (int k = 0; k < NCOEFFICIENTS; k++)
+    fwrite(&coefficient_values[k][1], sizeof(double), atom->nbondtypes, fp);
 }
 
 void BondEDEM::read_restart(FILE *fp)
@@ -700,42 +744,54 @@ void BondEDEM::read_restart(FILE *fp)
   BondBPM::read_restart(fp);
   read_restart_settings(fp);
   allocate();
-  for (double *coeff : {kn, ks, beta, cohesion, mu, gamma_n, gamma_s}) {
+  for (int k = 0; k < NCOEFFICIENTS; k++) {
     if (comm->me == 0)
-      utils::sfread(FLERR, &coeff[1], sizeof(double), atom->nbondtypes, fp, nullptr, error);
-    MPI_Bcast(&coeff[1], atom->nbondtypes, MPI_DOUBLE, 0, world);
+      utils::sfread(FLERR, &coefficient_values[k][1], sizeof(double), atom->nbondtypes, fp,
+                    nullptr, error);
+    MPI_Bcast(&coefficient_values[k][1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   }
-  for (int t = 1; t <= atom->nbondtypes; t++) {
-    setflag[t] = 1;
-    max_stretch = MAX(max_stretch, beta[t]);
-  }
-  if (two_stage) max_stretch = MAX(max_stretch, remove_ratio);
+  for (int t = 1; t <= atom->nbondtypes; t++) setflag[t] = 1;
+  pack_coefficients();
 }
 
-// The settings begin with -NHISTORY, the history layout of the springs in the file: files
-// written before that marker (2026-12-12) begin with the two-stage flag, 0 or 1.
+// What a restart section holds, in words: read back, it must match this version's exactly.
+std::string BondEDEM::restart_layout() const
+{
+  std::string coefficient_names, criterion_names;
+  for (const CoefficientField &field : PORE_SPRING_COEFFICIENTS)
+    coefficient_names += std::string(" ") + field.name;
+  for (const FailureCriterion &criterion : FAILURE_CRITERIA)
+    criterion_names += std::string(" ") + criterion.name;
+  return fmt::format("bond_style edem restart version 2: {} history values per spring; "
+                     "coefficients{}; failure criteria{}", static_cast<int>(NHISTORY),
+                     coefficient_names, criterion_names);
+}
+
 void BondEDEM::write_restart_settings(FILE *fp)
 {
-  const int layout = -NHISTORY;
-  fwrite(&layout, sizeof(int), 1, fp);
+  const int marker = RESTART_MARKER;
+  fwrite(&marker, sizeof(int), 1, fp);
+  write_string(fp, restart_layout());
   const int flags[4] = {two_stage, break_flag, log_every, static_cast<int>(log_values.size())};
   fwrite(flags, sizeof(int), 4, fp);
   fwrite(&remove_ratio, sizeof(double), 1, fp);
   if (!log_values.empty()) fwrite(log_values.data(), sizeof(int), log_values.size(), fp);
-  const int nid = static_cast<int>(id_failure_log.size());
-  fwrite(&nid, sizeof(int), 1, fp);
-  if (nid > 0) fwrite(id_failure_log.data(), sizeof(char), nid, fp);
+  write_string(fp, id_failure_log);
 }
 
 void BondEDEM::read_restart_settings(FILE *fp)
 {
-  int layout = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &layout, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&layout, 1, MPI_INT, 0, world);
-  if (layout != -NHISTORY)
-    error->all(FLERR, "{}: the restart file keeps {} values per spring, this version {} (files "
-                      "written before 2026-12-12 keep 5): it cannot be continued, write it again "
-                      "with this version", STYLE, layout < 0 ? -layout : 5, static_cast<int>(NHISTORY));
+  int marker = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &marker, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&marker, 1, MPI_INT, 0, world);
+  if (marker != RESTART_MARKER)
+    error->all(FLERR, "{}: the restart file was written by an earlier version ({} values per "
+                      "spring, no list of coefficients): it cannot be continued, write it again "
+                      "with this version", STYLE, marker < 0 ? -marker : 5);
+  const std::string layout = read_string(fp), expected = restart_layout();
+  if (layout != expected)
+    error->all(FLERR, "{}: the restart file holds \"{}\", this version reads \"{}\": write it "
+                      "again with this version", STYLE, layout, expected);
   int flags[4];
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
@@ -752,21 +808,37 @@ void BondEDEM::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, log_values.data(), sizeof(int), flags[3], fp, nullptr, error);
     MPI_Bcast(log_values.data(), flags[3], MPI_INT, 0, world);
   }
-  int nid = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &nid, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&nid, 1, MPI_INT, 0, world);
-  id_failure_log.assign(nid, ' ');
-  if (nid > 0) {
-    if (comm->me == 0) utils::sfread(FLERR, &id_failure_log[0], sizeof(char), nid, fp, nullptr, error);
-    MPI_Bcast(&id_failure_log[0], nid, MPI_CHAR, 0, world);
+  id_failure_log = read_string(fp);
+}
+
+// a string in a restart file: its length, then its characters
+void BondEDEM::write_string(FILE *fp, const std::string &text)
+{
+  const int length = static_cast<int>(text.size());
+  fwrite(&length, sizeof(int), 1, fp);
+  if (length > 0) fwrite(text.data(), sizeof(char), length, fp);
+}
+
+std::string BondEDEM::read_string(FILE *fp)
+{
+  int length = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &length, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&length, 1, MPI_INT, 0, world);
+  if (length < 0 || length > MAX_RESTART_STRING)
+    error->all(FLERR, "{}: the restart file is damaged (a text of length {})", STYLE, length);
+  std::string text(length, ' ');
+  if (length > 0) {
+    if (comm->me == 0) utils::sfread(FLERR, &text[0], sizeof(char), length, fp, nullptr, error);
+    MPI_Bcast(&text[0], length, MPI_CHAR, 0, world);
   }
+  return text;
 }
 
 /* ----------------------------------------------------------------------
    for compute bond/local: returns the energy, sets fforce (the normal force / R, so that
    fforce * del is the normal force on i); svector: strain R/R0 - 1, normal force
-   (compression positive), magnitude of the tangential force, state (0 intact, 1 cracked in
-   tension, 2 cracked in shear), and the tangential force on i (x, y, z), so that
+   (compression positive), magnitude of the tangential force, state (0 intact, else the cause
+   of its crack: 1 tension, 2 shear, 4 crushing), and the tangential force on i (x, y, z), so that
    fforce * del + (svector[4..6]) is the whole spring force on i (section forces)
 ------------------------------------------------------------------------- */
 
@@ -793,11 +865,9 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   RelativeMotion m;
   relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
                   atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
-  double fn = kn[type] * (r0 - r) - gamma_n[type] * m.vn;
-  if (state != INTACT) fn = (r < r0) ? MAX(fn, 0.0) : 0.0;
+  const PoreSpringCoefficients &c = coefficients[type];
   double h[3] = {history[HX], history[HY], history[HZ]}, fs[3];
-  tangential_force(h, m.vtr, ks[type], gamma_s[type], fs);
-  if (state != INTACT) cap_tangential(fs, h, m.vtr, ks[type], gamma_s[type], mu[type] * fn);
+  const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs);
 
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;
@@ -805,8 +875,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   svector[2] = MathExtra::len3(fs);
   svector[3] = state;
   for (int d = 0; d < 3; ++d) svector[4 + d] = swapped ? -fs[d] : fs[d];
-  const double stretch = (state == INTACT) ? r - r0 : MIN(r - r0, 0.0);
-  return 0.5 * kn[type] * stretch * stretch + 0.5 * ks[type] * MathExtra::lensq3(h);
+  return pore_spring_energy(c, state, r, r0, h);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -814,12 +883,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
 void *BondEDEM::extract(const char *name, int &dim)
 {
   dim = 1;
-  if (strcmp(name, "kn") == 0) return (void *) kn;
-  if (strcmp(name, "ks") == 0) return (void *) ks;
-  if (strcmp(name, "beta") == 0) return (void *) beta;
-  if (strcmp(name, "C") == 0) return (void *) cohesion;
-  if (strcmp(name, "mu") == 0) return (void *) mu;
-  if (strcmp(name, "gamma_n") == 0) return (void *) gamma_n;
-  if (strcmp(name, "gamma_s") == 0) return (void *) gamma_s;
+  for (int k = 0; k < NCOEFFICIENTS; k++)
+    if (strcmp(name, PORE_SPRING_COEFFICIENTS[k].name) == 0) return (void *) coefficient_values[k];
   return nullptr;
 }

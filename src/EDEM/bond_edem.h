@@ -1,5 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   EDEM for LAMMPS: pore springs (seed 000 eq. 2-6; seed 001 two-stage fracture).
+   EDEM for LAMMPS: pore springs ("Three dimensional extended distinct element method applied
+   to bridge collapse analysis", eq. 2-6; the two-stage spring of "Simulation of concrete frame
+   collapse due to dynamic loading").
 ------------------------------------------------------------------------- */
 
 #ifdef BOND_CLASS
@@ -12,11 +14,11 @@ BondStyle(edem,BondEDEM);
 #define LMP_BOND_EDEM_H
 
 #include "bond_bpm.h"
-#include "edem_kinematics.h"
+#include "edem_pore_spring.h"
 
-#include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -26,10 +28,8 @@ class BondEDEM : public BondBPM {
   // per-bond history layout (FixBondHistory): natural length, tangential displacement, state,
   // and the tangential displacement of the element spring between the two elements (used when
   // this style computes it, overlay/pair no)
+  // STATE: EDEM::INTACT or the cause of the spring's crack (edem_pore_spring.h)
   enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, NHISTORY };
-  // state of a spring; a failure is recorded with its cause
-  enum State { INTACT = 0, CRACKED_TENSION = 1, CRACKED_SHEAR = 2 };
-  enum Cause { TENSION = 1, SHEAR = 2, SEPARATION = 3 };
 
   BondEDEM(class LAMMPS *);
   ~BondEDEM() override;
@@ -44,15 +44,19 @@ class BondEDEM : public BondBPM {
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
 
-  // for compute edem/springs: state of bond-list entry n, and per-atom failure counts
+  // for compute edem/springs: state of bond-list entry n, and the per-atom counts of the
+  // springs failed by criterion k of EDEM::FAILURE_CRITERIA
   int bond_state(int n) const;
-  const int *failures_by(Cause cause) const;
+  const int *failures_by(int criterion) const;
   // copies the evolving history into FixBondHistory's per-atom arrays (fix EDEM_HISTORY_SYNC
   // calls it before atoms migrate, before restarts and at the end of runs)
   void write_history_to_atoms();
 
  protected:
-  double *kn, *ks, *beta, *cohesion, *mu, *gamma_n, *gamma_s;
+  // bond_coeff's values, coefficient k of EDEM::PORE_SPRING_COEFFICIENTS for type t at
+  // [k][t] (what extract() and fix adapt see), and the same per type as the kernel reads them
+  double **coefficient_values;
+  std::vector<EDEM::PoreSpringCoefficients> coefficients;
   int two_stage;          // 0: a failed spring is removed (seed 000); 1: it cracks (seed 001)
   double remove_ratio;    // two-stage: a cracked spring is removed when R > remove_ratio R0
 
@@ -65,12 +69,15 @@ class BondEDEM : public BondBPM {
   class FixStoreLocal *failure_log;
   std::vector<double> log_row;
 
-  // per-atom counts of failed springs by cause (fix property/atom, kept in restarts)
-  int index_tension_count, index_shear_count;
+  // per-atom counts of failed springs by criterion (fix property/atom, kept in restarts)
+  int index_failure_count[EDEM::NCRITERIA];
 
   int index_history;    // atom->darray index of FixBondHistory's per-atom copies
   // single(): bond-list entry of a pair of atom IDs, rebuilt after reneighboring or breaks
-  std::unordered_map<std::uint64_t, int> bond_index;
+  struct TagPairHash {
+    std::size_t operator()(const std::pair<tagint, tagint> &tags) const;
+  };
+  std::unordered_map<std::pair<tagint, tagint>, int, TagPairHash> bond_index;
   bigint index_built_at;
   bool index_stale;
 
@@ -102,13 +109,21 @@ class BondEDEM : public BondBPM {
   bool bonded_element_spring(SpringGeometry &g, SpringForce &out, int eflag);
 
   void allocate();
+  void read_keyword_coefficients(int narg, char **arg, const std::string &command, double *values,
+                                 const char **given);
+  void check_bound(const std::string &command, const EDEM::CoefficientField &field, double value,
+                   const char *given);
+  void pack_coefficients();
   void parse_failure_log(int narg, char **arg, int &iarg);
   void setup_failure_log();
   void setup_failure_counts();
   void store_natural_length(int n, int i, int j);
-  void record_failure(int i, int j, Cause cause);
-  void break_spring(const SpringGeometry &g, Cause cause);
+  void record_failure(int i, int j, EDEM::Cause cause);
+  void break_spring(const SpringGeometry &g, EDEM::Cause cause);
   void copy_history_to_atom(int n, int atom_index, int partner);
+  std::string restart_layout() const;
+  void write_string(FILE *fp, const std::string &text);
+  std::string read_string(FILE *fp);
   void check_time_step();
   void check_special_weights();
   void find_element_springs();

@@ -2,8 +2,9 @@
    EDEM for LAMMPS: compute edem/springs.
 
    Per atom: the number of intact and of cracked pore springs it holds. Global: intact,
-   cracked, failed by tension, failed by shear, over the springs of the group (a spring
-   with one end in the group counts half).
+   cracked, then the springs failed by each criterion of EDEM::FAILURE_CRITERIA in its order
+   (tension, shear, crushing), over the springs of the group (a spring with one end in the
+   group counts half).
 ------------------------------------------------------------------------- */
 
 #include "compute_edem_springs.h"
@@ -17,10 +18,12 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <vector>
+
 using namespace LAMMPS_NS;
 
 namespace {
-enum Column { INTACT_COLUMN, CRACKED_COLUMN };
+enum Column { INTACT_COLUMN, CRACKED_COLUMN, NCOLUMNS };
 }
 
 /* ---------------------------------------------------------------------- */
@@ -32,7 +35,7 @@ ComputeEDEMSprings::ComputeEDEMSprings(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = 2;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = NCOLUMNS + EDEM::NCRITERIA;
   extvector = 1;
   comm_reverse = 2;
   vector = new double[size_vector];
@@ -71,7 +74,7 @@ void ComputeEDEMSprings::compute_peratom()
   int **bondlist = neighbor->bondlist;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     if (bondlist[n][2] <= 0) continue;
-    const int column = (bond->bond_state(n) == BondEDEM::INTACT) ? INTACT_COLUMN : CRACKED_COLUMN;
+    const int column = (bond->bond_state(n) == EDEM::INTACT) ? INTACT_COLUMN : CRACKED_COLUMN;
     for (int end = 0; end < 2; end++) {
       const int i = bondlist[n][end];
       if (newton_bond || i < nlocal) springs[i][column] += 1.0;
@@ -92,19 +95,21 @@ void ComputeEDEMSprings::compute_vector()
   if (invoked_peratom != update->ntimestep) compute_peratom();
 
   const int *mask = atom->mask;
-  const int *tension = bond->failures_by(BondEDEM::TENSION);
-  const int *shear = bond->failures_by(BondEDEM::SHEAR);
-  double ends[4] = {0.0, 0.0, 0.0, 0.0};
+  std::vector<double> ends(size_vector, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    ends[0] += springs[i][INTACT_COLUMN];
-    ends[1] += springs[i][CRACKED_COLUMN];
-    if (tension) ends[2] += tension[i];
-    if (shear) ends[3] += shear[i];
+    ends[INTACT_COLUMN] += springs[i][INTACT_COLUMN];
+    ends[CRACKED_COLUMN] += springs[i][CRACKED_COLUMN];
+  }
+  for (int k = 0; k < EDEM::NCRITERIA; k++) {
+    const int *failed = bond->failures_by(k);
+    if (!failed) continue;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit) ends[NCOLUMNS + k] += failed[i];
   }
   // each spring has two ends
-  MPI_Allreduce(ends, vector, 4, MPI_DOUBLE, MPI_SUM, world);
-  for (int k = 0; k < 4; k++) vector[k] *= 0.5;
+  MPI_Allreduce(ends.data(), vector, size_vector, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < size_vector; k++) vector[k] *= 0.5;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -162,6 +162,69 @@ TEST_F(BondEDEMTest, ShearFailsWhenTheTangentialForceExceedsCPlusMuN)
     EXPECT_EQ(springs(3), 1.0);
 }
 
+TEST_F(BondEDEMTest, CrushingFailsAtTheFirstStepPastTheCompressiveStrength)
+{
+    // the elements pushed together at 2 v: kn (R0 - R) > crush first at the step computed with
+    // fix move's arithmetic; the cause is crushing (4), counted in compute edem/springs' 5th value
+    const double kn = 1e6, crush = 3000.0, v = 0.01, dt = 1e-3;
+    two_spheres(1.0, "edem store/local fail 400 time cause", "1e6 5e5 1.01 1e9 0.5 0 0 crush 3000");
+    HIDE_OUTPUT([&] {
+        command("fix push_left left move linear 0.01 0 0");
+        command("fix push_right right move linear -0.01 0 0");
+        command("run 400 post no");
+    });
+    int expected = 0;
+    for (int n = 1; n < 400 && expected == 0; ++n) {
+        const double distance = (1.0 - v * (n * dt)) - v * (n * dt);
+        if (kn * (1.0 - distance) > crush) expected = n;
+    }
+    EXPECT_NEAR(expected * dt, crush / kn / (2 * v), 1.001 * dt);    // closed form, one step
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][0], expected);
+    EXPECT_EQ(log->array_local[0][1], 4);    // cause: crushing
+    EXPECT_EQ(springs(0), 0.0);
+    EXPECT_EQ(springs(2), 0.0);
+    EXPECT_EQ(springs(3), 0.0);
+    EXPECT_EQ(springs(4), 1.0);
+}
+
+TEST_F(BondEDEMTest, WithoutACompressiveStrengthNoSpringIsCrushed)
+{
+    two_spheres(1.0, "edem store/local fail 400 time cause", "1e6 5e5 1.01 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("fix push_left left move linear 0.01 0 0");
+        command("fix push_right right move linear -0.01 0 0");
+        command("run 400 post no");    // 0.8 % shorter: kn (R0 - R) = 8000
+    });
+    EXPECT_EQ(fix("fail")->size_local_rows, 0);
+    EXPECT_EQ(springs(0), 1.0);
+    int dim = 0;
+    const auto *crush = static_cast<double *>(lmp->force->bond->extract("crush", dim));
+    ASSERT_NE(crush, nullptr);
+    EXPECT_EQ(dim, 1);
+    EXPECT_TRUE(std::isinf(crush[1]));
+}
+
+TEST_F(BondEDEMTest, TwoStageCrushedSpringKeepsItsCauseAsState)
+{
+    two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
+                "1e6 5e5 1.01 1e9 0.5 0 0 crush 3000");
+    HIDE_OUTPUT([&] {
+        command("fix push_left left move linear 0.01 0 0");
+        command("fix push_right right move linear -0.01 0 0");
+        command("run 200 post no");
+        command("compute state all bond/local b4");
+        command("run 0 post no");
+    });
+    EXPECT_EQ(springs(1), 1.0);    // cracked, still pushing back
+    EXPECT_EQ(springs(4), 1.0);
+    auto state = lmp->modify->get_compute_by_id("state");
+    state->compute_local();
+    ASSERT_EQ(state->size_local_rows, 1);
+    EXPECT_EQ(state->vector_local[0], 4.0);    // the cause of its crack
+}
+
 TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
 {
     const double C = 500.0, mu = 0.5, N = 1000.0;
@@ -380,9 +443,16 @@ TEST_F(BondEDEMTest, CoincidentElementsAreAnError)
 TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
 {
     two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
-    TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*found 7.*",
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: crush = -1 must be > 0 \\(the spring is "
+                 "crushed when its compressive force exceeds crush\\).*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush -1"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: unknown keyword bogus.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 bogus 1"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: keyword crush needs a value.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush"););
+    TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*optional keywords \\(crush\\).*found 7.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0"););
-    TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be >= 0.*",
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be > 0.*",
                  command("bond_coeff 1 -1 5e5 1.01 100 0.5 0 0"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: ks = -5 must be >= 0.*",
                  command("bond_coeff 1 1e6 -5 1.01 100 0.5 0 0"););
@@ -433,7 +503,39 @@ TEST_F(BondEDEMTest, RestartSettingsOfAnEarlierHistoryLayoutAreAnError)
     fwrite(&remove, sizeof(double), 1, fp);
     fwrite(&nid, sizeof(int), 1, fp);
     rewind(fp);
-    TEST_FAILURE(".*bond_style edem: the restart file keeps 5 values per spring, this version 8.*",
+    TEST_FAILURE(".*bond_style edem: the restart file was written by an earlier version \\(5 "
+                 "values per spring, no list of coefficients\\).*",
+                 bond->read_restart_settings(fp););
+    fclose(fp);
+    // the settings of 12 Dec 2026 began with -8, the history layout
+    fp = tmpfile();
+    const int layout = -8;
+    fwrite(&layout, sizeof(int), 1, fp);
+    fwrite(flags, sizeof(int), 4, fp);
+    rewind(fp);
+    TEST_FAILURE(".*bond_style edem: the restart file was written by an earlier version \\(8 "
+                 "values per spring.*", bond->read_restart_settings(fp););
+    fclose(fp);
+}
+
+TEST_F(BondEDEMTest, RestartSettingsWithOtherCoefficientsOrCriteriaAreAnError)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
+    auto *bond = lmp->force->bond;
+    // a file whose coefficient list lacks crush (as if written by a version without it)
+    const std::string other = "bond_style edem restart version 2: 8 history values per spring; "
+                              "coefficients kn ks beta C mu gamma_n gamma_s; failure criteria "
+                              "tension shear";
+    FILE *fp = tmpfile();
+    const int marker = -2026, length = static_cast<int>(other.size());
+    fwrite(&marker, sizeof(int), 1, fp);
+    fwrite(&length, sizeof(int), 1, fp);
+    fwrite(other.data(), sizeof(char), other.size(), fp);
+    rewind(fp);
+    TEST_FAILURE(".*bond_style edem: the restart file holds \"bond_style edem restart version 2: 8 "
+                 "history values per spring; coefficients kn ks beta C mu gamma_n gamma_s; failure "
+                 "criteria tension shear\", this version reads \".*coefficients kn ks beta C mu "
+                 "gamma_n gamma_s crush; failure criteria tension shear crushing\".*",
                  bond->read_restart_settings(fp););
     fclose(fp);
 }
@@ -507,6 +609,7 @@ TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
     two_spheres(1.0, "edem two-stage yes remove 1.4 store/local fail 1 time cause",
                 "1e6 5e5 1.5 300 0.4 10 20");
     HIDE_OUTPUT([&] {
+        command("bond_coeff 2 1e6 5e5 1.5 300 0.4 10 20 crush 2.5e4");
         command("fix slide right move linear 0.001 0.002 -0.001");
         command("run 50 post no");
         command("write_restart bond.restart");
@@ -524,6 +627,10 @@ TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
     });
     for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(f_ref[k], force_on(2)[k]);
     EXPECT_NE(fix("fail"), nullptr);    // the failure log is defined again from the restart
+    int dim = 0;
+    const auto *crush = static_cast<double *>(lmp->force->bond->extract("crush", dim));
+    EXPECT_TRUE(std::isinf(crush[1]));
+    EXPECT_EQ(crush[2], 2.5e4);
 }
 
 TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
