@@ -396,9 +396,14 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
 
 /* ---------------------------------------------------------------------- */
 
+// the per-type-pair arrays (setflag, cutsq and the five coefficients), the largest radii and
+// the packed coefficients; the contacts' history is counted by fix NEIGH_HISTORY
 double PairEDEM::memory_usage()
 {
-  return 0.0;
+  if (!allocated) return 0.0;
+  const double npairs = (atom->ntypes + 1.0) * (atom->ntypes + 1.0);
+  return npairs * (sizeof(int) + 6.0 * sizeof(double)) + (atom->ntypes + 1.0) * sizeof(double) +
+      static_cast<double>(packed.capacity()) * sizeof(EDEM::ContactCoefficients);
 }
 
 // the largest distance at which an atom of this radius can touch another of the same size
