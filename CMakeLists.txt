@@ -32,9 +32,13 @@ if(NOT EXISTS "${LAMMPS_TREE}/src/BPM/bond_bpm.h" OR NOT EXISTS "${LAMMPS_TREE}/
 endif()
 message(STATUS "EDEM: building on the LAMMPS tree ${LAMMPS_TREE}")
 
+# ccache, with the paths inside this clone made relative (CCACHE_BASEDIR), so that every clone
+# of the project on the machine reuses the objects another clone compiled
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}" CACHE STRING "compiler launcher")
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR};${CCACHE_PROGRAM}"
+      CACHE STRING "compiler launcher")
 endif()
 
 # The LAMMPS packages EDEM needs (see README.md): BPM (BondBPM, fix bond/history users,

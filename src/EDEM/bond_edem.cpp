@@ -42,9 +42,10 @@ const char *const STYLE = "bond_style edem";
 const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
 const char *const HISTORY_SYNC_FIX = "EDEM_HISTORY_SYNC";
 
-// store/local values: the BPM ones (id1 id2 time x y z) and the cause of the failure
+// store/local values, in the order of BondEDEM::LogValue: the BPM ones (id1 id2 time x y z)
+// and the cause of the failure
 const char *const LOG_VALUE_NAMES[] = {"id1", "id2", "time", "x", "y", "z", "cause"};
-constexpr int NLOG_VALUE_NAMES = 7;
+constexpr int NLOG_VALUE_NAMES = sizeof(LOG_VALUE_NAMES) / sizeof(LOG_VALUE_NAMES[0]);
 
 int log_value_index(const char *name)
 {
@@ -616,6 +617,7 @@ void BondEDEM::settings(int narg, char **arg)
 // store/local ID N value ...: values until the first word that is not one
 void BondEDEM::parse_failure_log(int narg, char **arg, int &iarg)
 {
+  static_assert(NLOG_VALUE_NAMES == NLOG_VALUES, "a name for every failure-log value");
   if (iarg + 3 >= narg) utils::missing_cmd_args(FLERR, fmt::format("{} store/local", STYLE), error);
   id_failure_log = arg[iarg + 1];
   log_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);

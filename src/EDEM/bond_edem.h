@@ -62,7 +62,7 @@ class BondEDEM : public BondBPM {
 
   // failure log: a fix STORE/LOCAL with one row per failure; its ID, frequency and the
   // values of a row (LogValue) are restart settings, so the log carries on after a restart
-  enum LogValue { ID1, ID2, STEP, X, Y, Z, CAUSE };
+  enum LogValue { ID1, ID2, STEP, X, Y, Z, CAUSE, NLOG_VALUES };
   std::string id_failure_log;
   int log_every;
   std::vector<int> log_values;
