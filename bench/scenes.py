@@ -22,7 +22,8 @@ from dataclasses import replace
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
-from edemgen import bridge, fault_b, lammps_run    # noqa: E402
+from edemgen import lammps_run    # noqa: E402
+from edemgen.scenes import bridge, fault_b    # noqa: E402
 
 
 def timed_runs(out):

@@ -8,6 +8,8 @@ import shutil
 import subprocess
 import sys
 
+import numpy as np
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 # A child Python process runs the library, so that this process never initialises MPI (an
@@ -67,23 +69,82 @@ def run_streaming(input_name, folder, nprocs=2, log="log.lammps"):
         raise RuntimeError(f"lmp failed on {input_name} in {folder} (see {folder}/{log})")
 
 
-def read_local_dump_snapshots(path):
-    """The snapshots of a 'dump local' file: a list of (timestep, rows as lists of floats)."""
-    snapshots, item = [], None
+class MissingColumn(KeyError):
+    """A column asked for by name that a LAMMPS output does not have."""
+
+    def __str__(self):
+        return self.args[0]
+
+
+class Columns(dict):
+    """{column name: values (numpy array)} of a LAMMPS output; a name it lacks is an error that
+    says where from and which names there are."""
+
+    def __init__(self, source, columns):
+        super().__init__(columns)
+        self.source = source
+
+    def __missing__(self, name):
+        raise MissingColumn(f"{self.source} has no column {name!r} (it has: {', '.join(self) or 'none'})")
+
+
+def _columns(source, names, rows):
+    values = np.array(rows, dtype=float).reshape(len(rows), len(names))
+    return Columns(source, {name: values[:, k] for k, name in enumerate(names)})
+
+
+def read_dump_by_step(path):
+    """Every step of a dump local or dump custom file: [(step, Columns)], the columns named by
+    the ITEM: ENTRIES or ITEM: ATOMS header (dump_modify colname names a local dump's)."""
+    steps, item = [], None
     for line in pathlib.Path(path).read_text().splitlines():
         if line.startswith("ITEM:"):
-            item = line.split()[1]
-            continue
-        if item == "TIMESTEP":
-            snapshots.append((int(line), []))
-        elif item == "ENTRIES" and line.strip():
-            snapshots[-1][1].append([float(w) for w in line.split()])
-    return snapshots
+            words = line.split()
+            item = words[1]
+            if item in ("ENTRIES", "ATOMS"):
+                steps[-1][1] = words[2:]
+        elif item == "TIMESTEP":
+            steps.append([int(line), [], []])
+        elif item in ("ENTRIES", "ATOMS") and line.strip():
+            steps[-1][2].append([float(w) for w in line.split()])
+    return [(step, _columns(f"{path} (step {step})", names, rows)) for step, names, rows in steps]
 
 
 def read_local_dump(path):
-    """The rows of every snapshot of a 'dump local' file, as lists of floats."""
-    return [row for _, rows in read_local_dump_snapshots(path) for row in rows]
+    """The columns of a dump local file, every step's rows in order."""
+    by_step = read_dump_by_step(path)
+    names = list(by_step[0][1]) if by_step else []
+    return Columns(str(path), {name: np.concatenate([columns[name] for _, columns in by_step]) for name in names})
+
+
+# thermo_style keywords that LAMMPS prints under another name in the thermo header
+THERMO_HEADERS = {"step": "Step", "time": "Time", "ke": "KinEng", "press": "Press", "pxx": "Pxx", "pyy": "Pyy",
+                  "lx": "Lx", "ly": "Ly", "ebond": "E_bond", "evdwl": "E_vdwl", "cpuremain": "CPULeft"}
+
+
+def thermo_table(text, keywords, last=False):
+    """The columns of the thermo output (screen or log text) whose header has every one of
+    `keywords` (thermo_style custom's), named by the keywords: the rows of every such table in
+    order, or of the last one."""
+    wanted = [THERMO_HEADERS.get(k, k) for k in keywords]
+    tables, header = [], None
+    for line in text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"] and not any(map(_is_number, words)):
+            header = words
+            tables.append((header, []))
+        elif header is not None and len(words) == len(header) and all(map(_is_number, words)):
+            tables[-1][1].append([float(w) for w in words])
+        elif line.startswith("Loop time"):
+            header = None
+    chosen = [(h, rows) for h, rows in tables if set(wanted) <= set(h)]
+    if not chosen:
+        seen = "; ".join(" ".join(h) for h, _ in tables) or "none"
+        raise MissingColumn(f"no thermo output has the columns {', '.join(keywords)} (headers: {seen})")
+    if last:
+        chosen = chosen[-1:]
+    rows = [[row[h.index(name)] for name in wanted] for h, table in chosen for row in table]
+    return _columns("thermo output", keywords, rows)
 
 
 def runs(text):
@@ -107,16 +168,6 @@ def runs(text):
 def loop_times(text):
     """The loop time (s) of every run in a LAMMPS screen output."""
     return [run["loop_s"] for run in runs(text)]
-
-
-def thermo_rows(text, ncolumns):
-    """The rows of thermo output with ncolumns numeric values, as lists of floats."""
-    rows = []
-    for line in text.splitlines():
-        words = line.split()
-        if len(words) == ncolumns and all(map(_is_number, words)):
-            rows.append([float(w) for w in words])
-    return rows
 
 
 def _is_number(word):

@@ -4,7 +4,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
-from .materials import ParameterError
+from .errors import ParameterError
 
 KINDS = {"square": 2, "hex": 2, "sc": 3, "fcc": 3}
 

@@ -18,9 +18,9 @@ which for the chain is exactly its stability limit sqrt(m / K_N); the safety fac
 import math
 from dataclasses import dataclass
 
+from .errors import ParameterError
 
-class ParameterError(ValueError):
-    """A physically meaningless parameter; the message says which and why."""
+G = 9.80665    # m/s^2, standard gravity
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ import pathlib
 import shutil
 import tempfile
 
-from .materials import ParameterError
+from .errors import ParameterError
 
 
 @contextlib.contextmanager

@@ -5,8 +5,10 @@ summary."""
 import numpy as np
 import pytest
 
-from edemgen import bridge, lammps_run, members
-from edemgen.materials import ParameterError
+from edemgen import lammps_run, materials
+from edemgen.analysis import members
+from edemgen.errors import ParameterError
+from edemgen.scenes import bridge
 
 
 def test_default_resolution_is_close_to_the_seeds_5578_spheres():
@@ -30,7 +32,6 @@ def test_springs_by_member():
 def test_pier_strengths_add_up_to_the_seeds_capacities():
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
-    from edemgen import materials
     springs = materials.springs_for(materials.Material(scene.E, scene.nu, scene.rho), 0.5, 3)
     coefficients = bridge.member_coefficients(scene, geometry, springs)
     weight_per_m = 17 * 2 * springs.mass * bridge.G
@@ -88,7 +89,7 @@ def test_pier_shear_sums_the_force_across_the_section(tmp_path):
             f"1 3 {50 * t} 0 0 0 0 0"]            # horizontal: no crossing
     for pier in ("pier2", "pier3"):
         (folder / f"section_{pier}.dump").write_text(
-            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES a b c d e f g h\n" + "\n".join(rows) + "\n")
+            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES batom1 batom2 fx fy fz b5 b6 b7\n" + "\n".join(rows) + "\n")
     times, shear = bridge.pier_shear(folder, 0.5)
     assert times.tolist() == [5.0]
     # on the upper atoms: -(2, 2) + (3, 1) = (1, -1) tonnes

@@ -1,8 +1,8 @@
 """edemgen calibrate: the fitted springs hit their targets in the virtual tests, in few runs."""
 import pytest
 
-from edemgen import calibration
-from edemgen.materials import ParameterError
+from edemgen.checks import calibration
+from edemgen.errors import ParameterError
 
 
 @pytest.mark.parametrize("lattice", ["hex", "sc"])

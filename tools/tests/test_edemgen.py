@@ -9,8 +9,11 @@ import sys
 import numpy as np
 import pytest
 
-from edemgen import lammps_run, lattices, materials, scenes
-from edemgen.materials import Material, ParameterError
+from edemgen import lammps_run, lattices, materials
+from edemgen.edem_outputs import spring_count
+from edemgen.errors import ParameterError
+from edemgen.materials import Material
+from edemgen.scenes import block
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CONCRETE = Material(E=30e9, nu=0.2, rho=2400.0)
@@ -74,7 +77,7 @@ def test_fcc_interior_sites_have_twelve_neighbours():
 
 def spring_counts_of_run(folder):
     screen = lammps_run.run("in.block", folder, nprocs=2, log="none", timeout=300)
-    thermo = lammps_run.thermo_rows(screen, 5)
+    thermo = lammps_run.thermo_table(screen, block.THERMO)
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     return thermo, int(loop.split("with")[1].split()[0])
 
@@ -84,18 +87,18 @@ def spring_counts_of_run(folder):
     ("hex", (12, 5), dict(base=True, gravity=True)),
     ("square", (10, 4), dict())])
 def test_generated_block_runs_without_losing_atoms(tmp_path, kind, counts, extra):
-    scene = scenes.BlockScene(lattice=kind, counts=counts, steps=300, **extra)
-    springs, natoms = scenes.write_block(scene, tmp_path / "scene")
+    scene = block.Block(lattice=kind, counts=counts, steps=300, **extra)
+    summary = block.write_block(scene, tmp_path / "scene")
     thermo, atoms_at_end = spring_counts_of_run(tmp_path / "scene")
-    assert atoms_at_end == natoms
-    assert int(thermo[0][2]) == lattices.nearest_neighbour_bond_count(kind, counts)
+    assert atoms_at_end == summary["elements"]
+    assert int(thermo[spring_count("intact")][0]) == lattices.nearest_neighbour_bond_count(kind, counts)
     script = (tmp_path / "scene" / "in.block").read_text()
     commands = "\n".join(line for line in script.splitlines() if not line.startswith("#"))
     # only what the scene needs
     assert (" gravity " in commands) == bool(extra.get("gravity"))
     assert ("edem/excite" in commands) == bool(extra.get("excite"))
     assert ("enforce2d" in commands) == (scene.dim == 2)
-    assert f"timestep        {springs.dt:.10g}" in script
+    assert f"timestep        {summary['dt']:.10g}" in script
 
 
 def run_cli(*args):

@@ -3,8 +3,8 @@ displacement-controlled shear that keeps every disk and accounts for every sprin
 import numpy as np
 import pytest
 
-from edemgen import fault_a
-from edemgen.materials import ParameterError
+from edemgen.errors import ParameterError
+from edemgen.scenes import fault_a
 
 
 def test_radii_are_log_normal_with_the_given_median_and_spread():

@@ -8,8 +8,11 @@ import sys
 import numpy as np
 import pytest
 
-from edemgen import fault_b, lammps_run, lattices, materials, rupture
-from edemgen.materials import ParameterError
+from edemgen import lammps_run, lattices, materials
+from edemgen.analysis import rupture
+from edemgen.edem_outputs import spring_count
+from edemgen.errors import ParameterError
+from edemgen.scenes import fault_b
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -59,10 +62,10 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
     log = (tmp_path / "b" / "log.rupture").read_text()
     loop = [line for line in log.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith("with 1500 atoms")    # none lost
-    thermo = lammps_run.thermo_rows(log, 5)
-    assert len(thermo) >= 3
-    for _, _, intact, tension, shear in thermo:
-        assert intact + tension + shear == summary["pore_springs"]
+    thermo = lammps_run.thermo_table(log, fault_b.THERMO)
+    assert len(thermo["step"]) >= 3
+    counts = [thermo[spring_count(name)] for name in ("intact", "tension", "shear")]
+    assert (sum(counts) == summary["pore_springs"]).all()
     assert len(times) > 1 and x.max() > 100.0    # the rupture has started from the incitement
     assert set(causes) <= {1, 2}
 

@@ -6,8 +6,10 @@ import shutil
 import numpy as np
 import pytest
 
-from edemgen import beam, frames, lammps_run, modes, pictures
-from edemgen.materials import ParameterError
+from edemgen import lammps_run
+from edemgen.analysis import modes, pictures
+from edemgen.errors import ParameterError
+from edemgen.scenes import beam, frames
 
 
 def test_two_disk_modes_match_the_closed_forms():
@@ -80,7 +82,7 @@ def test_member_strengths_follow_the_kind():
     geometry = frames.FrameGeometry(frame)
     pairs, member = geometry.springs()
     _, table = frames.member_table(frame, geometry, frames.frame_springs(frame), pairs, member)
-    cohesion = {name: c for name, _, _, _, c, _ in table}
+    cohesion = {name: pore.cohesion for name, pore in table}
     column = [cohesion[f"story {s} columns"] for s in range(1, 6)]
     assert column == sorted(column, reverse=True) and column[0] > column[-1]     # weaker upwards
     tumbling = frames.Frame(kind="tumbling")
@@ -101,7 +103,7 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     assert loop.endswith(f"with {summary['elements']} atoms")
     text = frames.report(tmp_path / "f", summary["dt"], 0.02, "pancake")
     assert "collapse mode: standing" in text and "warning" not in text
-    steps = [step for step, _ in pictures.snapshots(tmp_path / "f")]
+    steps = [step for step, _ in pictures.snapshot_images(tmp_path / "f")]
     assert steps[0] == 0 and steps == sorted(steps) and len(steps) == 13
     pictures.contact_sheet(tmp_path / "f", summary["dt"], tmp_path / "f" / "snapshots.png", "pancake")
     assert (tmp_path / "f" / "snapshots.png").stat().st_size > 10000
@@ -125,7 +127,7 @@ def test_beam_specimens(tmp_path):
     assert loop.endswith(f"with {summary['elements'] + 4} atoms")
     counts, _, history = beam.crack_types(tmp_path / "b", beam.Beam(reinforced=True))
     assert counts["tension"] == counts["shear"] == 0               # 5 micrometres: elastic
-    assert history[-1, 3] > 0                                      # the heads are pushed back
+    assert history["c_load"][-1] > 0                               # the heads are pushed back
     text = beam.report(tmp_path / "b", beam.Beam(reinforced=True))
     assert "0 springs failed in tension, 0 in shear" in text and "no failure" in text
     assert (tmp_path / "b" / "crack-map.png").exists() and (tmp_path / "b" / "load-deflection.png").exists()

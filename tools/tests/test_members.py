@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from edemgen import members
+from edemgen.analysis import members
 
 DUMP = """ITEM: TIMESTEP
 {step}

@@ -6,25 +6,25 @@ import math
 import numpy as np
 import pytest
 
-from edemgen import validation
+from edemgen.checks import validation, wave
 
 
 def test_lattice_factors_are_the_closed_forms():
     KN, KS = 1.0, 0.375
-    assert validation.lattice_factor("chain", KN, KS) == pytest.approx(1.0)
-    assert validation.lattice_factor("sc", KN, KS) == pytest.approx(1.0)
-    assert validation.lattice_factor("square", KN, KS) == pytest.approx(1.0)
-    assert validation.lattice_factor("hex", KN, KS) == pytest.approx(math.sqrt((9 + 3 * KS) / 8))
-    assert validation.lattice_factor("fcc", KN, KS) == pytest.approx(math.sqrt(1 + KS))
+    assert wave.lattice_factor("chain", KN, KS) == pytest.approx(1.0)
+    assert wave.lattice_factor("sc", KN, KS) == pytest.approx(1.0)
+    assert wave.lattice_factor("square", KN, KS) == pytest.approx(1.0)
+    assert wave.lattice_factor("hex", KN, KS) == pytest.approx(math.sqrt((9 + 3 * KS) / 8))
+    assert wave.lattice_factor("fcc", KN, KS) == pytest.approx(math.sqrt(1 + KS))
 
 
 @pytest.mark.parametrize("kind", ["chain", "hex", "fcc"])
 def test_compression_front_travels_at_the_long_wave_speed(kind, tmp_path):
     """Within 1.5 %: the front's middle lags c by a dispersive spreading (t^(1/3)), measured
     at 0.5 to 1.2 % with these probes."""
-    wave = validation.wave_speed(kind, tmp_path / kind, cells=80, nprocs=2)
-    assert wave["measured"] == pytest.approx(wave["expected"], rel=0.015)
-    assert wave["measured"] <= wave["expected"] * 1.001                 # a lag, never ahead
+    front = wave.wave_speed(kind, tmp_path / kind, cells=80, nprocs=2)
+    assert front["measured"] == pytest.approx(front["expected"], rel=0.015)
+    assert front["measured"] <= front["expected"] * 1.001                 # a lag, never ahead
 
 
 def test_free_intact_block_keeps_its_energy(tmp_path):

@@ -1,7 +1,7 @@
 """Calibration: the seeds' "trial and error" as a command.
 
 Three virtual tests on the scene's own lattice, run through build/lmp:
-  wave speed      the impulse test of edemgen.validation (front of a pushed first layer);
+  wave speed      the impulse test of edemgen.checks.wave (front of a pushed first layer);
                   c grows as the square root of the springs' stiffness, so the stiffness scale
                   s = (Vp / c)^2 is found in one step and checked with a second run;
   direct tension  a block pulled apart by its end layers at a slow rate; the peak force over
@@ -22,8 +22,10 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from . import lammps_run, materials, validation
-from .materials import ParameterError
+from .. import lammps_input as w
+from .. import lammps_run, materials
+from ..errors import ParameterError
+from . import wave
 
 # virtual test blocks: lattice cells along the pull (x) and across (y; z in 3D)
 TEST_BLOCK = {"square": (12, 8), "hex": (12, 8), "sc": (8, 5, 5), "fcc": (6, 4, 4)}
@@ -89,23 +91,22 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
     speed = 3.0 * failure_strain * length / duration         # the test runs to three times failure
     steps = int(duration / springs.dt)
     script = "\n".join(
-        validation.preamble(dim, "s s " + ("p" if dim == 2 else "s"), 3 * d)
-        + validation.lattice_block(targets.lattice, d, f"-1 {nx + 1} -1 {ny + 1} {zrange}",
-                                   f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z}", targets.rho)
-        + validation.spring_lines(springs, beta=beta, cohesion=cohesion, mu=targets.mu, bond_style="edem",
-                                  pore_dashpots=(springs.gamma_n_pore, springs.gamma_s_pore),
-                                  element_dashpots=(springs.gamma_n_element, springs.gamma_s_element))
+        wave.lattice_preamble(dim, "s s " + ("p" if dim == 2 else "s"), d)
+        + wave.lattice_block(targets.lattice, d, f"-1 {nx + 1} -1 {ny + 1} {zrange}",
+                             f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z}", targets.rho)
+        + wave.spring_lines(springs, beta=beta, cohesion=cohesion, mu=targets.mu, bond_options="",
+                            pore_dashpots=(springs.gamma_n_pore, springs.gamma_s_pore),
+                            element_dashpots=(springs.gamma_n_element, springs.gamma_s_element))
         + [*ends, "group left region left", "group right region right", "group middle subtract all left right",
            "fix hold left move linear 0 0 0", f"fix pull right move linear {speed!r} 0 0 units box",
-           *validation.integrate("middle", dim),
-           "compute load right reduce sum fx", "thermo_style custom step c_load",
-           "thermo_modify format float %.12g", f"thermo {max(1, steps // 400)}",
-           f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+           *w.integrate("middle", dim),
+           "compute load right reduce sum fx", *w.thermo(max(1, steps // 400), "step", "c_load", modify="format float %.12g"),
+           w.timestep(repr(springs.dt)), w.run(steps)]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.test").write_text(script)
-    rows = np.array(lammps_run.thermo_rows(lammps_run.run("in.test", folder, nprocs, log="log.test"), 2))
-    return float(np.max(np.abs(rows[:, 1]))) / area
+    load = lammps_run.thermo_table(lammps_run.run("in.test", folder, nprocs, log="log.test"), ("step", "c_load"))
+    return float(np.max(np.abs(load["c_load"]))) / area
 
 
 def fit(measure, start, target, exponent, tolerance, tries):
@@ -128,13 +129,13 @@ def calibrate(targets, work, nprocs=2):
     counter = iter(range(1000))
     vp = materials.Material(targets.E, targets.nu, targets.rho).vp
 
-    def wave(scale):
+    def speed_at(scale):
         springs = scaled_springs(targets, scale)
         # the impulse test's own wave_speed, with the scaled springs
-        return validation.wave_speed_with(targets.lattice, springs, work / f"wave-{next(counter)}",
+        return wave.wave_speed_with(targets.lattice, springs, work / f"wave-{next(counter)}",
                                           nprocs=nprocs)["measured"]
 
-    scale, speed, wave_runs = fit(wave, 1.0, vp, 0.5, 0.002, 4)
+    scale, speed, wave_runs = fit(speed_at, 1.0, vp, 0.5, 0.002, 4)
     springs = scaled_springs(targets, scale)
     d = 2 * targets.radius
     beta0 = 1.0 + targets.tension * d * (d if targets.dim == 3 else 1.0) / (springs.kn_pore * d)

@@ -1,20 +1,5 @@
 """Verification of the EDEM springs against closed forms (the project's validation report).
 
-Wave speed (seed 001's "impulsive numerical experiment"): the first layer of a long bonded
-chain or lattice is pushed at a small constant speed v0; the compression front reaches two
-probe layers, and the time at which each layer's mean velocity passes v0 / 2 (the middle of
-the front, which travels at the long-wave speed even though the discrete lattice spreads it)
-gives the front's speed between them. Lateral boundaries are periodic, so that the wave is
-plane. Expected:
-  chain:    c = d sqrt(K_N / m) = Vp, the chain argument the materials module is built on
-            (in compression the element and the pore spring act together, K_N = k_e + k_p);
-  lattices: the long-wave longitudinal speed of the lattice's springs, from
-            m c^2 = 1/2 sum over neighbours (K_N cos^4 t + K_S cos^2 t sin^2 t) d^2, t the angle
-            between a neighbour and the propagation direction. Along a cubic or square axis
-            only the two neighbours on the axis count and c = Vp; in the hexagonal lattice
-            c / Vp = sqrt((9 + 3 K_S / K_N) / 8) (1.125 at nu = 0.2); in fcc along a cube edge
-            c / Vp = sqrt(1 + K_S / K_N) (1.173): computed from the neighbours (lattice_factor).
-
 Energy: an intact lattice without dashpots vibrating freely keeps its total energy (kinetic,
 rotational, spring); velocity Verlet's energy error is bounded, O((omega dt)^2), with no drift.
 With dashpots, two bonded elements: the energy decays as the damped oscillator's closed form.
@@ -25,142 +10,21 @@ from dataclasses import replace
 
 import numpy as np
 
-from . import lammps_run, lattices, materials, pictures
-from .materials import ParameterError
+from scipy.spatial import cKDTree
 
-CONCRETE = materials.Material(30e9, 0.2, 2400.0)
+from .. import lammps_input as w
+from .. import lammps_run, materials, scene
+from ..analysis import modes, pictures, rupture
+from ..edem_outputs import spring_count
+from ..errors import ParameterError
+from . import calibration
+from .wave import CONCRETE, LATTICES, lattice_block, lattice_preamble, spring_lines, wave_speed
 
-# neighbour unit vectors of the lattices, and the LAMMPS lattice command giving nearest
-# distance d (sc, sq: a = d; hex: a = d; fcc: a = d sqrt 2)
-LATTICES = {
-    "chain": (3, "sc"),
-    "square": (2, "sq"),
-    "hex": (2, "hex"),
-    "sc": (3, "sc"),
-    "fcc": (3, "fcc"),
-}
-
-
-def neighbour_directions(kind):
-    if kind == "chain":
-        return np.array([[1.0, 0, 0], [-1.0, 0, 0]])
-    if kind in ("square", "sc"):
-        dim = 2 if kind == "square" else 3
-        return np.vstack([np.eye(3)[:dim], -np.eye(3)[:dim]])
-    if kind == "hex":
-        angles = np.radians(np.arange(0, 360, 60))
-        return np.c_[np.cos(angles), np.sin(angles), np.zeros(6)]
-    vectors = [v for v in np.array(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1])).reshape(3, -1).T
-               if np.abs(v).sum() == 2]
-    return np.array(vectors) / math.sqrt(2.0)
-
-
-def lattice_factor(kind, KN, KS):
-    """Long-wave longitudinal speed along x over d sqrt(K_N / m) (see the module's doc)."""
-    cos = neighbour_directions(kind)[:, 0]
-    sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * (1.0 - cos ** 2))
-    return math.sqrt(sum_terms / KN)
-
-
-def preamble(dim, boundary, cutoff=None):
-    """The lines every verification input starts with: SI units, bpm/sphere elements, newton
-    bond off, the element springs acting between bonded elements (special weights 1)."""
-    return ["units si", f"dimension {dim}", "atom_style bpm/sphere", "atom_modify map array",
-            f"boundary {boundary}", "newton on off",
-            "comm_modify vel yes" + (f" cutoff {cutoff!r}" if cutoff else ""), "special_bonds lj 0 1 1 coul 1 1 1"]
-
-
-def lattice_block(kind, d, box, body, rho):
-    """Elements of diameter d on the lattice filling the region `body` of the box `box` (both
-    "xlo xhi ylo yhi zlo zhi" in lattice units; nearest distance d)."""
-    dim, lattice = LATTICES[kind]
-    scale = d * math.sqrt(2.0) if kind == "fcc" else d
-    return [f"lattice {lattice} {scale!r}", f"region box block {box} units lattice",
-            "create_box 1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40",
-            f"region body block {body} units lattice", "create_atoms 1 region body",
-            f"set group all diameter {d!r}", f"set group all density{'/disc' if dim == 2 else ''} {rho!r}"]
-
-
-def spring_lines(springs, beta=1.1, cohesion=1e30, mu=0.5, pair="edem", bond_style="edem break no",
-                 pore_dashpots=(0.0, 0.0), element_dashpots=(0.0, 0.0)):
-    """Element springs (pair edem, or pair zero for "none"), pore springs on every nearest pair."""
-    d = 2 * springs.radius
-    pair_lines = ([f"pair_style zero {1.2 * d!r}", "pair_coeff * *"] if pair == "none" else
-                  ["pair_style edem", f"pair_coeff * * {springs.kn_element!r} {springs.ks_element!r} {mu!r} "
-                                      f"{element_dashpots[0]!r} {element_dashpots[1]!r}"])
-    return pair_lines + [f"neighbor {0.2 * d!r} bin", f"bond_style {bond_style}",
-                         f"bond_coeff 1 {springs.kn_pore!r} {springs.ks_pore!r} {beta!r} {cohesion!r} {mu!r} "
-                         f"{pore_dashpots[0]!r} {pore_dashpots[1]!r}", "create_pore_springs all all 1 1.05"]
-
-
-def integrate(group, dim):
-    return ["fix integrate " + group + " nve/sphere" + (" disc" if dim == 2 else "")] + \
-        (["fix plane all enforce2d"] if dim == 2 else [])
-
-
-def wave_input(kind, springs, cells, probes, v0, steps):
-    """A LAMMPS input: `cells` lattice cells along x, pushed at v0 from the left."""
-    dim = LATTICES[kind][0]
-    d = 2 * springs.radius
-    x1, x2 = probes
-    if kind == "chain":    # one line of spheres along x
-        box, body, boundary = f"-1 {cells + 1} -1 1 -1 1", f"-0.25 {cells - 0.5} -0.25 0.25 -0.25 0.25", "s f f"
-    else:                  # periodic cross-section, wide enough that no spring reaches half of it
-        across = {"square": "0 4 -0.5 0.5", "hex": "0 4 -0.5 0.5", "sc": "0 3 0 3", "fcc": "0 2 0 2"}[kind]
-        box, body, boundary = f"-1 {cells + 1} {across}", f"-0.25 {cells - 0.5} INF INF INF INF", "s p p"
-    return "\n".join(
-        preamble(2 if dim == 2 else 3, boundary, 3 * d) + lattice_block(kind, d, box, body, CONCRETE.rho)
-        + spring_lines(springs)
-        + ["region pusher block INF 0.25 INF INF INF INF units lattice",
-           f"region probe1 block {x1 - 0.25} {x1 + 0.25} INF INF INF INF units lattice",
-           f"region probe2 block {x2 - 0.25} {x2 + 0.25} INF INF INF INF units lattice",
-           "group pusher region pusher", "group probe1 region probe1", "group probe2 region probe2",
-           "group rest subtract all pusher", f"fix push pusher move linear {v0!r} 0 0 units box",
-           *integrate("rest", dim),
-           "compute v1 probe1 reduce ave vx", "compute v2 probe2 reduce ave vx",
-           "thermo_style custom step c_v1 c_v2", "thermo_modify format float %.10g", "thermo 2",
-           f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
-
-
-def crossing_time(times, values, level):
-    """Linear interpolation of the first time values reach level."""
-    above = np.flatnonzero(values >= level)
-    if not len(above) or above[0] == 0:
-        raise ValueError("the front never reached the probe")
-    k = above[0]
-    return times[k - 1] + (level - values[k - 1]) / (values[k] - values[k - 1]) * (times[k] - times[k - 1])
-
-
-def wave_speed(kind, folder, cells=120, radius=0.5, nprocs=1, safety=0.1):
-    """{measured front speed, expected (long-wave) speed, Vp, the probes' mean velocity against
-    time, loop time} of a lattice of concrete elements."""
-    springs = materials.springs_for(CONCRETE, radius, LATTICES[kind][0], safety=safety)
-    return {**wave_speed_with(kind, springs, folder, cells, nprocs), "vp": springs.vp}
-
-
-def wave_speed_with(kind, springs, folder, cells=120, nprocs=1):
-    """The impulse test with the given springs (see wave_speed)."""
-    d = 2 * springs.radius
-    cell = d * (math.sqrt(2.0) if kind == "fcc" else 1.0)
-    probes = (cells // 4, 3 * cells // 4)
-    distance = (probes[1] - probes[0]) * cell
-    chain_speed = d * math.sqrt(springs.KN / springs.mass)
-    steps = int(1.3 * (probes[1] + 2) * cell / chain_speed / springs.dt)
-    v0 = 1.0e-3
-    folder = pathlib.Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    (folder / "in.wave").write_text(wave_input(kind, springs, cells, probes, v0, steps))
-    out = lammps_run.run("in.wave", folder, nprocs, log="log.wave")
-    loop = lammps_run.loop_times(out)[-1]
-    rows = np.array(lammps_run.thermo_rows(out, 3))
-    times = rows[:, 0] * springs.dt
-    t1, t2 = (crossing_time(times, rows[:, k], 0.5 * v0) for k in (1, 2))
-    return {"measured": distance / (t2 - t1), "expected": chain_speed * lattice_factor(kind, springs.KN, springs.KS),
-            "times": times, "probes": rows[:, 1:3] / v0, "loop_s": loop, "dt": springs.dt}
+ENERGY_THERMO = ("step", "ke", "c_rot", "ebond", "evdwl", "v_total")
 
 
 def block_input(lattice_kind, springs, counts, dt, steps, pair, dashpots=False, every=100,
-                bond_style="edem break no"):
+                bond_options="break no"):
     """A free block (boundary s) of a lattice, released from random displacements of about
     1e-4 d off the natural lengths (set by a run 0 first); thermo prints the energies: kinetic,
     rotational, springs (ebond), element springs (evdwl)."""
@@ -170,18 +34,18 @@ def block_input(lattice_kind, springs, counts, dt, steps, pair, dashpots=False, 
     zbox, zbody = (f"0 {counts[2]}", f"-0.25 {counts[2] - 0.5}") if dim == 3 else ("-0.5 0.5", "INF INF")
     gamma = (springs.gamma_n_pore, springs.gamma_s_pore) if dashpots else (0.0, 0.0)
     return "\n".join(
-        preamble(dim, "s s " + ("s" if dim == 3 else "p"), 3 * d)
+        lattice_preamble(dim, "s s " + ("s" if dim == 3 else "p"), d)
         + lattice_block(lattice_kind, d, f"-1 {nx + 1} -1 {ny + 1} {zbox}", f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {zbody}",
                         CONCRETE.rho)
-        + spring_lines(springs, pair=pair, bond_style=bond_style, pore_dashpots=gamma)
+        + spring_lines(springs, pair=pair, bond_options=bond_options, pore_dashpots=gamma)
         + ["run 0 post no",
            f"displace_atoms all random {1e-4 * d!r} {1e-4 * d!r} {1e-4 * d if dim == 3 else 0.0!r} 4928 units box",
-           *integrate("all", dim),
+           *w.integrate("all", dim),
            # erotate/sphere takes I = 2/5 m r^2; the disks of nve/sphere disc turn with 1/2 m r^2
            "compute rot all erotate/sphere",
            f"variable total equal ke+{1.25 if dim == 2 else 1.0}*c_rot+ebond+evdwl",
-           "thermo_style custom step ke c_rot ebond evdwl v_total", "thermo_modify format float %.15g norm no",
-           f"thermo {every}", f"timestep {dt!r}", f"run {steps}"]) + "\n"
+           *w.thermo(every, *ENERGY_THERMO, modify="format float %.15g norm no"),
+           w.timestep(repr(dt)), w.run(steps)]) + "\n"
 
 
 def energy_history(lattice_kind, folder, counts=(8, 6, 6), steps=10000, pair="none", safety=0.1, nprocs=1):
@@ -190,8 +54,8 @@ def energy_history(lattice_kind, folder, counts=(8, 6, 6), steps=10000, pair="no
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.energy").write_text(block_input(lattice_kind, springs, counts, springs.dt, steps, pair))
-    rows = np.array(lammps_run.thermo_rows(lammps_run.run("in.energy", folder, nprocs, log="log.energy"), 6))
-    return rows[:, 0], rows[:, 5]
+    thermo = lammps_run.thermo_table(lammps_run.run("in.energy", folder, nprocs, log="log.energy"), ENERGY_THERMO)
+    return thermo["step"], thermo["v_total"]
 
 
 def damped_pair_decay(folder, zeta=0.05, periods=5, stretch=1.0e-4):
@@ -207,30 +71,26 @@ def damped_pair_decay(folder, zeta=0.05, periods=5, stretch=1.0e-4):
     d = 2 * springs.radius
     normal_only = replace(springs, ks_pore=0.0)
     script = "\n".join(
-        preamble(3, "f f f")
+        w.preamble(3, "f f f", w.ghosts())
         + ["region box block -2 4 -2 2 -2 2",
            "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4",
            "create_atoms 1 single 0 0 0", f"create_atoms 1 single {d!r} 0 0", f"set group all diameter {d!r}",
            f"set group all density {CONCRETE.rho!r}"]
         + spring_lines(normal_only, pair="none", pore_dashpots=(springs.gamma_n_pore, 0.0))
         + ["run 0 post no", "group right id 2", f"displace_atoms right move {stretch!r} 0 0",
-         "fix integrate all nve/sphere", "variable r equal x[2]-x[1]", f"timestep {dt!r}",
-         "thermo_style custom step v_r", "thermo_modify format float %.15g", f"thermo {steps}",
-         f"run {steps}"]) + "\n"
+         *w.integrate("all", 3), "variable r equal x[2]-x[1]", w.timestep(repr(dt)),
+         *w.thermo(steps, "step", "v_r", modify="format float %.15g"), w.run(steps)]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.damped").write_text(script)
-    rows = lammps_run.thermo_rows(lammps_run.run("in.damped", folder, 1, log="log.damped"), 2)
-    measured = (rows[-1][1] - d) / (rows[0][1] - d)
+    r = lammps_run.thermo_table(lammps_run.run("in.damped", folder, 1, log="log.damped"), ("step", "v_r"))["v_r"]
+    measured = (r[-1] - d) / (r[0] - d)
     return measured, math.exp(-zeta * omega0 * periods * period)
 
 
 def square_block_limit(counts, springs):
     """2 / omega_max of a free square-lattice block of pore springs (modes.Structure, ARPACK's
     Lanczos on the mass-weighted stiffness)."""
-    from . import modes
-    from scipy.spatial import cKDTree
-
     d = 2 * springs.radius
     grid = np.mgrid[0:counts[0], 0:counts[1]].reshape(2, -1).T * d
     points = np.c_[grid, np.zeros(len(grid))]
@@ -252,8 +112,8 @@ def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps
         (case / "in.energy").write_text(block_input("square", springs, counts, factor * limit, steps, "none"))
         try:
             out = lammps_run.run("in.energy", case, 1, log="log.energy")
-            rows = np.array(lammps_run.thermo_rows(out, 6))
-            change = float(np.nanmax(np.abs(rows[:, 5] / rows[0, 5] - 1.0))) if np.isfinite(rows[:, 5]).all() else math.inf
+            total = lammps_run.thermo_table(out, ENERGY_THERMO)["v_total"]
+            change = float(np.nanmax(np.abs(total / total[0] - 1.0))) if np.isfinite(total).all() else math.inf
             said = next((line for line in out.splitlines() if "WARNING: bond_style edem" in line), "")
         except RuntimeError as error:
             lines = str(error).splitlines()
@@ -329,13 +189,14 @@ def write_report(doc, work, nprocs=2):
              "1 mm/s; the time at which two probe layers reach half that speed gives the front speed "
              "between them. Expected: the long-wave longitudinal speed of the lattice's springs, "
              "`m c^2 = 1/2 sum_k (K_N cos^4 t_k + K_S cos^2 t_k sin^2 t_k) d^2` over the neighbours "
-             "(module `edemgen.validation`), which is Vp (the chain argument of the materials module) "
+             "(module `edemgen.checks.wave`), which is Vp (the chain argument of the materials module) "
              "along a cubic or square axis and exceeds it in the hexagonal and fcc lattices.", "",
              "| lattice | measured (m/s) | expected (m/s) | measured / expected | measured / Vp | lattice factor |",
              "|---|---|---|---|---|---|"]
-    for kind, w in waves.items():
-        lines.append(f"| {kind} | {w['measured']:.0f} | {w['expected']:.0f} | {w['measured'] / w['expected']:.4f} | "
-                     f"{w['measured'] / w['vp']:.4f} | {w['expected'] / w['vp']:.4f} |")
+    for kind, front in waves.items():
+        lines.append(f"| {kind} | {front['measured']:.0f} | {front['expected']:.0f} | "
+                     f"{front['measured'] / front['expected']:.4f} | {front['measured'] / front['vp']:.4f} | "
+                     f"{front['expected'] / front['vp']:.4f} |")
     lines += ["", "Tolerance of the test (`tools/tests/test_validation.py`): 1.5 %. The front's middle lags "
               "behind c by a dispersive spreading that grows as t^(1/3), a little more at the far probe: "
               "that is the measured deficit. The hexagonal lattice of Fault Model B carries P waves "
@@ -367,8 +228,8 @@ def write_report(doc, work, nprocs=2):
               f"A 2D cantilever {CANTILEVER['length']:g} m long and {CANTILEVER['depth']:g} m deep (square "
               "lattice, pore springs only, first column held), loaded at the tip; LAMMPS relaxes it "
               "with viscous damping (0.7 of critical for the first mode, 6 periods). Beam theory with "
-              "the lattice's moduli E = k_n, G = k_s / 2 (module `edemgen.validation`); the lattice's own "
-              "linear stiffness (`edemgen.modes`) gives the exact discrete answer.", "",
+              "the lattice's moduli E = k_n, G = k_s / 2 (module `edemgen.checks.validation`); the lattice's own "
+              "linear stiffness (`edemgen.analysis.modes`) gives the exact discrete answer.", "",
               "| elements deep | elements | LAMMPS / lattice | lattice / Timoshenko | lattice / Euler-Bernoulli "
               "| first frequency / Euler-Bernoulli | loop time (s) |", "|---|---|---|---|---|---|---|"]
     for b in beams:
@@ -387,12 +248,12 @@ def write_report(doc, work, nprocs=2):
     for safety, b in zip((0.8, 0.4, 0.2), beam_steps):
         lines.append(f"| cantilever deflection | 4 deep, dt = {safety:g} Dmin/Vp | "
                      f"{abs(b['lammps'] / b['timoshenko'] - 1):.2e} | {b['loop_s']:.2f} |")
-    for safety, w in zip((0.8, 0.4, 0.2, 0.1, 0.05), steps_sweep):
-        lines.append(f"| hex wave speed | dt = {safety:g} Dmin/Vp | {abs(w['measured'] / w['expected'] - 1):.2e} | "
-                     f"{w['loop_s']:.2f} |")
-    for cells, w in zip((40, 80, 160, 320), size_sweep):
+    for safety, front in zip((0.8, 0.4, 0.2, 0.1, 0.05), steps_sweep):
+        lines.append(f"| hex wave speed | dt = {safety:g} Dmin/Vp | {abs(front['measured'] / front['expected'] - 1):.2e} | "
+                     f"{front['loop_s']:.2f} |")
+    for cells, front in zip((40, 80, 160, 320), size_sweep):
         lines.append(f"| hex wave speed | 80 m in {cells} cells (r = {40.0 / cells:g} m) | "
-                     f"{abs(w['measured'] / w['expected'] - 1):.2e} | {w['loop_s']:.2f} |")
+                     f"{abs(front['measured'] / front['expected'] - 1):.2e} | {front['loop_s']:.2f} |")
     lines += ["", "The wave speed's error is set by the probes' distance (the dispersive lag), not by "
               "the time step, from 0.4 Dmin/Vp down (0.8 Dmin/Vp is above the check's certainly-stable "
               "bound in this lattice and warned about; its smaller error is the integrator's dispersion "
@@ -416,7 +277,7 @@ def write_report(doc, work, nprocs=2):
               "calibrated again; the seed's observable is a property of its resolution.", "",
               "## Calibration", "",
               "`edemgen calibrate` fits the springs to the material with virtual tests on the lattice "
-              "(module `edemgen.calibration`): the stiffness scale so that the impulse test's wave speed "
+              "(module `edemgen.checks.calibration`): the stiffness scale so that the impulse test's wave speed "
               "is Vp, beta so that a direct tension test gives the target tensile strength, C so that a "
               "direct shear test (tension failure off) gives the target shear strength. Concrete, "
               "targets 3 MPa and 6 MPa, elements of r = 0.5 m:", "",
@@ -431,7 +292,7 @@ def write_report(doc, work, nprocs=2):
               "Test: `tools/tests/test_calibration.py`.", "",
               "## Time step and stability", "",
               f"A free 12 x 10 square block of pore springs: its true limit 2 / omega_max = {limit:.4g} s "
-              "(largest eigenvalue of the mass-weighted stiffness with rotations, `edemgen.modes`, "
+              "(largest eigenvalue of the mass-weighted stiffness with rotations, `edemgen.analysis.modes`, "
               f"ARPACK's Lanczos), seed 000's Dmin / Vp = {2 * springs.radius / springs.vp:.4g} s "
               f"({2 * springs.radius / springs.vp / limit:.2f} of it). bond_style edem's check at each run's setup "
               "(doc/src/bond_edem.rst): certainly stable below its per-element bound, an error above the "
@@ -510,8 +371,6 @@ def cantilever_theory(springs, rows):
 def cantilever_lattice(rows, safety=0.5):
     """(springs, points, pairs, fixed mask, tip mask): a square lattice `rows` elements deep,
     clamped by its first column (held fixed), L / d columns beyond it."""
-    from scipy.spatial import cKDTree
-
     h = CANTILEVER["depth"]
     d = h / rows
     columns = round(CANTILEVER["length"] / d) + 1
@@ -528,8 +387,6 @@ def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
     """Tip deflection per unit load of LAMMPS (dynamic relaxation of the tip-loaded beam), of
     the lattice's own linear stiffness (modes.Structure) and of beam theory, and the first
     frequency of the lattice against Euler-Bernoulli."""
-    from . import modes
-
     springs, points, pairs, fixed, tip = cantilever_lattice(rows, safety)
     theory = cantilever_theory(springs, rows)
     structure = modes.Structure(points, pairs, springs.kn_pore, springs.ks_pore, 0.0, 0.0,
@@ -545,27 +402,27 @@ def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
     atoms = "\n".join(f"create_atoms {2 if f else 1} single {x!r} {y!r} 0 units box"
                       for f, (x, y, _) in zip(fixed, points))
     script = "\n".join(
-        preamble(2, "f f p", 3 * d) +
+        lattice_preamble(2, "f f p", d) +
         [f"region box block {-2 * d!r} {points[:, 0].max() + 2 * d!r} {-CANTILEVER['length'] / 2!r} "
          f"{CANTILEVER['length'] / 2!r} {-d / 2!r} {d / 2!r} units box",
          "create_box 2 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", atoms,
          f"set group all diameter {d!r}", f"set group all density/disc {CONCRETE.rho!r}",
          *spring_lines(springs, pair="none"), "group beam type 1",
          f"region tip block {points[:, 0].max() - 0.5 * d!r} INF INF INF INF INF units box", "group tip region tip",
-         *integrate("beam", 2),
+         *w.integrate("beam", 2),
          # damping of the first mode at 0.7 of critical: the beam settles into its static shape
          f"fix relax beam viscous {2 * 0.7 * springs.mass * omega1!r}",
          f"fix load tip addforce 0 {-pull / tip.sum()!r} 0",
          "variable deflection equal -(xcm(tip,y)-" + repr(float(points[tip, 1].mean())) + ")",
-         "thermo_style custom step v_deflection", "thermo_modify format float %.15g",
-         f"thermo {max(1, steps // 20)}", f"timestep {springs.dt!r}", f"run {steps}"]) + "\n"
+         *w.thermo(max(1, steps // 20), "step", "v_deflection", modify="format float %.15g"),
+         w.timestep(repr(springs.dt)), w.run(steps)]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.cantilever").write_text(script)
     out = lammps_run.run("in.cantilever", folder, nprocs, log="log.cantilever")
-    rows_out = lammps_run.thermo_rows(out, 2)
+    deflection = lammps_run.thermo_table(out, ("step", "v_deflection"))["v_deflection"]
     return {"loop_s": lammps_run.loop_times(out)[-1], "rows": rows, "elements": len(points),
-            "lammps": rows_out[-1][1] / pull, "lattice": linear, "timoshenko": theory["compliance"],
+            "lammps": deflection[-1] / pull, "lattice": linear, "timoshenko": theory["compliance"],
             "euler_bernoulli": theory["bending_compliance"], "frequency": frequency,
             "frequency_euler_bernoulli": theory["frequency"]}
 
@@ -574,14 +431,15 @@ def cantilever(rows, folder, nprocs=1, periods=6, safety=0.5):
 
 def _block_case(folder, **settings):
     """Run an edemgen block scene; (failed springs by tension, by shear, atoms at the end)."""
-    from . import scenes
-
-    scene = scenes.BlockScene(**settings)
-    _, natoms = scenes.write_block(scene, folder)
-    out = lammps_run.run("in.block", folder, 1, log="log.block")
-    last = lammps_run.thermo_rows(out, 5)[-1]
+    block = scene.registry()["block"]
+    natoms = block.generate(block.parameters(**settings), folder)["elements"]
+    out = lammps_run.run(block.input_name, folder, 1, log=block.log_name)
+    failed = lammps_run.thermo_table(out, (spring_count("tension"), spring_count("shear")))
     atoms = lammps_run.runs(out)[-1]["atoms"]
-    return int(last[3]), int(last[4]), atoms, natoms
+    return int(failed[spring_count("tension")][-1]), int(failed[spring_count("shear")][-1]), atoms, natoms
+
+
+TINY_THERMO = ("step", "atoms", spring_count("intact"), "ke")
 
 
 def _tiny_case(folder, atoms, extra=""):
@@ -590,18 +448,19 @@ def _tiny_case(folder, atoms, extra=""):
     folder.mkdir(parents=True, exist_ok=True)
     springs = materials.springs_for(CONCRETE, 0.5, 3)
     script = "\n".join(
-        preamble(3, "f f f")
+        w.preamble(3, "f f f", w.ghosts())
         + ["region box block -10 10 -10 10 -10 10",
            "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", *atoms,
            "set group all diameter 1.0", f"set group all density {CONCRETE.rho!r}"]
-        + spring_lines(springs, beta=1.001, cohesion=1e6, bond_style="edem")
-        + ["fix integrate all nve/sphere", extra, "compute springs all edem/springs",
-           "thermo_style custom step atoms c_springs[1] ke", f"timestep {springs.dt!r}", "run 100"]) + "\n"
+        + spring_lines(springs, beta=1.001, cohesion=1e6, bond_options="")
+        + [*w.integrate("all", 3), extra, w.spring_counts(), w.command("thermo_style", "custom", *TINY_THERMO),
+           w.timestep(repr(springs.dt)), w.run(100)]) + "\n"
     (folder / "in.tiny").write_text(script)
     try:
         out = lammps_run.run("in.tiny", folder, 1, log="log.tiny")
-        rows = lammps_run.thermo_rows(out, 4)
-        return f"runs: {int(rows[-1][1])} atoms, {int(rows[-1][2])} springs, kinetic energy {rows[-1][3]:.3g} J"
+        end = {name: values[-1] for name, values in lammps_run.thermo_table(out, TINY_THERMO).items()}
+        return (f"runs: {int(end['atoms'])} atoms, {int(end[spring_count('intact')])} springs, "
+                f"kinetic energy {end['ke']:.3g} J")
     except RuntimeError as error:
         return next((line.strip() for line in str(error).splitlines() if "ERROR" in line), "failed")
 
@@ -616,7 +475,7 @@ def extreme_cases(work):
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.energy").write_text(block_input("sc", springs, (6, 4, 4), springs.dt, 5000, "none"))
     out = lammps_run.run("in.energy", folder, 1, log="log.energy")
-    total = np.array(lammps_run.thermo_rows(out, 6))[:, 5]
+    total = lammps_run.thermo_table(out, ENERGY_THERMO)["v_total"]
     warned = "a time-step warning" if "may be unstable" in out else "no time-step warning"
     cases.append(("steel (E = 200 GPa), elements of r = 5 mm, dt = 0.1 Dmin/Vp = "
                   f"{springs.dt:.3g} s, 5000 steps",
@@ -644,10 +503,9 @@ def extreme_cases(work):
 # -- what unused features cost ----------------------------------------------------------------
 
 FEATURES = {    # name: (block_input settings without the feature, with it (present, unused or used))
-    "failure checks (break yes, nothing fails)": ({"bond_style": "edem break no"}, {"bond_style": "edem"}),
-    "two-stage model (no crack)": ({"bond_style": "edem"}, {"bond_style": "edem two-stage yes"}),
-    "failure log (store/local, nothing logged)": (
-        {"bond_style": "edem"}, {"bond_style": "edem store/local failures 1000 id1 id2 time x y z cause"}),
+    "failure checks (break yes, nothing fails)": ({"bond_options": "break no"}, {"bond_options": ""}),
+    "two-stage model (no crack)": ({"bond_options": ""}, {"bond_options": "two-stage yes"}),
+    "failure log (store/local, nothing logged)": ({"bond_options": ""}, {"bond_options": w.failure_log(1000)}),
     "dashpots (used)": ({"dashpots": False}, {"dashpots": True}),
     "element springs (pair edem, used)": ({"pair": "none"}, {"pair": "edem"}),
 }
@@ -673,35 +531,28 @@ def feature_costs(work, repeats=3, steps=2000):
 
 def scene_commands(work):
     """{scene: (dimension, pair style, bond style with its options, fix styles, compute styles)}
-    of the generator's scenes at their defaults, read from the inputs they write (the run's and
+    of the registered scenes' checked cases, read from the inputs they write (the run's and
     those that prepared its restart file)."""
-    from . import beam, bridge, fault_a, fault_b, frames, scenes
-
     work = pathlib.Path(work)
-    written = {"block": (scenes.write_block, scenes.BlockScene(), "in.block"),
-               "fault-b": (fault_b.generate, fault_b.FaultB(), "in.rupture"),
-               "fault-a": (fault_a.generate, fault_a.FaultA(), "in.shear"),
-               "bridge": (bridge.generate, bridge.Bridge(), "in.bridge"),
-               "frame (pancake)": (frames.generate, frames.Frame(), "in.frame"),
-               "beam (reinforced)": (beam.generate, beam.Beam(reinforced=True), "in.beam")}
     table = {}
-    for name, (generate, scene, script) in written.items():
-        folder = work / ("scene-" + name.split()[0])
-        generate(scene, folder)
-        # the scene's run first, then the inputs that prepared its restart file (packing, stressing)
-        inputs = [folder / script] + sorted(f for f in folder.glob("in.*") if f.name != script)
-        commands = [line.split("#")[0].split() for f in inputs for line in f.read_text().splitlines()]
-        commands = [words for words in commands if words]
-        first = lambda key: next((" ".join(w[1:]) for w in commands if w[0] == key), "-")    # noqa: E731
-        fixes = sorted({w[3] for w in commands if w[0] == "fix" and len(w) > 3})
-        computes = sorted({w[3] for w in commands if w[0] == "compute" and len(w) > 3})
-        table[name] = (first("dimension") if first("dimension") != "-" else "3", first("pair_style"),
-                       first("bond_style"), ", ".join(fixes), ", ".join(computes))
+    for name, a_scene in scene.registry().items():
+        for label, params in a_scene.checked().items():
+            folder = work / f"scene-{name}"
+            a_scene.generate(params, folder)
+            # the scene's run first, then the inputs that prepared its restart file (packing, stressing)
+            inputs = [folder / a_scene.input_name] + sorted(f for f in folder.glob("in.*")
+                                                            if f.name != a_scene.input_name)
+            commands = [line.split("#")[0].split() for f in inputs for line in f.read_text().splitlines()]
+            commands = [words for words in commands if words]
+            first = lambda key: next((" ".join(c[1:]) for c in commands if c[0] == key), "-")    # noqa: E731
+            fixes = sorted({c[3] for c in commands if c[0] == "fix" and len(c) > 3})
+            computes = sorted({c[3] for c in commands if c[0] == "compute" and len(c) > 3})
+            table[label] = (first("dimension") if first("dimension") != "-" else "3", first("pair_style"),
+                            first("bond_style"), ", ".join(fixes), ", ".join(computes))
     return table
 
 
 def calibration_result(lattice, folder, nprocs):
-    from . import calibration
     return calibration.calibrate(calibration.Targets(lattice=lattice), folder, nprocs)
 
 
@@ -709,14 +560,14 @@ def model_b_rupture(radius, folder, nprocs):
     """Fault Model B's standard case at a resolution: rupture speed over the left half."""
     import time
 
-    from . import fault_b, rupture
-
-    summary = fault_b.generate(fault_b.FaultB(radius=radius), folder)
+    model_b = scene.registry()["fault-b"]
+    summary = model_b.generate(model_b.parameters(radius=radius), folder)
     start = time.perf_counter()
-    times, x, _, _ = fault_b.run_rupture(folder, nprocs)
+    model_b.run(folder, nprocs)
+    times, x = model_b.failures(folder, summary)
     wall = time.perf_counter() - start
     try:
-        speed, _ = rupture.rupture_velocity(times, x, x_range=(0.0, 0.5 * fault_b.LENGTH))
+        speed, _ = rupture.rupture_velocity(times, x, x_range=(0.0, 0.5 * model_b.length))
     except ParameterError:
         speed = None    # the rupture stopped near the incitation
     return {"radius": radius, "elements": summary["elements"], "speed": speed, "vp": summary["vp"],
@@ -725,62 +576,23 @@ def model_b_rupture(radius, folder, nprocs):
 
 # -- time step of every scene -------------------------------------------------------------------
 
-def _time_step_row(points, pairs, kn_pore, ks_pore, springs, mass, fixed, dim, dt):
+def time_step_row(network):
     """(Dmin / Vp, dt, 2 / omega_max) with the pore springs and, on every bonded pair, the element
     springs (as if every bonded pair touched: the stiffest state, as the style's check counts)."""
-    from . import modes
-
-    structure = modes.Structure(points, pairs, np.asarray(kn_pore) + springs.kn_element,
-                                np.asarray(ks_pore) + springs.ks_element, 0.0, 0.0, mass, springs.radius,
-                                fixed, dim=dim)
-    return 2 * springs.radius / springs.vp, dt, 1.0 / (math.pi * structure.highest_frequency())
+    springs = network.springs
+    structure = modes.Structure(network.points, network.pairs, np.asarray(network.kn) + springs.kn_element,
+                                np.asarray(network.ks) + springs.ks_element, 0.0, 0.0, network.mass, springs.radius,
+                                network.fixed, dim=network.dim)
+    return 2 * springs.radius / springs.vp, springs.dt, 1.0 / (math.pi * structure.highest_frequency())
 
 
 def scene_time_steps():
-    """{scene: (Dmin / Vp, the dt it uses, its true limit 2 / omega_max)} at the defaults."""
-    from . import beam, bridge, fault_b, frames, scenes
-
+    """{scene: (Dmin / Vp, the dt it uses, its true limit 2 / omega_max)} of the registered scenes'
+    checked cases (those whose springs the generator makes itself)."""
     rows = {}
-    block = scenes.BlockScene()
-    points, _, springs = scenes.build_block(block)
-    pairs = lattices.pore_spring_pairs(points, block.radius, block.alpha)
-    rows["block (sc, free)"] = _time_step_row(points, pairs, springs.kn_pore, springs.ks_pore, springs,
-                                              np.full(len(points), springs.mass), np.zeros(len(points), bool),
-                                              3, springs.dt)
-    model_b = fault_b.FaultB()
-    points, types = fault_b.elements(model_b)
-    pairs, _, _ = fault_b.springs_and_types(points, model_b)
-    springs = materials.springs_for(materials.Material(model_b.E, model_b.nu, model_b.rho), model_b.radius, 2,
-                                    model_b.s_n, model_b.s_s, 0.0, model_b.safety)
-    rows["fault-b"] = _time_step_row(points, pairs, springs.kn_pore, springs.ks_pore, springs,
-                                     np.full(len(points), springs.mass), types == fault_b.END, 2, springs.dt)
-    frame = frames.Frame()
-    geometry = frames.FrameGeometry(frame)
-    springs = frames.frame_springs(frame)
-    pairs, _ = geometry.springs()
-    mass = np.where(geometry.types == frames.FLOOR, geometry.layout["floor_mass"], 1.0) * springs.mass
-    rows["frame (pancake)"] = _time_step_row(geometry.points, pairs, springs.kn_pore, springs.ks_pore, springs,
-                                             mass, geometry.types == frames.GROUND, 2, springs.dt)
-    specimen = beam.Beam(reinforced=True)
-    geometry = beam.BeamGeometry(specimen)
-    springs = beam.beam_springs(specimen)
-    pairs, member = geometry.springs(specimen)
-    coefficients = beam.coefficient_rows(specimen, springs)
-    kn = np.array([coefficients[m][0] for m in member])
-    ks = np.array([coefficients[m][1] for m in member])
-    rows["beam (reinforced)"] = _time_step_row(geometry.points, pairs, kn, ks, springs,
-                                               np.full(len(geometry.points), springs.mass),
-                                               geometry.types != beam.FREE, 2, springs.dt)
-    scene = bridge.Bridge()
-    geometry = bridge.Geometry(scene)
-    springs = materials.springs_for(materials.Material(scene.E, scene.nu, scene.rho), scene.radius, 3, 1.0, 1.0,
-                                    scene.damping, scene.safety)
-    pairs, spring_members = geometry.springs()
-    types = bridge.bond_types(geometry, pairs, spring_members)
-    coefficients = bridge.member_coefficients(scene, geometry, springs)
-    kn = np.array([coefficients[bridge.BOND_TYPES[t - 1]][0] for t in types])
-    ks = np.array([coefficients[bridge.BOND_TYPES[t - 1]][1] for t in types])
-    fixed = np.isin(geometry.kind, ("abutment", "hinge", "base"))
-    rows["bridge"] = _time_step_row(geometry.points, pairs, kn, ks, springs,
-                                    np.full(len(geometry.points), springs.mass), fixed, 3, springs.dt)
+    for a_scene in scene.registry().values():
+        for label, params in a_scene.checked().items():
+            network = a_scene.network(params)
+            if network is not None:
+                rows[label] = time_step_row(network)
     return rows

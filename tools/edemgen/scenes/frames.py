@@ -30,12 +30,16 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from . import lammps_run, materials, members, modes, pictures
-from .lammps_data import write_data
-from .materials import ParameterError
-from .output import staged_folder, write_run_line
+from .. import lammps_input as w
+from .. import lammps_run, materials
+from ..analysis import members, modes
+from ..edem_outputs import spring_count
+from ..errors import ParameterError
+from ..lammps_data import write_elements
+from ..materials import G
+from ..output import staged_folder, write_run_line
+from ..scene import Scene, SpringNetwork, parameter
 
-G = 9.80665
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
@@ -45,6 +49,8 @@ DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.
                   "weak_line": None, "floor_mass": 3.0}
 # kind: stories, bays, the column strength factor of each story (from the ground), and what
 # differs from DEFAULT_LAYOUT
+THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
+POSITIONS = ("id", "type", "x", "y")
 KINDS = {
     "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3)),
     "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
@@ -57,10 +63,11 @@ KINDS = {
 
 @dataclass
 class Frame:
-    kind: str = "pancake"
-    element: float = 0.4             # element diameter (m): columns and beams 2 elements deep
-    story_height: float = None       # m, floor to floor (None: the kind's)
-    bay: float = None                # m, column axis to column axis (None: the kind's)
+    kind: str = parameter("pancake", "", "pancake, soft-story, weak-floor, slender, tumbling or cypress "
+                          "(see the module's doc)", choices=sorted(KINDS))
+    element: float = parameter(0.4, "m", "element diameter: half a section (columns and beams 2 elements deep)")
+    story_height: float = parameter(None, "m", "floor to floor (None: the kind's)", type=float)
+    bay: float = parameter(None, "m", "column axis to column axis (None: the kind's)", type=float)
     E: float = 30e9
     nu: float = 0.2
     rho: float = 2400.0
@@ -70,8 +77,8 @@ class Frame:
     floor_mass: float = None         # floor elements' mass factor (None: the kind's)
     damping: float = 0.05
     safety: float = 0.2
-    amplitude_g: float = 0.4
-    duration: float = 6.0            # s of shaking
+    amplitude_g: float = parameter(0.4, "g", "horizontal sine amplitude", flag="--amplitude")
+    duration: float = parameter(6.0, "s", "simulated time of shaking")
     settle_time: float = 0.5         # s of damped settling under gravity first
 
     def validate(self):
@@ -191,14 +198,14 @@ def frame_springs(frame):
 
 def member_table(frame, geometry, springs, pairs, spring_members):
     """Bond types: one per member, and the weak line (if any) as one more type. Returns
-    (bond type of each spring, [(name, kn, ks, beta, C, mu)])."""
+    (bond type of each spring, [(name, PoreCoefficients)])."""
     names = geometry.member_names()
     factors = geometry.strength_factors()
 
     def coefficients(name, factor):
         # beta from the tensile strength on a section of one element (d per unit thickness)
-        return (name, springs.kn_pore, springs.ks_pore, 1.0 + factor * frame.tension / springs.kn_pore,
-                factor * frame.shear * frame.element, frame.mu)
+        return (name, w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
+                                          factor * frame.shear * frame.element, repr(frame.mu)))
 
     table = [coefficients(name, factors[name]) for name in names]
     types = spring_members + 1
@@ -211,7 +218,7 @@ def member_table(frame, geometry, springs, pairs, spring_members):
 
 def first_frequency(frame, geometry, springs, pairs):
     """First sway frequency (Hz) and omega_max / 2 pi of the gravity-loaded frame."""
-    mass = np.where(geometry.types == FLOOR, geometry.layout["floor_mass"], 1.0) * springs.mass
+    mass = frame_mass(geometry, springs)
     structure = modes.Structure(geometry.points, pairs, springs.kn_pore, springs.ks_pore, springs.kn_element,
                                 springs.ks_element, mass, 0.5 * frame.element, geometry.types == GROUND)
     return structure.first_sway_frequency(), structure.highest_frequency()
@@ -219,48 +226,31 @@ def first_frequency(frame, geometry, springs, pairs):
 
 def frame_script(frame, geometry, springs, table, frequency, nsteps):
     d = frame.element
-    gamma_n, gamma_s = springs.gamma_n_pore, springs.gamma_s_pore
     settle = round(frame.settle_time / springs.dt)
+    contact = w.contact_coefficients(springs, repr(frame.mu))
     lines = [f"# {frame.kind} frame, generated by edemgen frame: {json.dumps(asdict(frame))}",
-             "units           si", "dimension       2", "atom_style      bpm/sphere", "atom_modify     map array",
-             "boundary        s s p", "newton          on off",
-             f"comm_modify     vel yes cutoff {4.0 * d:.6g}", "special_bonds   lj 0 1 1 coul 1 1 1",
-             "read_data       frame.data extra/special/per/atom 30",
-             f"set             type {FREE} density/disc {frame.rho!r}",
-             f"set             type {GROUND} density/disc {frame.rho!r}",
-             f"set             type {FLOOR} density/disc {frame.rho * geometry.layout['floor_mass']!r}",
-             "pair_style      edem",
-             f"pair_coeff      * * {springs.kn_element:.10g} {springs.ks_element:.10g} {frame.mu!r} "
-             f"{springs.gamma_n_element:.10g} {springs.gamma_s_element:.10g}",
-             f"neighbor        {0.2 * d:.6g} bin",
-             f"bond_style      edem store/local failures {nsteps} id1 id2 time x y z cause"]
-    for t, (name, kn, ks, beta, cohesion, mu) in enumerate(table, start=1):
-        lines.append(f"bond_coeff      {t} {kn:.10g} {ks:.10g} {beta:.10g} {cohesion:.10g} {mu!r} "
-                     f"{gamma_n:.10g} {gamma_s:.10g}    # {name}")
-    ground_y = 0.5 * d
-    lines += [f"group           ground type {GROUND}", f"group           free type {FREE} {FLOOR}",
-              "fix             integrate free nve/sphere disc", "fix             plane all enforce2d",
-              f"fix             weight free gravity {G!r} vector 0 -1 0",
+             *w.preamble(2, "s s p", w.ghosts(f"{4.0 * d:.6g}")), w.read_data("frame.data", specials_per_atom=30),
+             w.density(repr(frame.rho), 2, f"type {FREE}"), w.density(repr(frame.rho), 2, f"type {GROUND}"),
+             w.density(repr(frame.rho * geometry.layout["floor_mass"]), 2, f"type {FLOOR}"),
+             *w.pair_edem(contact), w.neighbor(f"{0.2 * d:.6g}"), w.bond_style(w.failure_log(nsteps))]
+    lines += [w.bond_coeff(t, pore, name) for t, (name, pore) in enumerate(table, start=1)]
+    lines += [w.command("group", f"ground type {GROUND}"), w.command("group", f"free type {FREE} {FLOOR}"),
+              *w.integrate("free", 2), w.gravity("free", 2),
               # debris lands on the ground: a wall at the footing's top, with the element springs' law
-              f"fix             floor free wall/gran granular hooke {springs.kn_element:.6g} "
-              f"{springs.gamma_n_element:.6g} tangential linear_history {springs.ks_element:.6g} "
-              f"{springs.gamma_s_element / springs.gamma_n_element if springs.gamma_n_element > 0 else 0.0:.6g} "
-              f"{frame.mu!r} damping velocity limit_damping yplane {ground_y:.6g} NULL",
-              "compute         springs all edem/springs",
-              "thermo_style    custom step time c_springs[1] c_springs[3] c_springs[4] cpuremain",
-              f"thermo          {max(1, nsteps // 30)}", f"timestep        {springs.dt:.10g}",
+              w.ground_wall("floor", "free", contact, "yplane", f"{0.5 * d:.6g}"),
+              w.spring_counts(), *w.thermo(max(1, nsteps // 30), *THERMO), w.timestep(springs.dt),
               # 1. damped settling under the frame's own weight, critical for its first mode
-              f"fix             settle free viscous {2.0 * springs.mass * 2.0 * math.pi * frequency:.6g}",
-              f"run             {settle}", "unfix           settle", "velocity        free set 0 0 0",
-              "reset_timestep  0",
+              w.command("fix", "settle free viscous", f"{2.0 * springs.mass * 2.0 * math.pi * frequency:.6g}"),
+              w.run(settle), w.command("unfix", "settle"), w.command("velocity", "free set 0 0 0"),
+              w.command("reset_timestep", 0),
               # 2. the horizontal sine at the first sway frequency: resonance
-              f"fix             shake free edem/excite sine {frequency:.6g} {frame.amplitude_g * G:.6g} 0 NULL "
-              f"ramp {1.0 / frequency:.6g}",
-              "run             0 post no",
-              f"dump            failures all local {nsteps} failures.dump f_failures[*]",
-              f"dump            frames all custom {max(1, nsteps // 60)} frames.dump id type x y",
-              *pictures.snapshot_dump(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4),
-              f"run             {nsteps}"]
+              w.excite_sine("free", f"{frequency:.6g}", (f"{frame.amplitude_g * G:.6g}", 0, "NULL"),
+                            f"{1.0 / frequency:.6g}"),
+              w.run(0, "post no"),
+              *w.failure_log_dump("failures", nsteps),
+              w.positions_dump(max(1, nsteps // 60), POSITIONS),
+              *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4),
+              w.run(nsteps)]
     return "\n".join(lines) + "\n"
 
 
@@ -274,12 +264,8 @@ def generate(frame, outdir):
     nsteps = round(frame.duration / springs.dt)
     with staged_folder(outdir) as staging:
         d = frame.element
-        lo, hi = geometry.points.min(axis=0) - 2 * d, geometry.points.max(axis=0) + 2 * d
-        lo[2], hi[2] = -0.5 * d, 0.5 * d
-        atoms = [(1, int(t), d, frame.rho, *p) for t, p in zip(geometry.types, geometry.points)]
-        write_data(staging / "frame.data", f"{frame.kind} frame (seeds 001, 002)", tuple(zip(lo, hi)),
-                   "bpm/sphere", 3, atoms, nbondtypes=len(table),
-                   bonds=[(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(types, pairs)])
+        write_elements(staging / "frame.data", f"{frame.kind} frame (seeds 001, 002)", geometry.points, geometry.types,
+                       d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
         (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, nsteps))
         members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
@@ -295,15 +281,12 @@ def generate(frame, outdir):
 
 # -- what the run shows --------------------------------------------------------------------------
 
-def snapshots(outdir):
+def positions_by_step(outdir):
     """[(step, positions (N, 2) in atom ID order)] of frames.dump."""
-    result, lines = [], (pathlib.Path(outdir) / "frames.dump").read_text().splitlines()
-    k = 0
-    while k < len(lines):
-        step, count = int(lines[k + 1]), int(lines[k + 3])
-        rows = np.array([[float(w) for w in line.split()] for line in lines[k + 9:k + 9 + count]])
-        result.append((step, rows[np.argsort(rows[:, 0])][:, 2:4]))
-        k += 9 + count
+    result = []
+    for step, columns in lammps_run.read_dump_by_step(pathlib.Path(outdir) / "frames.dump"):
+        order = np.argsort(columns["id"])
+        result.append((step, np.c_[columns["x"], columns["y"]][order]))
     return result
 
 
@@ -320,7 +303,7 @@ def story_history(outdir, dt):
 
     initial = np.linalg.norm(np.diff(levels(saved["points"][:, :2]), axis=0), axis=1)
     times, ratios, tilts = [], [], []
-    for step, points in snapshots(outdir):
+    for step, points in positions_by_step(outdir):
         centres = levels(points)
         times.append(step * dt)
         ratios.append(np.linalg.norm(np.diff(centres, axis=0), axis=1) / initial)
@@ -381,10 +364,44 @@ def report(outdir, dt, duration, kind):
 
 def settling_failures(outdir, springs):
     """Springs lost before the shaking: the frame could not carry its own weight."""
-    rows = lammps_run.thermo_rows((pathlib.Path(outdir) / "log.frame").read_text(), 6)
-    start_of_shaking = [row for row in rows if row[0] == 0][-1]
-    return int(springs - start_of_shaking[2])
+    thermo = lammps_run.thermo_table((pathlib.Path(outdir) / "log.frame").read_text(), THERMO)
+    start_of_shaking = np.flatnonzero(thermo["step"] == 0)[-1]
+    return int(springs - thermo[spring_count("intact")][start_of_shaking])
 
 
-def run(outdir, nprocs):
-    lammps_run.run_streaming("in.frame", outdir, nprocs, log="log.frame")
+def frame_mass(geometry, springs):
+    """Mass of each element: the floors' carry the slabs."""
+    return np.where(geometry.types == FLOOR, geometry.layout["floor_mass"], 1.0) * springs.mass
+
+
+class FrameScene(Scene):
+    name = "frame"
+    help = "seeds 001/002: a 2D concrete frame shaken at resonance into a collapse mode"
+    parameters = Frame
+    input_name = "in.frame"
+    run_help = "also run it and report the failure sequence and the collapse mode"
+    written = "collapse.json, intact-springs.png, snapshots.png, log.frame"
+
+    def pictures_title(self, params):
+        return f"{params.kind} frame: elements by intact pore springs"
+
+    generate = staticmethod(generate)
+
+    def describe(self, params, summary, outdir):
+        return (f"wrote {outdir}: {params.kind} frame, {summary['elements']} elements of d = {params.element:g} m, "
+                f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz "
+                f"(the input sine's frequency); dt = {summary['dt']:.3g} s "
+                f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
+
+    def report(self, outdir, params, summary):
+        return report(outdir, summary["dt"], params.duration, params.kind)
+
+    def checked(self):
+        return {"frame (pancake)": Frame()}
+
+    def network(self, params):
+        geometry = FrameGeometry(params)
+        springs = frame_springs(params)
+        pairs, _ = geometry.springs()
+        return SpringNetwork(geometry.points, pairs, springs.kn_pore, springs.ks_pore, springs,
+                             frame_mass(geometry, springs), geometry.types == GROUND, 2)

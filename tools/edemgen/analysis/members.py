@@ -2,39 +2,44 @@
 
 A scene saves members.npz: `pairs` (atom IDs of each pore spring), `members` (index of the
 member each spring belongs to) and `names` (the members' names, in index order). With the
-failure log of bond_style edem (dump local of id1 id2 time x y z cause, time in steps), these
-functions give the fraction of each member's springs still intact over time, the failure
-sequence and a one-screen summary."""
+failure log of bond_style edem (dump local of edem_outputs.FAILURE_VALUES, its columns named;
+time in steps), these functions give the fraction of each member's springs still intact over
+time, the failure sequence and a one-screen summary."""
 import math
 import pathlib
 
 import numpy as np
 
-from . import lammps_run, pictures
+from .. import lammps_run
+from . import pictures
 
 
 def save(path, pairs, members, names, **extra):
     np.savez(path, pairs=np.asarray(pairs), members=np.asarray(members), names=np.asarray(names), **extra)
 
 
-def first_failure_rows(outdir, log="failures.dump"):
-    """{(lower ID, higher ID): the spring's first row of the failure log (a crack, or a removal
-    without one): id1 id2 step x y z cause}."""
+def first_failure_log(outdir, log="failures.dump"):
+    """(springs as (lower ID, higher ID), the failure log's columns of each one's first record:
+    a crack, or a removal without one), each spring once, in the order they first failed in
+    the log."""
+    columns = lammps_run.read_local_dump(pathlib.Path(outdir) / log)
+    id1, id2 = columns["id1"].astype(int), columns["id2"].astype(int)
     first = {}
-    for row in lammps_run.read_local_dump(pathlib.Path(outdir) / log):
-        key = (int(min(row[0], row[1])), int(max(row[0], row[1])))
-        if key not in first or row[2] < first[key][2]:
-            first[key] = row
-    return first
+    for k, key in enumerate(zip(np.minimum(id1, id2).tolist(), np.maximum(id1, id2).tolist())):
+        if key not in first or columns["time"][k] < columns["time"][first[key]]:
+            first[key] = k
+    chosen = np.array(list(first.values()), dtype=int)
+    return list(first), lammps_run.Columns(columns.source, {name: values[chosen] for name, values in columns.items()})
 
 
 def first_failures(outdir, log="failures.dump"):
     """(member index, step) of each spring's first failure, each spring once."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
-    first = {key: row[2] for key, row in first_failure_rows(outdir, log).items() if key in member_of}
-    return (np.array([member_of[key] for key in first], dtype=int),
-            np.array(list(first.values()), dtype=float))
+    springs, first = first_failure_log(outdir, log)
+    known = [k for k, key in enumerate(springs) if key in member_of]
+    return (np.array([member_of[springs[k]] for k in known], dtype=int),
+            np.array(first["time"][known], dtype=float))
 
 
 def failure_times(outdir, dt):

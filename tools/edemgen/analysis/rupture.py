@@ -3,7 +3,7 @@
 store/local fix)."""
 import numpy as np
 
-from .materials import ParameterError
+from ..errors import ParameterError
 
 
 def front(times, positions, bin_width):

@@ -1,10 +1,11 @@
-"""Pictures of a scene run: a contact sheet of its dump-image snapshots, and the movie."""
+"""Pictures of a scene run: plots, a contact sheet of its dump-image snapshots, crack maps, the movie."""
 import pathlib
 import re
 import shutil
 import subprocess
 
-from .materials import ParameterError
+from ..edem_outputs import cause_code
+from ..errors import ParameterError
 
 
 def plot(path, draw, xlabel, ylabel, title, size=(7, 4), legend=True):
@@ -25,16 +26,7 @@ def plot(path, draw, xlabel, ylabel, title, size=(7, 4), legend=True):
     plt.close(fig)
 
 
-def snapshot_dump(every, camera, most_springs):
-    """The dump image lines of a scene's snapshots: elements coloured by their intact pore
-    springs (red: none left, white: most_springs), intact springs drawn as bonds so that
-    cracks show as gaps. camera: dump image's view/zoom/size/center keywords."""
-    return [f"dump            snapshots all image {every} snapshot.*.png c_springs[1] diameter {camera} "
-            "bond atom 0.3 box no 0.0",
-            f"dump_modify     snapshots amap 0 {most_springs} ca 0.0 2 min red max white backcolor black"]
-
-
-def snapshots(folder, pattern=r"snapshot\.(\d+)\.png"):
+def snapshot_images(folder, pattern=r"snapshot\.(\d+)\.png"):
     """[(step, path)] of the snapshot images in folder, in step order."""
     found = []
     for path in pathlib.Path(folder).iterdir():
@@ -50,7 +42,7 @@ def contact_sheet(folder, dt, out, title, columns=4):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    images = snapshots(folder)
+    images = snapshot_images(folder)
     if not images:
         raise ParameterError(f"no snapshot.*.png in {folder}")
     rows = -(-len(images) // columns)
@@ -69,12 +61,16 @@ def contact_sheet(folder, dt, out, title, columns=4):
     plt.close(fig)
 
 
-def crack_map(path, x, y, cause, title):
-    """Failed pore springs at their positions: tension cracks blue, shear cracks red."""
+CAUSE_COLOURS = {"tension": "tab:blue", "shear": "tab:red", "separation": "tab:gray", "crushing": "tab:orange"}
+
+
+def crack_map(path, x, y, cause, title, causes=("tension", "shear")):
+    """Failed pore springs at their positions (failure log: x, y, cause), one colour per cause
+    (edem_outputs.CAUSES) of `causes`: tension cracks blue, shear cracks red."""
     def draw(ax):
-        for code, colour, label in ((1, "tab:blue", "tension"), (2, "tab:red", "shear")):
-            chosen = cause == code
-            ax.plot(x[chosen], y[chosen], ".", ms=3, color=colour, label=f"{label} ({int(chosen.sum())})")
+        for label in causes:
+            chosen = cause == cause_code(label)
+            ax.plot(x[chosen], y[chosen], ".", ms=3, color=CAUSE_COLOURS[label], label=f"{label} ({int(chosen.sum())})")
         ax.set_aspect("equal")
 
     plot(path, draw, "x (m)", "y (m)", title, size=(8, 4.5), legend="markers")
@@ -85,7 +81,7 @@ def movie(folder, out, frame_rate=4):
     ffmpeg = shutil.which("ffmpeg")
     if ffmpeg is None:
         raise ParameterError("--movie needs ffmpeg: apt-get install ffmpeg")
-    images = snapshots(folder)
+    images = snapshot_images(folder)
     listing = pathlib.Path(folder) / "movie-frames.txt"
     listing.write_text("".join(f"file '{path.name}'\nduration {1.0 / frame_rate}\n" for _, path in images))
     subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-f", "concat", "-i", listing.name, "-vf",

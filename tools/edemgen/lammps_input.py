@@ -1,0 +1,227 @@
+"""The one place that writes LAMMPS input lines: the preamble every EDEM input starts with, the
+data and lattice blocks, the element and pore springs from coefficient records, the ground,
+excitation, dumps (named columns) and snapshot pictures, thermo output.
+
+Every function returns lines (a list of str) or one line; the scenes and checks put them in
+order. A command is its name padded to 15 columns, then its words. Numbers: an int as it is,
+a float to 10 significant digits; a caller that wants another spelling (a parameter written as
+the user gave it, repr; a cutoff to 6 digits) passes the text.
+"""
+import dataclasses
+import numbers
+
+from .edem_outputs import FAILURE_VALUES, SPRINGS_COMPUTE, spring_count
+from .materials import G
+
+
+def word(value):
+    """A number or word of a command (see the module's doc)."""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    return f"{value:.10g}"
+
+
+def command(name, *words):
+    return f"{name:<15} " + " ".join(word(w) for w in words)
+
+
+# -- preamble, data, lattice ------------------------------------------------------------------
+
+def ghosts(cutoff=None):
+    """comm_modify's words: velocities of ghosts (the springs need them), the ghost cutoff."""
+    return "vel yes" + ("" if cutoff is None else f" cutoff {word(cutoff)}")
+
+
+def preamble(dim, boundary=None, comm=None):
+    """SI units, bpm/sphere elements mapped by ID, newton bond off, and the element springs
+    acting between bonded elements (special weights lj 0 1 1). boundary: None leaves it to a
+    data or restart file's command; comm: ghosts(...) or None (no comm_modify line)."""
+    lines = [command("units", "si"), command("dimension", dim), command("atom_style", "bpm/sphere"),
+             command("atom_modify", "map array")]
+    if boundary is not None:
+        lines.append(command("boundary", boundary))
+    lines.append(command("newton", "on off"))
+    if comm is not None:
+        lines.append(command("comm_modify", comm))
+    return lines + [command("special_bonds", "lj 0 1 1 coul 1 1 1")]
+
+
+def read_data(name, bonds_per_atom=None, specials_per_atom=None):
+    extra = [] if bonds_per_atom is None else ["extra/bond/per/atom", bonds_per_atom]
+    extra += [] if specials_per_atom is None else ["extra/special/per/atom", specials_per_atom]
+    return command("read_data", name, *extra)
+
+
+def density(rho, dim, selection="group all"):
+    """set's density: per volume for spheres, per area (density/disc) for 2D disks."""
+    return command("set", selection, "density/disc" if dim == 2 else "density", rho)
+
+
+def lattice_block(lattice, scale, box, body, diameter, rho, dim):
+    """Elements of `diameter` on a LAMMPS lattice of `scale` filling the region `body` of the
+    box (both "xlo xhi ylo yhi zlo zhi" in lattice units), one bond type."""
+    return [command("lattice", lattice, scale), command("region", "box block", box, "units lattice"),
+            command("create_box", "1 box bond/types 1 extra/bond/per/atom 14 extra/special/per/atom 40"),
+            command("region", "body block", body, "units lattice"), command("create_atoms", "1 region body"),
+            command("set", "group all diameter", diameter), density(rho, dim)]
+
+
+# -- springs ----------------------------------------------------------------------------------
+
+@dataclasses.dataclass(frozen=True)
+class ContactCoefficients:
+    """pair_coeff of pair_style edem: the element springs."""
+    kn: float
+    ks: float
+    mu: float
+    gamma_n: float
+    gamma_s: float
+
+
+@dataclasses.dataclass(frozen=True)
+class PoreCoefficients:
+    """bond_coeff of bond_style edem: the pore springs. The fields after gamma_s are the
+    optional keywords, written as "name value" when set (None: left out)."""
+    kn: float
+    ks: float
+    beta: float
+    cohesion: float
+    mu: float
+    gamma_n: float
+    gamma_s: float
+
+
+POSITIONAL_PORE_COEFFICIENTS = ("kn", "ks", "beta", "cohesion", "mu", "gamma_n", "gamma_s")
+
+
+def contact_coefficients(springs, mu):
+    """The element springs and dashpots of a material's springs (materials.springs_for)."""
+    return ContactCoefficients(springs.kn_element, springs.ks_element, mu, springs.gamma_n_element,
+                               springs.gamma_s_element)
+
+
+def pore_coefficients(springs, beta, cohesion, mu):
+    """The pore springs and dashpots of a material's springs with the given strengths."""
+    return PoreCoefficients(springs.kn_pore, springs.ks_pore, beta, cohesion, mu, springs.gamma_n_pore,
+                            springs.gamma_s_pore)
+
+
+def pair_coeff(contact):
+    """pair_coeff of pair_style edem from a ContactCoefficients record, for every type pair."""
+    return command("pair_coeff", "* *", *(getattr(contact, f.name) for f in dataclasses.fields(contact)))
+
+
+def pair_edem(contact):
+    return [command("pair_style", "edem"), pair_coeff(contact)]
+
+
+def bond_coeff(bond_type, pore, comment=None):
+    """One bond_coeff line of bond_style edem from a PoreCoefficients record."""
+    values = [getattr(pore, name) for name in POSITIONAL_PORE_COEFFICIENTS]
+    for field in dataclasses.fields(pore):
+        value = getattr(pore, field.name)
+        if field.name not in POSITIONAL_PORE_COEFFICIENTS and value is not None:
+            values += [field.name, value]
+    line = command("bond_coeff", bond_type, *values)
+    return line if comment is None else f"{line}    # {comment}"
+
+
+def failure_log(every, values=FAILURE_VALUES, fix_id="failures"):
+    """bond_style edem's store/local option: the fix `fix_id` records `values` of each failure."""
+    return f"store/local {fix_id} {every} " + " ".join(values)
+
+
+def bond_style(options):
+    return command("bond_style", "edem" if not options else f"edem {options}")
+
+
+def neighbor(skin):
+    return command("neighbor", skin, "bin")
+
+
+def create_pore_springs(group1, group2, bond_type, alpha):
+    return command("create_pore_springs", group1, group2, bond_type, alpha)
+
+
+# -- motion, ground, excitation ---------------------------------------------------------------
+
+def integrate(group, dim):
+    """Velocity Verlet of spheres, of disks in a plane in 2D."""
+    return [command("fix", "integrate", group, "nve/sphere" + (" disc" if dim == 2 else ""))] + \
+        ([command("fix", "plane all enforce2d")] if dim == 2 else [])
+
+
+def gravity(group, dim, fix_id="weight"):
+    return command("fix", fix_id, group, "gravity", repr(G), "vector", "0 0 -1" if dim == 3 else "0 -1 0")
+
+
+def ground_wall(fix_id, group, contact, plane, position):
+    """A granular wall at `plane` (xplane, yplane, zplane) `position` with the element springs'
+    contact law (pair granular's equivalent: hooke and linear_history, the tangential dashpot
+    as a fraction of the normal one)."""
+    damping = contact.gamma_s / contact.gamma_n if contact.gamma_n > 0 else 0.0
+    return command("fix", fix_id, group, "wall/gran granular hooke", f"{contact.kn:.6g}", f"{contact.gamma_n:.6g}",
+                   "tangential linear_history", f"{contact.ks:.6g}", f"{damping:.6g}", contact.mu,
+                   "damping velocity limit_damping", plane, position, "NULL")
+
+
+def excite_sine(group, frequency, amplitudes, ramp):
+    """fix edem/excite's sine base acceleration (inertial): amplitudes x y z (NULL: none)."""
+    return command("fix", "shake", group, "edem/excite sine", frequency, *amplitudes, "ramp", ramp)
+
+
+# -- computes, dumps, thermo ------------------------------------------------------------------
+
+def spring_counts():
+    """compute edem/springs on every element (edem_outputs.spring_count names its counts)."""
+    return command("compute", SPRINGS_COMPUTE, "all edem/springs")
+
+
+def local_compute(compute_id, group, style, keywords):
+    """A compute bond/local or property/local whose values are named by their keywords."""
+    return command("compute", compute_id, group, style, *keywords)
+
+
+def local_dump(dump_id, group, every, path, sources):
+    """A dump local of computes' or fixes' values, each column named (dump_modify colname) so
+    that the file's ITEM: ENTRIES header says what it holds. sources: [(c_ID or f_ID, names of
+    its values in order)]."""
+    names = [name for _, source_names in sources for name in source_names]
+    return [command("dump", dump_id, group, "local", every, path, *(f"{source}[*]" for source, _ in sources)),
+            command("dump_modify", dump_id, *(f"colname {k} {name}" for k, name in enumerate(names, 1)))]
+
+
+def failure_log_dump(dump_id, every, values=FAILURE_VALUES, fix_id="failures"):
+    """The failure log (bond_style edem store/local) dumped to failures.dump."""
+    return local_dump(dump_id, "all", every, "failures.dump", [(f"f_{fix_id}", values)])
+
+
+def positions_dump(every, columns):
+    """frames.dump: atom positions by ID (dump custom: its ITEM: ATOMS header names the columns)."""
+    return command("dump", "frames all custom", every, "frames.dump", *columns)
+
+
+def snapshot_images(every, camera, most_springs):
+    """The dump image lines of a scene's snapshots: elements coloured by their intact pore
+    springs (red: none left, white: most_springs), intact springs drawn as bonds so that
+    cracks show as gaps. camera: dump image's view/zoom/size/center keywords."""
+    return [command("dump", "snapshots all image", every, "snapshot.*.png", spring_count("intact"), "diameter",
+                    camera, "bond atom 0.3 box no 0.0"),
+            command("dump_modify", f"snapshots amap 0 {most_springs} ca 0.0 2 min red max white backcolor black")]
+
+
+def thermo(every, *keywords, modify=None):
+    """thermo_style custom with these keywords (the readers find the columns by them), every
+    `every` steps; modify: thermo_modify's words (number format, normalisation)."""
+    return [command("thermo_style", "custom", *keywords),
+            *([] if modify is None else [command("thermo_modify", modify)]), command("thermo", every)]
+
+
+def timestep(dt):
+    return command("timestep", dt)
+
+
+def run(steps, *options):
+    return command("run", steps, *options)
