@@ -89,7 +89,8 @@ def test_pier_shear_sums_the_force_across_the_section(tmp_path):
             f"1 3 {50 * t} 0 0 0 0 0"]            # horizontal: no crossing
     for pier in ("pier2", "pier3"):
         (folder / f"section_{pier}.dump").write_text(
-            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES batom1 batom2 fx fy fz b5 b6 b7\n" + "\n".join(rows) + "\n")
+            "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES "
+            + " ".join(bridge.SECTION_IDS + bridge.SECTION_FORCES) + "\n" + "\n".join(rows) + "\n")
     times, shear = bridge.pier_shear(folder, 0.5)
     assert times.tolist() == [5.0]
     # on the upper atoms: -(2, 2) + (3, 1) = (1, -1) tonnes

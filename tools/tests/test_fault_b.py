@@ -10,7 +10,7 @@ import pytest
 
 from edemgen import lammps_run, lattices, materials
 from edemgen.analysis import rupture
-from edemgen.edem_outputs import spring_count
+from edemgen.edem_outputs import cause_code, spring_count
 from edemgen.errors import ParameterError
 from edemgen.scenes import fault_b
 
@@ -67,7 +67,7 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
     counts = [thermo[spring_count(name)] for name in ("intact", "tension", "shear")]
     assert (sum(counts) == summary["pore_springs"]).all()
     assert len(times) > 1 and x.max() > 100.0    # the rupture has started from the incitement
-    assert set(causes) <= {1, 2}
+    assert set(causes) <= {cause_code("tension"), cause_code("shear")}
 
 
 @pytest.fixture(scope="module")

@@ -3,12 +3,13 @@ import numpy as np
 import pytest
 
 from edemgen.analysis import members
+from edemgen.edem_outputs import FAILURE_VALUES
 
 DUMP = """ITEM: TIMESTEP
 {step}
 ITEM: NUMBER OF ENTRIES
 {n}
-ITEM: ENTRIES id1 id2 time x y z cause
+ITEM: ENTRIES """ + " ".join(FAILURE_VALUES) + """
 {rows}
 """
 

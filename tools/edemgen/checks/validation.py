@@ -1,5 +1,6 @@
 """Verification of the EDEM springs against closed forms (the project's validation report).
 
+Wave speed: the impulse test (edemgen.checks.wave).
 Energy: an intact lattice without dashpots vibrating freely keeps its total energy (kinetic,
 rotational, spring); velocity Verlet's energy error is bounded, O((omega dt)^2), with no drift.
 With dashpots, two bonded elements: the energy decays as the damped oscillator's closed form.

@@ -1,12 +1,12 @@
-"""The impulse test (seed 001's "impulsive numerical experiment"), shared by the verification
-report and the calibration, and the lattice inputs both build on.
+"""The impulse test (the "impulsive numerical experiment" of "Simulation of concrete frame
+collapse due to dynamic loading"), shared by the verification report and the calibration, and
+the lattice inputs both build on.
 
-The first layer of a long bonded
-chain or lattice is pushed at a small constant speed v0; the compression front reaches two
-probe layers, and the time at which each layer's mean velocity passes v0 / 2 (the middle of
-the front, which travels at the long-wave speed even though the discrete lattice spreads it)
-gives the front's speed between them. Lateral boundaries are periodic, so that the wave is
-plane. Expected:
+The first layer of a long bonded chain or lattice is pushed at a small constant speed v0; the
+compression front reaches two probe layers, and the time at which each layer's mean velocity
+passes v0 / 2 (the middle of the front, which travels at the long-wave speed even though the
+discrete lattice spreads it) gives the front's speed between them. Lateral boundaries are
+periodic, so that the wave is plane. Expected:
   chain:    c = d sqrt(K_N / m) = Vp, the chain argument the materials module is built on
             (in compression the element and the pore spring act together, K_N = k_e + k_p);
   lattices: the long-wave longitudinal speed of the lattice's springs, from
