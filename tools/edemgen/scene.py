@@ -51,7 +51,7 @@ class Scene:
     help = ""
     parameters = None        # the parameters dataclass
     input_name = None        # the input the scene runs ("in.bridge"; its log: log.bridge)
-    run_help = "also run it and report"
+    run_help = ""            # --run's help: what the report says
     written = None           # what the report writes besides the text, listed after it
 
     def __init_subclass__(cls, **kwargs):

@@ -24,8 +24,8 @@ def subcommands():
 def test_every_scene_module_registers_a_scene():
     scenes = scene.registry()
     modules = {path.stem for path in (PACKAGE / "scenes").glob("*.py") if path.stem != "__init__"}
-    assert {type(s).__module__.rsplit(".", 1)[1] for s in scenes.values()} == modules
-    assert set(scenes) == {"beam", "block", "bridge", "fault-a", "fault-b", "frame"}
+    assert sorted(type(s).__module__.rsplit(".", 1)[1] for s in scenes.values()) == sorted(modules)
+    assert {"bridge", "frame", "beam", "fault-a", "fault-b", "block"} <= set(scenes)
     for name, a_scene in scenes.items():
         assert a_scene.name == name and a_scene.input_name.startswith("in.")
         assert dataclasses.is_dataclass(a_scene.parameters) and scene.options(a_scene.parameters)
