@@ -36,8 +36,8 @@ def ghosts(cutoff=None):
 
 def preamble(dim, boundary=None, comm=None):
     """SI units, bpm/sphere elements mapped by ID, newton bond off, and the element springs
-    acting between bonded elements (special weights lj 0 1 1). boundary: None leaves it to a
-    data or restart file's command; comm: ghosts(...) or None (no comm_modify line)."""
+    acting between bonded elements (special weights lj 0 1 1). boundary, comm (ghosts(...)):
+    None writes no boundary or comm_modify line (a later command or the restart file sets it)."""
     lines = [command("units", "si"), command("dimension", dim), command("atom_style", "bpm/sphere"),
              command("atom_modify", "map array")]
     if boundary is not None:
