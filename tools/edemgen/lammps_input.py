@@ -117,6 +117,11 @@ def pair_edem(contact):
     return [command("pair_style", "edem"), pair_coeff(contact)]
 
 
+def pair_zero(cutoff):
+    """No element springs (pore springs alone), the neighbour lists still built to `cutoff`."""
+    return [command("pair_style", "zero", cutoff), command("pair_coeff", "* *")]
+
+
 def bond_coeff(bond_type, pore, comment=None):
     """One bond_coeff line of bond_style edem from a PoreCoefficients record."""
     values = [getattr(pore, name) for name in POSITIONAL_PORE_COEFFICIENTS]
@@ -212,11 +217,16 @@ def snapshot_images(every, camera, most_springs):
             command("dump_modify", f"snapshots amap 0 {most_springs} ca 0.0 2 min red max white backcolor black")]
 
 
+def thermo_style(*keywords):
+    """thermo_style custom with these keywords: the readers find the columns by them."""
+    return command("thermo_style", "custom", *keywords)
+
+
 def thermo(every, *keywords, modify=None):
-    """thermo_style custom with these keywords (the readers find the columns by them), every
-    `every` steps; modify: thermo_modify's words (number format, normalisation)."""
-    return [command("thermo_style", "custom", *keywords),
-            *([] if modify is None else [command("thermo_modify", modify)]), command("thermo", every)]
+    """thermo_style(keywords) every `every` steps; modify: thermo_modify's words (number
+    format, normalisation)."""
+    return [thermo_style(*keywords), *([] if modify is None else [command("thermo_modify", modify)]),
+            command("thermo", every)]
 
 
 def timestep(dt):

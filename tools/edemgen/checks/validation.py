@@ -454,7 +454,7 @@ def _tiny_case(folder, atoms, extra=""):
            "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 20", *atoms,
            "set group all diameter 1.0", f"set group all density {CONCRETE.rho!r}"]
         + spring_lines(springs, beta=1.001, cohesion=1e6, bond_options="")
-        + [*w.integrate("all", 3), extra, w.spring_counts(), w.command("thermo_style", "custom", *TINY_THERMO),
+        + [*w.integrate("all", 3), extra, w.spring_counts(), w.thermo_style(*TINY_THERMO),
            w.timestep(repr(springs.dt)), w.run(100)]) + "\n"
     (folder / "in.tiny").write_text(script)
     try:

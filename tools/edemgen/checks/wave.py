@@ -74,8 +74,7 @@ def spring_lines(springs, beta=1.1, cohesion=1e30, mu=0.5, pair="edem", bond_opt
     d = 2 * springs.radius
     contact = w.ContactCoefficients(*map(repr, (springs.kn_element, springs.ks_element, mu, *element_dashpots)))
     pore = w.PoreCoefficients(*map(repr, (springs.kn_pore, springs.ks_pore, beta, cohesion, mu, *pore_dashpots)))
-    pair_lines = ([w.command("pair_style", "zero", repr(1.2 * d)), w.command("pair_coeff", "* *")] if pair == "none"
-                  else w.pair_edem(contact))
+    pair_lines = w.pair_zero(repr(1.2 * d)) if pair == "none" else w.pair_edem(contact)
     return pair_lines + [w.neighbor(repr(0.2 * d)), w.bond_style(bond_options), w.bond_coeff(1, pore),
                          w.create_pore_springs("all", "all", 1, 1.05)]
 
