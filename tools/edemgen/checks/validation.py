@@ -194,10 +194,9 @@ def write_report(doc, work, nprocs=2):
              "along a cubic or square axis and exceeds it in the hexagonal and fcc lattices.", "",
              "| lattice | measured (m/s) | expected (m/s) | measured / expected | measured / Vp | lattice factor |",
              "|---|---|---|---|---|---|"]
-    for kind, front in waves.items():
-        lines.append(f"| {kind} | {front['measured']:.0f} | {front['expected']:.0f} | "
-                     f"{front['measured'] / front['expected']:.4f} | {front['measured'] / front['vp']:.4f} | "
-                     f"{front['expected'] / front['vp']:.4f} |")
+    for kind, f in waves.items():    # f: the front's speeds
+        lines.append(f"| {kind} | {f['measured']:.0f} | {f['expected']:.0f} | {f['measured'] / f['expected']:.4f} | "
+                     f"{f['measured'] / f['vp']:.4f} | {f['expected'] / f['vp']:.4f} |")
     lines += ["", "Tolerance of the test (`tools/tests/test_validation.py`): 1.5 %. The front's middle lags "
               "behind c by a dispersive spreading that grows as t^(1/3), a little more at the far probe: "
               "that is the measured deficit. The hexagonal lattice of Fault Model B carries P waves "
