@@ -11,8 +11,9 @@ FAILURE_VALUES_IN_PLANE = tuple(value for value in FAILURE_VALUES if value != "z
 CAUSES = {1: "tension", 2: "shear", 3: "separation", 4: "crushing"}
 # 3, separation: a cracked spring removed when R > remove R0; 4: crushing (compressive strength)
 
-# compute edem/springs' global vector, in order
-SPRING_COUNTS = ("intact", "cracked", "tension", "shear")
+# compute edem/springs' global vector, in order (doc/src/compute_edem_springs.rst): springs
+# intact, cracked, failed by each criterion
+SPRING_COUNTS = ("intact", "cracked", "tension", "shear", "crushing")
 SPRINGS_COMPUTE = "springs"
 
 
