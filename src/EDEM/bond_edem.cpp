@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: bond_style edem, the pore spring.
 
@@ -16,6 +26,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "edem_citation.h"
 #include "edem_coefficients.h"
 #include "edem_kinematics.h"
 #include "error.h"
@@ -84,7 +95,8 @@ constexpr int MAX_RESTART_STRING = 4096;
 std::size_t BondEDEM::TagPairHash::operator()(const std::pair<tagint, tagint> &tags) const
 {
   const std::size_t first = std::hash<tagint>()(tags.first);
-  return first ^ (std::hash<tagint>()(tags.second) + 0x9e3779b97f4a7c15ULL + (first << 6) + (first >> 2));
+  return first ^
+      (std::hash<tagint>()(tags.second) + 0x9e3779b97f4a7c15ULL + (first << 6) + (first >> 2));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -95,6 +107,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
     element_springs(nullptr), warned_time_step(false)
 {
   for (int &index : index_failure_count) index = -1;
+  cite_method(lmp);
   partial_flag = 1;
   // The element springs act between bonded elements too, as in the papers. By default this
   // style computes them (overlay/pair no: pair styles skip bonded pairs), which saves the pair
@@ -140,8 +153,10 @@ void BondEDEM::store_natural_length(int n, int i, int j)
   history[HX] = history[HY] = history[HZ] = 0.0;
   history[STATE] = INTACT;
   // a spring created between touching elements carries on their contact's history
-  if (element_springs) element_springs->contact_history(i, j, &history[EX]);
-  else history[EX] = history[EY] = history[EZ] = 0.0;
+  if (element_springs)
+    element_springs->contact_history(i, j, &history[EX]);
+  else
+    history[EX] = history[EY] = history[EZ] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -158,11 +173,15 @@ void BondEDEM::compute(int eflag, int vflag)
 
   const bool element = element_springs != nullptr;
   if (evolving) {
-    if (element) dispatch_springs<true, true>(eflag);
-    else dispatch_springs<true, false>(eflag);
+    if (element)
+      dispatch_springs<true, true>(eflag);
+    else
+      dispatch_springs<true, false>(eflag);
   } else {
-    if (element) dispatch_springs<false, true>(eflag);
-    else dispatch_springs<false, false>(eflag);
+    if (element)
+      dispatch_springs<false, true>(eflag);
+    else
+      dispatch_springs<false, false>(eflag);
   }
 
   if (hybrid_flag) fix_bond_history->uncompress_history();
@@ -170,8 +189,10 @@ void BondEDEM::compute(int eflag, int vflag)
 
 template <bool EVOLVING, bool ELEMENT> void BondEDEM::dispatch_springs(int eflag)
 {
-  if (evflag) compute_springs<EVOLVING, true, ELEMENT>(eflag);
-  else compute_springs<EVOLVING, false, ELEMENT>(eflag);
+  if (evflag)
+    compute_springs<EVOLVING, true, ELEMENT>(eflag);
+  else
+    compute_springs<EVOLVING, false, ELEMENT>(eflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -195,8 +216,7 @@ template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void BondEDEM::compute_sprin
 // Geometry of the intact or cracked springs among bond-list entries [first, last); returns how
 // many. The natural length is stored when a spring is first seen, and (EVOLVING) the tangential
 // displacement is turned into the tangent plane of the current normal.
-template <bool EVOLVING>
-int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
+template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
@@ -220,8 +240,10 @@ int BondEDEM::spring_geometry(int first, int last, SpringGeometry *batch)
     MathExtra::sub3(x[g.i], x[g.j], g.del);
     const double rsq = MathExtra::lensq3(g.del), r = sqrt(rsq);
     if (r == 0.0)
-      error->one(FLERR, "{}: the elements of the spring between atoms {} and {} are at the same "
-                        "place: a pore spring needs a direction", STYLE, tag[g.i], tag[g.j]);
+      error->one(FLERR,
+                 "{}: the elements of the spring between atoms {} and {} are at the same "
+                 "place: a pore spring needs a direction",
+                 STYLE, tag[g.i], tag[g.j]);
     contact_normal(g.del, r, g.motion);
     const double radsum = radius[g.i] + radius[g.j];
     g.touching = rsq < radsum * radsum;    // the test of pair_style edem
@@ -253,8 +275,8 @@ void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
   }
 
   double force_i[3], torque_i[3], torque_j[3];
-  contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i,
-                            torque_i, torque_j);
+  contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i, torque_i,
+                            torque_j);
   const int nlocal = atom->nlocal, newton_bond = force->newton_bond, i = g.i, j = g.j;
   apply_force_and_torques(atom->f, atom->torque, i, j, newton_bond || i < nlocal,
                           newton_bond || j < nlocal, force_i, torque_i, torque_j);
@@ -342,7 +364,8 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
 
 void BondEDEM::check_time_step()
 {
-  double **kn_element = element_spring_stiffness("kn"), **ks_element = element_spring_stiffness("ks");
+  double **kn_element = element_spring_stiffness("kn"),
+         **ks_element = element_spring_stiffness("ks");
   const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
   const double *rmass = atom->rmass;
   const int *atype = atom->type;
@@ -369,12 +392,15 @@ void BondEDEM::check_time_step()
   if (global[0] <= 0.0) return;
   const double unstable = 2.0 / sqrt(global[0]), stable = 2.0 / sqrt(global[1]), dt = update->dt;
   if (dt > unstable)
-    error->all(FLERR, "{}: timestep {} exceeds {}, above which the stiffest pore spring and the "
-                      "two elements it joins are unstable on their own: reduce the timestep "
-                      "(below {} is certainly stable)", STYLE, dt, unstable, stable);
+    error->all(FLERR,
+               "{}: timestep {} exceeds {}, above which the stiffest pore spring and the "
+               "two elements it joins are unstable on their own: reduce the timestep "
+               "(below {} is certainly stable)",
+               STYLE, dt, unstable, stable);
   if (dt > stable && !warned_time_step && comm->me == 0) {
-    error->warning(FLERR, "{}: timestep {} may be unstable: it is above {}, below which the "
-                          "pore springs are certainly stable (unstable above {})",
+    error->warning(FLERR,
+                   "{}: timestep {} may be unstable: it is above {}, below which the "
+                   "pore springs are certainly stable (unstable above {})",
                    STYLE, dt, stable, unstable);
     warned_time_step = true;
   }
@@ -421,13 +447,27 @@ void BondEDEM::record_failure(int i, int j, Cause cause)
   for (std::size_t k = 0; k < log_values.size(); ++k) {
     double &value = log_row[k];
     switch (log_values[k]) {
-      case ID1: value = atom->tag[i]; break;
-      case ID2: value = atom->tag[j]; break;
-      case STEP: value = update->ntimestep; break;
-      case X: value = 0.5 * (x[i][0] + x[j][0]); break;
-      case Y: value = 0.5 * (x[i][1] + x[j][1]); break;
-      case Z: value = 0.5 * (x[i][2] + x[j][2]); break;
-      default: value = cause; break;
+      case ID1:
+        value = atom->tag[i];
+        break;
+      case ID2:
+        value = atom->tag[j];
+        break;
+      case STEP:
+        value = update->ntimestep;
+        break;
+      case X:
+        value = 0.5 * (x[i][0] + x[j][0]);
+        break;
+      case Y:
+        value = 0.5 * (x[i][1] + x[j][1]);
+        break;
+      case Z:
+        value = 0.5 * (x[i][2] + x[j][2]);
+        break;
+      default:
+        value = cause;
+        break;
     }
   }
   failure_log->add_data(log_row.data(), i, j);
@@ -466,7 +506,8 @@ int BondEDEM::find_bond(int i, int j)
   if (index_stale || index_built_at != neighbor->lastcall) {
     bond_index.clear();
     for (int n = 0; n < neighbor->nbondlist; n++)
-      bond_index[tag_pair(atom->tag[neighbor->bondlist[n][0]], atom->tag[neighbor->bondlist[n][1]])] = n;
+      bond_index[tag_pair(atom->tag[neighbor->bondlist[n][0]],
+                          atom->tag[neighbor->bondlist[n][1]])] = n;
     index_built_at = neighbor->lastcall;
     index_stale = false;
   }
@@ -500,8 +541,10 @@ void BondEDEM::coeff(int narg, char **arg)
     if (!field.keyword) npositional++;
   }
   if (narg < 1 + npositional)
-    error->all(FLERR, "bond_coeff for bond style edem: expected {} values (T {}) and optional "
-                      "keywords ({}), found {}", 1 + npositional, positional, keywords, narg);
+    error->all(FLERR,
+               "bond_coeff for bond style edem: expected {} values (T {}) and optional "
+               "keywords ({}), found {}",
+               1 + npositional, positional, keywords, narg);
   if (!allocated) allocate();
 
   int ilo, ihi;
@@ -536,7 +579,10 @@ void BondEDEM::check_bound(const std::string &command, const CoefficientField &f
   const bool within = above_one ? value > 1.0 : positive ? value > 0.0 : value >= 0.0;
   if (!within)
     error->all(FLERR, "{}: {} = {} must be {}{}", command, field.name, given,
-               above_one ? "> 1" : positive ? "> 0" : ">= 0", field.reason);
+               above_one      ? "> 1"
+                   : positive ? "> 0"
+                              : ">= 0",
+               field.reason);
 }
 
 // "name value" pairs of the keyword coefficients
@@ -545,8 +591,9 @@ void BondEDEM::read_keyword_coefficients(int narg, char **arg, const std::string
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
     int k = 0;
-    while (k < NCOEFFICIENTS && !(PORE_SPRING_COEFFICIENTS[k].keyword &&
-                                  strcmp(arg[iarg], PORE_SPRING_COEFFICIENTS[k].name) == 0))
+    while (k < NCOEFFICIENTS &&
+           !(PORE_SPRING_COEFFICIENTS[k].keyword &&
+             strcmp(arg[iarg], PORE_SPRING_COEFFICIENTS[k].name) == 0))
       k++;
     if (k == NCOEFFICIENTS) error->all(FLERR, "{}: unknown keyword {}", command, arg[iarg]);
     if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword {} needs a value", command, arg[iarg]);
@@ -625,7 +672,8 @@ void BondEDEM::parse_failure_log(int narg, char **arg, int &iarg)
     error->all(FLERR, "{} store/local: frequency {} must be > 0", STYLE, arg[iarg + 2]);
   log_values.clear();
   iarg += 3;
-  while (iarg < narg && log_value_index(arg[iarg]) >= 0) log_values.push_back(log_value_index(arg[iarg++]));
+  while (iarg < narg && log_value_index(arg[iarg]) >= 0)
+    log_values.push_back(log_value_index(arg[iarg++]));
   if (log_values.empty())
     error->all(FLERR, "{} store/local: no values to record (choose from id1 id2 time x y z cause)",
                STYLE);
@@ -636,8 +684,8 @@ void BondEDEM::setup_failure_log()
   if (id_failure_log.empty()) return;
   auto ifix = modify->get_fix_by_id(id_failure_log);
   if (!ifix)
-    ifix = modify->add_fix(fmt::format("{} all STORE/LOCAL {} {}", id_failure_log, log_every,
-                                       log_values.size()));
+    ifix = modify->add_fix(
+        fmt::format("{} all STORE/LOCAL {} {}", id_failure_log, log_every, log_values.size()));
   failure_log = dynamic_cast<FixStoreLocal *>(ifix);
   if (!failure_log)
     error->all(FLERR, "{}: fix {} exists and is not a store/local fix", STYLE, id_failure_log);
@@ -655,7 +703,8 @@ void BondEDEM::setup_failure_counts()
     modify->add_fix(fmt::format("{} all property/atom{} ghost no", FAILURE_COUNTS_FIX, vectors));
   }
   for (int k = 0; k < NCRITERIA; k++)
-    index_failure_count[k] = atom->find_custom(failure_count_name(FAILURE_CRITERIA[k]).c_str(), flag, cols);
+    index_failure_count[k] =
+        atom->find_custom(failure_count_name(FAILURE_CRITERIA[k]).c_str(), flag, cols);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -663,8 +712,10 @@ void BondEDEM::setup_failure_counts()
 void BondEDEM::init_style()
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "{} requires atoms with radius, omega and torque (atom style sphere or "
-                      "bpm/sphere)", STYLE);
+    error->all(FLERR,
+               "{} requires atoms with radius, omega and torque (atom style sphere or "
+               "bpm/sphere)",
+               STYLE);
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
   if (force->newton_bond && break_flag)
@@ -679,7 +730,8 @@ void BondEDEM::init_style()
   // FixBondHistory's per-atom array ("d2_" + its ID), which exists once BondBPM's init has run
   int flag, cols;
   index_history = atom->find_custom(id_fix_bond_history, flag, cols);
-  if (index_history < 0) error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
+  if (index_history < 0)
+    error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
   index_stale = true;
 }
 
@@ -692,13 +744,17 @@ void BondEDEM::check_special_weights()
   const bool bonded_skipped = lj[1] == 0.0 && lj[2] == 1.0 && lj[3] == 1.0 && coul[1] == 1.0 &&
       coul[2] == 1.0 && coul[3] == 1.0;
   if (!overlay_flag && !bonded_skipped)
-    error->all(FLERR, "{}: with overlay/pair no (the default) the bond style computes the element "
-                      "springs between bonded elements and the pair style must skip bonded pairs: "
-                      "use special_bonds lj 0 1 1 coul 1 1 1 (or overlay/pair yes with "
-                      "special_bonds lj/coul 1 1 1)", STYLE);
+    error->all(FLERR,
+               "{}: with overlay/pair no (the default) the bond style computes the element "
+               "springs between bonded elements and the pair style must skip bonded pairs: "
+               "use special_bonds lj 0 1 1 coul 1 1 1 (or overlay/pair yes with "
+               "special_bonds lj/coul 1 1 1)",
+               STYLE);
   if (overlay_flag && !all_one)
-    error->all(FLERR, "{}: with overlay/pair yes the pair style computes the element springs "
-                      "between bonded elements: use special_bonds lj/coul 1 1 1", STYLE);
+    error->all(FLERR,
+               "{}: with overlay/pair yes the pair style computes the element springs "
+               "between bonded elements: use special_bonds lj/coul 1 1 1",
+               STYLE);
 }
 
 // with overlay/pair no and pair_style edem, this style computes the element springs of the
@@ -709,8 +765,10 @@ void BondEDEM::find_element_springs()
   if (overlay_flag || !force->pair) return;
   auto edem = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1));
   if (edem && edem != force->pair)
-    error->all(FLERR, "{}: pair_style edem inside pair_style {} needs overlay/pair yes (and "
-                      "special_bonds lj/coul 1 1 1)", STYLE, force->pair_style);
+    error->all(FLERR,
+               "{}: pair_style edem inside pair_style {} needs overlay/pair yes (and "
+               "special_bonds lj/coul 1 1 1)",
+               STYLE, force->pair_style);
   element_springs = edem;
 }
 
@@ -748,8 +806,8 @@ void BondEDEM::read_restart(FILE *fp)
   allocate();
   for (int k = 0; k < NCOEFFICIENTS; k++) {
     if (comm->me == 0)
-      utils::sfread(FLERR, &coefficient_values[k][1], sizeof(double), atom->nbondtypes, fp,
-                    nullptr, error);
+      utils::sfread(FLERR, &coefficient_values[k][1], sizeof(double), atom->nbondtypes, fp, nullptr,
+                    error);
     MPI_Bcast(&coefficient_values[k][1], atom->nbondtypes, MPI_DOUBLE, 0, world);
   }
   for (int t = 1; t <= atom->nbondtypes; t++) setflag[t] = 1;
@@ -765,8 +823,8 @@ std::string BondEDEM::restart_layout() const
   for (const FailureCriterion &criterion : FAILURE_CRITERIA)
     criterion_names += std::string(" ") + criterion.name;
   return fmt::format("bond_style edem restart version 2: {} history values per spring; "
-                     "coefficients{}; failure criteria{}", static_cast<int>(NHISTORY),
-                     coefficient_names, criterion_names);
+                     "coefficients{}; failure criteria{}",
+                     static_cast<int>(NHISTORY), coefficient_names, criterion_names);
 }
 
 void BondEDEM::write_restart_settings(FILE *fp)
@@ -787,13 +845,17 @@ void BondEDEM::read_restart_settings(FILE *fp)
   if (comm->me == 0) utils::sfread(FLERR, &marker, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&marker, 1, MPI_INT, 0, world);
   if (marker != RESTART_MARKER)
-    error->all(FLERR, "{}: the restart file was written by an earlier version ({} values per "
-                      "spring, no list of coefficients): it cannot be continued, write it again "
-                      "with this version", STYLE, marker < 0 ? -marker : 5);
+    error->all(FLERR,
+               "{}: the restart file was written by an earlier version ({} values per "
+               "spring, no list of coefficients): it cannot be continued, write it again "
+               "with this version",
+               STYLE, marker < 0 ? -marker : 5);
   const std::string layout = read_string(fp), expected = restart_layout();
   if (layout != expected)
-    error->all(FLERR, "{}: the restart file holds \"{}\", this version reads \"{}\": write it "
-                      "again with this version", STYLE, layout, expected);
+    error->all(FLERR,
+               "{}: the restart file holds \"{}\", this version reads \"{}\": write it "
+               "again with this version",
+               STYLE, layout, expected);
   int flags[4];
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);

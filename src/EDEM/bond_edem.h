@@ -1,4 +1,14 @@
-/* -*- c++ -*- ----------------------------------------------------------
+/* -*- c++ -*- ------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------
    EDEM for LAMMPS: pore springs ("Three dimensional extended distinct element method applied
    to bridge collapse analysis", eq. 2-6; the two-stage spring of "Simulation of concrete frame
    collapse due to dynamic loading").
@@ -103,8 +113,10 @@ class BondEDEM : public BondBPM {
   template <bool EVOLVING, bool ELEMENT> void dispatch_springs(int eflag);
   template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void compute_springs(int eflag);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
-  template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void spring_forces(SpringGeometry &g, int eflag);
-  template <bool EVOLVING, bool EVFLAG> bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
+  template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
+  void spring_forces(SpringGeometry &g, int eflag);
+  template <bool EVOLVING, bool EVFLAG>
+  bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
   template <bool EVOLVING, bool EVFLAG>
   bool bonded_element_spring(SpringGeometry &g, SpringForce &out, int eflag);
 

@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: create_pore_springs group1 group2 btype alpha
 
@@ -24,7 +34,7 @@ namespace {
 const char *const STYLE = "create_pore_springs";
 // centre distances below this fraction of r_i + r_j are taken as coincident elements
 constexpr double COINCIDENT = 1.0e-6;
-}
+}    // namespace
 
 CreatePoreSprings::CreatePoreSprings(LAMMPS *lmp) :
     Command(lmp), group1bit(0), group2bit(0), btype(0), alpha(0.0)
@@ -35,7 +45,8 @@ CreatePoreSprings::CreatePoreSprings(LAMMPS *lmp) :
 
 void CreatePoreSprings::command(int narg, char **arg)
 {
-  if (narg != 4) error->all(FLERR, "{}: expected group1 group2 btype alpha, found {} values", STYLE, narg);
+  if (narg != 4)
+    error->all(FLERR, "{}: expected group1 group2 btype alpha, found {} values", STYLE, narg);
   if (domain->box_exist == 0) error->all(FLERR, "{} before simulation box is defined", STYLE);
   if (!atom->molecular) error->all(FLERR, "{} requires an atom style with bonds", STYLE);
   if (!atom->radius_flag) error->all(FLERR, "{} requires atoms with a radius", STYLE);
@@ -91,9 +102,10 @@ void CreatePoreSprings::check_cutoff()
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   const double reach = 2.0 * alpha * rmax;
   if (reach > neighbor->cutneighmax)
-    error->all(FLERR, "{}: alpha (2 r_max) = {} exceeds the neighbor cutoff {}: raise the "
-                      "neighbor skin to at least {}", STYLE, reach, neighbor->cutneighmax,
-               neighbor->skin + reach - neighbor->cutneighmax);
+    error->all(FLERR,
+               "{}: alpha (2 r_max) = {} exceeds the neighbor cutoff {}: raise the "
+               "neighbor skin to at least {}",
+               STYLE, reach, neighbor->cutneighmax, neighbor->skin + reach - neighbor->cutneighmax);
   if ((domain->xperiodic && reach > 0.5 * domain->xprd) ||
       (domain->yperiodic && reach > 0.5 * domain->yprd) ||
       (domain->dimension == 3 && domain->zperiodic && reach > 0.5 * domain->zprd))
@@ -134,7 +146,7 @@ bigint CreatePoreSprings::add_springs()
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       if (tag[i] == tag[j] || bonded_already(i, tag[j])) continue;
       const bool in_groups = ((mask[i] & group1bit) && (mask[j] & group2bit)) ||
-                             ((mask[i] & group2bit) && (mask[j] & group1bit));
+          ((mask[i] & group2bit) && (mask[j] & group1bit));
       if (!in_groups) continue;
       // the same arithmetic from both ends, so that both ranks agree on borderline pairs
       const int lo = (tag[i] < tag[j]) ? i : j, hi = (lo == i) ? j : i;
@@ -145,8 +157,10 @@ bigint CreatePoreSprings::add_springs()
       // a spring needs a direction: elements at (nearly) the same place have none
       const double touching = radius[lo] + radius[hi];
       if (rsq <= COINCIDENT * COINCIDENT * touching * touching)
-        error->one(FLERR, "{}: atoms {} and {} coincide (distance {}): a pore spring needs two "
-                          "elements apart", STYLE, tag[lo], tag[hi], sqrt(rsq));
+        error->one(FLERR,
+                   "{}: atoms {} and {} coincide (distance {}): a pore spring needs two "
+                   "elements apart",
+                   STYLE, tag[lo], tag[hi], sqrt(rsq));
       if (newton_bond && tag[i] > tag[j]) continue;
       if (atom->num_bond[i] == atom->bond_per_atom)
         error->one(FLERR, "{}: atom {} would exceed {} bonds per atom (raise extra/bond/per/atom)",

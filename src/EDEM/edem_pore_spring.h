@@ -1,4 +1,14 @@
-/* -*- c++ -*- ----------------------------------------------------------
+/* -*- c++ -*- ------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------
    EDEM for LAMMPS: the pore spring's coefficients, failure criteria and force law, each
    written once. bond_style edem's kernel, single(), bond_coeff, its restart section and
    extract(), and compute edem/springs all take what they need from the two tables below:
@@ -21,136 +31,137 @@
 namespace LAMMPS_NS {
 namespace EDEM {
 
-// The coefficients of the pore springs of one bond type.
-struct PoreSpringCoefficients {
-  double kn, ks, beta, cohesion, mu, gamma_n, gamma_s, crush;
-};
+  // The coefficients of the pore springs of one bond type.
+  struct PoreSpringCoefficients {
+    double kn, ks, beta, cohesion, mu, gamma_n, gamma_s, crush;
+  };
 
-// What a coefficient must be (checked by bond_coeff).
-enum class Bound { NONNEGATIVE, POSITIVE, ABOVE_ONE };
+  // What a coefficient must be (checked by bond_coeff).
+  enum class Bound { NONNEGATIVE, POSITIVE, ABOVE_ONE };
 
-// A coefficient of bond_coeff: its name, where it lives, its bound and why. The positional ones
-// come first, in bond_coeff's order; a keyword coefficient is given as "name value" after them,
-// or takes its default.
-struct CoefficientField {
-  const char *name;
-  double PoreSpringCoefficients::*member;
-  Bound bound;
-  const char *reason;    // appended to the error message of a value out of bounds
-  bool keyword;
-  double default_value;
-};
+  // A coefficient of bond_coeff: its name, where it lives, its bound and why. The positional ones
+  // come first, in bond_coeff's order; a keyword coefficient is given as "name value" after them,
+  // or takes its default.
+  struct CoefficientField {
+    const char *name;
+    double PoreSpringCoefficients::*member;
+    Bound bound;
+    const char *reason;    // appended to the error message of a value out of bounds
+    bool keyword;
+    double default_value;
+  };
 
-constexpr double UNLIMITED = std::numeric_limits<double>::infinity();
+  constexpr double UNLIMITED = std::numeric_limits<double>::infinity();
 
-constexpr CoefficientField PORE_SPRING_COEFFICIENTS[] = {
-    {"kn", &PoreSpringCoefficients::kn, Bound::POSITIVE, "", false, 0.0},
-    {"ks", &PoreSpringCoefficients::ks, Bound::NONNEGATIVE, "", false, 0.0},
-    {"beta", &PoreSpringCoefficients::beta, Bound::ABOVE_ONE,
-     " (the spring fails when R > beta R0)", false, 0.0},
-    {"C", &PoreSpringCoefficients::cohesion, Bound::NONNEGATIVE, "", false, 0.0},
-    {"mu", &PoreSpringCoefficients::mu, Bound::NONNEGATIVE, "", false, 0.0},
-    {"gamma_n", &PoreSpringCoefficients::gamma_n, Bound::NONNEGATIVE, "", false, 0.0},
-    {"gamma_s", &PoreSpringCoefficients::gamma_s, Bound::NONNEGATIVE, "", false, 0.0},
-    {"crush", &PoreSpringCoefficients::crush, Bound::POSITIVE,
-     " (the spring is crushed when its compressive force exceeds crush)", true, UNLIMITED},
-};
-constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
+  constexpr CoefficientField PORE_SPRING_COEFFICIENTS[] = {
+      {"kn", &PoreSpringCoefficients::kn, Bound::POSITIVE, "", false, 0.0},
+      {"ks", &PoreSpringCoefficients::ks, Bound::NONNEGATIVE, "", false, 0.0},
+      {"beta", &PoreSpringCoefficients::beta, Bound::ABOVE_ONE,
+       " (the spring fails when R > beta R0)", false, 0.0},
+      {"C", &PoreSpringCoefficients::cohesion, Bound::NONNEGATIVE, "", false, 0.0},
+      {"mu", &PoreSpringCoefficients::mu, Bound::NONNEGATIVE, "", false, 0.0},
+      {"gamma_n", &PoreSpringCoefficients::gamma_n, Bound::NONNEGATIVE, "", false, 0.0},
+      {"gamma_s", &PoreSpringCoefficients::gamma_s, Bound::NONNEGATIVE, "", false, 0.0},
+      {"crush", &PoreSpringCoefficients::crush, Bound::POSITIVE,
+       " (the spring is crushed when its compressive force exceeds crush)", true, UNLIMITED},
+  };
+  constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
 
-// Why a spring failed, as the failure log records it; a cracked spring's state keeps the cause
-// of its crack (state INTACT: not failed). SEPARATION: a cracked spring removed because its
-// elements moved apart (two-stage, R > remove R0), no criterion of its own.
-enum Cause { INTACT = 0, TENSION = 1, SHEAR = 2, SEPARATION = 3, CRUSHING = 4 };
+  // Why a spring failed, as the failure log records it; a cracked spring's state keeps the cause
+  // of its crack (state INTACT: not failed). SEPARATION: a cracked spring removed because its
+  // elements moved apart (two-stage, R > remove R0), no criterion of its own.
+  enum Cause { INTACT = 0, TENSION = 1, SHEAR = 2, SEPARATION = 3, CRUSHING = 4 };
 
-// The load of an intact pore spring at this step, as the failure criteria see it.
-struct SpringLoad {
-  double r, r0;          // centre distance and natural length
-  double fn_elastic;     // the spring's elastic normal force kn (R0 - R), compression positive
-  double h2;             // |h|^2, h the accumulated tangential displacement
-};
+  // The load of an intact pore spring at this step, as the failure criteria see it.
+  struct SpringLoad {
+    double r, r0;         // centre distance and natural length
+    double fn_elastic;    // the spring's elastic normal force kn (R0 - R), compression positive
+    double h2;            // |h|^2, h the accumulated tangential displacement
+  };
 
-// Mohr-Coulomb shear strength C + mu Fn (eq. 6, Fn the elastic normal force).
-inline double shear_strength(const PoreSpringCoefficients &c, double fn_elastic)
-{
-  return c.cohesion + c.mu * fn_elastic;
-}
-
-// eq. 5: R > beta R0.
-inline bool fails_in_tension(const SpringLoad &s, const PoreSpringCoefficients &c)
-{
-  return s.r > c.beta * s.r0;
-}
-
-// eq. 6: ks |h| > C + mu Fn.
-inline bool fails_in_shear(const SpringLoad &s, const PoreSpringCoefficients &c)
-{
-  return exceeds(c.ks, s.h2, shear_strength(c, s.fn_elastic));
-}
-
-// Compressive strength: the elastic compressive force kn (R0 - R) exceeds crush (concrete's
-// compressive strength on the spring's area; off unless bond_coeff gives it).
-inline bool fails_by_crushing(const SpringLoad &s, const PoreSpringCoefficients &c)
-{
-  return s.fn_elastic > c.crush;
-}
-
-// A failure criterion: the cause it records, its name (per-atom failure counts
-// i_edem_<name>_failures, compute edem/springs' columns), its test.
-struct FailureCriterion {
-  Cause cause;
-  const char *name;
-  bool (*fails)(const SpringLoad &, const PoreSpringCoefficients &);
-};
-
-// In the order they are tested: the first that holds is the cause.
-constexpr FailureCriterion FAILURE_CRITERIA[] = {
-    {TENSION, "tension", fails_in_tension},
-    {SHEAR, "shear", fails_in_shear},
-    {CRUSHING, "crushing", fails_by_crushing},
-};
-constexpr int NCRITERIA = sizeof(FAILURE_CRITERIA) / sizeof(FailureCriterion);
-
-// The criterion an intact spring under this load fails by, or null. Unrolled at compile time,
-// so that each test is a direct, inlined call (the kernel runs it for every intact spring at
-// every step).
-template <int K = 0>
-inline const FailureCriterion *failed_criterion(const SpringLoad &s, const PoreSpringCoefficients &c)
-{
-  if constexpr (K == NCRITERIA) {
-    return nullptr;
-  } else {
-    constexpr auto fails = FAILURE_CRITERIA[K].fails;
-    if (fails(s, c)) return &FAILURE_CRITERIA[K];
-    return failed_criterion<K + 1>(s, c);
+  // Mohr-Coulomb shear strength C + mu Fn (eq. 6, Fn the elastic normal force).
+  inline double shear_strength(const PoreSpringCoefficients &c, double fn_elastic)
+  {
+    return c.cohesion + c.mu * fn_elastic;
   }
-}
 
-// The force of a pore spring on its first element: returns the normal force (compression
-// positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
-// dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
-// slides at mu Fn. cracked_now: the cause of a crack at this step; at a shear crack the
-// tangential force becomes the strength C + mu Fn, and h the displacement that makes it.
-inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
-                                double fn_elastic, double r, double r0, const RelativeMotion &m,
-                                double h[3], double fs[3])
-{
-  double fn = fn_elastic - c.gamma_n * m.vn;
-  if (state != INTACT) fn = (r < r0) ? std::max(fn, 0.0) : 0.0;
-  tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
-  if (cracked_now == SHEAR)
-    cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
-  else if (state != INTACT)
-    cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
-  return fn;
-}
+  // eq. 5: R > beta R0.
+  inline bool fails_in_tension(const SpringLoad &s, const PoreSpringCoefficients &c)
+  {
+    return s.r > c.beta * s.r0;
+  }
 
-// The elastic energy of a pore spring (a cracked one stores none in tension).
-inline double pore_spring_energy(const PoreSpringCoefficients &c, int state, double r, double r0,
-                                 const double h[3])
-{
-  const double stretch = (state == INTACT) ? r - r0 : std::min(r - r0, 0.0);
-  return 0.5 * c.kn * stretch * stretch + 0.5 * c.ks * MathExtra::lensq3(h);
-}
+  // eq. 6: ks |h| > C + mu Fn.
+  inline bool fails_in_shear(const SpringLoad &s, const PoreSpringCoefficients &c)
+  {
+    return exceeds(c.ks, s.h2, shear_strength(c, s.fn_elastic));
+  }
+
+  // Compressive strength: the elastic compressive force kn (R0 - R) exceeds crush (concrete's
+  // compressive strength on the spring's area; off unless bond_coeff gives it).
+  inline bool fails_by_crushing(const SpringLoad &s, const PoreSpringCoefficients &c)
+  {
+    return s.fn_elastic > c.crush;
+  }
+
+  // A failure criterion: the cause it records, its name (per-atom failure counts
+  // i_edem_<name>_failures, compute edem/springs' columns), its test.
+  struct FailureCriterion {
+    Cause cause;
+    const char *name;
+    bool (*fails)(const SpringLoad &, const PoreSpringCoefficients &);
+  };
+
+  // In the order they are tested: the first that holds is the cause.
+  constexpr FailureCriterion FAILURE_CRITERIA[] = {
+      {TENSION, "tension", fails_in_tension},
+      {SHEAR, "shear", fails_in_shear},
+      {CRUSHING, "crushing", fails_by_crushing},
+  };
+  constexpr int NCRITERIA = sizeof(FAILURE_CRITERIA) / sizeof(FailureCriterion);
+
+  // The criterion an intact spring under this load fails by, or null. Unrolled at compile time,
+  // so that each test is a direct, inlined call (the kernel runs it for every intact spring at
+  // every step).
+  template <int K = 0>
+  inline const FailureCriterion *failed_criterion(const SpringLoad &s,
+                                                  const PoreSpringCoefficients &c)
+  {
+    if constexpr (K == NCRITERIA) {
+      return nullptr;
+    } else {
+      constexpr auto fails = FAILURE_CRITERIA[K].fails;
+      if (fails(s, c)) return &FAILURE_CRITERIA[K];
+      return failed_criterion<K + 1>(s, c);
+    }
+  }
+
+  // The force of a pore spring on its first element: returns the normal force (compression
+  // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
+  // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
+  // slides at mu Fn. cracked_now: the cause of a crack at this step; at a shear crack the
+  // tangential force becomes the strength C + mu Fn, and h the displacement that makes it.
+  inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
+                                  double fn_elastic, double r, double r0, const RelativeMotion &m,
+                                  double h[3], double fs[3])
+  {
+    double fn = fn_elastic - c.gamma_n * m.vn;
+    if (state != INTACT) fn = (r < r0) ? std::max(fn, 0.0) : 0.0;
+    tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
+    if (cracked_now == SHEAR)
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
+    else if (state != INTACT)
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
+    return fn;
+  }
+
+  // The elastic energy of a pore spring (a cracked one stores none in tension).
+  inline double pore_spring_energy(const PoreSpringCoefficients &c, int state, double r, double r0,
+                                   const double h[3])
+  {
+    const double stretch = (state == INTACT) ? r - r0 : std::min(r - r0, 0.0);
+    return 0.5 * c.kn * stretch * stretch + 0.5 * c.ks * MathExtra::lensq3(h);
+  }
 
 }    // namespace EDEM
 }    // namespace LAMMPS_NS

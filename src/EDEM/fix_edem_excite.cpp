@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: fix edem/excite, base excitation of a structure.
 
@@ -10,6 +20,8 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "edem_accelerogram.h"
+#include "edem_ground_motion.h"
 #include "error.h"
 #include "force.h"
 #include "math_const.h"
@@ -69,10 +81,14 @@ Options parse_keywords(int iarg, int narg, char **arg, LAMMPS *lmp)
       opt.axis_set = true;
     } else if (key == "format") {
       const std::string format = value;
-      if (format == "auto") opt.format = AccelerogramFormat::AUTO;
-      else if (format == "table") opt.format = AccelerogramFormat::TABLE;
-      else if (format == "at2") opt.format = AccelerogramFormat::AT2;
-      else error->all(FLERR, "{} format {}: expected auto, table or at2", STYLE, value);
+      if (format == "auto")
+        opt.format = AccelerogramFormat::AUTO;
+      else if (format == "table")
+        opt.format = AccelerogramFormat::TABLE;
+      else if (format == "at2")
+        opt.format = AccelerogramFormat::AT2;
+      else
+        error->all(FLERR, "{} format {}: expected auto, table or at2", STYLE, value);
       opt.format_set = true;
     } else if (key == "apply") {
       const std::string apply = value;
@@ -89,7 +105,8 @@ Options parse_keywords(int iarg, int narg, char **arg, LAMMPS *lmp)
 
 void reject_keyword(bool given, const char *keyword, const char *kind, Error *error)
 {
-  if (given) error->all(FLERR, "{}: keyword {} does not apply to {} excitation", STYLE, keyword, kind);
+  if (given)
+    error->all(FLERR, "{}: keyword {} does not apply to {} excitation", STYLE, keyword, kind);
 }
 
 }    // namespace
@@ -103,9 +120,12 @@ FixEDEMExcite::FixEDEMExcite(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 4) utils::missing_cmd_args(FLERR, STYLE, error);
 
   const std::string kind = arg[3];
-  if (kind == "sine") parse_sine(narg, arg);
-  else if (kind == "file") parse_file(narg, arg);
-  else error->all(FLERR, "{}: unknown excitation {} (expected sine or file)", STYLE, kind);
+  if (kind == "sine")
+    parse_sine(narg, arg);
+  else if (kind == "file")
+    parse_file(narg, arg);
+  else
+    error->all(FLERR, "{}: unknown excitation {} (expected sine or file)", STYLE, kind);
 
   vector_flag = 1;
   size_vector = 9;
@@ -147,7 +167,8 @@ void FixEDEMExcite::parse_sine(int narg, char **arg)
   if (frequency <= 0.0) error->all(FLERR, "{} sine: frequency {} must be > 0", STYLE, arg[4]);
   double amplitude[3];
   for (int k = 0; k < 3; ++k)
-    amplitude[k] = (strcmp(arg[5 + k], "NULL") == 0) ? 0.0 : utils::numeric(FLERR, arg[5 + k], false, lmp);
+    amplitude[k] =
+        (strcmp(arg[5 + k], "NULL") == 0) ? 0.0 : utils::numeric(FLERR, arg[5 + k], false, lmp);
   check_z_motion_in_2d(amplitude[2] != 0.0);
 
   const Options opt = parse_keywords(8, narg, arg, lmp);
@@ -186,10 +207,12 @@ void FixEDEMExcite::parse_file(int narg, char **arg)
       for (double a : record.accel[c]) has_z_motion |= (a != 0.0);
   check_z_motion_in_2d(has_z_motion);
 
-  auto recorded = std::make_unique<EDEM::RecordedGroundMotion>(record, axis_of, opt.scale, opt.baseline);
+  auto recorded =
+      std::make_unique<EDEM::RecordedGroundMotion>(record, axis_of, opt.scale, opt.baseline);
   if (comm->me == 0) {
     utils::logmesg(lmp, "{} {}: {} samples, {} component(s), t = {} to {}\n", STYLE, path,
-                   record.nsamples(), record.ncomponents(), record.time.front(), record.time.back());
+                   record.nsamples(), record.ncomponents(), record.time.front(),
+                   record.time.back());
     for (int c = 0; opt.baseline && c < recorded->ncomponents(); ++c)
       utils::logmesg(lmp, "  baseline removed from component {}: {} + {} (t - t0)\n", c + 1,
                      recorded->baseline_offset(c), recorded->baseline_slope(c));

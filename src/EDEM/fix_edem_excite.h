@@ -1,4 +1,14 @@
-/* -*- c++ -*- ----------------------------------------------------------
+/* -*- c++ -*- ------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------
    EDEM for LAMMPS: base excitation (seed 000: 3 Hz sine in x, y, z; recorded
    accelerograms), as inertial load on free elements or as prescribed base motion.
 ------------------------------------------------------------------------- */
@@ -12,12 +22,18 @@ FixStyle(edem/excite,FixEDEMExcite);
 #ifndef LMP_FIX_EDEM_EXCITE_H
 #define LMP_FIX_EDEM_EXCITE_H
 
-#include "edem_ground_motion.h"
 #include "fix.h"
 
 #include <memory>
+#include <string>
 
 namespace LAMMPS_NS {
+namespace EDEM {
+  struct Accelerogram;
+  enum class AccelerogramFormat;
+  struct GroundState;
+  class GroundMotion;
+}    // namespace EDEM
 
 class FixEDEMExcite : public Fix {
  public:
@@ -57,7 +73,7 @@ class FixEDEMExcite : public Fix {
   bigint step0;
   double time_at_step0, dt_since_step0;
   int ilevel_respa, nlevels_respa;
-  double **xbase;        // BASE: unwrapped position of each atom at zero ground displacement
+  double **xbase;    // BASE: unwrapped position of each atom at zero ground displacement
 
   void parse_sine(int narg, char **arg);
   void parse_file(int narg, char **arg);

@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: fix EDEM_HISTORY_SYNC (internal, created by bond_style edem).
 
@@ -27,7 +37,8 @@ using namespace FixConst;
 
 FixEDEMHistorySync::FixEDEMHistorySync(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
-  if (narg != 3) error->all(FLERR, "Illegal fix EDEM_HISTORY_SYNC command: internal fix of bond_style edem");
+  if (narg != 3)
+    error->all(FLERR, "Illegal fix EDEM_HISTORY_SYNC command: internal fix of bond_style edem");
   nevery = 1;
 }
 
@@ -37,8 +48,10 @@ void FixEDEMHistorySync::init()
   for (const auto &ifix : modify->get_fix_list()) {
     if (ifix == this) break;
     if (ifix->pre_exchange_migrate)
-      error->all(FLERR, "bond_style edem must be defined before fix {} {}, which migrates atoms "
-                        "before the springs' history reaches them", ifix->id, ifix->style);
+      error->all(FLERR,
+                 "bond_style edem must be defined before fix {} {}, which migrates atoms "
+                 "before the springs' history reaches them",
+                 ifix->id, ifix->style);
   }
 }
 

@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: pair_style edem, the element spring.
 
@@ -13,6 +23,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "edem_citation.h"
 #include "edem_coefficients.h"
 #include "edem_kinematics.h"
 #include "error.h"
@@ -42,11 +53,12 @@ PairEDEM::PairEDEM(LAMMPS *lmp) :
     Pair(lmp), kn(nullptr), ks(nullptr), mu(nullptr), gamma_n(nullptr), gamma_s(nullptr),
     maxrad(nullptr), packed_stride(0), fix_history(nullptr)
 {
+  cite_method(lmp);
   single_enable = 1;
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 1;
-  beyond_contact = 0;                  // history only for touching pairs
+  beyond_contact = 0;                 // history only for touching pairs
   nondefault_history_transfer = 0;    // h of j-i is -h of i-j
   single_extra = 3;
   svector = new double[single_extra];
@@ -60,8 +72,10 @@ PairEDEM::PairEDEM(LAMMPS *lmp) :
 PairEDEM::~PairEDEM()
 {
   delete[] svector;
-  if (!fix_history) modify->delete_fix(fmt::format("{}_DUMMY", id_fix_history));
-  else modify->delete_fix(id_fix_history);
+  if (!fix_history)
+    modify->delete_fix(fmt::format("{}_DUMMY", id_fix_history));
+  else
+    modify->delete_fix(id_fix_history);
   delete[] id_fix_history;
   if (allocated) {
     memory->destroy(setflag);
@@ -82,11 +96,15 @@ void PairEDEM::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   // no history update while setup computes the forces of the current state
   if (!update->setupflag) {
-    if (evflag) compute_contacts<true, true>(eflag);
-    else compute_contacts<true, false>(eflag);
+    if (evflag)
+      compute_contacts<true, true>(eflag);
+    else
+      compute_contacts<true, false>(eflag);
   } else {
-    if (evflag) compute_contacts<false, true>(eflag);
-    else compute_contacts<false, false>(eflag);
+    if (evflag)
+      compute_contacts<false, true>(eflag);
+    else
+      compute_contacts<false, false>(eflag);
   }
 }
 
@@ -129,8 +147,10 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       }
       touch[jj] = 1;
       if (rsq == 0.0)
-        error->one(FLERR, "pair_style edem: atoms {} and {} are at the same place: a contact needs "
-                          "a direction", atom->tag[i], atom->tag[j]);
+        error->one(FLERR,
+                   "pair_style edem: atoms {} and {} are at the same place: a contact needs "
+                   "a direction",
+                   atom->tag[i], atom->tag[j]);
 
       const double r = sqrt(rsq), overlap = radsum - r;
       RelativeMotion m;
@@ -184,8 +204,10 @@ void PairEDEM::settings(int narg, char **arg)
 void PairEDEM::coeff(int narg, char **arg)
 {
   if (narg != 7)
-    error->all(FLERR, "pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s "
-                      "(7 values), found {}", narg);
+    error->all(FLERR,
+               "pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s "
+               "(7 values), found {}",
+               narg);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -211,7 +233,8 @@ void PairEDEM::coeff(int narg, char **arg)
       setflag[i][j] = 1;
       count++;
     }
-  if (count == 0) error->all(FLERR, "pair_coeff for pair style edem: no type pair in {} {}", arg[0], arg[1]);
+  if (count == 0)
+    error->all(FLERR, "pair_coeff for pair style edem: no type pair in {} {}", arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -219,17 +242,19 @@ void PairEDEM::coeff(int narg, char **arg)
 void PairEDEM::init_style()
 {
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "{} requires atoms with radius, omega and torque (atom style sphere or "
-                      "bpm/sphere)", STYLE);
+    error->all(FLERR,
+               "{} requires atoms with radius, omega and torque (atom style sphere or "
+               "bpm/sphere)",
+               STYLE);
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "{} requires ghost atoms to store velocity: use comm_modify vel yes", STYLE);
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 
   if (!fix_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        fmt::format("{}_DUMMY", id_fix_history),
-        fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, NHISTORY), 1));
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(fmt::format("{}_DUMMY", id_fix_history),
+                            fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, NHISTORY), 1));
     fix_history->pair = this;
   }
   find_largest_radii();
@@ -252,8 +277,10 @@ void PairEDEM::find_largest_radii()
 double PairEDEM::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "{}: no coefficients for atom types {} {} (there is no mixing rule: "
-                      "give pair_coeff {} {} ...)", STYLE, i, j, i, j);
+    error->all(FLERR,
+               "{}: no coefficients for atom types {} {} (there is no mixing rule: "
+               "give pair_coeff {} {} ...)",
+               STYLE, i, j, i, j);
   kn[j][i] = kn[i][j];
   ks[j][i] = ks[i][j];
   mu[j][i] = mu[i][j];
@@ -262,7 +289,8 @@ double PairEDEM::init_one(int i, int j)
   const int np1 = atom->ntypes + 1;
   packed.resize(np1 * np1);
   packed_stride = np1;
-  packed[i * np1 + j] = packed[j * np1 + i] = {kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j], gamma_s[i][j]};
+  packed[i * np1 + j] =
+      packed[j * np1 + i] = {kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j], gamma_s[i][j]};
   return maxrad[i] + maxrad[j];
 }
 
@@ -274,7 +302,8 @@ void PairEDEM::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j])
-        for (double **coeff : {kn, ks, mu, gamma_n, gamma_s}) fwrite(&coeff[i][j], sizeof(double), 1, fp);
+        for (double **coeff : {kn, ks, mu, gamma_n, gamma_s})
+          fwrite(&coeff[i][j], sizeof(double), 1, fp);
     }
 }
 
@@ -287,7 +316,8 @@ void PairEDEM::read_restart(FILE *fp)
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
       for (double **coeff : {kn, ks, mu, gamma_n, gamma_s}) {
-        if (comm->me == 0) utils::sfread(FLERR, &coeff[i][j], sizeof(double), 1, fp, nullptr, error);
+        if (comm->me == 0)
+          utils::sfread(FLERR, &coeff[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&coeff[i][j], 1, MPI_DOUBLE, 0, world);
       }
     }
@@ -380,8 +410,8 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
   MathExtra::sub3(atom->x[i], atom->x[j], del);
   const double r = sqrt(rsq), overlap = radsum - r;
   RelativeMotion m;
-  relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
-                  atom->radius[i], atom->radius[j], m);
+  relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], atom->radius[i],
+                  atom->radius[j], m);
   const ContactCoefficients &c = coefficients(itype, jtype);
   double h[3], fs[3];
   contact_history(i, j, h);

@@ -1,3 +1,13 @@
+/* ------------------------------------------------------------------------
+   EDEM for LAMMPS: the Extended Distinct Element Method as a LAMMPS package
+   Copyright (2026) the EDEM for LAMMPS developers
+
+   This program is free software; you can redistribute it and/or modify it under the terms of
+   the GNU General Public License, version 2, as published by the Free Software Foundation
+   (the license of LAMMPS). It is distributed in the hope that it will be useful, but WITHOUT
+   ANY WARRANTY. See the LICENSE file in the top-level directory of the project.
+------------------------------------------------------------------------- */
+
 // Tests of bond_style edem, create_pore_springs and compute edem/springs through the LAMMPS
 // C++ API: closed-form failure thresholds, the cracked (two-stage) spring, objectivity,
 // single(), and error messages for bad input.
