@@ -6,7 +6,7 @@
 #
 # Without LAMMPS_SOURCE_DIR the verified source of Debian's `lammps` package (trixie,
 # 20250204+dfsg.1) is fetched into a cache outside the clone by scripts/fetch-lammps.sh.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 project(edem-lammps LANGUAGES CXX)
 
 set(LAMMPS_SOURCE_DIR "" CACHE PATH
@@ -63,9 +63,26 @@ RegisterStyles(${EDEM_SOURCE_DIR})
 add_subdirectory(${LAMMPS_TREE}/cmake lammps)
 
 file(GLOB EDEM_SOURCES CONFIGURE_DEPENDS ${EDEM_SOURCE_DIR}/[^.]*.cpp)
+set(EDEM_WARNINGS -Wall -Wextra)
 target_sources(lammps PRIVATE ${EDEM_SOURCES})
 target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR})
-set_source_files_properties(${EDEM_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra")
+# the warnings for EDEM's own files only (LAMMPS's are not ours to fix); the property must be
+# set in the directory of the lammps target, LAMMPS's cmake/ folder
+set_source_files_properties(${EDEM_SOURCES} TARGET_DIRECTORY lammps
+                            PROPERTIES COMPILE_OPTIONS "${EDEM_WARNINGS}")
+
+# The same sources as a plugin (edemplugin.so) for LAMMPS's PLUGIN package, to load into a
+# LAMMPS built from the same source and settings without EDEM: "plugin load edemplugin.so".
+# It is not linked to this build's liblammps: the host LAMMPS provides the symbols.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(edemplugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugin/edemplugin.cpp ${EDEM_SOURCES})
+target_include_directories(edemplugin PRIVATE ${EDEM_SOURCE_DIR} ${LAMMPS_TREE}/src
+                                              ${LAMMPS_TREE}/src/BPM ${LAMMPS_TREE}/src/GRANULAR)
+target_compile_definitions(edemplugin PRIVATE
+                           $<TARGET_PROPERTY:lammps,INTERFACE_COMPILE_DEFINITIONS>)
+target_compile_options(edemplugin PRIVATE ${EDEM_WARNINGS})
+target_link_libraries(edemplugin PRIVATE MPI::MPI_CXX)
+set_target_properties(edemplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Add EDEM to the sorted package list LAMMPS generated (shown by `lmp -h` and `info`).
 set(installed_pkgs_header ${CMAKE_CURRENT_BINARY_DIR}/lammps/styles/lmpinstalledpkgs.h)

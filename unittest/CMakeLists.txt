@@ -5,6 +5,7 @@
 find_package(GTest 1.10 REQUIRED CONFIG)
 find_package(YAML REQUIRED)    # LAMMPS's FindYAML (libyaml), from ${LAMMPS_TREE}/cmake/Modules
 find_package(MPI REQUIRED COMPONENTS CXX)
+string(REPLACE ";" "|" PLAIN_LAMMPS_LAUNCHER "${CMAKE_CXX_COMPILER_LAUNCHER}")
 
 set(LAMMPS_UNITTEST_DIR ${LAMMPS_TREE}/unittest)
 set(LAMMPS_FORCE_STYLE_DIR ${LAMMPS_UNITTEST_DIR}/force-styles)
@@ -12,6 +13,10 @@ set(EDEM_TEST_ENVIRONMENT
     "PYTHONPATH=${EDEM_PYTHON_DIR}:${PROJECT_SOURCE_DIR}/tools"
     "EDEM_LMP=$<TARGET_FILE:lmp>"
     "EDEM_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    "EDEM_PLUGIN=$<TARGET_FILE:edemplugin>"
+    "EDEM_PLAIN_LMP=${CMAKE_BINARY_DIR}/plain-lammps/lmp"
+    "EDEM_INTREE_LMP=${CMAKE_BINARY_DIR}/intree/build/lmp"
+    "EDEM_LAMMPS_TREE=${LAMMPS_TREE}"
     "EDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
     "MPIEXEC=${MPIEXEC_EXECUTABLE}"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
@@ -81,6 +86,43 @@ foreach(kind bond pair)
     set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${EDEM_TEST_ENVIRONMENT}")
   endforeach()
 endforeach()
+
+# ---- a LAMMPS without EDEM, for the plugin test -------------------------------------------
+# The same tree and settings, with PLUGIN and the packages EDEM builds on; built only when
+# asked for (scripts/test.sh does: cmake --build build --target plain-lammps).
+include(ExternalProject)
+ExternalProject_Add(plain-lammps
+  SOURCE_DIR ${LAMMPS_TREE}/cmake
+  BINARY_DIR ${CMAKE_BINARY_DIR}/plain-lammps
+  LIST_SEPARATOR |
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
+             -DPKG_PLUGIN=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON -DPKG_MOLECULE=ON
+             -DCMAKE_CXX_COMPILER_LAUNCHER=${PLAIN_LAMMPS_LAUNCHER}
+  INSTALL_COMMAND ""
+  EXCLUDE_FROM_ALL TRUE)
+
+# ---- EDEM installed into a copy of the LAMMPS tree, as a user would --------------------------
+# A copy of hard links (cp -al: no space, and the installer writes no file in place), EDEM
+# added by scripts/install-into-lammps.sh, built with -D PKG_EDEM=on; the installer runs again
+# before each build, so the copy follows src/EDEM. Built only when asked for, as plain-lammps.
+set(INTREE_TREE ${CMAKE_BINARY_DIR}/intree/lammps)
+set(EDEM_INSTALLER ${PROJECT_SOURCE_DIR}/scripts/install-into-lammps.sh)
+ExternalProject_Add(intree-lammps
+  SOURCE_DIR ${INTREE_TREE}
+  SOURCE_SUBDIR cmake
+  BINARY_DIR ${CMAKE_BINARY_DIR}/intree/build
+  DOWNLOAD_COMMAND ${CMAKE_COMMAND} -E rm -rf ${INTREE_TREE}
+           COMMAND cp -al ${LAMMPS_TREE} ${INTREE_TREE}
+  PATCH_COMMAND bash ${EDEM_INSTALLER} ${INTREE_TREE}
+  LIST_SEPARATOR |
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
+             -DPKG_EDEM=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON
+             -DCMAKE_CXX_COMPILER_LAUNCHER=${PLAIN_LAMMPS_LAUNCHER}
+  BUILD_COMMAND bash ${EDEM_INSTALLER} ${INTREE_TREE}
+        COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR>
+  BUILD_ALWAYS TRUE
+  INSTALL_COMMAND ""
+  EXCLUDE_FROM_ALL TRUE)
 
 # ---- pytest: one ctest entry per test file --------------------------------------------------
 file(GLOB EDEM_PYTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py

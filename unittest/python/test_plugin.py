@@ -1,0 +1,69 @@
+"""The EDEM plugin (build/edemplugin.so) loaded into a LAMMPS built from the same source without
+EDEM (build/plain-lammps/lmp, with the PLUGIN, BPM and GRANULAR packages): every style
+registers, and the pore-spring example gives the same run as build/lmp, which has EDEM compiled
+in, on 1 and 2 MPI ranks.
+"""
+import os
+import pathlib
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import LMP, SOURCE_DIR, read_sorted_dump
+
+PLUGIN = pathlib.Path(os.environ.get("EDEM_PLUGIN", "build/edemplugin.so"))
+PLAIN_LMP = pathlib.Path(os.environ.get("EDEM_PLAIN_LMP", "build/plain-lammps/lmp"))
+EXAMPLE = SOURCE_DIR / "examples" / "edem" / "pore-springs" / "in.pore-springs"
+STYLES = ("bond edem", "pair edem", "fix edem/excite", "fix EDEM_HISTORY_SYNC",
+          "compute edem/springs", "command create_pore_springs")
+
+
+@pytest.fixture(scope="module")
+def plain_lmp():
+    for path, how in ((PLAIN_LMP, "cmake --build build --target plain-lammps"),
+                      (PLUGIN, "cmake --build build --target edemplugin")):
+        if not path.exists():
+            pytest.fail(f"{path} is missing: {how} (scripts/test.sh builds it)")
+    return PLAIN_LMP
+
+
+def run(lmp, input_text, folder, nprocs=1):
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "in.run").write_text(input_text)
+    mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun")
+    done = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
+                           "-in", "in.run", "-nocite"], cwd=folder, capture_output=True, text=True,
+                          stdin=subprocess.DEVNULL, timeout=600)
+    assert done.returncode == 0, f"{lmp} failed:\n{done.stdout[-3000:]}\n{done.stderr[-2000:]}"
+    return done.stdout
+
+
+def example_with_final_dump():
+    return EXAMPLE.read_text() + "write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17g\n"
+
+
+def test_the_plain_lammps_has_no_edem_until_the_plugin_is_loaded(plain_lmp, tmp_path):
+    help_text = subprocess.run([str(plain_lmp), "-h"], capture_output=True, text=True).stdout
+    assert "PLUGIN" in help_text and "BPM" in help_text
+    assert "create_pore_springs" not in help_text
+    listed = run(plain_lmp, f"plugin load {PLUGIN}\nplugin list\n", tmp_path)
+    for style in STYLES:
+        kind, name = style.split()
+        assert f"{kind} style plugin {name}" in listed, listed
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_plugin_runs_the_example_as_the_built_in_package_does(plain_lmp, tmp_path, nprocs):
+    built_in = run(LMP, example_with_final_dump(), tmp_path / "built-in", nprocs)
+    loaded = run(plain_lmp, f"plugin load {PLUGIN}\n" + example_with_final_dump(), tmp_path / "plugin", nprocs)
+    assert "Loading plugin: EDEM pore springs" in loaded
+    # some springs failed: the example exercises the failure criteria and the log
+    failures = [line for line in built_in.splitlines() if line.strip().startswith("2000 ")]
+    assert failures and float(failures[-1].split()[3]) + float(failures[-1].split()[4]) > 0
+    a = np.array(read_sorted_dump(tmp_path / "built-in" / "final.dump"))
+    b = np.array(read_sorted_dump(tmp_path / "plugin" / "final.dump"))
+    np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-12)
+    assert (tmp_path / "plugin" / "failures.dump").read_text() == \
+        (tmp_path / "built-in" / "failures.dump").read_text()
