@@ -39,18 +39,21 @@ def run_materials(args):
 
 def run_calibrate(args):
     targets = calibration.Targets(lattice=args.lattice, radius=args.radius, E=args.E, nu=args.nu, rho=args.rho,
-                                  tension=args.tension, shear=args.shear, mu=args.mu)
+                                  tension=args.tension, shear=args.shear, mu=args.mu, compression=args.compression)
     with tempfile.TemporaryDirectory(prefix="edem-calibration-") as work:
         result = calibration.calibrate(targets, work, args.np)
     runs = result["runs"]
     print(f"{args.lattice} lattice, r = {args.radius:g} m: {sum(runs.values())} LAMMPS runs "
-          f"(wave {runs['wave']}, tension {runs['tension']}, shear {runs['shear']})")
+          f"({', '.join(f'{test} {count}' for test, count in runs.items())})")
     print(f"  stiffness scale {result['stiffness_scale']:.5f}: kn = {result['kn_pore']:.6g}, ks = {result['ks_pore']:.6g} "
           f"(pore and element springs); impulse-test wave speed {result['wave_speed']:.1f} m/s, Vp {result['vp']:.1f} m/s")
     print(f"  beta = {result['beta']:.8g}: direct tension strength {result['tensile_strength']:.4g} Pa "
           f"(target {args.tension:g})")
     print(f"  C = {result['cohesion']:.6g} N: direct shear strength {result['shear_strength']:.4g} Pa "
           f"(target {args.shear:g})")
+    if args.compression is not None:
+        print(f"  crush = {result['crush']:.6g} N: direct compression strength {result['compressive_strength']:.4g} Pa "
+              f"(target {args.compression:g}; bond_coeff ... crush {result['crush']:.6g})")
     if args.json:
         pathlib.Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
 
@@ -168,6 +171,8 @@ def parser():
     add_elastic_options(p)
     p.add_argument("--tension", type=float, default=3.0e6, help="target tensile strength (Pa)")
     p.add_argument("--shear", type=float, default=6.0e6, help="target shear strength (Pa)")
+    p.add_argument("--compression", type=float, default=None,
+                   help="target compressive strength (Pa): also fit the springs' crush (none: never crushed)")
     p.add_argument("--mu", type=float, default=0.5, help="friction coefficient")
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
     p.add_argument("--json", help="also write the result to this file")

@@ -91,6 +91,7 @@ class PoreCoefficients:
     mu: float
     gamma_n: float
     gamma_s: float
+    crush: object = None     # compressive strength (force): the spring is crushed beyond it
 
 
 POSITIONAL_PORE_COEFFICIENTS = ("kn", "ks", "beta", "cohesion", "mu", "gamma_n", "gamma_s")

@@ -1,6 +1,6 @@
-"""Calibration: the seeds' "trial and error" as a command.
+"""Calibration: the papers' "trial and error" as a command.
 
-Three virtual tests on the scene's own lattice, run through build/lmp:
+Three virtual tests on the scene's own lattice, run through build/lmp, and a fourth on request:
   wave speed      the impulse test of edemgen.checks.wave (front of a pushed first layer);
                   c grows as the square root of the springs' stiffness, so the stiffness scale
                   s = (Vp / c)^2 is found in one step and checked with a second run;
@@ -11,7 +11,15 @@ Three virtual tests on the scene's own lattice, run through build/lmp:
   direct shear    the block's top layer dragged along its fixed bottom layer, with tension
                   failure switched off (beta large) so that the shear criterion decides; the
                   peak force over the sheared area is proportional to C (no confinement, so mu N
-                  does not enter), scaled and checked.
+                  does not enter), scaled and checked;
+  direct compression  (a target compressive strength given) the end layers pushed together,
+                  with the fitted beta and C: the stress over the cross-section when the first
+                  springs are crushed (the end of the linear range; the crushed block goes on
+                  carrying load through its element springs, a granular skeleton, which is not
+                  part of the fit) is proportional to the springs' compressive strength `crush`
+                  (bond_coeff keyword); scaled and checked. A block in which springs fail by
+                  shear or tension before any is crushed cannot reach the target: an error
+                  that says so.
 Each fit is repeated (scaled again from the last measurement) until it meets its tolerance or
 runs out of tries. The result says the fitted values, what they achieve and how many LAMMPS
 runs it took.
@@ -24,8 +32,12 @@ import numpy as np
 
 from .. import lammps_input as w
 from .. import lammps_run, materials
+from ..edem_outputs import spring_count
 from ..errors import ParameterError
 from . import wave
+
+# compute edem/springs' failure counts the compression test watches
+FAILURE_COUNTS = tuple(spring_count(name) for name in ("tension", "shear", "crushing"))
 
 # virtual test blocks: lattice cells along the pull (x) and across (y; z in 3D)
 TEST_BLOCK = {"square": (12, 8), "hex": (12, 8), "sc": (8, 5, 5), "fcc": (6, 4, 4)}
@@ -41,6 +53,7 @@ class Targets:
     tension: float = 3.0e6     # Pa
     shear: float = 6.0e6       # Pa
     mu: float = 0.5
+    compression: float = None  # Pa; None: no compressive strength (springs never crushed)
 
     def validate(self):
         if self.lattice not in TEST_BLOCK:
@@ -49,6 +62,9 @@ class Targets:
         for name in ("radius", "tension", "shear"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+        if self.compression is not None and not self.compression > self.tension:
+            raise ParameterError(f"compression = {self.compression} must be > the tensile strength "
+                                 f"{self.tension} (concrete: about ten times)")
 
     @property
     def dim(self):
@@ -65,8 +81,9 @@ def scaled_springs(targets, scale):
     return replace(springs, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
 
 
-def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
-    """Peak stress (Pa; per unit thickness in 2D) of a direct tension or direct shear test."""
+def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs, crush=None):
+    """Strength (Pa; per unit thickness in 2D) in a direct tension or shear test (the peak stress)
+    or a direct compression test (the stress at the first crushing; see the module's doc)."""
     dim = targets.dim
     d = 2 * springs.radius
     scale = d * math.sqrt(2.0) if targets.lattice == "fcc" else d
@@ -78,7 +95,7 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
     size_x = nx * scale
     size_y = ny * scale * (math.sqrt(3.0) if targets.lattice == "hex" else 1.0)
     size_z = 1.0 if dim == 2 else counts[2] * scale        # per unit thickness in 2D
-    if mode == "tension":    # the end layers in x pulled apart: area normal to x
+    if mode in ("tension", "compression"):    # the end layers in x pulled apart (pushed together)
         ends = ["region left block INF 0.25 INF INF INF INF units lattice",
                 f"region right block {nx - 1.25} INF INF INF INF INF units lattice"]
         area, length = size_y * size_z, size_x
@@ -86,9 +103,12 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
         ends = ["region left block INF INF INF 0.25 INF INF units lattice",
                 f"region right block INF INF {ny - 1.25} INF INF INF units lattice"]
         area, length = size_x * size_z, size_y
-    failure_strain = (beta - 1.0) if mode == "tension" else cohesion / (springs.ks_pore * d)
+    failure_strain = {"tension": beta - 1.0, "shear": cohesion / (springs.ks_pore * d),
+                      "compression": (crush or 0.0) / (springs.kn_pore * d)}[mode]
     duration = 40.0 * length / springs.vp                    # 40 wave transits to failure: quasi-static
     speed = 3.0 * failure_strain * length / duration         # the test runs to three times failure
+    if mode == "compression":
+        speed = -speed
     steps = int(duration / springs.dt)
     script = "\n".join(
         wave.lattice_preamble(dim, "s s " + ("p" if dim == 2 else "s"), d)
@@ -96,17 +116,38 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs):
                              f"-0.25 {nx - 0.5} -0.25 {ny - 0.5} {body_z}", targets.rho)
         + wave.spring_lines(springs, beta=beta, cohesion=cohesion, mu=targets.mu, bond_options="",
                             pore_dashpots=(springs.gamma_n_pore, springs.gamma_s_pore),
-                            element_dashpots=(springs.gamma_n_element, springs.gamma_s_element))
+                            element_dashpots=(springs.gamma_n_element, springs.gamma_s_element), crush=crush)
         + [*ends, "group left region left", "group right region right", "group middle subtract all left right",
            "fix hold left move linear 0 0 0", f"fix pull right move linear {speed!r} 0 0 units box",
            *w.integrate("middle", dim),
-           "compute load right reduce sum fx", *w.thermo(max(1, steps // 400), "step", "c_load", modify="format float %.12g"),
+           "compute load right reduce sum fx", w.spring_counts(),
+           *w.thermo(max(1, steps // 400), "step", "c_load", *FAILURE_COUNTS, modify="format float %.12g"),
            w.timestep(repr(springs.dt)), w.run(steps)]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.test").write_text(script)
-    load = lammps_run.thermo_table(lammps_run.run("in.test", folder, nprocs, log="log.test"), ("step", "c_load"))
-    return float(np.max(np.abs(load["c_load"]))) / area
+    table = lammps_run.thermo_table(lammps_run.run("in.test", folder, nprocs, log="log.test"),
+                                    ("step", "c_load", *FAILURE_COUNTS))
+    load = np.abs(np.asarray(table["c_load"]))
+    if mode != "compression":
+        return float(load.max()) / area
+    return stress_at_first_crushing(table, load, area)
+
+
+def stress_at_first_crushing(table, load, area):
+    """The stress of the last record before the first crushing; a ParameterError if springs
+    failed otherwise first or none was crushed."""
+    crushed = np.asarray(table[FAILURE_COUNTS[2]]) > 0
+    other = (np.asarray(table[FAILURE_COUNTS[0]]) + np.asarray(table[FAILURE_COUNTS[1]])) > 0
+    first_crushed = np.argmax(crushed) if crushed.any() else len(load)
+    if other[:first_crushed + 1].any():
+        at = load[max(np.argmax(other) - 1, 0)] / area
+        raise ParameterError(f"direct compression: springs failed by shear or tension at {at:.4g} Pa, before any was "
+                             f"crushed: the block's compressive strength is limited to about that by its shear and "
+                             f"tensile strength (raise --shear or --tension, or lower --compression)")
+    if not crushed.any():
+        raise ParameterError(f"direct compression: no spring was crushed up to {load.max() / area:.4g} Pa")
+    return float(load[max(first_crushed - 1, 0)]) / area
 
 
 def fit(measure, start, target, exponent, tolerance, tries):
@@ -123,7 +164,7 @@ def fit(measure, start, target, exponent, tolerance, tries):
 
 
 def calibrate(targets, work, nprocs=2):
-    """{stiffness scale, beta, C, and what they achieve; runs}."""
+    """{stiffness scale, beta, C (and crush, with a target compression), what they achieve; runs}."""
     targets.validate()
     work = pathlib.Path(work)
     counter = iter(range(1000))
@@ -147,7 +188,26 @@ def calibrate(targets, work, nprocs=2):
     cohesion, shear, shear_runs = fit(
         lambda c: strength_test(targets, springs, "shear", 1.5, c, work / f"shear-{next(counter)}", nprocs),
         cohesion0, targets.shear, 1.0, 0.02, 5)
-    return {"stiffness_scale": scale, "kn_pore": springs.kn_pore, "ks_pore": springs.ks_pore,
-            "kn_element": springs.kn_element, "ks_element": springs.ks_element, "wave_speed": speed, "vp": vp,
-            "beta": beta, "tensile_strength": tension, "cohesion": cohesion, "shear_strength": shear,
-            "runs": {"wave": wave_runs, "tension": tension_runs, "shear": shear_runs}}
+    result = {"stiffness_scale": scale, "kn_pore": springs.kn_pore, "ks_pore": springs.ks_pore,
+              "kn_element": springs.kn_element, "ks_element": springs.ks_element, "wave_speed": speed, "vp": vp,
+              "beta": beta, "tensile_strength": tension, "cohesion": cohesion, "shear_strength": shear,
+              "runs": {"wave": wave_runs, "tension": tension_runs, "shear": shear_runs}}
+    if targets.compression is not None:
+        result.update(fit_compression(targets, springs, beta, cohesion, lambda: work / f"compression-{next(counter)}",
+                                      nprocs))
+        result["runs"]["compression"] = result.pop("compression_runs")
+    return result
+
+
+def fit_compression(targets, springs, beta, cohesion, folder, nprocs, tolerance=0.02):
+    """The springs' compressive strength `crush` (N) that gives the block the target compressive
+    strength, with the fitted beta and C: {crush, compressive_strength, compression_runs}."""
+    d = 2 * targets.radius
+    # the first guess from below (a spring's share of the section, about a quarter of its
+    # element's area once the element springs and the oblique springs take theirs), so that the
+    # first test crushes springs before any fails otherwise
+    crush0 = 0.25 * targets.compression * d * (d if targets.dim == 3 else 1.0)
+    crush, strength, runs = fit(
+        lambda c: strength_test(targets, springs, "compression", beta, cohesion, folder(), nprocs, crush=c),
+        crush0, targets.compression, 1.0, tolerance, 5)
+    return {"crush": crush, "compressive_strength": strength, "compression_runs": runs}

@@ -68,12 +68,13 @@ def lattice_block(kind, d, box, body, rho):
 
 
 def spring_lines(springs, beta=1.1, cohesion=1e30, mu=0.5, pair="edem", bond_options="break no",
-                 pore_dashpots=(0.0, 0.0), element_dashpots=(0.0, 0.0)):
-    """Element springs (pair edem, or pair zero for "none"), pore springs on every nearest pair;
-    every number as it is (repr)."""
+                 pore_dashpots=(0.0, 0.0), element_dashpots=(0.0, 0.0), crush=None):
+    """Element springs (pair edem, or pair zero for "none"), pore springs on every nearest pair
+    (crush: their compressive strength, none if None); every number as it is (repr)."""
     d = 2 * springs.radius
     contact = w.ContactCoefficients(*map(repr, (springs.kn_element, springs.ks_element, mu, *element_dashpots)))
-    pore = w.PoreCoefficients(*map(repr, (springs.kn_pore, springs.ks_pore, beta, cohesion, mu, *pore_dashpots)))
+    pore = w.PoreCoefficients(*map(repr, (springs.kn_pore, springs.ks_pore, beta, cohesion, mu, *pore_dashpots)),
+                              crush=None if crush is None else repr(crush))
     pair_lines = w.pair_zero(repr(1.2 * d)) if pair == "none" else w.pair_edem(contact)
     return pair_lines + [w.neighbor(repr(0.2 * d)), w.bond_style(bond_options), w.bond_coeff(1, pore),
                          w.create_pore_springs("all", "all", 1, 1.05)]
