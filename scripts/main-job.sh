@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job: set-up and build, then the SR-14 / I-5 bridge collapse of seed 000 at its
+# The main job: set-up and build, then the SR-14 / I-5 bridge collapse of "Three dimensional
+# extended distinct element method applied to bridge collapse analysis" at its
 # default resolution (5566 spheres of r = 0.5 m) on 2 MPI ranks: damped settling under
 # gravity, then 6 s of the 3 Hz sine in x, y and z. Prints LAMMPS's progress and ends with
 # the failure-sequence summary; everything is written under one output folder.
@@ -7,10 +8,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out=${OUT_DIR:-out/bridge}
+build=${BUILD_DIR:-build}
+# relative paths are taken from the clone's top, absolute ones as they are
+case "$out" in /*) ;; *) out="$PWD/$out" ;; esac
+case "$build" in /*) ;; *) build="$PWD/$build" ;; esac
 if [ -e "$out" ]; then
   echo "main-job: $out exists; remove it or set OUT_DIR" >&2
   exit 2
 fi
 echo "main-job: output folder $out"
 cd tools
-EDEM_LMP="$OLDPWD/${BUILD_DIR:-build}/lmp" /usr/bin/python3 -m edemgen bridge --run --np 2 --out "$OLDPWD/$out"
+EDEM_LMP="$build/lmp" /usr/bin/python3 -m edemgen bridge --run --np 2 --out "$out"
