@@ -100,13 +100,32 @@ def check_fault_strip(tmp_path):
     assert np.ptp(failures["x"]) > 0.6    # of the 1.2 m strip
 
 
+def example_variables(example, names):
+    """The values of the input's `variable NAME equal NUMBER-EXPRESSION` lines (numbers, * and /)."""
+    text = (EXAMPLES / example / f"in.{example}").read_text()
+    found = dict(re.findall(r"^variable\s+(\w+)\s+equal\s+([0-9.eE+*/-]+)\s", text, re.M))
+    return [float(eval(found[name], {"__builtins__": {}})) for name in names]
+
+
+def ramped_sine(t, f, amplitude, ramp):
+    """fix edem/excite sine with ramp: a_g = d2/dt2 (e u_s), e the quintic smoothstep."""
+    w, tau = 2 * np.pi * f, min(t / ramp, 1.0)
+    e = tau ** 3 * (10 - 15 * tau + 6 * tau ** 2)
+    de = 30 * tau ** 2 * (1 - tau) ** 2 / ramp if tau < 1 else 0.0
+    d2e = 60 * tau * (1 - tau) * (1 - 2 * tau) / ramp ** 2 if tau < 1 else 0.0
+    u, v, a = -amplitude / w ** 2 * np.sin(w * t), -amplitude / w * np.cos(w * t), amplitude * np.sin(w * t)
+    return d2e * u + 2 * de * v + e * a
+
+
 def check_frame(tmp_path):
-    """The frame is shaken: the ground acceleration is non-zero and within the sine's
-    amplitude (0.5 g), and the beam sways."""
+    """The frame is shaken: the ground acceleration is non-zero and the ramped sine of the
+    input's frequency and amplitude, and the beam sways."""
     screen, _ = run_short("frame", [2000], tmp_path)
-    t = thermo_table(screen, ["step", "f_shake[1]", "v_drift"])
-    assert 0 < abs(last(t, "f_shake[1]")) < 0.5 * 9.80665
-    assert np.all(np.abs(t["f_shake[1]"]) <= 0.5 * 9.80665)
+    t = thermo_table(screen, ["step", "time", "f_shake[1]", "v_drift"])
+    f, amplitude, ramp = example_variables("frame", ["freq", "amax", "ramp"])
+    assert abs(last(t, "f_shake[1]")) > 0
+    for time, accel in zip(t["time"], t["f_shake[1]"]):
+        assert accel == pytest.approx(ramped_sine(time, f, amplitude, ramp), rel=1e-5, abs=1e-9)
     assert abs(last(t, "v_drift")) > 0
 
 
