@@ -22,7 +22,7 @@ SPRINGS = ["c_springs[1]", "c_springs[2]", "c_springs[3]", "c_springs[4]", "c_sp
 
 def run_short(example, steps, tmp_path):
     """Run examples/edem/<example>/in.<example> on 1 rank with its run lines, in order,
-    replaced by `run steps[k]`; returns the screen output."""
+    replaced by `run steps[k]`; returns its screen output and the scratch folder."""
     assert LMP.exists(), f"{LMP} is missing"
     folder = EXAMPLES / example
     text = (folder / f"in.{example}").read_text()
