@@ -323,7 +323,7 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
 }
 
 // The element spring of a bonded pair while its elements touch (in compression K_N = k_e + k_p:
-// eq. 8 of "Three dimensional extended distinct element method applied to bridge collapse
+// eq. 9 of "Three dimensional extended distinct element method applied to bridge collapse
 // analysis"), as pair_style edem computes it: the spring's normal, the radii as arms, its own
 // tangential displacement in the bond's history. false when apart (the history is cleared).
 template <bool EVOLVING, bool EVFLAG>

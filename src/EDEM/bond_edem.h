@@ -67,7 +67,8 @@ class BondEDEM : public BondBPM {
   // [k][t] (what extract() and fix adapt see), and the same per type as the kernel reads them
   double **coefficient_values;
   std::vector<EDEM::PoreSpringCoefficients> coefficients;
-  int two_stage;          // 0: a failed spring is removed (seed 000); 1: it cracks (seed 001)
+  int two_stage;          // 0: a failed spring is removed (the bridge paper named above, eq. 5-6);
+                          // 1: it cracks (the frame paper named above, its two stages)
   double remove_ratio;    // two-stage: a cracked spring is removed when R > remove_ratio R0
 
   // failure log: a fix STORE/LOCAL with one row per failure; its ID, frequency and the

@@ -12,7 +12,8 @@
    EDEM for LAMMPS: create_pore_springs group1 group2 btype alpha
 
    A bond of type btype between every pair of atoms, one in each group, whose centre
-   distance R0 satisfies R0 < alpha (r_i + r_j) (seed 000 eq. 3). Pairs already bonded
+   distance R0 satisfies R0 < alpha (r_i + r_j) (eq. 3-4 of "Three dimensional extended
+   distinct element method applied to bridge collapse analysis"). Pairs already bonded
    (1-2 special neighbors) are skipped.
 ------------------------------------------------------------------------- */
 

@@ -9,7 +9,8 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------
-   EDEM for LAMMPS: create the pore springs of seed 000 eq. 3.
+   EDEM for LAMMPS: create the pore springs of eq. 3 of "Three dimensional extended distinct
+   element method applied to bridge collapse analysis".
 ------------------------------------------------------------------------- */
 
 #ifdef COMMAND_CLASS

@@ -35,7 +35,8 @@ namespace EDEM {
     virtual GroundState at(double t) const = 0;
   };
 
-  // Harmonic base acceleration of seed 000 (3 Hz in x, y, z): per axis the steady motion
+  // Harmonic base acceleration of "Three dimensional extended distinct element method
+  // applied to bridge collapse analysis" (3 Hz in x, y, z): per axis the steady motion
   //   u_s(t) = -A/w^2 sin(w t + phi),  v_s = -A/w cos(w t + phi),  a_s = A sin(w t + phi),
   // times a C2 envelope e(t) that rises from 0 to 1 over the ramp time (quintic smoothstep,
   // e = e' = e'' = 0 at t = 0), so that u = e u_s - e(0) u_s(0), v = u', a = u''. Without a

@@ -11,7 +11,9 @@
 /* ----------------------------------------------------------------------
    EDEM for LAMMPS: fix edem/excite, base excitation of a structure.
 
-   apply inertial (seed 002 eq. 3): every element of the group feels -m a_g(t).
+   apply inertial (the m_i alpha term of eq. 3 of "Simulation of collapse of structures due
+   to earthquakes using the extended distinct element method"): every element of the group
+   feels -m a_g(t).
    apply base: the group's elements move with the ground, x = x0 + u_g(t), v = v_g(t).
 ------------------------------------------------------------------------- */
 

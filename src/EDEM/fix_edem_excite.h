@@ -9,8 +9,9 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------
-   EDEM for LAMMPS: base excitation (seed 000: 3 Hz sine in x, y, z; recorded
-   accelerograms), as inertial load on free elements or as prescribed base motion.
+   EDEM for LAMMPS: base excitation (the 3 Hz sine in x, y, z of "Three dimensional extended
+   distinct element method applied to bridge collapse analysis"; recorded accelerograms),
+   as inertial load on free elements or as prescribed base motion.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

@@ -9,7 +9,8 @@
 ------------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------
-   EDEM for LAMMPS: element springs (contacts, Cundall 1971; seed 000 Fig. 5).
+   EDEM for LAMMPS: element springs (contacts, Cundall 1971; Fig. 5 of "Three dimensional
+   extended distinct element method applied to bridge collapse analysis").
 ------------------------------------------------------------------------- */
 
 #ifdef PAIR_CLASS
