@@ -93,7 +93,6 @@ fix             integrate free nve/sphere""",
 }
 
 
-
 def input_text(model, counts, steps):
     nx, ny, nz = counts
     mass = MASS_DENSITY * 3.141592653589793 / 6.0

@@ -21,11 +21,13 @@ cd "$(dirname "$0")/.."
 #   -matplotlib, -scipy              tools/, post-processing and their tests
 #   libpng-dev, libjpeg-dev          dump image snapshots of the scenes
 #   xz-utils, ca-certificates        unpacking and fetching the LAMMPS source
-#   clang-format                     the package formatted as LAMMPS formats its sources (a test)
+#   clang-format, python3-flake8     the C++ formatted as LAMMPS formats its sources, the
+#                                    Python linted (tests)
 readonly PACKAGES=(build-essential cmake ccache libopenmpi-dev openmpi-bin libeigen3-dev
                    googletest libgtest-dev libgmock-dev libyaml-dev
                    python3 python3-numpy python3-pytest python3-matplotlib python3-scipy
-                   libpng-dev libjpeg-dev xz-utils ca-certificates clang-format)
+                   libpng-dev libjpeg-dev xz-utils ca-certificates clang-format
+                   python3-flake8)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

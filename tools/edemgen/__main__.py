@@ -203,5 +203,3 @@ def main(argv=None):
 
 if __name__ == "__main__":
     sys.exit(main())
-
-

@@ -144,5 +144,3 @@ def wave_speed_with(kind, springs, folder, cells=120, nprocs=1):
     t1, t2 = (crossing_time(times, thermo[probe], 0.5 * v0) for probe in WAVE_THERMO[1:])
     return {"measured": distance / (t2 - t1), "expected": chain_speed * lattice_factor(kind, springs.KN, springs.KS),
             "times": times, "probes": np.c_[thermo["c_v1"], thermo["c_v2"]] / v0, "loop_s": loop, "dt": springs.dt}
-
-
