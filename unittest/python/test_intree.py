@@ -1,0 +1,91 @@
+"""EDEM installed into a LAMMPS tree the way LAMMPS packages are (scripts/install-into-lammps.sh):
+the CMake build of a copy of the tree with -D PKG_EDEM=on (build/intree, made by
+`cmake --build build --target intree-lammps`) lists EDEM among its packages and runs the
+pore-spring example as build/lmp does; the legacy make build's `make yes-edem` copies the
+package's files (after BPM) and `make no-edem` removes them; the installer refuses a folder that
+is no LAMMPS tree and changes nothing when run twice.
+"""
+import os
+import pathlib
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import LMP, SOURCE_DIR, read_sorted_dump
+from test_plugin import example_with_final_dump, run
+
+INTREE_LMP = pathlib.Path(os.environ.get("EDEM_INTREE_LMP", "build/intree/build/lmp"))
+LAMMPS_TREE = pathlib.Path(os.environ.get("EDEM_LAMMPS_TREE", ""))
+INSTALLER = SOURCE_DIR / "scripts" / "install-into-lammps.sh"
+EDEM_FILES = sorted(p.name for p in (SOURCE_DIR / "src" / "EDEM").iterdir() if p.suffix in (".cpp", ".h"))
+
+
+def install(tree):
+    return subprocess.run(["bash", str(INSTALLER), str(tree)], capture_output=True, text=True)
+
+
+def make(src, target):
+    return subprocess.run(["make", target], cwd=src, capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def intree_lmp():
+    if not INTREE_LMP.exists():
+        pytest.fail(f"{INTREE_LMP} is missing: cmake --build build --target intree-lammps (scripts/test.sh builds it)")
+    return INTREE_LMP
+
+
+@pytest.fixture
+def tree_copy(tmp_path):
+    """A copy of the tree's cmake/ folder and src/ (real files: make writes into src/)."""
+    if not (LAMMPS_TREE / "src" / "version.h").exists():
+        pytest.fail(f"EDEM_LAMMPS_TREE={LAMMPS_TREE} is not the LAMMPS tree of the build")
+    copy = tmp_path / "lammps"
+    copy.mkdir()
+    for part in ("cmake", "src"):
+        shutil.copytree(LAMMPS_TREE / part, copy / part, symlinks=True)
+    return copy
+
+
+def test_the_cmake_build_of_an_installed_tree_lists_edem_and_runs_the_example(intree_lmp, tmp_path):
+    help_text = subprocess.run([str(intree_lmp), "-h"], capture_output=True, text=True).stdout
+    packages = help_text.split("Installed packages:")[1].split("List of individual style options")[0]
+    assert "EDEM" in packages.split()
+    run(LMP, example_with_final_dump(), tmp_path / "built-in", 2)
+    installed = run(intree_lmp, example_with_final_dump(), tmp_path / "installed", 2)
+    assert "ERROR" not in installed
+    np.testing.assert_allclose(np.array(read_sorted_dump(tmp_path / "installed" / "final.dump")),
+                               np.array(read_sorted_dump(tmp_path / "built-in" / "final.dump")),
+                               rtol=1e-10, atol=1e-12)
+    assert (tmp_path / "installed" / "failures.dump").read_text() == \
+        (tmp_path / "built-in" / "failures.dump").read_text()
+
+
+def test_make_yes_edem_needs_bpm_then_copies_the_package_and_no_edem_removes_it(tree_copy):
+    assert install(tree_copy).returncode == 0
+    src = tree_copy / "src"
+    refused = make(src, "yes-edem")
+    assert "Must install the BPM package before EDEM (make yes-bpm)" in refused.stdout + refused.stderr
+    assert not (src / "bond_edem.cpp").exists()
+    assert make(src, "yes-bpm").returncode == 0
+    assert make(src, "yes-edem").returncode == 0
+    for name in EDEM_FILES:
+        assert (src / name).read_bytes() == (SOURCE_DIR / "src" / "EDEM" / name).read_bytes(), name
+    assert make(src, "no-edem").returncode == 0
+    assert not any((src / name).exists() for name in EDEM_FILES)
+
+
+def test_the_installer_is_idempotent_and_refuses_a_folder_that_is_not_a_lammps_tree(tree_copy, tmp_path):
+    assert install(tree_copy).returncode == 0
+    lists = (tree_copy / "cmake" / "CMakeLists.txt").read_text()
+    assert lists.count("\n  EDEM\n") == 1 and "foreach(PKG_WITH_INCL EDEM CORESHELL" in lists
+    assert (tree_copy / "cmake" / "Modules" / "Packages" / "EDEM.cmake").exists()
+    assert install(tree_copy).returncode == 0
+    assert (tree_copy / "cmake" / "CMakeLists.txt").read_text() == lists
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    refused = install(empty)
+    assert refused.returncode == 2
+    assert "is not a LAMMPS source tree" in refused.stderr
