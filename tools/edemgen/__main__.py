@@ -121,7 +121,7 @@ def add_scene(sub, a_scene):
     p.add_argument("--run", action="store_true", help=a_scene.run_help)
     if a_scene.pictures_title(a_scene.parameters()) is not None:
         p.add_argument("--movie", action="store_true",
-                       help="also write movie.mp4 of the snapshots (needs ffmpeg: apt-get install ffmpeg)")
+                       help="also write movie.gif, the snapshots as an animated picture with their times")
     p.add_argument("--out", required=True, help="output folder (new or empty)")
     p.set_defaults(handler=lambda args: run_scene(a_scene, args))
 
@@ -144,11 +144,11 @@ def run_scene(a_scene, args):
 
 
 def write_pictures(args, dt, title):
-    """snapshots.png (every snapshot, with its time) and, with --movie, movie.mp4."""
+    """snapshots.png (every snapshot, with its time) and, with --movie, movie.gif."""
     pictures.contact_sheet(args.out, dt, pathlib.Path(args.out) / "snapshots.png", title)
     if args.movie:
-        pictures.movie(args.out, pathlib.Path(args.out) / "movie.mp4")
-        print(f"wrote {args.out}/movie.mp4")
+        pictures.movie(args.out, pathlib.Path(args.out) / "movie.gif", dt)
+        print(f"wrote {args.out}/movie.gif")
 
 
 def parser():

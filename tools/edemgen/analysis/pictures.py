@@ -1,8 +1,7 @@
-"""Pictures of a scene run: plots, a contact sheet of its dump-image snapshots, crack maps, the movie."""
+"""Pictures of a scene run: plots, a contact sheet of its dump-image snapshots, crack maps, the
+movie (an animated GIF)."""
 import pathlib
 import re
-import shutil
-import subprocess
 
 from ..edem_outputs import cause_code
 from ..errors import ParameterError
@@ -76,15 +75,18 @@ def crack_map(path, x, y, cause, title, causes=("tension", "shear")):
     plot(path, draw, "x (m)", "y (m)", title, size=(8, 4.5), legend="markers")
 
 
-def movie(folder, out, frame_rate=4):
-    """An MP4 of the snapshots with ffmpeg (Debian's ffmpeg package)."""
-    ffmpeg = shutil.which("ffmpeg")
-    if ffmpeg is None:
-        raise ParameterError("--movie needs ffmpeg: apt-get install ffmpeg")
+def movie(folder, out, dt, frame_rate=4):
+    """An animated GIF of the snapshots (Pillow, which Debian's matplotlib brings), each frame
+    stamped with its time (s); it loops."""
+    from PIL import Image, ImageDraw
+
     images = snapshot_images(folder)
-    listing = pathlib.Path(folder) / "movie-frames.txt"
-    listing.write_text("".join(f"file '{path.name}'\nduration {1.0 / frame_rate}\n" for _, path in images))
-    subprocess.run([ffmpeg, "-loglevel", "error", "-y", "-f", "concat", "-i", listing.name, "-vf",
-                    "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", pathlib.Path(out).name],
-                   cwd=folder, check=True)
-    listing.unlink()
+    if not images:
+        raise ParameterError(f"no snapshot.*.png in {folder}")
+    frames = []
+    for step, path in images:
+        with Image.open(path) as image:
+            frame = image.convert("RGB")
+        ImageDraw.Draw(frame).text((10, 10), f"t = {step * dt:.2f} s", fill=(255, 255, 255))
+        frames.append(frame.quantize(colors=255))
+    frames[0].save(out, save_all=True, append_images=frames[1:], duration=round(1000 / frame_rate), loop=0)
