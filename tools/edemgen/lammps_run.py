@@ -7,8 +7,11 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 
 import numpy as np
+
+from .edem_outputs import spring_count
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -61,12 +64,65 @@ def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None):
     return done.stdout
 
 
-def run_streaming(input_name, folder, nprocs=2, log="log.lammps"):
-    """Like run(), with LAMMPS's screen output going to this process's standard output as it
-    comes (progress of long scene runs)."""
-    done = subprocess.run(mpirun_command(input_name, nprocs, log), cwd=folder, stdin=subprocess.DEVNULL)
-    if done.returncode != 0:
+def run_streaming(input_name, folder, nprocs=2, log="log.lammps", out=sys.stdout):
+    """Like run(), with LAMMPS's screen output going to `out` as it comes, and after each thermo
+    row of a run one line a person reads (see Progress)."""
+    process = subprocess.Popen(mpirun_command(input_name, nprocs, log), cwd=folder, stdin=subprocess.DEVNULL,
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
+    progress = Progress()
+    for line in process.stdout:
+        out.write(line)
+        note = progress.read(line)
+        if note:
+            out.write(note + "\n")
+        out.flush()
+    if process.wait() != 0:
         raise RuntimeError(f"lmp failed on {input_name} in {folder} (see {folder}/{log})")
+
+
+def duration(seconds):
+    """A duration as a person says it: 45 s, 3 min 20 s, 1 h 05 min."""
+    seconds = max(0, round(seconds))
+    if seconds < 60:
+        return f"{seconds} s"
+    if seconds < 3600:
+        return f"{seconds // 60} min {seconds % 60:02d} s"
+    return f"{seconds // 3600} h {seconds % 3600 // 60:02d} min"
+
+
+class Progress:
+    """Reads LAMMPS's screen output line by line; after each thermo row of a run whose thermo
+    has CPULeft (thermo keyword cpuremain) it says how far the run is: the share done (the time
+    it ran over that time plus LAMMPS's estimate of what is left), the simulated time, elapsed
+    and left, and the pore springs failed so far (compute edem/springs' failure counts, where
+    the thermo shows them)."""
+    FAILED = tuple(spring_count(name) for name in ("tension", "shear", "crushing"))
+
+    def __init__(self, clock=time.monotonic):
+        self.clock = clock
+        self.header = None
+        self.started = None
+
+    def read(self, line):
+        words = line.split()
+        if "CPULeft" in words and "Step" in words:
+            self.header, self.started = words, self.clock()
+            return None
+        if self.header is None or len(words) != len(self.header) or not all(map(_is_number, words)):
+            if line.startswith("Loop time"):
+                self.header = None
+            return None
+        row = dict(zip(self.header, map(float, words)))
+        elapsed, left = self.clock() - self.started, row["CPULeft"]
+        share = 100.0 * elapsed / (elapsed + left) if elapsed + left > 0 else 0.0
+        parts = [f"progress: {share:3.0f} % of this run"]
+        if "Time" in row:
+            parts.append(f"t = {row['Time']:.3g} s simulated")
+        parts.append(f"{duration(elapsed)} elapsed, about {duration(left)} left")
+        failed = [row[name] for name in self.FAILED if name in row]
+        if failed:
+            parts.append(f"{sum(failed):.0f} springs failed so far")
+        return ", ".join(parts)
 
 
 class MissingColumn(KeyError):

@@ -15,7 +15,7 @@ from ..lammps_data import write_elements
 from ..output import staged_folder, write_run_line
 from ..scene import Scene, SpringNetwork, parameter
 
-THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"))
+THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
 
 
 @dataclass
