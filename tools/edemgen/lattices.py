@@ -44,8 +44,9 @@ def clip(points, inside):
 
 
 def pore_spring_pairs(points, radii, alpha):
-    """Pairs (i < j) with centre distance < alpha (r_i + r_j): the pore springs of seed 000
-    eq. 3, as create_pore_springs makes them."""
+    """Pairs (i < j) with centre distance < alpha (r_i + r_j): the pore springs of eq. 3 of
+    "Three dimensional extended distinct element method applied to bridge collapse analysis",
+    as create_pore_springs makes them."""
     radii = np.broadcast_to(np.asarray(radii, dtype=float), (len(points),))
     tree = cKDTree(points)
     candidates = tree.query_pairs(2 * alpha * radii.max(), output_type="ndarray")

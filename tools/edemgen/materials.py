@@ -1,10 +1,12 @@
-"""Material parameters to EDEM spring constants, dashpots and time step (seed 000 eq. 7-11).
+"""Material parameters to EDEM spring constants, dashpots and time step (eq. 7-11 of "Three
+dimensional extended distinct element method applied to bridge collapse analysis", the bridge
+paper).
 
 Wave speeds (eq. 7):  Vp = sqrt(E (1 - nu) / (rho (1 + nu) (1 - 2 nu))),  Vs = sqrt(E / (2 rho (1 + nu)))
 
 Composite stiffness (eq. 8). A chain of elements of mass m at spacing d = 2 r carries waves
 at V = d sqrt(K / m), so K = m V^2 / (2 r)^2:
-  2D disks (mass per unit thickness m = rho pi r^2):  K = (pi / 4) rho V^2   -- the seeds' eq. 8,
+  2D disks (mass per unit thickness m = rho pi r^2):  K = (pi / 4) rho V^2   -- the bridge paper's eq. 8,
                                                        a stiffness per unit thickness;
   3D spheres (m = 4/3 pi r^3 rho):                    K = (pi / 3) rho r V^2.
 K_N uses Vp, K_S uses Vs. The composite splits into element and pore spring (eq. 9-10):

@@ -1,6 +1,7 @@
-"""The SR-14 / I-5 bridge scene (seed 000): element and spring counts, the member strengths
-derived from the seed's capacities, a short run that keeps every element, and the failure
-summary."""
+"""The SR-14 / I-5 bridge scene ("Three dimensional extended distinct element method applied
+to bridge collapse analysis", the bridge paper): element and spring counts, the member
+strengths derived from the paper's capacities, a short run that keeps every element, and the
+failure summary."""
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ from edemgen.errors import ParameterError
 from edemgen.scenes import bridge
 
 
-def test_default_resolution_is_close_to_the_seeds_5578_spheres():
+def test_default_resolution_is_close_to_the_papers_5578_spheres():
     geometry = bridge.Geometry(bridge.Bridge())
     assert abs(len(geometry.points) - 5578) < 0.01 * 5578
     assert len(np.unique(np.round(geometry.points, 6), axis=0)) == len(geometry.points)    # no two alike
@@ -29,7 +30,7 @@ def test_springs_by_member():
     assert (pairs[:, 0] != pairs[:, 1]).all()
 
 
-def test_pier_strengths_add_up_to_the_seeds_capacities():
+def test_pier_strengths_add_up_to_the_papers_capacities():
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
     springs = materials.springs_for(materials.Material(scene.E, scene.nu, scene.rho), 0.5, 3)

@@ -25,10 +25,12 @@ def test_wave_speeds_by_hand():
     assert CONCRETE.vs == pytest.approx(2282.177323, rel=1e-9)
 
 
-def test_composite_stiffness_2d_is_the_seed_formula_and_3d_its_sphere_counterpart():
+def test_composite_stiffness_2d_is_the_bridge_papers_formula_and_3d_its_sphere_counterpart():
+    """2D: eq. 8a and 8b of "Three dimensional extended distinct element method applied to bridge
+    collapse analysis"; 3D: the sphere counterpart of edemgen.materials."""
     KN2, KS2 = materials.composite_stiffness(CONCRETE, 0.5, 2)
-    assert KN2 == pytest.approx(math.pi / 4 * 2400 * 3726.779962 ** 2, rel=1e-9)    # seed eq. 8a
-    assert KS2 == pytest.approx(math.pi / 4 * 2400 * 2282.177323 ** 2, rel=1e-9)    # seed eq. 8b
+    assert KN2 == pytest.approx(math.pi / 4 * 2400 * 3726.779962 ** 2, rel=1e-9)    # eq. 8a
+    assert KS2 == pytest.approx(math.pi / 4 * 2400 * 2282.177323 ** 2, rel=1e-9)    # eq. 8b
     KN3, _ = materials.composite_stiffness(CONCRETE, 0.5, 3)
     assert KN3 == pytest.approx(math.pi / 3 * 2400 * 0.5 * 3726.779962 ** 2, rel=1e-9)
     # the chain of these elements carries waves at Vp: V = 2 r sqrt(K / m)

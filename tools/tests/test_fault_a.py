@@ -1,5 +1,5 @@
-"""Fault Model A (seed 003): log-normal radii, the packing under pressure, and a short
-displacement-controlled shear that keeps every disk and accounts for every spring."""
+"""Fault Model A ("Study of fracture process of an earthquake fault"): log-normal radii, the
+packing under pressure, and a short displacement-controlled shear that keeps every disk and accounts for every spring."""
 import numpy as np
 import pytest
 

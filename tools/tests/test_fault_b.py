@@ -1,5 +1,6 @@
-"""Fault Model B (seed 003): element counts, the rupture-velocity fit, the generated scene
-running in build/lmp, the barrier results, and bad parameters."""
+"""Fault Model B ("Study of fracture process of an earthquake fault", the fault paper): element
+counts, the rupture-velocity fit, the generated scene running in build/lmp, the barrier
+results, and bad parameters."""
 import os
 import pathlib
 import subprocess
@@ -17,7 +18,7 @@ from edemgen.scenes import fault_b
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-def test_element_and_boundary_counts_are_the_seeds():
+def test_element_and_boundary_counts_are_the_papers():
     points, types = fault_b.elements(fault_b.FaultB())
     assert len(points) == 1500
     assert (types == fault_b.INNER).sum() == 894
@@ -82,7 +83,7 @@ def barrier_runs(tmp_path_factory):
 
 
 def test_barriers_slow_and_stop_the_rupture(barrier_runs):
-    """Seed 003 Fig. 9: the rupture runs through the standard strip at about Vp, slows in a
+    """The fault paper's Fig. 9: the rupture runs through the standard strip at about Vp, slows in a
     10 % stronger right half and cannot penetrate a 30 % stronger one."""
     scene = fault_b.FaultB()
     vp = materials.Material(scene.E, scene.nu, scene.rho).vp

@@ -1,4 +1,6 @@
-"""The 2D frames of seeds 001/002, the concrete specimen of seed 001 Case 1, and the linear
+"""The 2D frames of "Simulation of concrete frame collapse due to dynamic loading" (the frame
+paper) and "Simulation of collapse of structures due to earthquakes using the extended
+distinct element method", the concrete specimen of the frame paper's Case 1, and the linear
 modes the frames' input frequency comes from."""
 import math
 import shutil

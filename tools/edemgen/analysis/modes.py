@@ -6,7 +6,8 @@ vector n from i to j, tangent t = (-n_y, n_x), contact point at the lever arms l
 the centres (half the centre distance each for equal disks), stretches by
     delta_n = (u_j - u_i) . n
     delta_t = (u_j - u_i) . t - l_i theta_i - l_j theta_j
-(the relative tangential motion of seed 000 Fig. 5 with the rotation terms), so it adds
+(the relative tangential motion of Fig. 5 of "Three dimensional extended distinct element
+method applied to bridge collapse analysis" with the rotation terms), so it adds
 k_n b_n b_n^T + k_s b_t b_t^T to the stiffness matrix. Masses: m, m and the disk's 1/2 m r^2.
 The element springs act only in compression: the tangent stiffness at the gravity-loaded state
 adds them on the pairs that the static deflection under gravity compresses.

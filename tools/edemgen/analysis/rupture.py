@@ -1,6 +1,6 @@
 """Rupture-front post-processing: crack location against time and the rupture velocity
-(seed 003 Fig. 9 and 11), from the failure log of bond_style edem (dump local of its
-store/local fix)."""
+(Fig. 9 and 11 of "Study of fracture process of an earthquake fault"), from the failure log
+of bond_style edem (dump local of its store/local fix)."""
 import numpy as np
 
 from ..errors import ParameterError

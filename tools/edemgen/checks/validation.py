@@ -215,7 +215,9 @@ def write_report(doc, work, nprocs=2):
     lines += ["", "The error is bounded, with no drift, and falls as dt^2 (ratio about 4): velocity Verlet's "
               "shadow-energy error. Test: below 5e-3 at 0.1 Dmin/Vp for 10^4 steps.", "",
               "![energy](validation/energy.png)", "",
-              f"With the element springs acting between the bonded elements (pair edem, the seeds' model), "
+              f"With the element springs acting between the bonded elements (pair edem, as in Fig. 5 of \"Three "
+              "dimensional extended distinct element method applied to bridge collapse analysis\", the "
+              "bridge paper), "
               f"the same sc block keeps {100 * element_total[-1] / element_total[0]:.0f} % of its energy after 10^4 "
               "steps: at touching distance the element spring's normal force, hence its Coulomb cap mu Fn, "
               "is near zero, so its tangential spring slides and its history is dropped whenever the "
@@ -262,19 +264,20 @@ def write_report(doc, work, nprocs=2):
               "not matter (a static answer). Smaller elements over the same length shrink the wave "
               "front's dispersive lag.", "",
               "![error against run time](validation/error-runtime.png)", "",
-              "Model B's rupture speed (seed 003; the standard case, front speed fitted over the left "
-              "half, `edemgen rupture`) against element count, the strip and its calibration kept:", "",
+              "Model B's rupture speed (\"Study of fracture process of an earthquake fault\"; the standard "
+              "case, front speed fitted over the left half, `edemgen rupture`) against element count, the "
+              "strip and its calibration kept:", "",
               "| disk radius (m) | elements | rupture speed (m/s) | / Vp | front reaches (m) | wall time (s) |",
               "|---|---|---|---|---|---|"]
     lines += [f"| {r['radius']:g} | {r['elements']} | "
               + (f"{r['speed']:.0f} | {r['speed'] / r['vp']:.2f}" if r["speed"] else "stopped | -")
               + f" | {r['reach']:.0f} | {r['wall_s']:.1f} |" for r in ruptures]
     lines += ["", "Not converged in the element size: with the incitation and the strength ratio (0.85) "
-              "of the seed's resolution, four times as many elements run a little faster over the left "
+              "of the paper's resolution, four times as many elements run a little faster over the left "
               "half, and sixteen times as many do not rupture at all: the incited spring is then a "
               "sixteenth as long, and the stress it releases no longer breaks its neighbours. A "
               "finer Model B needs its incitation (a longer weakened patch) and its strength ratio "
-              "calibrated again; the seed's observable is a property of its resolution.", "",
+              "calibrated again; the paper's observable is a property of its resolution.", "",
               "## Calibration", "",
               "`edemgen calibrate` fits the springs to the material with virtual tests on the lattice "
               "(module `edemgen.checks.calibration`): the stiffness scale so that the impulse test's wave speed "
@@ -293,7 +296,7 @@ def write_report(doc, work, nprocs=2):
               "## Time step and stability", "",
               f"A free 12 x 10 square block of pore springs: its true limit 2 / omega_max = {limit:.4g} s "
               "(largest eigenvalue of the mass-weighted stiffness with rotations, `edemgen.analysis.modes`, "
-              f"ARPACK's Lanczos), seed 000's Dmin / Vp = {2 * springs.radius / springs.vp:.4g} s "
+              f"ARPACK's Lanczos), the bridge paper's Dmin / Vp (eq. 11) = {2 * springs.radius / springs.vp:.4g} s "
               f"({2 * springs.radius / springs.vp / limit:.2f} of it). bond_style edem's check at each run's setup "
               "(doc/src/bond_edem.rst): certainly stable below its per-element bound, an error above the "
               "two-body limit, a warning between.", "",
@@ -305,7 +308,7 @@ def write_report(doc, work, nprocs=2):
               "cannot tell from the springs alone (between its bounds) and the energy grows until the "
               "elements fly apart (LAMMPS then stops on the neighbor bins). At 2 times it is stopped "
               "before the first step.", "",
-              "Every scene at its defaults: seed 000's estimate Dmin / Vp (eq. 11), the time step the "
+              "Every scene at its defaults: the bridge paper's estimate Dmin / Vp (eq. 11), the time step the "
               "generator gives it, and the true limit 2 / omega_max of its lattice (pore springs plus "
               "the element springs on every bonded pair, the stiffest state; Lanczos on the "
               "mass-weighted stiffness with rotations, 3 dofs per disk, 6 per sphere):", "",

@@ -1,26 +1,29 @@
-"""2D concrete frames of seeds 001 and 002 shaken into their collapse modes.
+"""2D concrete frames of "Simulation of concrete frame collapse due to dynamic loading" (the
+frame paper) and "Simulation of collapse of structures due to earthquakes using the extended
+distinct element method" (the collapse paper) shaken into their collapse modes.
 
 A frame is a plane of disks on a square grid of spacing d (the element diameter), two elements
-across every column and beam section, as in the seeds. Per unit thickness out of plane, like
+across every column and beam section, as in the frame paper (Case 2). Per unit thickness out of plane, like
 every 2D EDEM model. Rows from the ground up: one fixed footing row, then per story the
 column rows and two rows of floor beam. Pore springs join nearest neighbours (a square
 lattice); each belongs to a member (bond type): the foundation, the columns of each story,
 each floor, and the kinds' special members (the Cypress viaduct's hinges). Members get
 concrete strengths times a factor, which is how the kinds differ:
 
-  pancake      5 stories, 3 bays, columns weaker upwards (seed 001 Fig. 3, seed 002 Fig. 9)
-  soft-story   5 stories, 3 bays, a taller and weaker first story (seed 002 Fig. 7)
-  weak-floor   7 stories, 3 bays, a weak fourth story (seed 002 Fig. 6)
+  pancake      5 stories, 3 bays, columns weaker upwards (frame paper Fig. 3, collapse paper Fig. 9)
+  soft-story   5 stories, 3 bays, a taller and weaker first story (collapse paper Fig. 7)
+  weak-floor   7 stories, 3 bays, a weak fourth story (collapse paper Fig. 6)
   slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that pull out
-               (seed 002 Fig. 5; at the default 0.4 g it rocks and stands: not reproduced)
+               (collapse paper Fig. 5; at the default 0.4 g it rocks and stands: not reproduced)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line (Hyatt Terrace
-               type, seed 002 Fig. 8)
+               type, collapse paper Fig. 8)
   cypress      double deck, 1 bay of 10 m, hinges (joints at 0.15 of the concrete strength) at
-               the bottom ends of the upper-deck columns (seed 002 Fig. 4)
+               the bottom ends of the upper-deck columns (collapse paper Fig. 4)
 
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
-excites resonance (seed 001: "the input seismic waves ... excite resonance of the model").
+excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
+the model").
 """
 import json
 import math
@@ -38,6 +41,7 @@ from ..errors import ParameterError
 from ..lammps_data import write_elements
 from ..materials import G
 from ..output import staged_folder, write_run_line
+from ..papers import COLLAPSE, FRAME, cited
 from ..scene import Scene, SpringNetwork, parameter
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
@@ -264,8 +268,8 @@ def generate(frame, outdir):
     nsteps = round(frame.duration / springs.dt)
     with staged_folder(outdir) as staging:
         d = frame.element
-        write_elements(staging / "frame.data", f"{frame.kind} frame (seeds 001, 002)", geometry.points, geometry.types,
-                       d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
+        write_elements(staging / "frame.data", f"{frame.kind} frame ({cited(FRAME)}; {cited(COLLAPSE)})",
+                       geometry.points, geometry.types, d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
         (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, nsteps))
         members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
@@ -376,7 +380,7 @@ def frame_mass(geometry, springs):
 
 class FrameScene(Scene):
     name = "frame"
-    help = "seeds 001/002: a 2D concrete frame shaken at resonance into a collapse mode"
+    help = f"a 2D concrete frame shaken at resonance into a collapse mode ({cited(FRAME)}; {cited(COLLAPSE)})"
     parameters = Frame
     input_name = "in.frame"
     run_help = "also run it and report the failure sequence and the collapse mode"
