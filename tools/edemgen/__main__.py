@@ -8,7 +8,7 @@ import sys
 import tempfile
 
 from . import materials, scene
-from .analysis import pictures
+from .analysis import pictures, viewer
 from .checks import calibration, validation
 from .errors import ParameterError
 from .scenes import fault_b
@@ -136,6 +136,8 @@ def run_scene(a_scene, args):
         return
     a_scene.run(args.out, args.np)
     print(a_scene.report(args.out, params, summary))
+    print(f"wrote {len(viewer.write_vtk(args.out))} VTK files in {args.out}/view for ParaView "
+          f"(OVITO opens {viewer.ELEMENTS_DUMP} and {viewer.SPRINGS_DUMP} directly)")
     title = a_scene.pictures_title(params)
     if title is not None:
         write_pictures(args, summary["dt"], title)

@@ -10,6 +10,7 @@ the user gave it, repr; a cutoff to 6 digits) passes the text.
 import dataclasses
 import numbers
 
+from .analysis.viewer import ELEMENT_COLUMNS, ELEMENTS_DUMP, SPRING_COLUMNS, SPRINGS_DUMP
 from .edem_outputs import FAILURE_VALUES, SPRINGS_COMPUTE, spring_count
 from .materials import G
 
@@ -207,6 +208,20 @@ def failure_log_dump(dump_id, every, values=FAILURE_VALUES, fix_id="failures"):
 def positions_dump(every, columns):
     """frames.dump: atom positions by ID (dump custom: its ITEM: ATOMS header names the columns)."""
     return command("dump", "frames all custom", every, "frames.dump", *columns)
+
+
+def viewer_dumps(every):
+    """view.dump and view-springs.dump every `every` steps, for OVITO and ParaView (see
+    analysis/viewer.py): the elements with their radius and spring counts, the springs with
+    their state (compute bond/local's b4) and length."""
+    elements = [command("dump", "view all custom", every, ELEMENTS_DUMP, "id type x y z radius",
+                        f"c_{SPRINGS_COMPUTE}[1] c_{SPRINGS_COMPUTE}[2]"),
+                command("dump_modify", "view", *(f"colname {k} {name}" for k, name in
+                                                 enumerate(ELEMENT_COLUMNS, 1) if k > 6))]
+    springs = [local_compute("view_ends", "all", "property/local", ("batom1", "batom2", "btype")),
+               local_compute("view_state", "all", "bond/local", ("b4", "dist"))]
+    sources = [("c_view_ends", SPRING_COLUMNS[:3]), ("c_view_state", SPRING_COLUMNS[3:])]
+    return elements + springs + local_dump("view_springs", "all", every, SPRINGS_DUMP, sources)
 
 
 def snapshot_images(every, camera, most_springs):

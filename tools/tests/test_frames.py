@@ -3,13 +3,12 @@ paper) and "Simulation of collapse of structures due to earthquakes using the ex
 distinct element method", the concrete specimen of the frame paper's Case 1, and the linear
 modes the frames' input frequency comes from."""
 import math
-import shutil
 
 import numpy as np
 import pytest
 
 from edemgen import lammps_run
-from edemgen.analysis import modes, pictures
+from edemgen.analysis import modes, pictures, viewer
 from edemgen.errors import ParameterError
 from edemgen.scenes import beam, frames
 
@@ -109,12 +108,22 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     assert steps[0] == 0 and steps == sorted(steps) and len(steps) == 13
     pictures.contact_sheet(tmp_path / "f", summary["dt"], tmp_path / "f" / "snapshots.png", "pancake")
     assert (tmp_path / "f" / "snapshots.png").stat().st_size > 10000
-    if shutil.which("ffmpeg") is None:
-        with pytest.raises(ParameterError, match="apt-get install ffmpeg"):
-            pictures.movie(tmp_path / "f", tmp_path / "f" / "movie.mp4")
-    else:
-        pictures.movie(tmp_path / "f", tmp_path / "f" / "movie.mp4")
-        assert (tmp_path / "f" / "movie.mp4").stat().st_size > 1000
+    pictures.movie(tmp_path / "f", tmp_path / "f" / "movie.gif", summary["dt"])
+    from PIL import Image
+    with Image.open(tmp_path / "f" / "movie.gif") as gif:
+        assert gif.n_frames == 13
+    # the output other tools read: the elements and the springs at the same steps, as VTK too
+    elements = lammps_run.read_dump_by_step(tmp_path / "f" / viewer.ELEMENTS_DUMP)
+    springs = dict(lammps_run.read_dump_by_step(tmp_path / "f" / viewer.SPRINGS_DUMP))
+    assert len(elements) >= 24 and set(springs) == {step for step, _ in elements}
+    step, last = elements[-1]
+    assert tuple(last) == viewer.ELEMENT_COLUMNS and len(last["id"]) == summary["elements"]
+    assert set(springs[step]["state"]) <= {0.0, 1.0, 2.0, 4.0}
+    assert len(springs[step]["atom1"]) == last["intact_springs"].sum() / 2 + last["cracked_springs"].sum() / 2
+    vtk = viewer.write_vtk(tmp_path / "f")
+    assert len(vtk) == len(elements)
+    text = vtk[-1].read_text()
+    assert f"POINTS {summary['elements']} double" in text and f"LINES {len(springs[step]['atom1'])} " in text
 
 
 def test_beam_specimens(tmp_path):

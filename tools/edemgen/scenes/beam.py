@@ -31,7 +31,7 @@ from ..scene import Scene, SpringNetwork, parameter
 FREE, SUPPORT, HEAD = 1, 2, 3        # atom types
 MEMBER_NAMES = ("concrete", "reinforcement")
 THERMO = ("step", "time", "v_deflection", "c_load", spring_count("intact"), spring_count("tension"),
-          spring_count("shear"))
+          spring_count("shear"), "cpuremain")
 
 
 @dataclass
@@ -127,6 +127,7 @@ def beam_script(beam, springs, nsteps):
               w.command("variable", "deflection equal step*dt*" + repr(beam.rate)),
               *w.thermo(max(1, nsteps // 200), *THERMO), w.timestep(springs.dt),
               *w.failure_log_dump("failures", log_every),
+              *w.viewer_dumps(max(1, nsteps // 24)),
               *w.snapshot_images(max(1, nsteps // 4), "zoom 1.2 size 900 300", 6),
               w.run(nsteps)]
     return "\n".join(lines) + "\n"

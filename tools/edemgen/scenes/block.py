@@ -104,7 +104,8 @@ def block_script(scene, springs, data_name):
         lines.append(w.excite_sine("free", repr(f), (repr(ax), repr(ay), repr(az) if dim == 3 else "NULL"),
                                    repr(1.0 / f)))
     lines += [w.spring_counts(), *w.thermo(max(1, scene.steps // 10), *THERMO),
-              *w.failure_log_dump("cracks", 1000), w.timestep(springs.dt), w.run(scene.steps)]
+              *w.failure_log_dump("cracks", 1000), *w.viewer_dumps(max(1, scene.steps // 24)),
+              w.timestep(springs.dt), w.run(scene.steps)]
     return "\n".join(lines) + "\n"
 
 

@@ -338,6 +338,7 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               w.excite_sine("free", repr(scene.frequency), [amplitude] * 3, f"{1.0 / scene.frequency:.6g}"),
               w.run(0, "post no"),
               *w.failure_log_dump("failures", nsteps),
+              *w.viewer_dumps(max(1, nsteps // 24)),
               *section_dumps(section_every(nsteps)),
               w.positions_dump(max(1, nsteps // 24), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),

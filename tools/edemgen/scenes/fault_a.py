@@ -29,7 +29,7 @@ from ..scene import Scene, parameter
 NDISKS = 1800
 BAND = 2    # sides: the disks within BAND median diameters of the top and bottom
 THERMO = ("step", "time", "v_shear_displacement", "c_side_at[2]", "c_side_x", spring_count("intact"),
-          spring_count("tension"), spring_count("shear"))
+          spring_count("tension"), spring_count("shear"), "cpuremain")
 
 
 @dataclass
@@ -164,6 +164,7 @@ def shear_script(scene, springs, dt, band):
         *w.thermo(max(1, nsteps // 200), *THERMO),
         w.run(0, "post no    # defines the failure log again from the restart file"),
         *w.failure_log_dump("cracks", nsteps, FAILURE_VALUES_IN_PLANE),
+        *w.viewer_dumps(max(1, nsteps // 24)),
         w.run(nsteps)]
     return "\n".join(lines) + "\n"
 

@@ -43,7 +43,7 @@ INNER, TOP, BOTTOM, END = 1, 2, 3, 4
 END_ZONE_LENGTH = 30.0    # m: the stress concentration at the held ends decays over it
 BARRIERS = ("0", "10", "20", "30", "random")
 RANDOM_LEVELS = tuple(range(0, 55, 5))    # % increase of a random-barrier spring
-THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"))
+THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
 PRESTRESS_IDS = ("batom1", "batom2", "btype")
 PRESTRESS_FORCES = ("b2", "b3", "b4", "dist")    # Fn, |Fs|, state (doc/src/bond_edem.rst), distance
 
@@ -258,6 +258,7 @@ def rupture_script(scene, springs, cohesion):
               w.run(0, "post no    # defines the failure log again from the restart file"),
               # one log of every failure of the run, dumped at its end
               *w.failure_log_dump("cracks", nsteps, FAILURE_VALUES_IN_PLANE),
+              *w.viewer_dumps(max(1, nsteps // 24)),
               w.run(nsteps)]
     return "\n".join(lines) + "\n"
 

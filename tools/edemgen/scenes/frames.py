@@ -252,6 +252,7 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
                             f"{1.0 / frequency:.6g}"),
               w.run(0, "post no"),
               *w.failure_log_dump("failures", nsteps),
+              *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4),
               w.run(nsteps)]
