@@ -54,3 +54,11 @@ def test_cantilever_converges_to_beam_theory(tmp_path):
     frequency_error = [abs(b["frequency"] / b["frequency_euler_bernoulli"] - 1) for b in (coarse, fine)]
     assert deflection_error[1] < deflection_error[0] / 3 and deflection_error[1] < 0.1
     assert frequency_error[1] < frequency_error[0] / 2 and frequency_error[1] < 0.1
+
+
+def test_quoted_lammps_messages_leave_out_source_lines():
+    said = "ERROR: bond_style edem: timestep 0.1 exceeds 0.05: reduce it (src/EDEM/bond_edem.cpp:370) / " \
+           "ERROR: Domain too large for neighbor bins (src/domain.cpp:1222)"
+    assert validation.without_source_location(said) == \
+        "ERROR: bond_style edem: timestep 0.1 exceeds 0.05: reduce it / ERROR: Domain too large for neighbor bins"
+    assert validation.without_source_location("atoms 1 and 2 (distance 0)") == "atoms 1 and 2 (distance 0)"

@@ -7,6 +7,7 @@ With dashpots, two bonded elements: the energy decays as the damped oscillator's
 """
 import math
 import pathlib
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -101,6 +102,12 @@ def square_block_limit(counts, springs):
     return 1.0 / (math.pi * structure.highest_frequency())
 
 
+def without_source_location(message):
+    """A LAMMPS message without the source file and line it names at its end ("(src/EDEM/
+    bond_edem.cpp:374)"): the report quotes what the user reads, which no code change moves."""
+    return re.sub(r" \((?:src/)?[\w/.+-]+\.(?:cpp|h):\d+\)", "", message)
+
+
 def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps=4000):
     """The square block at time steps of `factors` times its true limit 2 / omega_max: for each,
     the energy's largest relative change, and what LAMMPS said (the style's check)."""
@@ -120,7 +127,8 @@ def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps
             lines = str(error).splitlines()
             change = None
             said = " / ".join(line for line in lines if line.startswith(("WARNING: bond_style edem", "ERROR")))
-        results.append({"factor": factor, "dt": factor * limit, "energy_change": change, "lammps": said.strip()})
+        results.append({"factor": factor, "dt": factor * limit, "energy_change": change,
+                        "lammps": without_source_location(said.strip())})
     return limit, springs, results
 
 
@@ -465,7 +473,8 @@ def _tiny_case(folder, atoms, extra=""):
         return (f"runs: {int(end['atoms'])} atoms, {int(end[spring_count('intact')])} springs, "
                 f"kinetic energy {end['ke']:.3g} J")
     except RuntimeError as error:
-        return next((line.strip() for line in str(error).splitlines() if "ERROR" in line), "failed")
+        return without_source_location(next((line.strip() for line in str(error).splitlines() if "ERROR" in line),
+                                            "failed"))
 
 
 def extreme_cases(work):
