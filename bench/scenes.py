@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Benchmark: wall time of the seed scenes, measured on a stretch and projected to the whole.
+"""Benchmark: wall time of the scenes of the papers, measured on a stretch and projected to the whole.
 
-  bridge   the SR-14 / I-5 frame at its default resolution (seed 000: 5578 spheres, "several
+  bridge   the SR-14 / I-5 frame at its default resolution ("Three dimensional extended distinct
+           element method applied to bridge collapse analysis" ran 5578 spheres for "several
            days" on a workstation): settling and shaking, each timed on a fraction of its steps
-  fault-b  seed 003 Model B (1500 disks): the rupture run, timed on a fraction of its steps
+  fault-b  Model B of "Study of fracture process of an earthquake fault" (1500 disks): the
+           rupture run, timed on a fraction of its steps
 
 Each stretch runs at every rank count asked for, alternating, several repetitions; the median
 loop time less its output (snapshots, dumps: a fixed count per run) is scaled to the scene's

@@ -132,7 +132,8 @@ TEST_F(PairEDEMTest, BlockSlidesOnASlopeOnlyWhenTanThetaExceedsMu)
 
 TEST_F(PairEDEMTest, ElementAndPoreSpringAddUpInCompression)
 {
-    // seed 000 eq. 8: K_N = k_en + k_pn for bonded elements pressed together, whether the bond
+    // eq. 9a of "Three dimensional extended distinct element method applied to bridge collapse
+    // analysis": K_N = k_en + k_pn for bonded elements pressed together, whether the bond
     // style computes the element spring (overlay/pair no, the default) or the pair style does
     const std::pair<const char *, const char *> ways[] = {
         {"lj 0 1 1 coul 1 1 1", "edem"}, {"lj/coul 1 1 1", "edem overlay/pair yes"}};
