@@ -174,7 +174,7 @@ def read_local_dump(path):
 
 
 # thermo_style keywords that LAMMPS prints under another name in the thermo header
-THERMO_HEADERS = {"step": "Step", "time": "Time", "ke": "KinEng", "press": "Press", "pxx": "Pxx", "pyy": "Pyy",
+THERMO_HEADERS = {"step": "Step", "time": "Time", "atoms": "Atoms", "ke": "KinEng", "press": "Press", "pxx": "Pxx", "pyy": "Pyy",
                   "lx": "Lx", "ly": "Ly", "ebond": "E_bond", "evdwl": "E_vdwl", "cpuremain": "CPULeft"}
 
 

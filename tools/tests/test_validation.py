@@ -62,3 +62,8 @@ def test_quoted_lammps_messages_leave_out_source_lines():
     assert validation.without_source_location(said) == \
         "ERROR: bond_style edem: timestep 0.1 exceeds 0.05: reduce it / ERROR: Domain too large for neighbor bins"
     assert validation.without_source_location("atoms 1 and 2 (distance 0)") == "atoms 1 and 2 (distance 0)"
+
+
+def test_a_tiny_case_reports_its_atoms_springs_and_energy(tmp_path):
+    said = validation._tiny_case(tmp_path, ["create_atoms 1 single 0 0 0", "create_atoms 1 single 1 0 0"])
+    assert said.startswith("runs: 2 atoms, 1 springs, kinetic energy")
