@@ -46,7 +46,7 @@ def test_the_check_catches_a_planted_reference_and_allows_random_seeds():
     assert file_references("as in the " + "seeds, K_N = k_en + k_pn")
     assert file_references("the " + "seed" + "'s 3 Hz sine")
     assert file_references("the physics are in " + "SPEC" + ".md")
-    for allowed in ("--seed 2003", "random seed 1234", "seed=2003", "seed: int = parameter(1800)",
+    for allowed in ("--seed " + "2003", "random seed " + "1234", "seed=2003", "seed: int = parameter(1800)",
                     "rng = np.random.default_rng(scene.seed)", "a fixed seed"):
         assert file_references(allowed) == [], allowed
 
