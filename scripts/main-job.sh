@@ -6,16 +6,17 @@
 # the failure-sequence summary; everything is written under one output folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
 out=${OUT_DIR:-out/bridge}
 build=${BUILD_DIR:-build}
 # relative paths are taken from the clone's top, absolute ones as they are
 case "$out" in /*) ;; *) out="$PWD/$out" ;; esac
 case "$build" in /*) ;; *) build="$PWD/$build" ;; esac
+# before the set-up: an output folder that exists stops the job at once, not after a build
 if [ -e "$out" ]; then
   echo "main-job: $out exists; remove it or set OUT_DIR" >&2
   exit 2
 fi
+scripts/setup.sh
 echo "main-job: output folder $out"
 cd tools
 EDEM_LMP="$build/lmp" /usr/bin/python3 -m edemgen bridge --run --np 2 --out "$out"
