@@ -489,6 +489,13 @@ void BondEDEM::write_history_to_atoms()
   }
 }
 
+void BondEDEM::read_history_from_atoms()
+{
+  // FixBondHistory's own setup: allocates the per-bond array the first time, then fills it
+  // from the atoms' copy in the current bond list's order
+  fix_bond_history->setup_post_neighbor();
+}
+
 void BondEDEM::copy_history_to_atom(int n, int a, int partner)
 {
   if (a >= atom->nlocal) return;

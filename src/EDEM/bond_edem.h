@@ -61,6 +61,9 @@ class BondEDEM : public BondBPM {
   // copies the evolving history into FixBondHistory's per-atom arrays (fix EDEM_HISTORY_SYNC
   // calls it before atoms migrate, before restarts and at the end of runs)
   void write_history_to_atoms();
+  // the other way, after a neighbor list build of a minimization (fix EDEM_HISTORY_SYNC calls
+  // it; in runs FixBondHistory does it itself)
+  void read_history_from_atoms();
 
  protected:
   // bond_coeff's values, coefficient k of EDEM::PORE_SPRING_COEFFICIENTS for type t at

@@ -19,6 +19,10 @@
      pre_exchange   a reneighbor step: atoms are about to migrate, the list is current
      end_of_step    a step at whose end a restart file is written
      post_run       the end of a run (write_restart, write_data, the next run's setup)
+   FixBondHistory follows the neighbor list builds of runs only (it has no MIN_ masks): during
+   a minimization this fix does its part as well, reading the atoms' copy into the per-bond
+   array after each build (the first time it allocates it) and copying back before atoms
+   migrate.
 ------------------------------------------------------------------------- */
 
 #include "fix_edem_history_sync.h"
@@ -57,7 +61,24 @@ void FixEDEMHistorySync::init()
 
 int FixEDEMHistorySync::setmask()
 {
-  return PRE_EXCHANGE | END_OF_STEP | POST_RUN;
+  return PRE_EXCHANGE | END_OF_STEP | POST_RUN | MIN_PRE_EXCHANGE | MIN_POST_NEIGHBOR;
+}
+
+// a minimization's setup (this fix has MIN_POST_NEIGHBOR, not POST_NEIGHBOR: runs do not call it)
+void FixEDEMHistorySync::setup_post_neighbor()
+{
+  min_post_neighbor();
+}
+
+void FixEDEMHistorySync::min_pre_exchange()
+{
+  sync();
+}
+
+void FixEDEMHistorySync::min_post_neighbor()
+{
+  auto bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  if (bond) bond->read_history_from_atoms();
 }
 
 void FixEDEMHistorySync::pre_exchange()

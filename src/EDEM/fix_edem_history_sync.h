@@ -36,6 +36,9 @@ class FixEDEMHistorySync : public Fix {
   void pre_exchange() override;
   void end_of_step() override;
   void post_run() override;
+  void setup_post_neighbor() override;
+  void min_pre_exchange() override;
+  void min_post_neighbor() override;
 
  private:
   void sync();

@@ -643,6 +643,32 @@ TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
     EXPECT_EQ(crush[2], 2.5e4);
 }
 
+TEST_F(BondEDEMTest, MinimizeAsTheFirstRunRelaxesTheSpring)
+{
+    // minimize used to find no per-bond history (FixBondHistory follows only runs' neighbor
+    // lists) and crashed; the spring pulls a displaced element back to its natural length
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0");
+    auto distance = [&]() {
+        return lmp->atom->x[lmp->atom->map(2)][0] - lmp->atom->x[lmp->atom->map(1)][0];
+    };
+    HIDE_OUTPUT([&] { command("minimize 0 1e-10 100 1000"); });
+    EXPECT_NEAR(distance(), 1.0, 1e-12);
+    HIDE_OUTPUT([&] {
+        command("displace_atoms right move 0.004 0 0");
+        command("minimize 0 1e-10 1000 10000");
+    });
+    EXPECT_NEAR(distance(), 1.0, 1e-6);
+    EXPECT_EQ(springs(0), 1.0);
+    HIDE_OUTPUT([&] {
+        command("write_restart minimize.restart");
+        command("clear");
+        command("read_restart minimize.restart");
+        command("pair_coeff * *");
+        command("minimize 0 1e-10 100 1000");    // after a restart: no crash either
+    });
+    EXPECT_EQ(lmp->atom->nbonds, 1);
+}
+
 TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
 {
     HIDE_OUTPUT([&] {
