@@ -303,7 +303,7 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     const FailureCriterion *failed = failed_criterion({r, r0, fn_elastic, MathExtra::lensq3(h)}, c);
     if (failed) {
       record_failure(g.i, g.j, failed->cause);
-      if (!two_stage) {
+      if (!two_stage || failed->always_removed) {
         break_spring(g, failed->cause);
         return false;
       }
@@ -709,9 +709,15 @@ void BondEDEM::setup_failure_counts()
       vectors += " i_" + failure_count_name(criterion);
     modify->add_fix(fmt::format("{} all property/atom{} ghost no", FAILURE_COUNTS_FIX, vectors));
   }
-  for (int k = 0; k < NCRITERIA; k++)
-    index_failure_count[k] =
-        atom->find_custom(failure_count_name(FAILURE_CRITERIA[k]).c_str(), flag, cols);
+  for (int k = 0; k < NCRITERIA; k++) {
+    const std::string name = failure_count_name(FAILURE_CRITERIA[k]);
+    index_failure_count[k] = atom->find_custom(name.c_str(), flag, cols);
+    if (index_failure_count[k] < 0 || flag != 0 || cols != 0)
+      error->all(FLERR,
+                 "{}: the per-atom integer vector i_{} is missing or of another kind: another fix "
+                 "property/atom holds i_{}; let bond_style edem create them all",
+                 STYLE, name, failure_count_name(FAILURE_CRITERIA[0]));
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -854,14 +860,14 @@ void BondEDEM::read_restart_settings(FILE *fp)
   if (marker != RESTART_MARKER)
     error->all(FLERR,
                "{}: the restart file was written by an earlier version ({} values per "
-               "spring, no list of coefficients): it cannot be continued, write it again "
-               "with this version",
+               "spring, no list of coefficients): it cannot be read or converted; run the "
+               "input script again with this version",
                STYLE, marker < 0 ? -marker : 5);
   const std::string layout = read_string(fp), expected = restart_layout();
   if (layout != expected)
     error->all(FLERR,
-               "{}: the restart file holds \"{}\", this version reads \"{}\": write it "
-               "again with this version",
+               "{}: the restart file holds \"{}\", this version reads \"{}\": it cannot "
+               "be read or converted; run the input script again with this version",
                STYLE, layout, expected);
   int flags[4];
   if (comm->me == 0) {

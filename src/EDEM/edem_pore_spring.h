@@ -110,13 +110,16 @@ namespace EDEM {
     Cause cause;
     const char *name;
     bool (*fails)(const SpringLoad &, const PoreSpringCoefficients &);
+    // true: the spring is removed even in the two-stage model (a cracked spring keeps resisting
+    // compression, which a crushed one cannot: the element spring alone acts then)
+    bool always_removed;
   };
 
   // In the order they are tested: the first that holds is the cause.
   constexpr FailureCriterion FAILURE_CRITERIA[] = {
-      {TENSION, "tension", fails_in_tension},
-      {SHEAR, "shear", fails_in_shear},
-      {CRUSHING, "crushing", fails_by_crushing},
+      {TENSION, "tension", fails_in_tension, false},
+      {SHEAR, "shear", fails_in_shear, false},
+      {CRUSHING, "crushing", fails_by_crushing, true},
   };
   constexpr int NCRITERIA = sizeof(FAILURE_CRITERIA) / sizeof(FailureCriterion);
 

@@ -216,23 +216,27 @@ TEST_F(BondEDEMTest, WithoutACompressiveStrengthNoSpringIsCrushed)
     EXPECT_TRUE(std::isinf(crush[1]));
 }
 
-TEST_F(BondEDEMTest, TwoStageCrushedSpringKeepsItsCauseAsState)
+TEST_F(BondEDEMTest, ACrushedSpringIsRemovedAlsoInTheTwoStageModel)
 {
+    // a cracked spring keeps resisting compression; a crushed one cannot: it goes, and only the
+    // element spring (none here: pair_style zero) acts between the elements
     two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
                 "1e6 5e5 1.01 1e9 0.5 0 0 crush 3000");
     HIDE_OUTPUT([&] {
         command("fix push_left left move linear 0.01 0 0");
         command("fix push_right right move linear -0.01 0 0");
         command("run 200 post no");
-        command("compute state all bond/local b4");
-        command("run 0 post no");
     });
-    EXPECT_EQ(springs(1), 1.0);    // cracked, still pushing back
+    EXPECT_EQ(springs(0), 0.0);
+    EXPECT_EQ(springs(1), 0.0);    // not cracked: removed
     EXPECT_EQ(springs(4), 1.0);
-    auto state = lmp->modify->get_compute_by_id("state");
-    state->compute_local();
-    ASSERT_EQ(state->size_local_rows, 1);
-    EXPECT_EQ(state->vector_local[0], 4.0);    // the cause of its crack
+    HIDE_OUTPUT([&] {
+        command("unfix push_left");
+        command("unfix push_right");
+        command("fix integrate all nve/sphere");
+        command("run 1 post no");
+    });
+    EXPECT_EQ(force_on(2)[0], 0.0);    // 0.4 % closer than R0, and no force
 }
 
 TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
@@ -514,7 +518,7 @@ TEST_F(BondEDEMTest, RestartSettingsOfAnEarlierHistoryLayoutAreAnError)
     fwrite(&nid, sizeof(int), 1, fp);
     rewind(fp);
     TEST_FAILURE(".*bond_style edem: the restart file was written by an earlier version \\(5 "
-                 "values per spring, no list of coefficients\\).*",
+                 "values per spring, no list of coefficients\\): it cannot be read or converted.*",
                  bond->read_restart_settings(fp););
     fclose(fp);
     // the settings of 12 Dec 2026 began with -8, the history layout
@@ -526,6 +530,15 @@ TEST_F(BondEDEMTest, RestartSettingsOfAnEarlierHistoryLayoutAreAnError)
     TEST_FAILURE(".*bond_style edem: the restart file was written by an earlier version \\(8 "
                  "values per spring.*", bond->read_restart_settings(fp););
     fclose(fp);
+}
+
+TEST_F(BondEDEMTest, FailureCountsHeldByAnotherFixAreAnError)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "off", false);
+    HIDE_OUTPUT([&] { command("fix mine all property/atom i_edem_tension_failures"); });
+    TEST_FAILURE(".*bond_style edem: the per-atom integer vector i_edem_shear_failures is missing or "
+                 "of another kind.*",
+                 command("run 0 post no"););
 }
 
 TEST_F(BondEDEMTest, RestartSettingsWithOtherCoefficientsOrCriteriaAreAnError)
