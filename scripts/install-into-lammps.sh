@@ -7,7 +7,8 @@
 # then, with CMake:      cmake -S /path/to/lammps/cmake -B build -D PKG_BPM=on -D PKG_EDEM=on ...
 # or the legacy make:    cd /path/to/lammps/src && make yes-bpm yes-edem && make mpi
 #
-# It copies src/EDEM (the sources, README, Install.sh) to <tree>/src/EDEM and
+# It copies src/EDEM (the sources, README, Install.sh) to <tree>/src/EDEM (and removes the
+# sources there that the package no longer has) and
 # cmake/Packages/EDEM.cmake to <tree>/cmake/Modules/Packages/, and adds EDEM to the package
 # lists of <tree>/cmake/CMakeLists.txt. Running it again updates the files (only those that
 # differ). No file of the tree is changed in place: an edited file is written anew, so a tree
@@ -26,13 +27,17 @@ if [ ! -f "$tree/src/BPM/bond_bpm.h" ] || [ ! -f "$tree/src/fix_bond_history.h" 
   exit 2
 fi
 
-copy_if_different() {    # source target
-  cmp -s "$1" "$2" || cp "$1" "$2"
+copy_if_different() {    # source target: a new file (the old one unlinked, not overwritten)
+  cmp -s "$1" "$2" || cp --remove-destination "$1" "$2"
 }
 
 mkdir -p "$tree/src/EDEM"
 for file in "$here"/src/EDEM/*.cpp "$here"/src/EDEM/*.h "$here"/src/EDEM/README "$here"/src/EDEM/Install.sh; do
   copy_if_different "$file" "$tree/src/EDEM/$(basename "$file")"
+done
+# sources the package no longer has (LAMMPS builds every file of the folder)
+for file in "$tree"/src/EDEM/*.cpp "$tree"/src/EDEM/*.h; do
+  [ -e "$file" ] && [ ! -e "$here/src/EDEM/$(basename "$file")" ] && rm -f "$file"
 done
 copy_if_different "$here/cmake/Packages/EDEM.cmake" "$tree/cmake/Modules/Packages/EDEM.cmake"
 

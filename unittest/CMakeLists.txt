@@ -88,15 +88,16 @@ foreach(kind bond pair)
 endforeach()
 
 # ---- a LAMMPS without EDEM, for the plugin test -------------------------------------------
-# The same tree and settings, with PLUGIN and the packages EDEM builds on; built only when
+# The same tree and settings (build type, integer sizes: a plugin must match them), with PLUGIN
+# and the packages EDEM builds on; built only when
 # asked for (scripts/test.sh does: cmake --build build --target plain-lammps).
 include(ExternalProject)
 ExternalProject_Add(plain-lammps
   SOURCE_DIR ${LAMMPS_TREE}/cmake
   BINARY_DIR ${CMAKE_BINARY_DIR}/plain-lammps
   LIST_SEPARATOR |
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
-             -DPKG_PLUGIN=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON -DPKG_MOLECULE=ON
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
+             -DLAMMPS_SIZES=${LAMMPS_SIZES} -DPKG_PLUGIN=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON -DPKG_MOLECULE=ON
              -DCMAKE_CXX_COMPILER_LAUNCHER=${PLAIN_LAMMPS_LAUNCHER}
   INSTALL_COMMAND ""
   EXCLUDE_FROM_ALL TRUE)
@@ -115,8 +116,8 @@ ExternalProject_Add(intree-lammps
            COMMAND cp -al ${LAMMPS_TREE} ${INTREE_TREE}
   PATCH_COMMAND bash ${EDEM_INSTALLER} ${INTREE_TREE}
   LIST_SEPARATOR |
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
-             -DPKG_EDEM=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DBUILD_MPI=ON -DBUILD_SHARED_LIBS=ON -DBUILD_OMP=OFF
+             -DLAMMPS_SIZES=${LAMMPS_SIZES} -DPKG_EDEM=ON -DPKG_BPM=ON -DPKG_GRANULAR=ON
              -DCMAKE_CXX_COMPILER_LAUNCHER=${PLAIN_LAMMPS_LAUNCHER}
   BUILD_COMMAND bash ${EDEM_INSTALLER} ${INTREE_TREE}
         COMMAND ${CMAKE_COMMAND} --build <BINARY_DIR>

@@ -89,3 +89,19 @@ def test_the_installer_is_idempotent_and_refuses_a_folder_that_is_not_a_lammps_t
     refused = install(empty)
     assert refused.returncode == 2
     assert "is not a LAMMPS source tree" in refused.stderr
+
+
+def test_the_installer_removes_stale_sources_and_leaves_hard_linked_trees_alone(tree_copy, tmp_path):
+    assert install(tree_copy).returncode == 0
+    edem = tree_copy / "src" / "EDEM"
+    (edem / "bond_stale.cpp").write_text("// a source the package no longer has\n")
+    (edem / "bond_edem.cpp").write_text("// an older version\n")
+    linked = tmp_path / "linked"
+    subprocess.run(["cp", "-al", str(tree_copy), str(linked)], check=True)
+    assert install(linked).returncode == 0
+    assert not (linked / "src" / "EDEM" / "bond_stale.cpp").exists()
+    assert (linked / "src" / "EDEM" / "bond_edem.cpp").read_bytes() == \
+        (SOURCE_DIR / "src" / "EDEM" / "bond_edem.cpp").read_bytes()
+    # the tree the copy's files were hard links to is as it was
+    assert (edem / "bond_edem.cpp").read_text() == "// an older version\n"
+    assert (edem / "bond_stale.cpp").exists()

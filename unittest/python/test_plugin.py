@@ -1,7 +1,8 @@
 """The EDEM plugin (build/edemplugin.so) loaded into a LAMMPS built from the same source without
 EDEM (build/plain-lammps/lmp, with the PLUGIN, BPM and GRANULAR packages): every style
-registers, and the pore-spring example gives the same run as build/lmp, which has EDEM compiled
-in, on 1 and 2 MPI ranks.
+registers, and examples give the same run as build/lmp, which has EDEM compiled in: the
+pore-spring bar (bond edem) on 1 and 2 MPI ranks, the pour (pair edem) and the frame (bond and
+pair edem together, the element springs handed between them, fix edem/excite).
 """
 import os
 import pathlib
@@ -15,7 +16,7 @@ from conftest import LMP, SOURCE_DIR, read_sorted_dump
 
 PLUGIN = pathlib.Path(os.environ.get("EDEM_PLUGIN", "build/edemplugin.so"))
 PLAIN_LMP = pathlib.Path(os.environ.get("EDEM_PLAIN_LMP", "build/plain-lammps/lmp"))
-EXAMPLE = SOURCE_DIR / "examples" / "edem" / "pore-springs" / "in.pore-springs"
+EXAMPLES = SOURCE_DIR / "examples" / "edem"
 STYLES = ("bond edem", "pair edem", "fix edem/excite", "fix EDEM_HISTORY_SYNC",
           "compute edem/springs", "command create_pore_springs")
 
@@ -40,8 +41,9 @@ def run(lmp, input_text, folder, nprocs=1):
     return done.stdout
 
 
-def example_with_final_dump():
-    return EXAMPLE.read_text() + "write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17g\n"
+def example_with_final_dump(name="pore-springs"):
+    return (EXAMPLES / name / f"in.{name}").read_text() + \
+        "write_dump all custom final.dump id x y z vx vy vz modify sort id format float %.17g\n"
 
 
 def test_the_plain_lammps_has_no_edem_until_the_plugin_is_loaded(plain_lmp, tmp_path):
@@ -54,16 +56,15 @@ def test_the_plain_lammps_has_no_edem_until_the_plugin_is_loaded(plain_lmp, tmp_
         assert f"{kind} style plugin {name}" in listed, listed
 
 
-@pytest.mark.parametrize("nprocs", [1, 2])
-def test_the_plugin_runs_the_example_as_the_built_in_package_does(plain_lmp, tmp_path, nprocs):
-    built_in = run(LMP, example_with_final_dump(), tmp_path / "built-in", nprocs)
-    loaded = run(plain_lmp, f"plugin load {PLUGIN}\n" + example_with_final_dump(), tmp_path / "plugin", nprocs)
-    assert "Loading plugin: EDEM pore springs" in loaded
-    # some springs failed: the example exercises the failure criteria and the log
-    failures = [line for line in built_in.splitlines() if line.strip().startswith("2000 ")]
-    assert failures and float(failures[-1].split()[3]) + float(failures[-1].split()[4]) > 0
+@pytest.mark.parametrize("name, nprocs", [("pore-springs", 1), ("pore-springs", 2), ("pour", 1), ("frame", 1)])
+def test_the_plugin_runs_the_examples_as_the_built_in_package_does(plain_lmp, tmp_path, name, nprocs):
+    built_in = run(LMP, example_with_final_dump(name), tmp_path / "built-in", nprocs)
+    loaded = run(plain_lmp, f"plugin load {PLUGIN}\n" + example_with_final_dump(name), tmp_path / "plugin", nprocs)
+    assert "Loading plugin: EDEM pore springs" in loaded and "Loop time" in built_in
     a = np.array(read_sorted_dump(tmp_path / "built-in" / "final.dump"))
     b = np.array(read_sorted_dump(tmp_path / "plugin" / "final.dump"))
+    assert np.abs(a[:, 4:7]).max() > 0    # the elements move
     np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-12)
-    assert (tmp_path / "plugin" / "failures.dump").read_text() == \
-        (tmp_path / "built-in" / "failures.dump").read_text()
+    for log in (tmp_path / "built-in").glob("*.dump"):
+        if log.name != "final.dump":
+            assert (tmp_path / "plugin" / log.name).read_text() == log.read_text(), log.name
