@@ -87,6 +87,8 @@ def option_help(field):
         default = " ".join(map(str, default)) or "none"
     elif isinstance(default, float):
         default = f"{default:g}"
+    elif default is None:
+        default = "the kind's own"
     return f"{field.metadata['help']} ({unit + '; ' if unit else ''}default {default})"
 
 

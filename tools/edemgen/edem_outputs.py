@@ -14,6 +14,8 @@ CAUSES = {1: "tension", 2: "shear", 3: "separation", 4: "crushing"}
 # compute edem/springs' global vector, in order (doc/src/compute_edem_springs.rst): springs
 # intact, cracked, failed by each criterion
 SPRING_COUNTS = ("intact", "cracked", "tension", "shear", "crushing")
+# the failure criteria (bond_style edem's table, in its order): the counts after the first two
+CRITERIA = SPRING_COUNTS[2:]
 SPRINGS_COMPUTE = "springs"
 
 

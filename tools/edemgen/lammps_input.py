@@ -95,7 +95,9 @@ class PoreCoefficients:
     crush: object = None     # compressive strength (force): the spring is crushed beyond it
 
 
-POSITIONAL_PORE_COEFFICIENTS = ("kn", "ks", "beta", "cohesion", "mu", "gamma_n", "gamma_s")
+# bond_coeff's positional coefficients: the fields before the first optional one
+POSITIONAL_PORE_COEFFICIENTS = tuple(field.name for field in dataclasses.fields(PoreCoefficients)
+                                     if field.default is dataclasses.MISSING)
 
 
 def contact_coefficients(springs, mu):

@@ -11,7 +11,7 @@ import time
 
 import numpy as np
 
-from .edem_outputs import spring_count
+from .edem_outputs import CRITERIA, spring_count
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -95,30 +95,37 @@ class Progress:
     has CPULeft (thermo keyword cpuremain) it says how far the run is: the share done (the time
     it ran over that time plus LAMMPS's estimate of what is left), the simulated time, elapsed
     and left, and the pore springs failed so far (compute edem/springs' failure counts, where
-    the thermo shows them)."""
-    FAILED = tuple(spring_count(name) for name in ("tension", "shear", "crushing"))
+    the thermo shows them). The first row of a run (its setup, where LAMMPS has no estimate yet
+    and prints 0) says only that the run starts."""
+    FAILED = tuple(spring_count(name) for name in CRITERIA)
 
     def __init__(self, clock=time.monotonic):
         self.clock = clock
         self.header = None
         self.started = None
+        self.rows = 0
 
     def read(self, line):
         words = line.split()
         if "CPULeft" in words and "Step" in words:
-            self.header, self.started = words, self.clock()
+            self.header, self.started, self.rows = words, self.clock(), 0
             return None
         if self.header is None or len(words) != len(self.header) or not all(map(_is_number, words)):
             if line.startswith("Loop time"):
                 self.header = None
             return None
         row = dict(zip(self.header, map(float, words)))
+        self.rows += 1
         elapsed, left = self.clock() - self.started, row["CPULeft"]
-        share = 100.0 * elapsed / (elapsed + left) if elapsed + left > 0 else 0.0
-        parts = [f"progress: {share:3.0f} % of this run"]
+        if self.rows == 1:
+            parts = ["progress: a run starts"]
+        else:
+            share = 100.0 * elapsed / (elapsed + left) if elapsed + left > 0 else 100.0
+            parts = [f"progress: {share:3.0f} % of this run"]
         if "Time" in row:
             parts.append(f"t = {row['Time']:.3g} s simulated")
-        parts.append(f"{duration(elapsed)} elapsed, about {duration(left)} left")
+        if self.rows > 1:
+            parts.append(f"{duration(elapsed)} elapsed, about {duration(left)} left")
         failed = [row[name] for name in self.FAILED if name in row]
         if failed:
             parts.append(f"{sum(failed):.0f} springs failed so far")

@@ -7,9 +7,12 @@ from edemgen.scenes import block
 
 
 def test_progress_lines_from_thermo_rows():
-    clock = iter([100.0, 130.0, 190.0]).__next__
+    clock = iter([100.0, 100.5, 130.0, 190.0]).__next__
     progress = lammps_run.Progress(clock)
     assert progress.read("   Step          Time       c_springs[1]   c_springs[3]   c_springs[4]   CPULeft\n") is None
+    # the setup row: LAMMPS has no estimate yet (CPULeft 0)
+    assert progress.read("         0   0   510   0   0   0\n") == \
+        "progress: a run starts, t = 0 s simulated, 0 springs failed so far"
     first = progress.read("      1000   0.1   500   7   3   90\n")
     assert first == "progress:  25 % of this run, t = 0.1 s simulated, 30 s elapsed, about 1 min 30 s left, " \
                     "10 springs failed so far"

@@ -77,11 +77,14 @@ def test_the_four_titles_are_listed(path):
 
 
 def test_the_first_lines_say_which_edem_this_is():
-    paths = ["README.md", "doc/references.md", "src/EDEM/README"]
-    paths += [p for p in ["doc/install.md"] if (ROOT / p).exists()]
+    paths = ["README.md", "doc/references.md", "src/EDEM/README", "doc/install.md", "doc/architecture.md",
+             "tools/README.md", "examples/edem/README.md"]
     for path in paths:
         head = " ".join((ROOT / path).read_text().split("\n\n")[:3])
         head = " ".join(head.split())
         assert "Extended Distinct Element Method" in head, path
         assert "Iwashita and Hakuno" in head and "Meguro and" in head, path
         assert "unrelated" in head and ("commercial" in head or "same name" in head), path
+    for page in sorted((ROOT / "doc" / "src").glob("*.rst")):
+        description = " ".join(page.read_text().split('Description\n"""""""""""\n')[1].split("\n\n")[0].split())
+        assert "Extended Distinct Element Method" in description and "unrelated" in description, page.name

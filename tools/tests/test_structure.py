@@ -54,11 +54,11 @@ def test_a_bond_coeff_line_from_a_coefficient_record():
     pore = lammps_input.PoreCoefficients(2.5e9, 1.25e9, 1.002, repr(1e6), repr(0.5), 1234.5678901234, 0.0)
     assert lammps_input.bond_coeff(3, pore, "deck") == \
         "bond_coeff      3 2500000000 1250000000 1.002 1000000.0 0.5 1234.56789 0    # deck"
-    # an optional keyword is a field of the record, written as "name value" when set
-    Crushing = dataclasses.make_dataclass("Crushing", [("crush", float, None)], bases=(lammps_input.PoreCoefficients,),
-                                          frozen=True)
-    assert lammps_input.bond_coeff(1, Crushing(1, 2, 3, 4, 5, 6, 7)).endswith("6 7")
-    assert lammps_input.bond_coeff(1, Crushing(1, 2, 3, 4, 5, 6, 7, crush=2.5e7)).endswith("6 7 crush 25000000")
+    # an optional keyword (crush) is a field of the record, written as "name value" when set
+    assert lammps_input.bond_coeff(1, lammps_input.PoreCoefficients(1, 2, 3, 4, 5, 6, 7)).endswith("6 7")
+    assert lammps_input.bond_coeff(1, lammps_input.PoreCoefficients(1, 2, 3, 4, 5, 6, 7, crush=2.5e7)).endswith(
+        "6 7 crush 25000000")
+    assert lammps_input.POSITIONAL_PORE_COEFFICIENTS == ("kn", "ks", "beta", "cohesion", "mu", "gamma_n", "gamma_s")
 
 
 def test_the_failure_log_is_asked_for_and_named_with_the_same_values():

@@ -44,7 +44,11 @@ def vtk_polydata(step, elements, springs):
              f"VERTICES {n} {2 * n}", *(f"1 {k}" for k in range(n))]
     pairs = np.empty((0, 2), dtype=int)
     if springs is not None and len(springs["atom1"]):
-        pairs = np.searchsorted(ids, np.c_[springs["atom1"], springs["atom2"]].astype(int))
+        ends = np.c_[springs["atom1"], springs["atom2"]].astype(int)
+        pairs = np.minimum(np.searchsorted(ids, ends), n - 1)
+        missing = ends[ids[pairs] != ends]
+        if len(missing):
+            raise ValueError(f"step {step}: springs join atoms that are not among the elements: {missing[:5].tolist()}")
         lines += [f"LINES {len(pairs)} {3 * len(pairs)}", *(f"2 {a} {b}" for a, b in pairs)]
     lines += [f"POINT_DATA {n}"]
     for name in ("radius", "type", "intact_springs", "cracked_springs"):

@@ -32,12 +32,12 @@ import numpy as np
 
 from .. import lammps_input as w
 from .. import lammps_run, materials
-from ..edem_outputs import spring_count
+from ..edem_outputs import CRITERIA, spring_count
 from ..errors import ParameterError
 from . import wave
 
 # compute edem/springs' failure counts the compression test watches
-FAILURE_COUNTS = tuple(spring_count(name) for name in ("tension", "shear", "crushing"))
+FAILURE_COUNTS = {name: spring_count(name) for name in CRITERIA}
 
 # virtual test blocks: lattice cells along the pull (x) and across (y; z in 3D)
 TEST_BLOCK = {"square": (12, 8), "hex": (12, 8), "sc": (8, 5, 5), "fcc": (6, 4, 4)}
@@ -121,13 +121,13 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs, crush=
            "fix hold left move linear 0 0 0", f"fix pull right move linear {speed!r} 0 0 units box",
            *w.integrate("middle", dim),
            "compute load right reduce sum fx", w.spring_counts(),
-           *w.thermo(max(1, steps // 400), "step", "c_load", *FAILURE_COUNTS, modify="format float %.12g"),
+           *w.thermo(max(1, steps // 400), "step", "c_load", *FAILURE_COUNTS.values(), modify="format float %.12g"),
            w.timestep(repr(springs.dt)), w.run(steps)]) + "\n"
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.test").write_text(script)
     table = lammps_run.thermo_table(lammps_run.run("in.test", folder, nprocs, log="log.test"),
-                                    ("step", "c_load", *FAILURE_COUNTS))
+                                    ("step", "c_load", *FAILURE_COUNTS.values()))
     load = np.abs(np.asarray(table["c_load"]))
     if mode != "compression":
         return float(load.max()) / area
@@ -137,8 +137,8 @@ def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs, crush=
 def stress_at_first_crushing(table, load, area):
     """The stress of the last record before the first crushing; a ParameterError if springs
     failed otherwise first or none was crushed."""
-    crushed = np.asarray(table[FAILURE_COUNTS[2]]) > 0
-    other = (np.asarray(table[FAILURE_COUNTS[0]]) + np.asarray(table[FAILURE_COUNTS[1]])) > 0
+    crushed = np.asarray(table[FAILURE_COUNTS["crushing"]]) > 0
+    other = sum(np.asarray(table[keyword]) for name, keyword in FAILURE_COUNTS.items() if name != "crushing") > 0
     first_crushed = np.argmax(crushed) if crushed.any() else len(load)
     if other[:first_crushed + 1].any():
         at = load[max(np.argmax(other) - 1, 0)] / area

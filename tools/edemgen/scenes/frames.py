@@ -70,8 +70,8 @@ class Frame:
     kind: str = parameter("pancake", "", "pancake, soft-story, weak-floor, slender, tumbling or cypress "
                           "(see the module's doc)", choices=sorted(KINDS))
     element: float = parameter(0.4, "m", "element diameter: half a section (columns and beams 2 elements deep)")
-    story_height: float = parameter(None, "m", "floor to floor (None: the kind's)", type=float)
-    bay: float = parameter(None, "m", "column axis to column axis (None: the kind's)", type=float)
+    story_height: float = parameter(None, "m", "floor to floor", type=float)
+    bay: float = parameter(None, "m", "column axis to column axis", type=float)
     E: float = 30e9
     nu: float = 0.2
     rho: float = 2400.0
