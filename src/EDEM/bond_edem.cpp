@@ -167,9 +167,10 @@ void BondEDEM::compute(int eflag, int vflag)
   if (hybrid_flag) fix_bond_history->compress_history();
 
   ev_init(eflag, vflag);
-  // no history update and no failure while setup computes the forces of the current state
-  const bool evolving = !update->setupflag;
-  if (!evolving) check_time_step();
+  // no history update and no failure while setup computes the forces of the current state, nor
+  // in a minimization, whose line search visits trial states that are no history of the springs
+  const bool evolving = !update->setupflag && update->whichflag == 1;
+  if (update->setupflag) check_time_step();
 
   const bool element = element_springs != nullptr;
   if (evolving) {

@@ -656,7 +656,7 @@ TEST_F(BondEDEMTest, RestartKeepsNaturalLengthHistoryAndSettings)
     EXPECT_EQ(crush[2], 2.5e4);
 }
 
-TEST_F(BondEDEMTest, MinimizeAsTheFirstRunRelaxesTheSpring)
+TEST_F(BondEDEMTest, MinimizeRelaxesTheSpringAsFirstRunAndAfterARestart)
 {
     // minimize used to find no per-bond history (FixBondHistory follows only runs' neighbor
     // lists) and crashed; the spring pulls a displaced element back to its natural length
@@ -677,9 +677,15 @@ TEST_F(BondEDEMTest, MinimizeAsTheFirstRunRelaxesTheSpring)
         command("clear");
         command("read_restart minimize.restart");
         command("pair_coeff * *");
-        command("minimize 0 1e-10 100 1000");    // after a restart: no crash either
+        command("compute springs all edem/springs");
+        command("set atom 2 x 0.997");    // displace_atoms waits for a run after read_restart
+        command("minimize 0 1e-10 1000 10000");
     });
-    EXPECT_EQ(lmp->atom->nbonds, 1);
+    // after a restart too; and the line search's trial states (some far past beta R0) break no
+    // spring: springs fail in runs only
+    EXPECT_NEAR(distance(), 1.0, 1e-6);
+    EXPECT_EQ(springs(0), 1.0);
+    EXPECT_EQ(springs(2) + springs(3), 0.0);
 }
 
 TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
