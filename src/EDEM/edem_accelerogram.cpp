@@ -17,7 +17,11 @@
 #include "tokenizer.h"
 #include "utils.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <regex>
 
 namespace LAMMPS_NS {
@@ -31,10 +35,29 @@ namespace EDEM {
       throw AccelerogramError(fmt::format("{}: {}", path, what));
     }
 
+    // A number a double holds in full precision: an overflow (1e400) or a value below the
+    // smallest normal double (1e-310, a sign of a damaged file) is an error, not an exception.
     double parse_number(const std::string &word, const std::string &path, int line)
     {
       if (!utils::is_double(word)) fail(path, line, fmt::format("'{}' is not a number", word));
-      return std::stod(word);
+      errno = 0;
+      const double value = std::strtod(word.c_str(), nullptr);
+      if (errno == ERANGE || !std::isfinite(value) ||
+          (value != 0.0 && std::fabs(value) < std::numeric_limits<double>::min()))
+        fail(path, line,
+             fmt::format("'{}' is outside the range of a double ({:g} to {:g} in magnitude)", word,
+                         std::numeric_limits<double>::min(), std::numeric_limits<double>::max()));
+      return value;
+    }
+
+    // A count of samples that fits in an int.
+    int parse_count(const std::string &word, const std::string &path, int line)
+    {
+      errno = 0;
+      const long long value = std::strtoll(word.c_str(), nullptr, 10);
+      if (errno == ERANGE || value > std::numeric_limits<int>::max())
+        fail(path, line, fmt::format("NPTS = {} is more samples than a record can hold", word));
+      return static_cast<int>(value);
     }
 
     std::string strip_comment(const std::string &line)
@@ -95,7 +118,7 @@ namespace EDEM {
       std::smatch m;
       if (!std::regex_search(text, m, keyed) && !std::regex_search(text, m, plain))
         fail(path, 4, "expected 'NPTS= n, DT= dt' (PEER NGA .AT2 header)");
-      npts = std::stoi(m[1].str());
+      npts = parse_count(m[1].str(), path, 4);
       dt = parse_number(m[2].str(), path, 4);
       if (npts < 2)
         fail(path, 4, fmt::format("NPTS = {}: a record needs at least two samples", npts));

@@ -15,6 +15,7 @@
 #include "edem_ground_motion.h"
 
 #include "math_const.h"
+#include "utils.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,21 @@ namespace EDEM {
       phase(phase_), ramp(ramp_)
   {
     std::copy(amp, amp + 3, amplitude);
+  }
+
+  std::string SineGroundMotion::non_finite() const
+  {
+    if (!std::isfinite(phase)) return "phase: the angle is not a finite number of radians";
+    if (ramp > 0.0 && !std::isfinite(1.0 / (ramp * ramp)))
+      return fmt::format("ramp {}: too short, 1 / ramp^2 is not a finite number", ramp);
+    for (double a : amplitude) {
+      const double displacement = a / (omega * omega);
+      if (!std::isfinite(displacement))
+        return fmt::format("sine: frequency {:g} Hz and amplitude {:g}: the ground displacement "
+                           "A / (2 pi f)^2 = {} is not a finite number",
+                           omega / MathConst::MY_2PI, a, displacement);
+    }
+    return "";
   }
 
   // Quintic smoothstep e(tau) = tau^3 (10 - 15 tau + 6 tau^2), tau = t / ramp, and its time
@@ -75,13 +91,33 @@ namespace EDEM {
     base0.assign(ncomp, 0.0);
     base1.assign(ncomp, 0.0);
     for (int c = 0; c < ncomp; ++c) {
-      for (double &a : accel[c]) a *= scale;
+      for (double &a : accel[c]) {
+        a *= scale;
+        scale_overflows = scale_overflows || !std::isfinite(a);
+      }
       integrate(c);
       if (baseline_correction) {
         remove_baseline(c);
         integrate(c);
       }
     }
+  }
+
+  std::string RecordedGroundMotion::non_finite() const
+  {
+    auto all_finite = [](const std::vector<std::vector<double>> &series) {
+      for (const auto &values : series)
+        for (double v : values)
+          if (!std::isfinite(v)) return false;
+      return true;
+    };
+    if (scale_overflows) return "scale: the scaled acceleration is not a finite number";
+    if (!all_finite(accel) || !all_finite(vel) || !all_finite(disp))
+      return fmt::format("the ground velocity or displacement integrated over the record "
+                         "(t = {} to {} s) is not a finite number: check the record's times and "
+                         "the scale",
+                         time.front(), time.back());
+    return "";
   }
 
   // Exact integrals of the piecewise-linear acceleration over each sample interval h:

@@ -18,6 +18,8 @@
 
 #include "edem_accelerogram.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 namespace EDEM {
 
@@ -33,6 +35,9 @@ namespace EDEM {
     virtual ~GroundMotion() = default;
     // The state at time t >= 0 since the start of the excitation. Displacement is zero at t = 0.
     virtual GroundState at(double t) const = 0;
+    // Empty when every quantity of the motion is a finite number; else what is not, naming the
+    // input (keyword) it comes from.
+    virtual std::string non_finite() const = 0;
   };
 
   // Harmonic base acceleration of "Three dimensional extended distinct element method
@@ -46,6 +51,7 @@ namespace EDEM {
    public:
     SineGroundMotion(double frequency, const double amplitude[3], double phase, double ramp);
     GroundState at(double t) const override;
+    std::string non_finite() const override;
 
    private:
     double omega, phase, ramp;
@@ -64,6 +70,7 @@ namespace EDEM {
     RecordedGroundMotion(const Accelerogram &record, const int axis_of[], double scale,
                          bool baseline_correction);
     GroundState at(double t) const override;
+    std::string non_finite() const override;
 
     // The baseline removed from component c: c0 (acceleration) and c1 (acceleration/time).
     double baseline_offset(int c) const { return base0[c]; }
@@ -75,6 +82,7 @@ namespace EDEM {
     std::vector<std::vector<double>> accel, vel, disp;    // [component][sample]
     std::vector<int> axis;
     std::vector<double> base0, base1;
+    bool scale_overflows = false;
 
     void integrate(int c);
     void remove_baseline(int c);

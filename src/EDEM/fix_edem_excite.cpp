@@ -180,6 +180,15 @@ void FixEDEMExcite::parse_sine(int narg, char **arg)
   reject_keyword(opt.format_set, "format", "sine", error);
   apply = opt.apply_base ? BASE : INERTIAL;
   motion = std::make_unique<EDEM::SineGroundMotion>(frequency, amplitude, opt.phase, opt.ramp);
+  require_finite(*motion);
+}
+
+// finite inputs whose ground motion is not (a frequency near 0, a huge scale): an error naming
+// the keyword, before the run would turn every force into NaN
+void FixEDEMExcite::require_finite(const EDEM::GroundMotion &ground)
+{
+  const std::string problem = ground.non_finite();
+  if (!problem.empty()) error->all(FLERR, "{}: {}", STYLE, problem);
 }
 
 /* ----------------------------------------------------------------------
@@ -211,6 +220,7 @@ void FixEDEMExcite::parse_file(int narg, char **arg)
 
   auto recorded =
       std::make_unique<EDEM::RecordedGroundMotion>(record, axis_of, opt.scale, opt.baseline);
+  require_finite(*recorded);
   if (comm->me == 0) {
     utils::logmesg(lmp, "{} {}: {} samples, {} component(s), t = {} to {}\n", STYLE, path,
                    record.nsamples(), record.ncomponents(), record.time.front(),

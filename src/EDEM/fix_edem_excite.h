@@ -80,6 +80,7 @@ class FixEDEMExcite : public Fix {
   void parse_file(int narg, char **arg);
   EDEM::Accelerogram read_record_on_rank0(const std::string &path, EDEM::AccelerogramFormat);
   void check_z_motion_in_2d(bool has_z_motion);
+  void require_finite(const EDEM::GroundMotion &ground);
   double elapsed_time() const;
   void rebase_time_origin();
   void store_base_position(int i, const EDEM::GroundState &ground);

@@ -219,6 +219,20 @@ TEST(Accelerogram, MalformedFilesNameFileAndLine)
     write_file("noheader.AT2", "PEER\nrecord\nG\n1 2 3 4\n");
     EXPECT_THAT(message("noheader.AT2", AccelerogramFormat::AUTO), ::testing::HasSubstr("noheader.AT2 line 4"));
     EXPECT_EQ(message("no_such_file.txt", AccelerogramFormat::AUTO), "no_such_file.txt: cannot open the file");
+    // numbers a double cannot hold: errors naming file, line and value (they were uncaught
+    // std::stod / std::stoi exceptions)
+    write_file("huge.txt", "0 0\n0.1 1e400\n");
+    EXPECT_THAT(message("huge.txt", AccelerogramFormat::TABLE),
+                ::testing::StartsWith("huge.txt line 2: '1e400' is outside the range of a double"));
+    write_file("tiny.txt", "0 0\n0.1 1e-310\n");
+    EXPECT_THAT(message("tiny.txt", AccelerogramFormat::TABLE),
+                ::testing::StartsWith("tiny.txt line 2: '1e-310' is outside the range of a double"));
+    write_file("huge_dt.AT2", "PEER\nrecord\nG\nNPTS= 4, DT= 1e400 SEC\n 1 2 3 4\n");
+    EXPECT_THAT(message("huge_dt.AT2", AccelerogramFormat::AUTO),
+                ::testing::StartsWith("huge_dt.AT2 line 4: '1e400' is outside the range of a double"));
+    write_file("huge_npts.AT2", "PEER\nrecord\nG\nNPTS= 99999999999, DT= 0.01 SEC\n 1 2 3 4\n");
+    EXPECT_EQ(message("huge_npts.AT2", AccelerogramFormat::AUTO),
+              "huge_npts.AT2 line 4: NPTS = 99999999999 is more samples than a record can hold");
 }
 
 // ---- the fix in LAMMPS --------------------------------------------------------------------
@@ -417,6 +431,20 @@ TEST_F(FixEDEMExciteTest, BadInputGivesErrorsNamingTheProblem)
                  command("fix ex all edem/excite sine 3 1 1 1 apply shake"););
     TEST_FAILURE(".*fix edem/excite ramp -1 must be >= 0.*",
                  command("fix ex all edem/excite sine 3 1 1 1 ramp -1"););
+    // finite inputs whose ground motion is not: errors naming the keyword (thermo turned -nan)
+    write_file("unit.txt", "0 10\n0.1 10\n");
+    write_file("long.txt", "0 1\n1e300 1\n");
+    TEST_FAILURE(".*fix edem/excite: sine: frequency 1e-300 Hz and amplitude 1: the ground "
+                 "displacement A / \\(2 pi f\\)\\^2 = inf is not a finite number.*",
+                 command("fix bad shaken edem/excite sine 1e-300 1 0 0"););
+    TEST_FAILURE(".*fix edem/excite: phase: the angle is not a finite number of radians.*",
+                 command("fix bad shaken edem/excite sine 3 1 0 0 phase 1e308"););
+    TEST_FAILURE(".*fix edem/excite: scale: the scaled acceleration is not a finite number.*",
+                 command("fix bad shaken edem/excite file unit.txt scale 1e308 axis x"););
+    TEST_FAILURE(".*fix edem/excite: the ground velocity or displacement integrated over the "
+                 "record \\(t = 0 to 1e\\+300 s\\) is not a finite number: check the record's "
+                 "times and the scale.*",
+                 command("fix bad shaken edem/excite file long.txt axis x"););
     TEST_FAILURE(".*Illegal fix edem/excite ramp command: missing argument.*",
                  command("fix ex all edem/excite sine 3 1 1 1 ramp"););
 }

@@ -72,3 +72,14 @@ run 0
     assert "EDEM package (Extended Distinct Element Method)" in done.stdout
     log = (tmp_path / "log.cite.run").read_text()
     assert "@Article{Meguro1989" in log and "@Article{Iwashita1990" in log
+
+
+def test_the_warning_flags_reach_every_edem_source():
+    from conftest import BUILD_DIR
+    rules = (BUILD_DIR / "lammps" / "CMakeFiles" / "lammps.dir" / "build.make").read_text().splitlines()
+    for source in sorted((SOURCE_DIR / "src" / "EDEM").glob("*.cpp")):
+        compile_lines = [line for line in rules if f"-c {source.resolve()}" in line]
+        assert compile_lines, f"no compile rule for {source.name} in the lammps target"
+        assert all("-Wall -Wextra" in line for line in compile_lines), source.name
+    plugin_flags = (BUILD_DIR / "CMakeFiles" / "edemplugin.dir" / "flags.make").read_text()
+    assert "-Wall -Wextra" in plugin_flags
