@@ -708,7 +708,8 @@ void BondEDEM::setup_failure_counts()
     std::string vectors;
     for (const FailureCriterion &criterion : FAILURE_CRITERIA)
       vectors += " i_" + failure_count_name(criterion);
-    modify->add_fix(fmt::format("{} all property/atom{} ghost no", FAILURE_COUNTS_FIX, vectors));
+    modify->add_fix(
+        fmt::format("{} all property/atom{} ghost no writedata no", FAILURE_COUNTS_FIX, vectors));
   }
   for (int k = 0; k < NCRITERIA; k++) {
     const std::string name = failure_count_name(FAILURE_CRITERIA[k]);

@@ -688,6 +688,48 @@ TEST_F(BondEDEMTest, MinimizeRelaxesTheSpringAsFirstRunAndAfterARestart)
     EXPECT_EQ(springs(2) + springs(3), 0.0);
 }
 
+TEST_F(BondEDEMTest, ADataFileCarriesTheRemainingSpringsAsANewUnloadedStructure)
+{
+    // write_data after failures, read_data in a new system: the springs that are left come
+    // back as intact, unloaded springs; the failure counts and the history stay behind (the
+    // data file used to hold a section that read_data could not read)
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0", "off", false);
+    HIDE_OUTPUT([&] {
+        command("create_atoms 1 single 2.0 0 0");
+        command("set group all diameter 1.0");
+        command("set group all density 1000");
+        command("create_pore_springs all all 1 1.05");    // 1-2 and 2-3
+        command("group end id 3");
+        command("fix pull end move linear 0.02 0 0");
+        command("fix hold left move linear 0 0 0");
+        command("fix integrate right nve/sphere");
+        command("run 1500 post no");    // one of the two springs fails (the tension cut-off)
+        command("write_data edem.data");
+    });
+    EXPECT_EQ(springs(0), 1.0);
+    EXPECT_EQ(springs(2) + springs(3), 1.0);
+    HIDE_OUTPUT([&] {
+        command("clear");
+        command("units si");
+        command("atom_style bpm/sphere");
+        command("atom_modify map array");
+        command("newton on off");
+        command("comm_modify vel yes");
+        command("special_bonds lj 0 1 1 coul 1 1 1");
+        command("pair_style zero 2.0");
+        command("read_data edem.data extra/bond/per/atom 4 extra/special/per/atom 10");
+        command("pair_coeff * *");
+        command("neighbor 0.5 bin");
+        command("bond_style edem");
+        command("bond_coeff * 1e6 5e5 1.01 100 0.5 0 0");
+        command("compute springs all edem/springs");
+        command("run 0 post no");
+    });
+    EXPECT_EQ(springs(0), 1.0);    // the spring that was left, intact
+    EXPECT_EQ(springs(2) + springs(3), 0.0);    // no failure counted
+    EXPECT_NEAR(lmp->force->bond->energy, 0.0, 1e-12);    // at its natural length
+}
+
 TEST_F(BondEDEMTest, DisksIn2dFailByTensionAtBetaR0)
 {
     HIDE_OUTPUT([&] {
