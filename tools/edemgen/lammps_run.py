@@ -43,10 +43,10 @@ def lmp_path():
     return pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 
-def mpirun_command(input_name, nprocs, log="log.lammps"):
-    """The command line that runs an input with build/lmp on nprocs MPI ranks (as root,
-    oversubscribing where there are fewer cores)."""
-    lmp = lmp_path()
+def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None):
+    """The command line that runs an input with build/lmp (or another lmp) on nprocs MPI ranks
+    (as root, oversubscribing where there are fewer cores)."""
+    lmp = pathlib.Path(lmp) if lmp else lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
@@ -54,9 +54,10 @@ def mpirun_command(input_name, nprocs, log="log.lammps"):
             "-in", input_name, "-log", log, "-nocite"]
 
 
-def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None):
-    """Run an input of `folder` with build/lmp on nprocs ranks; returns its screen output."""
-    done = subprocess.run(mpirun_command(input_name, nprocs, log), cwd=folder, capture_output=True,
+def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None):
+    """Run an input of `folder` with build/lmp (or `lmp`) on nprocs ranks; returns its screen
+    output."""
+    done = subprocess.run(mpirun_command(input_name, nprocs, log, lmp), cwd=folder, capture_output=True,
                           text=True, stdin=subprocess.DEVNULL, timeout=timeout)
     if done.returncode != 0:
         raise RuntimeError(f"lmp failed on {input_name} in {folder} ({nprocs} ranks):\n"
@@ -110,7 +111,7 @@ class Progress:
         if "CPULeft" in words and "Step" in words:
             self.header, self.started, self.rows = words, self.clock(), 0
             return None
-        if self.header is None or len(words) != len(self.header) or not all(map(_is_number, words)):
+        if not is_thermo_row(words, self.header):
             if line.startswith("Loop time"):
                 self.header = None
             return None
@@ -196,7 +197,7 @@ def thermo_table(text, keywords, last=False):
         if words[:1] == ["Step"] and not any(map(_is_number, words)):
             header = words
             tables.append((header, []))
-        elif header is not None and len(words) == len(header) and all(map(_is_number, words)):
+        elif is_thermo_row(words, header):
             tables[-1][1].append([float(w) for w in words])
         elif line.startswith("Loop time"):
             header = None
@@ -231,6 +232,11 @@ def runs(text):
 def loop_times(text):
     """The loop time (s) of every run in a LAMMPS screen output."""
     return [run["loop_s"] for run in runs(text)]
+
+
+def is_thermo_row(words, header):
+    """Whether a line's words are a row of the thermo table under `header` (None: no table)."""
+    return header is not None and len(words) == len(header) and all(map(_is_number, words))
 
 
 def _is_number(word):

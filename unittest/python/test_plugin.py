@@ -6,13 +6,13 @@ pair edem together, the element springs handed between them, fix edem/excite).
 """
 import os
 import pathlib
-import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
 from conftest import LMP, SOURCE_DIR, read_sorted_dump
+from edemgen import lammps_run
 
 PLUGIN = pathlib.Path(os.environ.get("EDEM_PLUGIN", "build/edemplugin.so"))
 PLAIN_LMP = pathlib.Path(os.environ.get("EDEM_PLAIN_LMP", "build/plain-lammps/lmp"))
@@ -31,14 +31,10 @@ def plain_lmp():
 
 
 def run(lmp, input_text, folder, nprocs=1):
+    """Run input_text with this lmp on nprocs ranks in folder; its screen output."""
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "in.run").write_text(input_text)
-    mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun")
-    done = subprocess.run([mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
-                           "-in", "in.run", "-nocite"], cwd=folder, capture_output=True, text=True,
-                          stdin=subprocess.DEVNULL, timeout=600)
-    assert done.returncode == 0, f"{lmp} failed:\n{done.stdout[-3000:]}\n{done.stderr[-2000:]}"
-    return done.stdout
+    return lammps_run.run("in.run", folder, nprocs, timeout=600, lmp=lmp)
 
 
 def example_with_final_dump(name="pore-springs"):
