@@ -162,6 +162,24 @@ def integrate(group, dim):
         ([command("fix", "plane all enforce2d")] if dim == 2 else [])
 
 
+def viscous_boundary(group, gamma_normal, gamma_tangential, normal):
+    """A viscous (Lysmer and Kuhlemeyer) boundary on the elements of `group`, whose outward
+    normal is the axis `normal` (x or y, 2D): each keeps the force it carried at the moment of
+    this command (the static load of a held boundary, fix store/state after a run 0) while it
+    keeps an intact pore spring (the load comes through the material: an element broken off
+    carries none) and feels -gamma v, gamma_normal along the normal and gamma_tangential across
+    it. With gamma = m c / d a wave of speed c leaves a lattice of elements of mass m at spacing
+    d unreflected in the long-wave limit (the exact impedance of a chain: sqrt(K m)). Needs
+    spring_counts()."""
+    tangential = {"x": "y", "y": "x"}[normal]
+    gammas = {normal: gamma_normal, tangential: gamma_tangential}
+    bonded = f"(c_{SPRINGS_COMPUTE}[1]>0)"
+    return [command("fix", f"{group}_load", group, "store/state 0 fx fy"),
+            *(command("variable", f"{group}_f{axis} atom", f"-{bonded}*f_{group}_load[{k}]-{gammas[axis]!r}*v{axis}")
+              for k, axis in enumerate("xy", 1)),
+            command("fix", f"{group}_boundary", group, "addforce", f"v_{group}_fx", f"v_{group}_fy", 0.0)]
+
+
 def gravity(group, dim, fix_id="weight"):
     return command("fix", fix_id, group, "gravity", repr(G), "vector", "0 0 -1" if dim == 3 else "0 -1 0")
 

@@ -68,3 +68,43 @@ def nearest_neighbour_bond_count(kind, counts):
         nx, ny, nz = counts
         return (nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1)
     raise ParameterError(f"no closed form for lattice {kind!r}")
+
+
+# -- long-wave speeds (the impulse test of checks/wave.py measures the longitudinal one) --------
+
+def neighbour_directions(kind):
+    if kind == "chain":
+        return np.array([[1.0, 0, 0], [-1.0, 0, 0]])
+    if kind in ("square", "sc"):
+        dim = 2 if kind == "square" else 3
+        return np.vstack([np.eye(3)[:dim], -np.eye(3)[:dim]])
+    if kind == "hex":
+        angles = np.radians(np.arange(0, 360, 60))
+        return np.c_[np.cos(angles), np.sin(angles), np.zeros(6)]
+    vectors = [v for v in np.array(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1])).reshape(3, -1).T
+               if np.abs(v).sum() == 2]
+    return np.array(vectors) / math.sqrt(2.0)
+
+
+def lattice_factor(kind, KN, KS, polarisation="longitudinal"):
+    """Long-wave speed along x over d sqrt(K_N / m) (see the module's doc), of a longitudinal
+    or a transverse wave (displacement along y). In a transverse wave of a lattice the moment
+    balance turns each element with the lattice's rotation, so that a shear spring sees the
+    symmetric strain only: m c^2 = 1/2 sum (K_N cos^2 t sin^2 t + K_S (cos^2 t - sin^2 t)^2 / 4) d^2,
+    in the hexagonal lattice (3/8) (K_N + K_S) d^2. A chain has no transverse long wave (it
+    bends as a beam)."""
+    if kind == "chain" and polarisation != "longitudinal":
+        raise ParameterError("a chain carries no transverse long wave")
+    n = neighbour_directions(kind)
+    cos, sin = n[:, 0], n[:, 1]
+    if polarisation == "longitudinal":
+        sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * sin ** 2)
+    else:
+        sum_terms = 0.5 * np.sum(KN * cos ** 2 * sin ** 2 + KS * (0.5 * (cos ** 2 - sin ** 2)) ** 2)
+    return math.sqrt(sum_terms / KN)
+
+
+def lattice_speed(kind, springs, polarisation="longitudinal"):
+    """The lattice's long-wave speed (m/s) along x, of its compressed springs (K_N, K_S)."""
+    d = 2 * springs.radius
+    return d * math.sqrt(springs.KN / springs.mass) * lattice_factor(kind, springs.KN, springs.KS, polarisation)

@@ -27,20 +27,21 @@ def test_element_and_boundary_counts_are_the_papers():
 
 
 def test_every_neighbour_pair_gets_a_pore_spring():
-    points, _ = fault_b.elements(fault_b.FaultB())
-    pairs, types, incited_type = fault_b.springs_and_types(points, fault_b.FaultB())
+    points, element_types = fault_b.elements(fault_b.FaultB())
+    pairs, types, incited_type = fault_b.springs_and_types(points, fault_b.FaultB(), element_types)
     assert len(pairs) == lattices.nearest_neighbour_bond_count("hex", (300, 5))
     assert (types == incited_type).sum() == 1
 
 
 def test_random_barrier_levels_only_in_the_right_half():
-    points, _ = fault_b.elements(fault_b.FaultB())
+    points, element_types = fault_b.elements(fault_b.FaultB())
     scene = fault_b.FaultB(barrier="random")
-    pairs, types, incited_type = fault_b.springs_and_types(points, scene)
+    pairs, types, incited_type = fault_b.springs_and_types(points, scene, element_types)
     level = (types - 1) % len(scene.levels())
     x = 0.5 * (points[pairs[:, 0], 0] + points[pairs[:, 1], 0])
-    assert set(level[(x < 750) & (types != incited_type)]) == {0}
-    assert len(set(level[x > 750])) == len(fault_b.RANDOM_LEVELS)
+    fault = types < incited_type    # not incited, not between boundary elements
+    assert set(level[(x < 750) & fault]) == {0}
+    assert len(set(level[(x > 750) & fault])) == len(fault_b.RANDOM_LEVELS)
 
 
 def test_velocity_fit_recovers_a_known_speed():
@@ -57,7 +58,7 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
     summary = fault_b.generate(fault_b.FaultB(rupture_time=0.05), tmp_path / "b")
     assert summary["inner"] == 894 and summary["boundary"] == 606
     script = (tmp_path / "b" / "in.rupture").read_text()
-    assert script.count("bond_coeff") == summary["spring_classes"] + 1
+    assert script.count("bond_coeff") == summary["spring_classes"] + 2    # + incited, boundary
     assert " gravity " not in script and "edem/excite" not in script    # only what it needs
     times, x, _, causes = fault_b.run_rupture(tmp_path / "b", nprocs=2)
     log = (tmp_path / "b" / "log.rupture").read_text()
@@ -75,26 +76,69 @@ def test_generated_scene_runs_and_keeps_every_spring_accounted_for(tmp_path):
 def barrier_runs(tmp_path_factory):
     base = tmp_path_factory.mktemp("barriers")
     runs = {}
-    for barrier in ("0", "10", "30"):
+    for barrier in ("0", "10", "20", "30"):
         folder = base / barrier
-        fault_b.generate(fault_b.FaultB(barrier=barrier, rupture_time=0.7), folder)
+        fault_b.generate(fault_b.FaultB(barrier=barrier), folder)
         runs[barrier] = fault_b.run_rupture(folder, nprocs=2)
     return runs
 
 
+def barrier_speed(run):
+    times, x, _, _ = run
+    return rupture.rupture_velocity(times, x, x_range=(750.0, 1500.0))[0] if x.max() > 1400 else None
+
+
 def test_barriers_slow_and_stop_the_rupture(barrier_runs):
-    """The fault paper's Fig. 9: the rupture runs through the standard strip at about Vp, slows in a
-    10 % stronger right half and cannot penetrate a 30 % stronger one."""
+    """The fault paper's Fig. 9: the rupture runs through the standard strip at about Vp, slows
+    in a 10 % stronger right half, more in a 20 % stronger one, passes both, and cannot
+    penetrate a 30 % stronger one."""
     scene = fault_b.FaultB()
     vp = materials.Material(scene.E, scene.nu, scene.rho).vp
-    speed = {}
-    for barrier, (times, x, _, _) in barrier_runs.items():
-        speed[barrier], _ = rupture.rupture_velocity(times, x, x_range=(750.0, 1500.0)) \
-            if x.max() > 1000 else (None, None)
-    assert barrier_runs["0"][1].max() > 1400 and barrier_runs["10"][1].max() > 1400
+    speed = {barrier: barrier_speed(run) for barrier, run in barrier_runs.items()}
+    assert None not in (speed["0"], speed["10"], speed["20"])    # through the strip
     assert 0.8 * vp < speed["0"] < 1.2 * vp
-    assert speed["10"] < 0.9 * speed["0"]
+    assert speed["0"] > 1.05 * speed["10"] > 1.1 * speed["20"]
     assert barrier_runs["30"][1].max() < 1000    # stopped in the barrier
+
+
+def test_rupture_speed_survives_finer_elements(barrier_runs, tmp_path):
+    """Four times as many elements (r = 1.25 m, the nucleation patch as long): the standard
+    case's speed over the left half within 10 % of the paper's resolution."""
+    fault_b.generate(fault_b.FaultB(radius=1.25, rupture_time=0.35), tmp_path / "fine")
+    times, x, _, _ = fault_b.run_rupture(tmp_path / "fine", nprocs=2)
+    coarse, _ = rupture.rupture_velocity(*barrier_runs["0"][:2], x_range=(0.0, 750.0))
+    fine, _ = rupture.rupture_velocity(times, x, x_range=(0.0, 750.0))
+    assert fine == pytest.approx(coarse, rel=0.1)
+
+
+def test_nucleation_patch_has_a_physical_length():
+    """The incited springs join the bottom row to the row above within the patch: one at the
+    paper's r = 2.5 m, four at r = 0.625 m for the same 2.5 m, eight for 5 m."""
+    for radius, length, count in ((2.5, 2.5, 1), (0.625, 2.5, 4), (0.625, 5.0, 8)):
+        scene = fault_b.FaultB(radius=radius, nucleation=length)
+        points, element_types = fault_b.elements(scene)
+        pairs, types, incited_type = fault_b.springs_and_types(points, scene, element_types)
+        incited = pairs[types == incited_type]
+        assert len(incited) == count
+        assert (element_types[incited].min(axis=1) == fault_b.INNER).all()
+        assert (points[incited, 1].min(axis=1) == 0.0).all()
+
+
+def test_boundary_springs_have_their_own_unbreakable_type(tmp_path):
+    scene = fault_b.FaultB(ends="absorbing", rupture_time=0.002)
+    points, element_types = fault_b.elements(scene)
+    pairs, types, incited_type = fault_b.springs_and_types(points, scene, element_types)
+    boundary = (element_types[pairs] != fault_b.INNER).all(axis=1)
+    assert (types[boundary] == fault_b.boundary_type(incited_type)).all()
+    assert (types[~boundary] != fault_b.boundary_type(incited_type)).all()
+    fault_b.generate(scene, tmp_path / "b")
+    script = (tmp_path / "b" / "in.rupture").read_text()
+    assert f"bond_coeff      {fault_b.boundary_type(incited_type)} " in script
+    assert "ends_boundary ends addforce" in script and "hold_ends" not in script.split("read_restart")[1]
+    times, _, _, _ = fault_b.run_rupture(tmp_path / "b", nprocs=2)
+    assert len(times) > 0    # the incited patch fails at once
+    log = (tmp_path / "b" / "log.rupture").read_text()
+    assert [line for line in log.splitlines() if line.startswith("Loop time")][-1].endswith("with 1500 atoms")
 
 
 def run_cli(*args):
@@ -104,7 +148,9 @@ def run_cli(*args):
 
 @pytest.mark.parametrize("args, message", [(["--barrier", "40"], "barrier"),
                                            (["--strength-ratio", "1.5"], "strength_ratio"),
-                                           (["--shear", "-1"], "shear")])
+                                           (["--shear", "-1"], "shear"),
+                                           (["--nucleation", "1"], "nucleation"),
+                                           (["--ends", "open"], "ends")])
 def test_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
     done = run_cli("fault-b", *args, "--out", str(tmp_path / "b"))
     assert done.returncode == 2

@@ -6,16 +6,17 @@ import math
 import numpy as np
 import pytest
 
+from edemgen import lattices
 from edemgen.checks import validation, wave
 
 
 def test_lattice_factors_are_the_closed_forms():
     KN, KS = 1.0, 0.375
-    assert wave.lattice_factor("chain", KN, KS) == pytest.approx(1.0)
-    assert wave.lattice_factor("sc", KN, KS) == pytest.approx(1.0)
-    assert wave.lattice_factor("square", KN, KS) == pytest.approx(1.0)
-    assert wave.lattice_factor("hex", KN, KS) == pytest.approx(math.sqrt((9 + 3 * KS) / 8))
-    assert wave.lattice_factor("fcc", KN, KS) == pytest.approx(math.sqrt(1 + KS))
+    assert lattices.lattice_factor("chain", KN, KS) == pytest.approx(1.0)
+    assert lattices.lattice_factor("sc", KN, KS) == pytest.approx(1.0)
+    assert lattices.lattice_factor("square", KN, KS) == pytest.approx(1.0)
+    assert lattices.lattice_factor("hex", KN, KS) == pytest.approx(math.sqrt((9 + 3 * KS) / 8))
+    assert lattices.lattice_factor("fcc", KN, KS) == pytest.approx(math.sqrt(1 + KS))
 
 
 @pytest.mark.parametrize("kind", ["chain", "hex", "fcc"])

@@ -14,7 +14,7 @@ periodic, so that the wave is plane. Expected:
             between a neighbour and the propagation direction. Along a cubic or square axis
             only the two neighbours on the axis count and c = Vp; in the hexagonal lattice
             c / Vp = sqrt((9 + 3 K_S / K_N) / 8) (1.125 at nu = 0.2); in fcc along a cube edge
-            c / Vp = sqrt(1 + K_S / K_N) (1.173): computed from the neighbours (lattice_factor).
+            c / Vp = sqrt(1 + K_S / K_N) (1.173): computed from the neighbours (lattices.lattice_factor).
 """
 import math
 import pathlib
@@ -22,7 +22,7 @@ import pathlib
 import numpy as np
 
 from .. import lammps_input as w
-from .. import lammps_run, materials
+from .. import lammps_run, lattices, materials
 
 CONCRETE = materials.Material(30e9, 0.2, 2400.0)
 WAVE_THERMO = ("step", "c_v1", "c_v2")    # the probes' mean velocities
@@ -36,27 +36,6 @@ LATTICES = {
     "sc": (3, "sc"),
     "fcc": (3, "fcc"),
 }
-
-
-def neighbour_directions(kind):
-    if kind == "chain":
-        return np.array([[1.0, 0, 0], [-1.0, 0, 0]])
-    if kind in ("square", "sc"):
-        dim = 2 if kind == "square" else 3
-        return np.vstack([np.eye(3)[:dim], -np.eye(3)[:dim]])
-    if kind == "hex":
-        angles = np.radians(np.arange(0, 360, 60))
-        return np.c_[np.cos(angles), np.sin(angles), np.zeros(6)]
-    vectors = [v for v in np.array(np.meshgrid([-1, 0, 1], [-1, 0, 1], [-1, 0, 1])).reshape(3, -1).T
-               if np.abs(v).sum() == 2]
-    return np.array(vectors) / math.sqrt(2.0)
-
-
-def lattice_factor(kind, KN, KS):
-    """Long-wave longitudinal speed along x over d sqrt(K_N / m) (see the module's doc)."""
-    cos = neighbour_directions(kind)[:, 0]
-    sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * (1.0 - cos ** 2))
-    return math.sqrt(sum_terms / KN)
 
 
 def lattice_block(kind, d, box, body, rho):
@@ -142,5 +121,49 @@ def wave_speed_with(kind, springs, folder, cells=120, nprocs=1):
     thermo = lammps_run.thermo_table(out, WAVE_THERMO)
     times = thermo["step"] * springs.dt
     t1, t2 = (crossing_time(times, thermo[probe], 0.5 * v0) for probe in WAVE_THERMO[1:])
-    return {"measured": distance / (t2 - t1), "expected": chain_speed * lattice_factor(kind, springs.KN, springs.KS),
+    return {"measured": distance / (t2 - t1), "expected": chain_speed * lattices.lattice_factor(kind, springs.KN, springs.KS),
             "times": times, "probes": np.c_[thermo["c_v1"], thermo["c_v2"]] / v0, "loop_s": loop, "dt": springs.dt}
+
+
+# the reflection test: a chain of CHAIN_ELEMENTS, a pulse PULSE spacings long
+CHAIN_ELEMENTS, PULSE = 300, 20
+CHAIN_ENERGY = ("step", "time", "ke", "ebond")
+
+
+def chain_input(springs, end):
+    """A row of disks joined by pore springs only (linear in tension and compression), the first
+    pushed through one half sine of velocity; `end` = held or absorbing."""
+    d = 2 * springs.radius
+    c = d * math.sqrt(springs.kn_pore / springs.mass)
+    pulse_time = PULSE * d / c
+    box, body = f"-1 {CHAIN_ELEMENTS + 1} -2 2 -0.5 0.5", f"-0.25 {CHAIN_ELEMENTS - 0.5} -0.25 0.25 INF INF"
+    impedance = (math.sqrt(springs.kn_pore * springs.mass), math.sqrt(springs.ks_pore * springs.mass))
+    end_lines = (["fix hold last move linear 0 0 0"] if end == "held" else
+                 [w.spring_counts(), "run 0 post no", *w.viscous_boundary("last", *impedance, "x")])
+    lines = [*lattice_preamble(2, "s f p", d), *lattice_block("square", d, box, body, CONCRETE.rho),
+             *spring_lines(springs, pair="none"),
+             "region first block INF 0.25 INF INF INF INF units lattice",
+             f"region last block {CHAIN_ELEMENTS - 1.25} INF INF INF INF INF units lattice",
+             "group first region first", "group last region last", "group rest subtract all first",
+             f"variable push equal 1.0e-3*sin(PI*time/{pulse_time!r})*(time<{pulse_time!r})",
+             "fix push first move variable NULL NULL NULL v_push NULL NULL",
+             *w.integrate("rest", 2), w.timestep(repr(springs.dt)),
+             *w.thermo(max(1, round(0.5 * d / c / springs.dt)), *CHAIN_ENERGY, modify="format float %.10g"),
+             *end_lines,
+             w.run(round((pulse_time + 1.4 * CHAIN_ELEMENTS * d / c) / springs.dt))]
+    return "\n".join(lines) + "\n", pulse_time, d / c
+
+
+def reflected_energy(springs, end, folder):
+    """The reflection test of an end of a chain (held or absorbing, w.viscous_boundary): energy
+    in the chain when the reflected pulse is back in its middle over the energy when the
+    incident pulse was there."""
+    folder = pathlib.Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    text, pulse_time, crossing = chain_input(springs, end)
+    (folder / "in.chain").write_text(text)
+    thermo = lammps_run.thermo_table(lammps_run.run("in.chain", folder), CHAIN_ENERGY)
+    energy = thermo["ke"] + thermo["ebond"]
+    incident = np.interp(pulse_time + 0.4 * CHAIN_ELEMENTS * crossing, thermo["time"], energy)
+    reflected = np.interp(pulse_time + 1.4 * CHAIN_ELEMENTS * crossing, thermo["time"], energy)
+    return reflected / incident

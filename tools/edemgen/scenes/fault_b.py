@@ -7,15 +7,20 @@ rupture incited at the bottom-left corner of a stressed strip.
 walls so that the strip is confined: 606; inner elements: 894. Stages (the fault paper, section 2):
   1. compress: the walls move towards each other, viscous damping brings the strip to rest;
   2. shear: the bottom row moves along x, damping again;
-  3. rupture: damping off, the friction of the bottom-left pore spring drops to zero, and every
+  3. rupture: damping off, the friction of the bottom-left pore springs drops to zero, and every
      failure is recorded with its time and place.
 The two end columns of the inner rows are held as end walls; the 30 m next to each end, where
 they concentrate the stress, form end zones with strengths of their own, and the incited
-spring is the bottom-left one of the region between them (at x = 35 m).
+patch starts at the bottom left of the region between them (at x = 30 m).
 The strengths are calibrated on the stressed state (the fault paper found them "after a
 few trials", section 3.2): the cohesion C is set so that the most loaded standard spring is at `strength_ratio`
-of its Mohr-Coulomb strength C + mu Fn. The incited spring loses its friction (the paper) and,
-so that it fails at once whatever its normal force, its cohesion.
+of its Mohr-Coulomb strength C + mu Fn. The incitation is a patch of a physical length
+(`nucleation`, from the left end zone along the bottom of the strip): its springs lose their
+friction (the paper) and, so that they fail at once whatever their normal force, their
+cohesion. At the paper's r = 2.5 m the default patch is the paper's one spring; at finer
+elements the same length, so that the same region is incited (one spring of r = 0.625 m
+releases too little to start a rupture). Springs between two boundary elements never fail.
+The ends are held (the paper's boundary elements) or absorbing (`ends`).
 Barriers (the right half, x > 750 m): C and mu raised by 10, 20 or 30 %, or by a uniformly
 random 0-50 % per spring.
 """
@@ -42,10 +47,12 @@ LENGTH, HEIGHT = 1500.0, 4 * 2.5 * math.sqrt(3)
 INNER, TOP, BOTTOM, END = 1, 2, 3, 4
 END_ZONE_LENGTH = 30.0    # m: the stress concentration at the held ends decays over it
 BARRIERS = ("0", "10", "20", "30", "random")
+ENDS = ("held", "absorbing")
 RANDOM_LEVELS = tuple(range(0, 55, 5))    # % increase of a random-barrier spring
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
 PRESTRESS_IDS = ("batom1", "batom2", "btype")
 PRESTRESS_FORCES = ("b2", "b3", "b4", "dist")    # Fn, |Fs|, state (doc/src/bond_edem.rst), distance
+SPRING_FORCES_DUMP = "spring-forces.dump"
 
 
 @dataclass
@@ -59,12 +66,21 @@ class FaultB:
     mu: float = 0.6
     compression: float = parameter(1.0e-3, "", "wall strain of the compression stage (stage 1)")
     shear: float = parameter(4.0e-3, "", "shear strain of the shear stage (stage 2: bottom-row displacement / height)")
-    strength_ratio: float = parameter(0.85, "", "load / strength of the most loaded spring of each class when "
+    # the paper found its strengths "after a few trials"; doc/faults.md sweeps the ratio: 0.875 is
+    # the lowest whose 10 % and 20 % barriers slow the rupture and are passed and whose 30 %
+    # barrier stops it (the paper's Fig. 9); lower ratios are slower but stop at 20 % or 10 %
+    strength_ratio: float = parameter(0.875, "", "load / strength of the most loaded spring of each class when "
                                       "stressed")
     barrier: str = parameter("0", "%", "right-half strength increase: 0, 10, 20, 30 or random (0-50 %%)")
     seed: int = parameter(2003, "", "random barrier seed")
     safety: float = 0.1
     rupture_time: float = parameter(0.8, "s", "simulated time of the rupture run (stage 3)")
+    nucleation: float = parameter(2.5, "m", "length of the incited patch along the bottom of the strip, from the "
+                                  "left end zone: its springs to the row above lose friction and cohesion (2.5 m: "
+                                  "the x-extent of the paper's one spring at r = 2.5 m)")
+    ends: str = parameter("held", "", "the strip's ends in the rupture run: held (fixed, they reflect waves) or "
+                          "absorbing (their static load and a viscous boundary matched to the lattice's P and S "
+                          "impedance)", choices=ENDS)
     radius: float = parameter(2.5, "m", "disk radius: 2.5 is the paper's 5 rows of 300; smaller keeps the 1500 m strip")
 
     @property
@@ -85,6 +101,11 @@ class FaultB:
             raise ParameterError(f"beta = {self.beta} must be > 1")
         if not 0 < self.radius <= 2.5:
             raise ParameterError(f"radius {self.radius} must be in (0, 2.5] (2.5 m: the paper's 5 rows)")
+        if self.ends not in ENDS:
+            raise ParameterError(f"ends {self.ends!r} must be one of {', '.join(ENDS)}")
+        if not self.radius <= self.nucleation < 0.5 * LENGTH - END_ZONE_LENGTH:
+            raise ParameterError(f"nucleation = {self.nucleation} m must be at least the radius ({self.radius} m: "
+                                 f"one spring) and end before the strip's middle")
         for name in ("compression", "shear", "rupture_time"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
@@ -126,11 +147,13 @@ def spring_classes(points, pairs, radius):
     return index, len(unique)
 
 
-def springs_and_types(points, scene):
-    """Pore springs (i < j, 0-based), their bond types and the type of the incited spring.
-    Bond type = 1 + class * nlevels + level; the incited spring has the last type."""
+def springs_and_types(points, scene, types_of_elements):
+    """Pore springs (i < j, 0-based), their bond types and the type of the incited springs.
+    Bond type = 1 + class * nlevels + level; the incited springs have the type after the last
+    class, the springs between two boundary elements the last type (boundary_type)."""
     pairs = lattices.pore_spring_pairs(points, scene.radius, 1.05)
-    classes, nclasses = spring_classes(points, pairs, scene.radius)
+    boundary = (types_of_elements[pairs] != INNER).all(axis=1)
+    classes, nclasses = spring_classes(points, pairs[~boundary], scene.radius)
     levels = scene.levels()
     level = np.zeros(len(pairs), dtype=int)
     if scene.barrier != "0":
@@ -141,21 +164,33 @@ def springs_and_types(points, scene):
             level[in_barrier] = rng.integers(0, len(levels), in_barrier.sum())
         else:
             level[in_barrier] = 1
-    types = 1 + classes * len(levels) + level
     incited_type = 1 + nclasses * len(levels)
-    types[incited_spring(points, pairs, scene.radius)] = incited_type
+    types = np.full(len(pairs), boundary_type(incited_type))
+    types[~boundary] = 1 + classes * len(levels) + level[~boundary]
+    types[incited_springs(points, pairs, scene)] = incited_type
     return pairs, types, incited_type
 
 
-def incited_spring(points, pairs, radius):
-    """Index of the spring that incites the rupture: from the bottom-left element of the
-    calibrated region (the first bottom-row element past the left end zone) to its neighbour in
-    the row above. In the end zone itself the held end wall concentrates the stress, the
-    springs are calibrated on the peak at the wall, and a rupture started there stops."""
-    first = int(math.ceil(END_ZONE_LENGTH / (2 * radius)))
-    above = [k for k, (i, j) in enumerate(pairs) if first in (i, j)
-             and points[i + j - first, 1] > points[first, 1]]
-    return above[0]
+def boundary_type(incited_type):
+    """The bond type of the springs between two boundary elements (walls, ends): they belong to
+    the boundary, not to the fault, and never fail. Held, they carry no load in the stressed
+    state; an absorbing end moves, and a class strength calibrated on loaded springs would
+    break its unloaded ones at the first step."""
+    return incited_type + 1
+
+
+def incited_springs(points, pairs, scene):
+    """Mask of the springs that incite the rupture: those from the bottom row to the row above
+    whose midpoints lie in the nucleation patch, `nucleation` metres from the left end zone
+    on. The paper incites one spring; a patch of a physical length incites the same region at
+    every resolution (at r = 2.5 m the default 2.5 m holds one spring, at r = 0.625 m four).
+    In the end zone itself the held end wall concentrates the stress, the springs are
+    calibrated on the peak at the wall, and a rupture started there stops."""
+    y = points[pairs, 1]
+    row_above = scene.radius * math.sqrt(3)
+    between_rows = np.isclose(y.min(axis=1), 0.0) & np.isclose(y.max(axis=1), row_above)
+    x = points[pairs, 0].mean(axis=1)
+    return between_rows & (x >= END_ZONE_LENGTH) & (x < END_ZONE_LENGTH + scene.nucleation)
 
 
 # -- the input scripts -----------------------------------------------------------------------
@@ -176,12 +211,29 @@ def pore(scene, springs, cohesion, mu):
     return w.PoreCoefficients(springs.kn_pore, springs.ks_pore, repr(scene.beta), cohesion, mu, 0, 0)
 
 
-def walls():
-    """The strip between its walls (top and bottom rows, end elements), the ends held."""
-    return [w.command("group", f"top type {TOP}"), w.command("group", f"bottom type {BOTTOM}"),
-            w.command("group", f"ends type {END}"),
-            w.command("group", "walls union top bottom ends"), w.command("group", "strip subtract all walls"),
-            *w.integrate("strip", 2), w.command("fix", "hold_ends ends move linear 0 0 0")]
+def walls(ends="held"):
+    """The strip between its walls (top and bottom rows, end elements), the ends held or, with
+    ends="absorbing", free to move (absorbing_ends then loads them) but not to turn: their
+    rotation stays held as in the stressed state, whose reaction torques no fix carries."""
+    lines = [w.command("group", f"top type {TOP}"), w.command("group", f"bottom type {BOTTOM}"),
+             w.command("group", f"ends type {END}"),
+             w.command("group", "walls union top bottom ends"), w.command("group", "strip subtract all walls"),
+             *w.integrate("strip", 2)]
+    if ends == "held":
+        return lines + [w.command("fix", "hold_ends ends move linear 0 0 0")]
+    return lines + [w.command("fix", "move_ends ends nve")]
+
+
+def absorbing_ends(springs):
+    """The ends of a long fault rather than walls (the fault paper's strip is a piece of one):
+    each end element carries the load the held end gave it in the stressed state and a viscous
+    boundary (Lysmer and Kuhlemeyer's) matched to the lattice's impedance, m c / d per element
+    of the hexagonal lattice (its mass per unit length of boundary times the wave speed), with
+    the lattice's own long-wave P speed normal to the end and S speed along it. Run after a
+    run 0 (the end elements' forces are the stressed state's)."""
+    vp, vs = (lattices.lattice_speed("hex", springs, polarisation) for polarisation in ("longitudinal", "transverse"))
+    d = 2 * springs.radius
+    return w.viscous_boundary("ends", springs.mass * vp / d, springs.mass * vs / d, "x")
 
 
 def prestress_script(scene, springs, data_name):
@@ -247,20 +299,32 @@ def rupture_script(scene, springs, cohesion):
         for k, percent in enumerate(levels):
             up = 1.0 + percent / 100.0
             lines.append(w.bond_coeff(1 + c * len(levels) + k, pore(scene, springs, class_cohesion * up, scene.mu * up)))
-    # 3. incite: the bottom-left spring loses its friction (the fault paper) and its cohesion, so that
+    # 3. incite: the bottom-left patch loses its friction (the fault paper) and its cohesion, so that
     # it fails at the first step whatever its normal force
-    lines += [w.bond_coeff(1 + len(cohesion) * len(levels), pore(scene, springs, 0, 0)),
-              *walls(),
+    incited_type = 1 + len(cohesion) * len(levels)
+    lines += [w.bond_coeff(incited_type, pore(scene, springs, 0, 0)),
+              w.bond_coeff(boundary_type(incited_type), pore(scene, springs, "1e30", repr(scene.mu))),
+              *walls(scene.ends),
               w.command("fix", "hold_top top move linear 0 0 0"),
               w.command("fix", "hold_bottom bottom move linear 0 0 0"),
               w.spring_counts(),
               *w.thermo(200, *THERMO),
               w.run(0, "post no    # defines the failure log again from the restart file"),
+              *(absorbing_ends(springs) if scene.ends == "absorbing" else []),
               # one log of every failure of the run, dumped at its end
               *w.failure_log_dump("cracks", nsteps, FAILURE_VALUES_IN_PLANE),
               *w.viewer_dumps(max(1, nsteps // 24)),
+              *spring_forces_dump(max(1, nsteps // 24)),
               w.run(nsteps)]
     return "\n".join(lines) + "\n"
+
+
+def spring_forces_dump(every):
+    """spring-forces.dump: each spring's ends and type (viewer_dumps' property/local) with its
+    normal and shear force (the fault paper's force fields, Fig. 8 and 10)."""
+    return [w.local_compute("spring_forces", "all", "bond/local", ("b2", "b3")),
+            *w.local_dump("forces", "all", every, SPRING_FORCES_DUMP,
+                          [("c_view_ends", PRESTRESS_IDS), ("c_spring_forces", ("Fn", "Fs"))])]
 
 
 # -- generation: write, run the stressing stages, calibrate, write the rupture input -----------
@@ -291,12 +355,12 @@ def generate(scene, outdir):
     scene.validate()
     springs = fault_springs(scene)
     points, types = elements(scene)
-    pairs, bond_types, incited_type = springs_and_types(points, scene)
+    pairs, bond_types, incited_type = springs_and_types(points, scene, types)
     nclasses = (incited_type - 1) // len(scene.levels())
     with staged_folder(outdir) as staging:
         r = scene.radius
         write_elements(staging / "fault-b.data", f"Fault Model B ({cited(FAULT)})", points, types, 2 * r, scene.rho, 4, 3 * r,
-                       (-r, r), incited_type, (bond_types, pairs))
+                       (-r, r), boundary_type(incited_type), (bond_types, pairs))
         (staging / "in.prestress").write_text(prestress_script(scene, springs, "fault-b.data"))
         lammps_run.run_in_library("in.prestress", staging, log="log.prestress")
         cohesion = calibrate_cohesion(staging / "prestress-springs.dump", scene, nclasses)
@@ -387,7 +451,7 @@ class FaultBScene(Scene):
 
     def network(self, params):
         points, types = elements(params)
-        pairs, _, _ = springs_and_types(points, params)
+        pairs, _, _ = springs_and_types(points, params, types)
         springs = fault_springs(params)
         return SpringNetwork(points, pairs, springs.kn_pore, springs.ks_pore, springs, np.full(len(points), springs.mass),
                              types == END, 2)
