@@ -27,6 +27,22 @@ def test_bad_parameters():
         fault_a.FaultA(sigma=1.5).validate()
     with pytest.raises(ParameterError, match="pressure"):
         fault_a.FaultA(pressure=-1).validate()
+    with pytest.raises(ParameterError, match="band = 1.5"):
+        fault_a.FaultA(band=1.5).validate()
+    with pytest.raises(ParameterError, match="band_cohesion"):
+        fault_a.FaultA(band_cohesion=0).validate()
+
+
+def test_weak_band_springs_get_their_own_type(tmp_path):
+    """The springs between disks of the middle fifth get the band's bond type and cohesion."""
+    scene = fault_a.FaultA(band=0.2, band_cohesion=0.25, shear_strain=0.0004)
+    fault_a.generate(scene, tmp_path / "a")
+    script = (tmp_path / "a" / "in.packing").read_text()
+    assert f"set             group weak_band bond {fault_a.BAND_TYPE}" in script
+    assert f" {scene.cohesion * 0.25!r} " in script
+    log = (tmp_path / "a" / "log.packing").read_text()
+    settings = int(log.split(" settings made for bond")[0].split()[-1])
+    assert settings > 100    # the band's springs (each counted on its two atoms)
 
 
 def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):

@@ -28,6 +28,7 @@ from ..scene import Scene, parameter
 
 NDISKS = 1800
 BAND = 2    # sides: the disks within BAND median diameters of the top and bottom
+BAND_TYPE = 2    # bond type of the weaker band's springs
 THERMO = ("step", "time", "v_shear_displacement", "c_side_at[2]", "c_side_x", spring_count("intact"),
           spring_count("tension"), spring_count("shear"), "cpuremain")
 
@@ -41,8 +42,13 @@ class FaultA:
     sigma: float = 0.25            # standard deviation of ln(radius)
     aspect: float = 2.0            # width / height of the packing
     pressure: float = parameter(2.0e7, "Pa", "all-round pressure of the packing and normal pressure of the test")
+    packing_friction: float = parameter(0.0, "", "friction coefficient of the contacts while packing (0: the "
+                                        "densest packing)")
     beta: float = 1.005
     cohesion: float = parameter(1.0e8, "N per m thickness", "pore-spring cohesion")
+    band: float = parameter(0.0, "", "height of a weaker band across the middle of the model, as a fraction of "
+                            "its height (0: none)")
+    band_cohesion: float = parameter(0.5, "", "cohesion of the band's pore springs over the rest's")
     mu: float = parameter(0.5, "", "friction coefficient")
     alpha: float = 1.02
     shear_rate: float = parameter(0.02, "1/s", "top-side speed / model height")
@@ -59,6 +65,10 @@ class FaultA:
             raise ParameterError(f"sigma = {self.sigma} must be in [0, 1)")
         if not self.beta > 1:
             raise ParameterError(f"beta = {self.beta} must be > 1")
+        if not 0 <= self.band < 1:
+            raise ParameterError(f"band = {self.band} must be in [0, 1) (a fraction of the model's height)")
+        if not self.band_cohesion > 0:
+            raise ParameterError(f"band_cohesion = {self.band_cohesion} must be > 0")
 
 
 def radii(scene):
@@ -102,8 +112,7 @@ def packing_script(scene, springs, dt):
     lines = header(scene) + [
         w.command("boundary", "p p p"), ghost_cutoff(scene),
         w.read_data("packing.data", 12, 50), w.density(repr(scene.rho), 2),
-        # frictionless contacts for a dense packing
-        *w.pair_edem(w.ContactCoefficients(springs.kn_element, springs.ks_element, "0.0", 0, 0)),
+        *w.pair_edem(w.ContactCoefficients(springs.kn_element, springs.ks_element, repr(scene.packing_friction), 0, 0)),
         w.neighbor(f"{0.3 * scene.radius:.6g}"),
         *w.integrate("all", 2),
         w.command("fix", "damp all viscous", damp),
@@ -116,12 +125,25 @@ def packing_script(scene, springs, dt):
         # the packed state: open the box in y and set the pore springs between touching disks
         w.command("change_box", "all boundary p s p"),
         w.bond_style(w.failure_log(shear_steps(scene, dt), FAILURE_VALUES_IN_PLANE)),
-        w.bond_coeff(1, w.PoreCoefficients(springs.kn_pore, springs.ks_pore, repr(scene.beta), repr(scene.cohesion),
-                                           repr(scene.mu), 0, 0)),
+        *(w.bond_coeff(k, w.PoreCoefficients(springs.kn_pore, springs.ks_pore, repr(scene.beta), repr(cohesion),
+                                             repr(scene.mu), 0, 0))
+          for k, cohesion in ((1, scene.cohesion), (BAND_TYPE, scene.cohesion * scene.band_cohesion))),
         w.create_pore_springs("all", "all", 1, repr(scene.alpha)),
+        *weak_band(scene),
         w.run(0),
         w.command("write_restart", "packed.restart")]
     return "\n".join(lines) + "\n"
+
+
+def weak_band(scene):
+    """The springs between two disks of the middle `band` of the model's height get the band's
+    bond type (set ... bond: every bond between the selected atoms)."""
+    if scene.band == 0:
+        return []
+    half = 0.5 * scene.band
+    return [w.command("region", f"weak_band block INF INF $(0.5*(ylo+yhi)-{half!r}*(yhi-ylo)) "
+                                f"$(0.5*(ylo+yhi)+{half!r}*(yhi-ylo)) INF INF"),
+            w.command("group", "weak_band region weak_band"), w.command("set", "group weak_band bond", BAND_TYPE)]
 
 
 def servo_gain(scene, springs, dt):
@@ -178,7 +200,7 @@ def generate(scene, outdir):
     with staged_folder(outdir) as staging:
         atoms = [(1, 1, 2 * ri, scene.rho, *p) for ri, p in zip(r, points)]
         write_data(staging / "packing.data", f"Fault Model A ({cited(FAULT)}), loose",
-                   ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=1)
+                   ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=BAND_TYPE)
         (staging / "in.packing").write_text(packing_script(scene, springs, dt))
         lammps_run.run_in_library("in.packing", staging, log="log.packing")
         (staging / "in.shear").write_text(shear_script(scene, springs, dt, BAND * 2 * scene.radius))
