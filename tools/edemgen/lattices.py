@@ -87,20 +87,22 @@ def neighbour_directions(kind):
 
 
 def lattice_factor(kind, KN, KS, polarisation="longitudinal"):
-    """Long-wave speed along x over d sqrt(K_N / m) (see the module's doc), of a longitudinal
-    or a transverse wave (displacement along y). In a transverse wave of a lattice the moment
-    balance turns each element with the lattice's rotation, so that a shear spring sees the
-    symmetric strain only: m c^2 = 1/2 sum (K_N cos^2 t sin^2 t + K_S (cos^2 t - sin^2 t)^2 / 4) d^2,
-    in the hexagonal lattice (3/8) (K_N + K_S) d^2. A chain has no transverse long wave (it
-    bends as a beam)."""
-    if kind == "chain" and polarisation != "longitudinal":
-        raise ParameterError("a chain carries no transverse long wave")
+    """Long-wave speed along x over d sqrt(K_N / m): of a longitudinal wave,
+    m c^2 = 1/2 sum over the neighbours (K_N cos^4 t + K_S cos^2 t sin^2 t) d^2, t the angle
+    between a neighbour and x; of a transverse wave of a 2D lattice (displacement along y),
+    where the moment balance turns each element with the lattice's rotation so that a shear
+    spring sees the symmetric strain only, m c^2 = 1/2 sum (K_N cos^2 t sin^2 t
+    + K_S (cos^2 t - sin^2 t)^2 / 4) d^2: in the hexagonal lattice (3/8) (K_N + K_S) d^2. A
+    chain has no transverse long wave (it bends as a beam)."""
     n = neighbour_directions(kind)
-    cos, sin = n[:, 0], n[:, 1]
+    cos = n[:, 0]
     if polarisation == "longitudinal":
-        sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * sin ** 2)
-    else:
+        sum_terms = 0.5 * np.sum(KN * cos ** 4 + KS * cos ** 2 * (1.0 - cos ** 2))
+    elif kind in ("hex", "square"):
+        sin = n[:, 1]
         sum_terms = 0.5 * np.sum(KN * cos ** 2 * sin ** 2 + KS * (0.5 * (cos ** 2 - sin ** 2)) ** 2)
+    else:
+        raise ParameterError(f"the transverse long-wave speed is that of a 2D lattice (hex, square), not {kind}")
     return math.sqrt(sum_terms / KN)
 
 
