@@ -163,14 +163,14 @@ def integrate(group, dim):
 
 
 def viscous_boundary(group, gamma_normal, gamma_tangential, normal):
-    """A viscous (Lysmer and Kuhlemeyer) boundary on the elements of `group`, whose outward
-    normal is the axis `normal` (x or y, 2D): each keeps the force it carried at the moment of
-    this command (the static load of a held boundary, fix store/state after a run 0) while it
-    keeps an intact pore spring (the load comes through the material: an element broken off
-    carries none) and feels -gamma v, gamma_normal along the normal and gamma_tangential across
-    it. With gamma = m c / d a wave of speed c leaves a lattice of elements of mass m at spacing
-    d unreflected in the long-wave limit (the exact impedance of a chain: sqrt(K m)). Needs
-    spring_counts()."""
+    """A viscous boundary ("Finite dynamic model for infinite media") on the elements of
+    `group`, whose outward normal is the axis `normal` (x or y, 2D): each keeps the force it
+    carried at the moment of this command (the static load of a held boundary, fix store/state
+    after a run 0) while it keeps an intact pore spring (the load comes through the material:
+    an element broken off carries none) and feels -gamma v, gamma_normal along the normal and
+    gamma_tangential across it. With gamma = m c / d a wave of speed c leaves a lattice of
+    elements of mass m at spacing d unreflected in the long-wave limit (the exact impedance of
+    a chain: sqrt(K m)). Needs spring_counts()."""
     tangential = {"x": "y", "y": "x"}[normal]
     gammas = {normal: gamma_normal, tangential: gamma_tangential}
     bonded = f"(c_{SPRINGS_COMPUTE}[1]>0)"

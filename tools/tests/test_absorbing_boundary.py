@@ -27,3 +27,13 @@ def test_hexagonal_lattice_speeds_are_the_closed_forms():
     assert lattices.lattice_speed("hex", springs, "transverse") == pytest.approx(chain * math.sqrt(3 / 8 * (1 + ratio)))
     with pytest.raises(ParameterError):
         lattices.lattice_speed("chain", springs, "transverse")
+
+
+@pytest.mark.parametrize("polarisation", ["longitudinal", "transverse"])
+def test_hexagonal_lattice_carries_its_long_waves_at_the_predicted_speeds(tmp_path, polarisation):
+    """The impulse test on pore springs alone (linear): the front between the probes within
+    1.5 % of the long-wave speed, the transverse one with the elements turning (the S speed the
+    absorbing boundary is matched to)."""
+    springs = materials.springs_for(wave.CONCRETE, 0.5, 2)
+    front = wave.wave_speed_with("hex", springs, tmp_path, cells=120, nprocs=2, polarisation=polarisation, pair="none")
+    assert front["measured"] == pytest.approx(front["expected"], rel=0.015)

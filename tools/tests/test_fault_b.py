@@ -84,8 +84,9 @@ def barrier_runs(tmp_path_factory):
 
 
 def barrier_speed(run):
+    """The front's speed over the barrier half if it got through (1400 m of 1500), else None."""
     times, x, _, _ = run
-    return rupture.rupture_velocity(times, x, x_range=(750.0, 1500.0))[0] if x.max() > 1400 else None
+    return fault_b.front_speeds(times, x)["in_barrier"] if x.max() > 1400 else None
 
 
 def test_barriers_slow_and_stop_the_rupture(barrier_runs):
@@ -97,7 +98,7 @@ def test_barriers_slow_and_stop_the_rupture(barrier_runs):
     speed = {barrier: barrier_speed(run) for barrier, run in barrier_runs.items()}
     assert None not in (speed["0"], speed["10"], speed["20"])    # through the strip
     assert 0.8 * vp < speed["0"] < 1.2 * vp
-    assert speed["0"] > 1.05 * speed["10"] > 1.1 * speed["20"]
+    assert speed["0"] > 1.05 * speed["10"] and speed["10"] > 1.05 * speed["20"]
     assert barrier_runs["30"][1].max() < 1000    # stopped in the barrier
 
 
@@ -106,8 +107,8 @@ def test_rupture_speed_survives_finer_elements(barrier_runs, tmp_path):
     case's speed over the left half within 10 % of the paper's resolution."""
     fault_b.generate(fault_b.FaultB(radius=1.25, rupture_time=0.35), tmp_path / "fine")
     times, x, _, _ = fault_b.run_rupture(tmp_path / "fine", nprocs=2)
-    coarse, _ = rupture.rupture_velocity(*barrier_runs["0"][:2], x_range=(0.0, 750.0))
-    fine, _ = rupture.rupture_velocity(times, x, x_range=(0.0, 750.0))
+    coarse = fault_b.front_speeds(*barrier_runs["0"][:2])["before_barrier"]
+    fine = fault_b.front_speeds(times, x)["before_barrier"]
     assert fine == pytest.approx(coarse, rel=0.1)
 
 
@@ -125,7 +126,9 @@ def test_nucleation_patch_has_a_physical_length():
 
 
 def test_boundary_springs_have_their_own_unbreakable_type(tmp_path):
-    scene = fault_b.FaultB(ends="absorbing", rupture_time=0.002)
+    """Springs between two boundary elements: their own type, never failing, also when the
+    absorbing ends move."""
+    scene = fault_b.FaultB(ends="absorbing", rupture_time=0.3)
     points, element_types = fault_b.elements(scene)
     pairs, types, incited_type = fault_b.springs_and_types(points, scene, element_types)
     boundary = (element_types[pairs] != fault_b.INNER).all(axis=1)
@@ -136,7 +139,10 @@ def test_boundary_springs_have_their_own_unbreakable_type(tmp_path):
     assert f"bond_coeff      {fault_b.boundary_type(incited_type)} " in script
     assert "ends_boundary ends addforce" in script and "hold_ends" not in script.split("read_restart")[1]
     times, _, _, _ = fault_b.run_rupture(tmp_path / "b", nprocs=2)
-    assert len(times) > 0    # the incited patch fails at once
+    assert len(times) > 100    # the rupture runs
+    failed = lammps_run.read_local_dump(tmp_path / "b" / "failures.dump")
+    ends = np.c_[failed["id1"], failed["id2"]].astype(int) - 1
+    assert (element_types[ends] == fault_b.INNER).any(axis=1).all()    # no boundary spring failed
     log = (tmp_path / "b" / "log.rupture").read_text()
     assert [line for line in log.splitlines() if line.startswith("Loop time")][-1].endswith("with 1500 atoms")
 

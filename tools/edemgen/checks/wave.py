@@ -64,11 +64,14 @@ def lattice_preamble(dim, boundary, d):
     return w.preamble(dim, boundary, w.ghosts(repr(3 * d)))
 
 
-def wave_input(kind, springs, cells, probes, v0, steps):
-    """A LAMMPS input: `cells` lattice cells along x, pushed at v0 from the left."""
+def wave_input(kind, springs, cells, probes, v0, steps, polarisation="longitudinal", pair="edem"):
+    """A LAMMPS input: `cells` lattice cells along x, whose first layer moves at v0 along x
+    (longitudinal) or along y (transverse); the probes' mean velocity along the push. pair:
+    edem (element springs too) or none (pore springs only: linear in tension and compression)."""
     dim = LATTICES[kind][0]
     d = 2 * springs.radius
     x1, x2 = probes
+    axis, push = ("x", f"{v0!r} 0 0") if polarisation == "longitudinal" else ("y", f"0 {v0!r} 0")
     if kind == "chain":    # one line of spheres along x
         box, body, boundary = f"-1 {cells + 1} -1 1 -1 1", f"-0.25 {cells - 0.5} -0.25 0.25 -0.25 0.25", "s f f"
     else:                  # periodic cross-section, wide enough that no spring reaches half of it
@@ -76,14 +79,14 @@ def wave_input(kind, springs, cells, probes, v0, steps):
         box, body, boundary = f"-1 {cells + 1} {across}", f"-0.25 {cells - 0.5} INF INF INF INF", "s p p"
     return "\n".join(
         lattice_preamble(2 if dim == 2 else 3, boundary, d) + lattice_block(kind, d, box, body, CONCRETE.rho)
-        + spring_lines(springs)
+        + spring_lines(springs, pair=pair)
         + ["region pusher block INF 0.25 INF INF INF INF units lattice",
            f"region probe1 block {x1 - 0.25} {x1 + 0.25} INF INF INF INF units lattice",
            f"region probe2 block {x2 - 0.25} {x2 + 0.25} INF INF INF INF units lattice",
            "group pusher region pusher", "group probe1 region probe1", "group probe2 region probe2",
-           "group rest subtract all pusher", f"fix push pusher move linear {v0!r} 0 0 units box",
+           "group rest subtract all pusher", f"fix push pusher move linear {push} units box",
            *w.integrate("rest", dim),
-           "compute v1 probe1 reduce ave vx", "compute v2 probe2 reduce ave vx",
+           f"compute v1 probe1 reduce ave v{axis}", f"compute v2 probe2 reduce ave v{axis}",
            *w.thermo(2, *WAVE_THERMO, modify="format float %.10g"),
            w.timestep(repr(springs.dt)), w.run(steps)]) + "\n"
 
@@ -104,24 +107,33 @@ def wave_speed(kind, folder, cells=120, radius=0.5, nprocs=1, safety=0.1):
     return {**wave_speed_with(kind, springs, folder, cells, nprocs), "vp": springs.vp}
 
 
-def wave_speed_with(kind, springs, folder, cells=120, nprocs=1):
-    """The impulse test with the given springs (see wave_speed)."""
+def wave_speed_with(kind, springs, folder, cells=120, nprocs=1, polarisation="longitudinal", pair="edem"):
+    """The impulse test with the given springs (see wave_speed), of a longitudinal or (pushing
+    the first layer along y) a transverse wave. Expected: the long-wave speed of the springs
+    that act, K_N and K_S (the element springs touch, so that a compression front sees both),
+    or with pair none the pore springs alone. The elements of the test only touch: a transverse
+    wave stretches half the springs, where the element springs do not act, and no contact has a
+    normal force for friction, so that the lattice of K_N and K_S predicts it only when
+    compressed; with pore springs alone it is linear."""
     d = 2 * springs.radius
     cell = d * (math.sqrt(2.0) if kind == "fcc" else 1.0)
     probes = (cells // 4, 3 * cells // 4)
     distance = (probes[1] - probes[0]) * cell
-    chain_speed = d * math.sqrt(springs.KN / springs.mass)
-    steps = int(1.3 * (probes[1] + 2) * cell / chain_speed / springs.dt)
+    normal, shear = (springs.KN, springs.KS) if pair == "edem" else (springs.kn_pore, springs.ks_pore)
+    chain_speed = d * math.sqrt(normal / springs.mass)
+    expected = chain_speed * lattices.lattice_factor(kind, normal, shear, polarisation)
+    # long enough for the slower of the chain's and the lattice's front to pass the far probe
+    steps = int(1.3 * (probes[1] + 2) * cell / min(chain_speed, expected) / springs.dt)
     v0 = 1.0e-3
     folder = pathlib.Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "in.wave").write_text(wave_input(kind, springs, cells, probes, v0, steps))
+    (folder / "in.wave").write_text(wave_input(kind, springs, cells, probes, v0, steps, polarisation, pair))
     out = lammps_run.run("in.wave", folder, nprocs, log="log.wave")
     loop = lammps_run.loop_times(out)[-1]
     thermo = lammps_run.thermo_table(out, WAVE_THERMO)
     times = thermo["step"] * springs.dt
     t1, t2 = (crossing_time(times, thermo[probe], 0.5 * v0) for probe in WAVE_THERMO[1:])
-    return {"measured": distance / (t2 - t1), "expected": chain_speed * lattices.lattice_factor(kind, springs.KN, springs.KS),
+    return {"measured": distance / (t2 - t1), "expected": expected,
             "times": times, "probes": np.c_[thermo["c_v1"], thermo["c_v2"]] / v0, "loop_s": loop, "dt": springs.dt}
 
 
@@ -139,12 +151,13 @@ def chain_input(springs, end):
     box, body = f"-1 {CHAIN_ELEMENTS + 1} -2 2 -0.5 0.5", f"-0.25 {CHAIN_ELEMENTS - 0.5} -0.25 0.25 INF INF"
     impedance = (math.sqrt(springs.kn_pore * springs.mass), math.sqrt(springs.ks_pore * springs.mass))
     end_lines = (["fix hold last move linear 0 0 0"] if end == "held" else
-                 [w.spring_counts(), "run 0 post no", *w.viscous_boundary("last", *impedance, "x")])
+                 ["fix move_last last nve", w.spring_counts(), "run 0 post no",
+                  *w.viscous_boundary("last", *impedance, "x")])
     lines = [*lattice_preamble(2, "s f p", d), *lattice_block("square", d, box, body, CONCRETE.rho),
              *spring_lines(springs, pair="none"),
              "region first block INF 0.25 INF INF INF INF units lattice",
              f"region last block {CHAIN_ELEMENTS - 1.25} INF INF INF INF INF units lattice",
-             "group first region first", "group last region last", "group rest subtract all first",
+             "group first region first", "group last region last", "group rest subtract all first last",
              f"variable push equal 1.0e-3*sin(PI*time/{pulse_time!r})*(time<{pulse_time!r})",
              "fix push first move variable NULL NULL NULL v_push NULL NULL",
              *w.integrate("rest", 2), w.timestep(repr(springs.dt)),

@@ -18,7 +18,7 @@ of its Mohr-Coulomb strength C + mu Fn. The incitation is a patch of a physical 
 (`nucleation`, from the left end zone along the bottom of the strip): its springs lose their
 friction (the paper) and, so that they fail at once whatever their normal force, their
 cohesion. At the paper's r = 2.5 m the default patch is the paper's one spring; at finer
-elements the same length, so that the same region is incited (one spring of r = 0.625 m
+elements the same length along the fault, one row gap high (one spring of r = 0.625 m
 releases too little to start a rupture). Springs between two boundary elements never fail.
 The ends are held (the paper's boundary elements) or absorbing (`ends`).
 Barriers (the right half, x > 750 m): C and mu raised by 10, 20 or 30 %, or by a uniformly
@@ -182,7 +182,7 @@ def boundary_type(incited_type):
 def incited_springs(points, pairs, scene):
     """Mask of the springs that incite the rupture: those from the bottom row to the row above
     whose midpoints lie in the nucleation patch, `nucleation` metres from the left end zone
-    on. The paper incites one spring; a patch of a physical length incites the same region at
+    on. The paper incites one spring; a patch of a physical length incites the same length at
     every resolution (at r = 2.5 m the default 2.5 m holds one spring, at r = 0.625 m four).
     In the end zone itself the held end wall concentrates the stress, the springs are
     calibrated on the peak at the wall, and a rupture started there stops."""
@@ -207,8 +207,14 @@ def contact(scene, springs):
     return w.ContactCoefficients(springs.kn_element, springs.ks_element, repr(scene.mu), 0, 0)
 
 
-def pore(scene, springs, cohesion, mu):
-    return w.PoreCoefficients(springs.kn_pore, springs.ks_pore, repr(scene.beta), cohesion, mu, 0, 0)
+def pore(scene, springs, cohesion, mu, beta=None):
+    beta = repr(scene.beta) if beta is None else beta
+    return w.PoreCoefficients(springs.kn_pore, springs.ks_pore, beta, cohesion, mu, 0, 0)
+
+
+# the strengths of a spring that no load of the model reaches: a stretch to a million times
+# its length, a cohesion of 1e30 N per m
+UNBREAKABLE = {"beta": "1e6", "cohesion": "1e30"}
 
 
 def walls(ends="held"):
@@ -227,10 +233,13 @@ def walls(ends="held"):
 def absorbing_ends(springs):
     """The ends of a long fault rather than walls (the fault paper's strip is a piece of one):
     each end element carries the load the held end gave it in the stressed state and a viscous
-    boundary (Lysmer and Kuhlemeyer's) matched to the lattice's impedance, m c / d per element
-    of the hexagonal lattice (its mass per unit length of boundary times the wave speed), with
-    the lattice's own long-wave P speed normal to the end and S speed along it. Run after a
-    run 0 (the end elements' forces are the stressed state's)."""
+    boundary ("Finite dynamic model for infinite media", Lysmer and Kuhlemeyer) matched to the
+    lattice's impedance: rho c h per element, h = sqrt(3) d / 2 the rows' spacing and
+    rho = m / (sqrt(3) d^2 / 2), which is m c / d, with the lattice's own long-wave P speed
+    normal to the end and S speed along it. The S speed is that of turning elements; the end
+    elements are kept from turning (walls), so S waves are matched less well than P waves. The
+    end column stays joined by its unbreakable boundary springs, so each end element keeps its
+    load. Run after a run 0 (the end elements' forces are the stressed state's)."""
     vp, vs = (lattices.lattice_speed("hex", springs, polarisation) for polarisation in ("longitudinal", "transverse"))
     d = 2 * springs.radius
     return w.viscous_boundary("ends", springs.mass * vp / d, springs.mass * vs / d, "x")
@@ -250,7 +259,7 @@ def prestress_script(scene, springs, data_name):
               # (issuing bond_style again would start new springs)
               w.bond_style(w.failure_log(rupture_steps(scene, springs), FAILURE_VALUES_IN_PLANE)),
               # stages 1-2 with strengths no load reaches; the rupture input sets the calibrated ones
-              w.bond_coeff("*", pore(scene, springs, "1e30", repr(scene.mu))),
+              w.bond_coeff("*", pore(scene, springs, mu=repr(scene.mu), **UNBREAKABLE)),
               *walls(),
               w.command("fix", "damp strip viscous", damp),
               w.timestep(dt),
@@ -303,7 +312,7 @@ def rupture_script(scene, springs, cohesion):
     # it fails at the first step whatever its normal force
     incited_type = 1 + len(cohesion) * len(levels)
     lines += [w.bond_coeff(incited_type, pore(scene, springs, 0, 0)),
-              w.bond_coeff(boundary_type(incited_type), pore(scene, springs, "1e30", repr(scene.mu))),
+              w.bond_coeff(boundary_type(incited_type), pore(scene, springs, mu=repr(scene.mu), **UNBREAKABLE)),
               *walls(scene.ends),
               w.command("fix", "hold_top top move linear 0 0 0"),
               w.command("fix", "hold_bottom bottom move linear 0 0 0"),
@@ -398,20 +407,27 @@ def barrier_label(barrier):
     return barrier + " %" if barrier != "random" else "random"
 
 
+def front_speeds(times, x):
+    """The front's speed (m/s) before the barrier region (x < 750 m) and in it, None where the
+    front covers too little of it for a fit: {"before_barrier": ..., "in_barrier": ...}."""
+    speeds = {}
+    for part, x_range in (("before_barrier", (0.0, 0.5 * LENGTH)), ("in_barrier", (0.5 * LENGTH, LENGTH))):
+        try:
+            speeds[part], _ = rupture.rupture_velocity(times, x, x_range=x_range)
+        except ParameterError:
+            speeds[part] = None
+    return speeds
+
+
 def report_rupture(cases, vp, outdir):
     """The rupture velocity of each case {label: (times, x)}, before the barrier region
     (x < 750 m) and in it, and how far the front got: rupture.json, rupture-front.png and the
     text."""
-    middle = 0.5 * LENGTH
     results, lines = {}, []
     for label, (times, x) in cases.items():
         entry = {"failures": len(times), "reach_m": float(max(x, default=0.0))}
-        for part, x_range in (("before_barrier", (0.0, middle)), ("in_barrier", (middle, 2 * middle))):
-            try:
-                velocity, _ = rupture.rupture_velocity(times, x, x_range=x_range)
-                entry[part] = {"velocity_m_s": velocity, "velocity_over_vp": velocity / vp}
-            except ParameterError:
-                entry[part] = None
+        for part, velocity in front_speeds(times, x).items():
+            entry[part] = None if velocity is None else {"velocity_m_s": velocity, "velocity_over_vp": velocity / vp}
         results[label] = entry
         speeds = ", ".join(f"{part.replace('_', ' ')} {v['velocity_m_s']:.0f} m/s = "
                            f"{v['velocity_over_vp']:.2f} Vp" if v else f"{part.replace('_', ' ')}: stopped"
