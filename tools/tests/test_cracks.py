@@ -47,6 +47,15 @@ def test_scattered_failures_have_no_orientation():
     assert found["segments"] == 0 and found["mean"] is None
 
 
+def test_a_round_cluster_is_not_a_crack_segment():
+    """A dense disk of failures is one connected set but not elongated: no direction."""
+    rng = np.random.default_rng(2)
+    radius, angle = np.sqrt(rng.uniform(0, 25, 200)), rng.uniform(0, 2 * np.pi, 200)
+    x, y = radius * np.cos(angle), radius * np.sin(angle)
+    assert len(cracks.segments(x, y, 1.5)[0]) > 150
+    assert cracks.orientation(x, y, link=1.5)["segments"] == 0
+
+
 def test_segments_are_connected_sets():
     x, y = np.array([0.0, 1.0, 2.0, 10.0, 11.0]), np.zeros(5)
     assert [len(s) for s in cracks.segments(x, y, 1.5)] == [3, 2]

@@ -31,6 +31,10 @@ def test_bad_parameters():
         fault_a.FaultA(band=1.5).validate()
     with pytest.raises(ParameterError, match="band_cohesion"):
         fault_a.FaultA(band_cohesion=0).validate()
+    with pytest.raises(ParameterError, match="band is weaker"):
+        fault_a.FaultA(band_cohesion=1.5).validate()
+    with pytest.raises(ParameterError, match="packing_friction"):
+        fault_a.FaultA(packing_friction=-0.1).validate()
 
 
 def test_weak_band_springs_get_their_own_type(tmp_path):
@@ -42,7 +46,9 @@ def test_weak_band_springs_get_their_own_type(tmp_path):
     assert f" {scene.cohesion * 0.25!r} " in script
     log = (tmp_path / "a" / "log.packing").read_text()
     settings = int(log.split(" settings made for bond")[0].split()[-1])
-    assert settings > 100    # the band's springs (each counted on its two atoms)
+    springs = int(log.split("added ")[1].split()[0])
+    # a fifth of the height holds about a fifth of the springs, each counted on its two atoms
+    assert 0.25 * springs < settings < 0.6 * springs
 
 
 def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):

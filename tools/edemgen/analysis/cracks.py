@@ -6,7 +6,8 @@ A crack segment is a connected set of failures whose midpoints lie within `link`
 other (about one element diameter: neighbouring springs of one crack). Its direction is the
 principal axis of its points (the largest eigenvector of their covariance) and its elongation
 the ratio of the axes; directions are axial (theta and theta + 180 degrees are one), so their
-mean and spread are those of the doubled angles (Mardia's axial statistics).
+mean and spread are those of the doubled angles (the axial statistics of "Statistics of
+Directional Data").
 """
 import math
 

@@ -2,9 +2,11 @@
 sheared, pressurised packing of log-normal disks.
 
 1800 disks with log-normal radii are packed under all-round pressure (a periodic box
-compacted by fix press/berendsen, contacts only and frictionless so that the packing is
-dense); the pore springs are then set between the disks that touch (R0 < alpha (r_i + r_j)),
-the box opens in y, and the disks of the top and bottom bands become the sides of the model.
+compacted by fix press/berendsen, contacts only, frictionless by default so that the packing
+is dense; `packing_friction` packs them looser, as grains settle with friction); the pore
+springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), optionally weaker
+in a band across the middle (`band`, `band_cohesion`: a fault zone of damaged rock), the box
+opens in y, and the disks of the top and bottom layers become the sides of the model.
 The bottom side is held; the top side moves along x at a constant rate (displacement
 control) and, servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
 (dilatancy), the x force it needs (friction force), and every pore-spring failure (crack map).
@@ -27,7 +29,7 @@ from ..papers import FAULT, cited
 from ..scene import Scene, parameter
 
 NDISKS = 1800
-BAND = 2    # sides: the disks within BAND median diameters of the top and bottom
+SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the top and bottom
 BAND_TYPE = 2    # bond type of the weaker band's springs
 THERMO = ("step", "time", "v_shear_displacement", "c_side_at[2]", "c_side_x", spring_count("intact"),
           spring_count("tension"), spring_count("shear"), "cpuremain")
@@ -48,6 +50,7 @@ class FaultA:
     cohesion: float = parameter(1.0e8, "N per m thickness", "pore-spring cohesion")
     band: float = parameter(0.0, "", "height of a weaker band across the middle of the model, as a fraction of "
                             "its height (0: none)")
+    # half the cohesion: damaged rock of a fault zone, clearly weaker than the rock around it
     band_cohesion: float = parameter(0.5, "", "cohesion of the band's pore springs over the rest's")
     mu: float = parameter(0.5, "", "friction coefficient")
     alpha: float = 1.02
@@ -67,8 +70,10 @@ class FaultA:
             raise ParameterError(f"beta = {self.beta} must be > 1")
         if not 0 <= self.band < 1:
             raise ParameterError(f"band = {self.band} must be in [0, 1) (a fraction of the model's height)")
-        if not self.band_cohesion > 0:
-            raise ParameterError(f"band_cohesion = {self.band_cohesion} must be > 0")
+        if not 0 < self.band_cohesion <= 1:
+            raise ParameterError(f"band_cohesion = {self.band_cohesion} must be in (0, 1] (the band is weaker)")
+        if not self.packing_friction >= 0:
+            raise ParameterError(f"packing_friction = {self.packing_friction} must be >= 0")
 
 
 def radii(scene):
@@ -203,7 +208,7 @@ def generate(scene, outdir):
                    ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=BAND_TYPE)
         (staging / "in.packing").write_text(packing_script(scene, springs, dt))
         lammps_run.run_in_library("in.packing", staging, log="log.packing")
-        (staging / "in.shear").write_text(shear_script(scene, springs, dt, BAND * 2 * scene.radius))
+        (staging / "in.shear").write_text(shear_script(scene, springs, dt, SIDE_LAYER * 2 * scene.radius))
         summary = {"scene": asdict(scene), "elements": NDISKS, "dt": dt, "vp": springs.vp,
                    "radius_min": float(r.min()), "radius_max": float(r.max())}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
