@@ -258,8 +258,10 @@ def prestress_script(scene, springs, data_name):
               # the failure log of the rupture run is defined here: it goes with the restart file
               # (issuing bond_style again would start new springs)
               w.bond_style(w.failure_log(rupture_steps(scene, springs), FAILURE_VALUES_IN_PLANE)),
-              # stages 1-2 with strengths no load reaches; the rupture input sets the calibrated ones
-              w.bond_coeff("*", pore(scene, springs, mu=repr(scene.mu), **UNBREAKABLE)),
+              # stages 1-2 with a cohesion no load reaches (the rupture input sets the calibrated
+              # ones); a spring stretched past beta while stressing breaks then (a few next to the
+              # held ends at the finest resolution), not at the rupture's first step
+              w.bond_coeff("*", pore(scene, springs, UNBREAKABLE["cohesion"], repr(scene.mu))),
               *walls(),
               w.command("fix", "damp strip viscous", damp),
               w.timestep(dt),
