@@ -1,6 +1,7 @@
 """edemgen command line: `python3 -m edemgen SUBCOMMAND --help`. A subcommand per scene of the
 registry (edemgen.scene), its options from the scene's declared parameters; the material
-table, calibration, the verification report and the rupture report of fault-b runs."""
+table, calibration, the verification report, the papers' results reports and the rupture
+report of fault-b runs."""
 import argparse
 import json
 import pathlib
@@ -11,7 +12,10 @@ from . import materials, scene
 from .analysis import pictures, viewer
 from .checks import calibration, validation
 from .errors import ParameterError
+from .reports import faults
 from .scenes import fault_b
+
+PAPER_REPORTS = {"faults": faults}    # edemgen papers NAME: the module whose write_report runs it
 
 
 def add_elastic_options(parser):
@@ -62,6 +66,12 @@ def run_validate(args):
     with tempfile.TemporaryDirectory(prefix="edem-validation-") as work:
         report = validation.write_report(args.out, work, args.np)
     print(f"wrote {report} and its figures in {pathlib.Path(args.out) / 'validation'}")
+
+
+def run_papers(args):
+    with tempfile.TemporaryDirectory(prefix=f"edem-papers-{args.paper}-") as work:
+        report = PAPER_REPORTS[args.paper].write_report(args.out, work, args.np)
+    print(f"wrote {report} and its figures in {pathlib.Path(args.out) / args.paper}")
 
 
 def run_rupture_report(args):
@@ -187,6 +197,14 @@ def parser():
     p.add_argument("--out", required=True, help="folder for validation.md (the project keeps it in doc/)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
     p.set_defaults(handler=run_validate)
+
+    p = sub.add_parser("papers", help="reproduce a paper's results: runs every case, writes NAME.md and its figures",
+                       formatter_class=defaults)
+    p.add_argument("paper", choices=sorted(PAPER_REPORTS),
+                   help="faults: Model A and B of the fault paper")
+    p.add_argument("--out", required=True, help="folder for the report (the project keeps it in doc/)")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
+    p.set_defaults(handler=run_papers)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

@@ -123,7 +123,7 @@ def module_name(path):
 
 
 # layers, highest first: a module imports only lower layers, or its own package in its layer
-LAYERS = (("edemgen.__main__",), ("edemgen.checks", "edemgen.scenes"), ("edemgen.scene",),
+LAYERS = (("edemgen.__main__",), ("edemgen.reports",), ("edemgen.checks", "edemgen.scenes"), ("edemgen.scene",),
           ("edemgen.lammps_input",), ("edemgen.analysis",))
 
 

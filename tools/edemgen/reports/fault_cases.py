@@ -1,0 +1,264 @@
+"""The cases of the fault paper's report (reports/faults.py): Model A and Model B run with changes
+to their defaults, what is measured on each, the tests each claim of the paper asks of a case,
+and the pictures."""
+import pathlib
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from .. import lammps_run
+from ..analysis import cracks, rupture
+from ..edem_outputs import cause_code
+from ..scenes import fault_a, fault_b
+
+STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopped
+# s: a failure this long after the front first broke a spring near it is a later event (the
+# front crosses 25 m in 10 ms; 50 ms is five times that)
+LATE = 0.05
+STICK_SLIP = 0.1     # a stick-slip drop: the friction force falls by this share of its peak between rows
+# aligned crack segments: at least this many, their axial spread under this (the paper's
+# echelon fissures are parallel); at an angle: between the two limits from the shear plane
+ALIGNED_SEGMENTS, ALIGNED_SPREAD, ANGLE_LIMITS = 5, 15.0, (5.0, 85.0)
+
+
+def case_folder(work, model, changes):
+    """The run folder of a case: the model and its changes to the defaults."""
+    return pathlib.Path(work) / "-".join([model, *(f"{k}{v}" for k, v in sorted(changes.items()))])
+
+
+# -- Model B -------------------------------------------------------------------------------------
+
+def model_b(work, nprocs, **changes):
+    """Generate and run Model B with these changes to its defaults; returns its measures, the
+    front's speeds over the left half and the barrier half as fractions of the assumed Vp."""
+    scene = replace(fault_b.FaultB(), **changes)
+    folder = case_folder(work, "model-b", changes)
+    summary = fault_b.generate(scene, folder)
+    start = time.perf_counter()
+    times, x, y, causes = fault_b.run_rupture(folder, nprocs)
+    wall = time.perf_counter() - start
+    speeds = {part: None if speed is None else speed / summary["vp"]
+              for part, speed in zip(("left", "barrier"), fault_b.front_speeds(times, x).values())}
+    reach = float(max(x, default=0.0))
+    return {"scene": scene, "folder": folder, "summary": summary, "times": times, "x": x, "y": y, "causes": causes,
+            "speed": speeds, "reach": reach, "stopped": reach < STOPPED, "wall_s": wall,
+            "springs": fault_b.fault_springs(scene)}
+
+
+def speed_text(fraction):
+    """A front speed over Vp in words: "-" where none was fitted, and a front that comes from
+    the far end (a negative fit) said so."""
+    if fraction is None:
+        return "-"
+    return f"{fraction:.2f} Vp" + (" (the front runs back from the far end)" if fraction < 0 else "")
+
+
+def outcome(case):
+    """How a barrier case ends, in words: the speed in the barrier or where it stopped."""
+    if case["stopped"]:
+        return f"stops at {case['reach']:.0f} m"
+    return f"passes, {speed_text(case['speed']['barrier'])}"
+
+
+def barrier_name(case):
+    return "standard case" if case["scene"].barrier == "0" else f"{fault_b.barrier_label(case['scene'].barrier)} barrier"
+
+
+def late_breaks(case):
+    """Failures in the barrier region more than LATE after the front first broke a spring within
+    25 m of them: unbroken patches that break later (the paper's aftershock analogy)."""
+    x, t = np.asarray(case["x"]), np.asarray(case["times"])
+    if len(x) == 0:
+        return 0
+    centres, first = rupture.front(t, x, 25.0)
+    front_time = np.interp(x, centres, first)
+    return int(((x > 0.5 * fault_b.LENGTH) & (t > front_time + LATE)).sum())
+
+
+def zigzag(case):
+    """How unevenly the front crosses the barrier region: the standard deviation over the mean
+    of the time it takes for each 50 m (a front that jumps ahead takes less than none);
+    None when it crosses fewer than three."""
+    centres, first = rupture.front(case["times"], case["x"], 50.0)
+    keep = (centres > 0.5 * fault_b.LENGTH) & (centres < case["reach"])
+    steps = np.diff(first[keep])
+    return float(np.std(steps) / abs(np.mean(steps))) if len(steps) > 2 and np.mean(steps) != 0 else None
+
+
+def front_at(case, t):
+    """The rupture front's position at time t: the farthest failure so far."""
+    before = np.asarray(case["times"]) <= t
+    return float(np.max(np.asarray(case["x"])[before], initial=0.0))
+
+
+def front_arrival(case):
+    """(position, time) of the front's farthest 25 m bin: when it got as far as it got."""
+    centres, first = rupture.front(case["times"], case["x"], 25.0)
+    return float(centres[-1]), float(first[-1])
+
+
+def force_field(case, step_fraction=(0.25, 0.5, 1.0)):
+    """How much the shear force of each intact spring has grown over the stressed state (the
+    run's first step), at its midpoint, at fractions of the run: [(time, x, y, growth of |Fs|
+    in MN per m, position of the largest growth)]."""
+    forces = dict(lammps_run.read_dump_by_step(case["folder"] / fault_b.SPRING_FORCES_DUMP))
+    atoms = dict(lammps_run.read_dump_by_step(case["folder"] / "view.dump"))
+    steps = sorted(set(forces) & set(atoms))
+    stressed = dict(zip(spring_keys(forces[steps[0]]), np.abs(forces[steps[0]]["Fs"])))
+    fields = []
+    for fraction in step_fraction:
+        step = steps[min(len(steps) - 1, int(round(fraction * (len(steps) - 1))))]
+        springs, elements = forces[step], atoms[step]
+        where = {int(i): k for k, i in enumerate(elements["id"])}
+        ends = [np.array([where[int(i)] for i in springs[name]]) for name in ("batom1", "batom2")]
+        x = 0.5 * (elements["x"][ends[0]] + elements["x"][ends[1]])
+        y = 0.5 * (elements["y"][ends[0]] + elements["y"][ends[1]])
+        growth = (np.abs(springs["Fs"]) - np.array([stressed[key] for key in spring_keys(springs)])) / 1e6
+        fields.append((step * case["summary"]["dt"], x, y, growth, float(x[np.argmax(growth)])))
+    return fields
+
+
+def spring_keys(springs):
+    return list(zip(springs["batom1"].astype(int), springs["batom2"].astype(int)))
+
+
+def force_ahead(front, field):
+    """The growth of the shear force ahead of a front stopped at `front`, at the field's last
+    time: {mean growth over the springs 10-200 m beyond it (MN per m, None if there are none),
+    how far beyond it the force grew by a tenth of the largest growth (m)}."""
+    _, x, _, growth, _ = field[-1]
+    ahead = (x > front + 10) & (x < front + 200)
+    grown = growth > 0.1 * growth.max() if growth.max() > 0 else np.zeros(len(x), bool)
+    return {"mean": float(growth[ahead].mean()) if ahead.any() else None,
+            "reach_ahead": float(x[grown].max() - front) if grown.any() else 0.0}
+
+
+# -- Model A -------------------------------------------------------------------------------------
+
+def model_a(work, nprocs, **changes):
+    """Model A with these changes to its defaults: the dilatancy, friction force and cracks of
+    its shear run, the share of the cracks in the middle fifth of the model's height (where a
+    band forms or is weakened) and the orientation of the crack segments."""
+    scene = replace(fault_a.FaultA(), **changes)
+    folder = case_folder(work, "model-a", changes)
+    summary = fault_a.generate(scene, folder)
+    start = time.perf_counter()
+    fault_a.run_shear(folder, nprocs)
+    wall = time.perf_counter() - start
+    history = fault_a.plot_report(folder)
+    dilatancy, force = history["dilatancy"], history["friction_force"]
+    log = lammps_run.read_local_dump(folder / "failures.dump")
+    first_frame = lammps_run.read_dump_by_step(folder / "view.dump")[0][1]
+    bottom, top = float(first_frame["y"].min()), float(first_frame["y"].max())
+    middle = np.abs(np.asarray(log["y"]) - 0.5 * (bottom + top)) < 0.1 * (top - bottom)
+    return {"scene": scene, "folder": folder, "history": history, "wall_s": wall, "log": log,
+            "compaction": max(0.0, float(-dilatancy.min())), "rise": float(dilatancy[-1] - min(0.0, dilatancy.min())),
+            "stick_slip_drops": int((np.diff(force) < -STICK_SLIP * np.max(np.abs(force))).sum()),
+            "cracks": len(log["y"]), "tension": int(history["tension"][-1]),
+            "in_middle": float(middle.mean()) if len(middle) else 0.0,
+            "orientation": cracks.orientation(log["x"], log["y"], link=1.1 * 2 * scene.radius),
+            "elements": summary["elements"], "steps": fault_a.shear_steps(scene, summary["dt"])}
+
+
+def dips_then_rises(a):
+    """Model A's Fig. 5: a visible compaction (at least 5 % of the rise after it), then a larger
+    rise."""
+    return 0.05 * a["rise"] <= a["compaction"] < a["rise"]
+
+
+def localised(a):
+    """Twice the cracks an even spread would put in the middle fifth."""
+    return a["in_middle"] >= 0.4
+
+
+def aligned(found):
+    """The segments' mean angle if they line up (ALIGNED_SEGMENTS or more within
+    ALIGNED_SPREAD degrees), else None."""
+    if found["mean"] is None or found["segments"] < ALIGNED_SEGMENTS or found["spread"] >= ALIGNED_SPREAD:
+        return None
+    return found["mean"]
+
+
+def echelon(a):
+    """Model A's Fig. 6: crack segments lined up at an angle to the shear plane."""
+    angle = aligned(a["orientation"])
+    return angle is not None and ANGLE_LIMITS[0] < abs(angle) < ANGLE_LIMITS[1]
+
+
+def along_the_plane(a):
+    angle = aligned(a["orientation"])
+    return angle is not None and abs(angle) <= ANGLE_LIMITS[0]
+
+
+def which(cases, test):
+    """The labels of the cases that pass a claim's test, in words."""
+    passing = [label for label, case in cases.items() if test(case)]
+    return "yes: " + ", ".join(passing) if passing else "no"
+
+
+# -- the pictures ------------------------------------------------------------------------------
+
+def strip_panels(path, panels, title, colour_label):
+    """One picture of the 1500 m strip per panel [(label, x, y, values or None)], stacked."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 1.0 + 1.3 * len(panels)), sharex=True)
+    for ax, (label, x, y, values) in zip(np.atleast_1d(axes), panels):
+        if values is None:
+            colours = {"c": "crimson"}
+        else:    # a diverging map centred on zero: growth red, relief blue
+            largest = float(np.max(np.abs(values))) or 1.0
+            colours = {"c": values, "cmap": "coolwarm", "vmin": -largest, "vmax": largest}
+        drawn = ax.scatter(x, y, s=2, **colours)
+        ax.set_xlim(0, fault_b.LENGTH)
+        ax.set_ylim(-3, fault_b.HEIGHT + 3)
+        ax.set_ylabel("y (m)")
+        ax.set_title(label, fontsize=8, loc="left")
+        if values is not None:
+            fig.colorbar(drawn, ax=ax, pad=0.01).set_label(colour_label, fontsize=7)
+    np.atleast_1d(axes)[-1].set_xlabel("x (m)")
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def crack_maps(path, case, stations):
+    """The paper's Fig. 7: the cracks (failed springs) up to each time station."""
+    t = np.asarray(case["times"])
+    panels = [(f"t = {station:.2f} s: {(t <= station).sum()} cracks", case["x"][t <= station],
+               case["y"][t <= station], None) for station in stations]
+    strip_panels(path, panels, f"Model B, {barrier_name(case)}: cracks at time stations", "")
+
+
+def force_panels(path, case, field):
+    """The paper's Fig. 8 and 10: the growth of the springs' shear force at the field's times."""
+    strip_panels(path, [(f"t = {t:.3f} s, front at {front_at(case, t):.0f} m, largest growth at {peak:.0f} m",
+                         x, y, growth) for t, x, y, growth, peak in field],
+                 f"Model B, {barrier_name(case)}: growth of each intact spring's shear force (Fig. 8 and 10)",
+                 "growth of |Fs| (MN per m)")
+
+
+def progressive_cracks(path, a, title, fractions=(0.25, 0.5, 0.75, 1.0)):
+    """Model A's cracks at shear displacement stations (the paper's Fig. 6, as it develops)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    log, total = a["log"], a["history"]["shear_displacement"][-1]
+    fig, axes = plt.subplots(1, len(fractions), figsize=(4 * len(fractions), 2.6), sharey=True)
+    for ax, fraction in zip(axes, fractions):
+        shown = log["time"] <= fraction * a["steps"]    # the shear runs at a constant rate
+        tension = log["cause"][shown] == cause_code("tension")
+        ax.scatter(log["x"][shown], log["y"][shown], s=3, c=np.where(tension, "tab:blue", "tab:red"))
+        ax.set_aspect("equal")
+        ax.set_title(f"shear displacement {fraction * total:.1f} m: {shown.sum()} cracks", fontsize=8)
+        ax.set_xlabel("x (m)")
+    axes[0].set_ylabel("y (m)")
+    fig.suptitle(title + ": cracks (blue tension, red shear) as the shear proceeds", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,437 @@
+"""`edemgen papers faults`: every claim of "Study of fracture process of an earthquake fault" (the
+fault paper) beside what the generator's Model A and Model B measure, with the figures; writes
+faults.md and its figures in faults/ (the project keeps them in doc/). The cases, their
+measures and the claims' tests are in reports/fault_cases.py; every verdict and sentence that
+states a result is computed from them.
+
+Model B's rupture speed is quoted against the Vp the springs are derived from (the chain
+formula of the materials module, the paper's "P-wave velocity assumed at the outset for
+determining spring-constants") and against the hexagonal lattice's own long-wave P and S
+speeds (lattices.lattice_speed), which the paper does not give.
+"""
+import dataclasses
+import json
+import pathlib
+
+import numpy as np
+
+from .. import lattices, materials
+from ..analysis import rupture
+from ..checks import wave
+from ..papers import FAULT, cited
+from ..scenes import fault_b
+from . import fault_cases as cases
+from .fault_cases import outcome, speed_text, which
+
+STRENGTH_RATIOS = (0.75, 0.8, 0.85, 0.875, 0.9)
+BARRIER_LEVELS = ("0", "10", "20", "30")
+RADII = (2.5, 1.25, 0.625)
+PAPER_SPEED = 0.9    # the fault paper's rupture speed over its assumed Vp
+# the strength ratio that gives the standard case, at each finer resolution, the speed it has at
+# r = 2.5 m (found by trial here, as the paper found its strengths; the report prints the speed)
+SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
+# Model A variants: brittle rock (the springs' cohesion, 100 MPa on a 5 m disk, five times the
+# confinement), a weaker band across the middle (a fault zone of damaged rock), a looser packing
+# (grains settled with friction), half the cohesion; each sheared to 0.1 to give a band time to form
+MODEL_A_VARIANTS = ({"cohesion": 5e8, "shear_strain": 0.1},
+                    {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5},
+                    {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
+                    {"cohesion": 2.5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5})
+
+
+def row(*cells):
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def header_row(*cells):
+    return [row(*cells), row(*["---"] * len(cells))]
+
+
+# -- the runs ----------------------------------------------------------------------------------
+
+def run_cases(work, nprocs):
+    """Every case of the report: {name: cases}."""
+    defaults = fault_b.FaultB()
+    barriers = {b: cases.model_b(work, nprocs, barrier=b) for b in (*BARRIER_LEVELS, "random")}
+    sweep = {(ratio, b): barriers[b] if ratio == defaults.strength_ratio else
+             cases.model_b(work, nprocs, strength_ratio=ratio, barrier=b) for ratio in STRENGTH_RATIOS for b in BARRIER_LEVELS}
+    resolution = {(radius, b): barriers[b] if radius == defaults.radius else
+                  cases.model_b(work, nprocs, radius=radius, barrier=b) for radius in RADII for b in BARRIER_LEVELS}
+    matched = {radius: {b: cases.model_b(work, nprocs, radius=radius, strength_ratio=ratio, barrier=b) for b in ("0", "30")}
+               for radius, ratio in SPEED_MATCHED_RATIOS.items()}
+    absorbing = {b: cases.model_b(work, nprocs, barrier=b, ends="absorbing") for b in ("0", "30")}
+    chain = {end: wave.reflected_energy(materials.springs_for(wave.CONCRETE, 0.5, 2), end, work / f"chain-{end}")
+             for end in ("held", "absorbing")}
+    model_a = {"defaults": cases.model_a(work, nprocs),
+               **{f"variant {k}": cases.model_a(work, nprocs, **changes) for k, changes in enumerate(MODEL_A_VARIANTS, 1)}}
+    springs = barriers["0"]["springs"]
+    speeds = {"vp": springs.vp, "p": lattices.lattice_speed("hex", springs, "longitudinal"),
+              "s": lattices.lattice_speed("hex", springs, "transverse"), "ks_over_kn": springs.KS / springs.KN}
+    return {"barriers": barriers, "sweep": sweep, "resolution": resolution, "matched": matched, "absorbing": absorbing,
+            "chain": chain, "model_a": model_a, "speeds": speeds}
+
+
+def draw_figures(figures, run):
+    """The pictures; returns the force fields of the standard and the 30 % case."""
+    barriers, speeds = run["barriers"], run["speeds"]
+    rupture.plot_front(figures / "crack-location.png",
+                       {fault_b.barrier_label(b): (c["times"], c["x"]) for b, c in barriers.items()}, speeds["vp"],
+                       "Model B: crack location against time (Fig. 9 and 11)")
+    for name, case in (("standard", barriers["0"]), ("random", barriers["random"])):
+        cases.crack_maps(figures / f"cracks-{name}.png", case, np.linspace(0.25, 1.0, 4) * float(case["times"].max()))
+    fields = {b: cases.force_field(barriers[b]) for b in ("0", "30")}
+    for b, field in fields.items():
+        cases.force_panels(figures / f"forces-{b}.png", barriers[b], field)
+    model_a = run["model_a"]
+    for name in ("dilatancy-friction.png", "crack-map.png"):
+        (figures / f"model-a-{name}").write_bytes((model_a["defaults"]["folder"] / name).read_bytes())
+    most = most_localised(model_a)
+    cases.progressive_cracks(figures / "model-a-progressive.png", model_a[most], f"Model A, {most}")
+    return fields
+
+
+def most_localised(model_a):
+    return max(model_a, key=lambda label: model_a[label]["in_middle"])
+
+
+# -- the claims --------------------------------------------------------------------------------
+
+def speed_verdict(fraction, over_lattice):
+    if abs(fraction - PAPER_SPEED) <= 0.1 * PAPER_SPEED:
+        return "yes"
+    if abs(over_lattice - PAPER_SPEED) <= 0.1 * PAPER_SPEED:
+        return (f"partly: {fraction:.2f} of the assumed Vp against the paper's {PAPER_SPEED:g}; "
+                f"{over_lattice:.2f} of the lattice's own P speed")
+    return "no"
+
+
+def slows_more_and_more(barriers):
+    """10 % and 20 % barriers passed, each slower than the last (the standard case's speed over
+    the same half first)."""
+    speeds = [barriers[b]["speed"]["barrier"] for b in ("0", "10", "20")]
+    passed = not (barriers["10"]["stopped"] or barriers["20"]["stopped"])
+    return passed and None not in speeds and speeds[0] > speeds[1] > speeds[2]
+
+
+def model_b_claims(run, fields):
+    barriers, speeds = run["barriers"], run["speeds"]
+    standard, thirty, random_case = barriers["0"], barriers["30"], barriers["random"]
+    left = standard["speed"]["left"] or 0.0
+    reached, arrival = cases.front_arrival(standard)
+    concentration = [(t, cases.front_at(standard, t), peak) for t, _, _, _, peak in fields["0"][:2]]
+    ahead = cases.force_ahead(thirty["reach"], fields["30"])
+    zigzag, late = cases.zigzag(random_case), cases.late_breaks(random_case)
+    random_ok = [random_case["stopped"], zigzag is not None and zigzag > 0.2, late > 0]
+    return [
+        row("Model B: a rupture incited in a small region at the bottom left runs through the strip (Fig. 7)",
+            f"front reaches {reached:.0f} m of 1500 at {arrival:.2f} s; {len(standard['times'])} cracks",
+            "no" if standard["stopped"] else "yes"),
+        row("Model B: rupture velocity about 2.67 km/s, about 0.9 of the P speed assumed for the springs",
+            f"{left * speeds['vp']:.0f} m/s = {left:.2f} of the assumed Vp ({speeds['vp']:.0f} m/s), "
+            f"{left * speeds['vp'] / speeds['p']:.2f} of the lattice's own P speed ({speeds['p']:.0f} m/s), "
+            f"{left * speeds['vp'] / speeds['s']:.2f} of its S speed ({speeds['s']:.0f} m/s)",
+            speed_verdict(left, left * speeds["vp"] / speeds["p"])),
+        row("Model B: the point of stress concentration moves with the rupture (Fig. 8)",
+            "; ".join(f"t = {t:.3f} s: front {front:.0f} m, largest growth of shear force at {peak:.0f} m"
+                      for t, front, peak in concentration),
+            "yes" if all(-50 <= peak - front <= 200 for _, front, peak in concentration) else "no"),
+        row("Model B: 10 % and 20 % stronger barriers slow the rupture, each more than the last",
+            f"over the right half: standard {speed_text(standard['speed']['barrier'])}, 10 % {outcome(barriers['10'])}, "
+            f"20 % {outcome(barriers['20'])}", "yes" if slows_more_and_more(barriers) else "no"),
+        row("Model B: the 30 % barrier is not penetrated", f"30 %: {outcome(thirty)}",
+            "yes" if thirty["stopped"] and thirty["reach"] < 0.5 * fault_b.LENGTH + 200 else "no"),
+        row("Model B: with the 30 % barrier the force is still transmitted to the right (Fig. 10)",
+            f"front at {thirty['reach']:.0f} m; the springs 10-200 m beyond it carry "
+            + (f"{ahead['mean']:.2f} MN per m" if ahead["mean"] is not None else "-")
+            + f" more shear force than in the stressed state at the end; the force grew by a tenth of its largest "
+            f"growth up to {ahead['reach_ahead']:.0f} m beyond the front",
+            "yes" if thirty["stopped"] and ahead["reach_ahead"] > 100 else "no"),
+        row("Model B: a random 0-50 % barrier gives a zigzag front that stops, unbroken patches breaking later "
+            "(Fig. 11)",
+            f"front {'stops at ' + format(random_case['reach'], '.0f') + ' m' if random_case['stopped'] else 'passes'}; "
+            "the time the front takes for each 50 m of the barrier varies by "
+            + (f"{zigzag:.0%}" if zigzag is not None else "-") + " (std / mean); "
+            f"{late} failures in the barrier more than {cases.LATE:g} s after the front passed them",
+            "yes" if all(random_ok) else "partly" if any(random_ok) else "no"),
+    ]
+
+
+def model_a_claims(model_a):
+    def listed(measure):
+        return "; ".join(f"{label} {measure(c)}" for label, c in model_a.items())
+
+    return [
+        row("Model A: the dilatancy first decreases, then increases (Fig. 5)",
+            "compaction, then the rise after it: " + listed(lambda c: f"{c['compaction']:.4f} m, {c['rise']:.3f} m"),
+            which(model_a, cases.dips_then_rises)),
+        row("Model A: stick-slip friction forces (Fig. 5)",
+            f"drops of more than {cases.STICK_SLIP:.0%} of the peak force between thermo rows: "
+            + listed(lambda c: c["stick_slip_drops"]), which(model_a, lambda c: c["stick_slip_drops"] >= 3)),
+        row("Model A: the cracks form a shear zone (Fig. 6)",
+            "share of the cracks in the middle fifth of the height (20 % if spread evenly): "
+            + listed(lambda c: f"{c['in_middle']:.0%}"), which(model_a, cases.localised)),
+        row("Model A: cracks like echelon fissures develop at an angle to the shear plane (Fig. 6)",
+            "orientation of the elongated crack segments: " + listed(lambda c: orientation_text(c["orientation"])),
+            which(model_a, cases.echelon)),
+    ]
+
+
+def orientation_text(found):
+    if found["mean"] is None:
+        return "no elongated segment"
+    return f"{found['mean']:.0f} deg, spread {found['spread']:.0f} deg over {found['segments']} segments"
+
+
+# -- the sections ------------------------------------------------------------------------------
+
+def introduction(nprocs):
+    b = fault_b.FaultB()
+    return ["# Fault paper results", "",
+            f"Regenerated by `cd tools && /usr/bin/python3 -m edemgen papers faults --out ../doc` (every number and "
+            f"figure here comes from that command, on {nprocs} MPI ranks). Paper: {cited(FAULT)}. Model B at the "
+            f"generator's defaults (`edemgen fault-b`): 1500 disks of r = {b.radius:g} m in 5 rows, E = {b.E:g} Pa, "
+            f"nu = {b.nu:g}, rho = {b.rho:g} kg/m^3, compressed, sheared, damped, then the cohesion of each class of "
+            f"springs set so that its most loaded spring is at strength ratio {b.strength_ratio:g} of C + mu Fn, and a "
+            f"{b.nucleation:g} m patch at the bottom left incited (at r = 2.5 m: the paper's one spring).", ""]
+
+
+def speeds_section(run):
+    speeds, left = run["speeds"], run["barriers"]["0"]["speed"]["left"] or 0.0
+    rupture_speed = left * speeds["vp"]
+    regime = ("between the lattice's S and P speeds (supershear)" if speeds["s"] < rupture_speed < speeds["p"] else
+              "above the lattice's P speed" if rupture_speed >= speeds["p"] else "below the lattice's S speed")
+    return ["### Speeds: which Vp", "",
+            f"The springs are derived from Vp = {speeds['vp']:.0f} m/s by the chain formula K_N = pi/4 rho Vp^2 (the "
+            "materials module; the paper's \"P-wave velocity assumed at the outset\"). The hexagonal lattice of "
+            f"compressed springs carries long P waves at {speeds['p'] / speeds['vp']:.3f} Vp = {speeds['p']:.0f} m/s and "
+            f"S waves at {speeds['s'] / speeds['vp']:.3f} Vp = {speeds['s']:.0f} m/s (its long-wave speeds with "
+            f"K_S / K_N = {speeds['ks_over_kn']:.3f}; the P speed is the one the impulse test measures, "
+            f"doc/validation.md). The standard rupture runs at {left:.2f} Vp: {regime}, at "
+            f"{rupture_speed / speeds['p']:.2f} of the lattice's own P speed.", ""]
+
+
+def behaves_as_the_paper(sweep, ratio):
+    return slows_more_and_more({b: sweep[(ratio, b)] for b in BARRIER_LEVELS}) and sweep[(ratio, "30")]["stopped"]
+
+
+def strength_section(run):
+    sweep, default = run["sweep"], fault_b.FaultB().strength_ratio
+
+    def standard(ratio):
+        case = sweep[(ratio, "0")]
+        return (f"{speed_text(case['speed']['left'])}, reaches {case['reach']:.0f} m" if not case["stopped"]
+                else f"stops at {case['reach']:.0f} m")
+
+    as_paper = [ratio for ratio in STRENGTH_RATIOS if behaves_as_the_paper(sweep, ratio)]
+    said = ("Barriers behave as the paper's (10 % and 20 % passed, each slower, 30 % stopped) at strength ratio "
+            + ", ".join(f"{r:g}" for r in as_paper) if as_paper
+            else "At no ratio of the sweep do the barriers behave as the paper's")
+    said += (f"; the default {default:g} is " + ("the lowest of them" if as_paper and default == min(as_paper) else
+                                                  "one of them" if default in as_paper else "not one of them"))
+    through = [r for r in STRENGTH_RATIOS if not sweep[(r, "0")]["stopped"]]
+    if through:
+        said += f"; the standard rupture runs through the strip from {min(through):g} up"
+    return ["### The strength ratio", "",
+            "The paper found its strengths \"after a few trials\". Here one number sets them: the load over the "
+            "Mohr-Coulomb strength of the most loaded spring of each class in the stressed state. Rupture speed over "
+            "the left half (/ assumed Vp) and each barrier's outcome, r = 2.5 m:", "",
+            *header_row("strength ratio", "standard", *(f"{b} % barrier" for b in BARRIER_LEVELS[1:])),
+            *(row(f"{ratio:g}", standard(ratio), *(outcome(sweep[(ratio, b)]) for b in BARRIER_LEVELS[1:]))
+              for ratio in STRENGTH_RATIOS),
+            "", said + ".", ""]
+
+
+def resolution_section(run):
+    resolution, matched, nucleation = run["resolution"], run["matched"], fault_b.FaultB().nucleation
+    return ["### Resolution", "",
+            f"The same strip at finer elements, the incitation a {nucleation:g} m patch (1, 2 and 4 springs), the "
+            "strengths calibrated by the same ratio:", "",
+            *header_row("radius (m)", "elements", "standard speed", *(f"{b} % barrier" for b in BARRIER_LEVELS[1:]),
+                        "wall time, standard (s)"),
+            *(row(f"{radius:g}", resolution[(radius, "0")]["summary"]["elements"],
+                  speed_text(resolution[(radius, "0")]["speed"]["left"]),
+                  *(outcome(resolution[(radius, b)]) for b in BARRIER_LEVELS[1:]),
+                  f"{resolution[(radius, '0')]['wall_s']:.1f}") for radius in RADII),
+            "", resolution_text(resolution), "",
+            "With the strength ratio chosen at each finer resolution so that the standard case keeps its speed (found by "
+            "trial, as the paper found its strengths):", "",
+            *header_row("radius (m)", "strength ratio", "standard speed", "30 % barrier"),
+            *(row(f"{radius:g}", f"{SPEED_MATCHED_RATIOS[radius]:g}", speed_text(pair["0"]["speed"]["left"]),
+                  outcome(pair["30"])) for radius, pair in matched.items()),
+            "", matched_text(matched), ""]
+
+
+def resolution_text(resolution):
+    speeds = [resolution[(radius, "0")]["speed"]["left"] for radius in RADII]
+    if None in speeds:
+        return "At one resolution the standard rupture does not run through the strip."
+    spread = (max(speeds) - min(speeds)) / min(speeds)
+    stops = {radius: resolution[(radius, "30")]["stopped"] for radius in RADII}
+    text = (f"The standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to r = {RADII[-1]:g} m "
+            f"({'within' if spread <= 0.1 else 'outside'} 10 %).")
+    if all(stops.values()):
+        return text + " The 30 % barrier stops the rupture at every resolution."
+    return (text + " The barrier outcomes are not resolution-independent: the 30 % barrier stops the rupture at r = "
+            + (", ".join(f"{r:g}" for r, s in stops.items() if s) or "none") + " m and not at "
+            + ", ".join(f"{r:g}" for r, s in stops.items() if not s) + " m. Calibrating by a strength ratio keeps "
+            "the springs' strength per unit area, but a spring's energy at failure goes as its force times its "
+            "stretch, both proportional to the element size in 2D, and there are 1/d springs per metre of crack: "
+            "the lattice's fracture energy is proportional to the element size, so finer elements make a more "
+            "brittle fault that a barrier of the same strength holds less well. A resolution-independent barrier "
+            "needs the fracture energy calibrated as well as the strength, which the two-parameter (beta, C + mu Fn) "
+            "pore spring cannot do.")
+
+
+def matched_text(matched):
+    held = [radius for radius, pair in matched.items() if pair["30"]["stopped"]]
+    passed = [radius for radius in matched if radius not in held]
+    text = "Matching the speed, the 30 % barrier stops the rupture at r = " + (", ".join(f"{r:g}" for r in held) or "none")
+    if passed:
+        text += (" m and is passed at r = " + ", ".join(f"{r:g}" for r in passed) + " m: the fracture energy still "
+                 "shrinks with the elements")
+    return text + "."
+
+
+def reflection_catch_up(start, front_speed, wave_speed):
+    """Where the P wave sent back by the held left end (at x = 0) overtakes a front that leaves
+    `start` at t = 0: x = start + 2 start v / (c - v); None if the front is as fast."""
+    if wave_speed <= front_speed:
+        return None
+    return start + 2.0 * start * front_speed / (wave_speed - front_speed)
+
+
+def largest_change(held, absorbing, part):
+    """The largest relative change of the speed over part of the strip, held to absorbing ends,
+    over the cases where both have one; None if none has."""
+    changes = [abs(absorbing[b]["speed"][part] / held[b]["speed"][part] - 1) for b in absorbing
+               if absorbing[b]["speed"][part] and held[b]["speed"][part]]
+    return max(changes) if changes else None
+
+
+def ends_section(run):
+    barriers, absorbing, chain, speeds = run["barriers"], run["absorbing"], run["chain"], run["speeds"]
+    left = barriers["0"]["speed"]["left"]
+    catch_up = reflection_catch_up(fault_b.END_ZONE_LENGTH, (left or 0.0) * speeds["vp"], speeds["p"])
+    change, stop_shift = largest_change(barriers, absorbing, "left"), abs(absorbing["30"]["reach"] - barriers["30"]["reach"])
+    unchanged = change is not None and change < 0.02 and stop_shift < 25
+    return ["### The strip's ends", "",
+            "The strip is a piece of a fault; its held ends reflect waves. With `--ends absorbing` each end element "
+            "keeps the load it carried when held and gets a viscous boundary (\"Finite dynamic model for infinite "
+            "media\") matched to the lattice's P and S impedance (`edemgen.lammps_input.viscous_boundary`). On a chain "
+            f"of pore springs a smooth pulse returns {chain['held']:.3f} of its energy from a held end and "
+            f"{chain['absorbing']:.4f} from the absorbing one (`tools/tests/test_absorbing_boundary.py`). In Model B:", "",
+            *header_row("case", "ends", "speed left", "speed over the right half", "front reaches (m)", "failures"),
+            *(row(cases.barrier_name(case), label, speed_text(case["speed"]["left"]), speed_text(case["speed"]["barrier"]),
+                  f"{case['reach']:.0f}", len(case["times"]))
+              for b in ("0", "30") for label, case in (("held", barriers[b]), ("absorbing", absorbing[b]))),
+            "", ("The P wave the held left end sends back overtakes the front at about "
+                 f"{catch_up:.0f} m (it runs only {speeds['p'] / speeds['vp'] - (left or 0.0):.2f} Vp faster). "
+                 if catch_up else "No reflection from the left end overtakes the front. ")
+            + ("With absorbing ends the front's speed over the left half changes by "
+               + (f"{change:.1%}" if change is not None else "-") + f" and where the 30 % case stops by {stop_shift:.0f} m: "
+               + ("the reflections do not carry the front." if unchanged else "the ends change the front.")), ""]
+
+
+def model_b_section(run, fields):
+    return ["## Model B", "",
+            "Crack location against time, every barrier case (the paper's Fig. 9 and 11):", "",
+            "![crack location](faults/crack-location.png)", "",
+            "Cracks at time stations, standard case (Fig. 7) and random barrier (Fig. 11):", "",
+            "![cracks, standard](faults/cracks-standard.png)", "", "![cracks, random](faults/cracks-random.png)", "",
+            "Growth of each intact spring's shear force over the stressed state, standard case (Fig. 8) and 30 % "
+            "barrier (Fig. 10):", "",
+            "![forces, standard](faults/forces-0.png)", "", "![forces, 30 %](faults/forces-30.png)", "",
+            *speeds_section(run), *strength_section(run), *resolution_section(run), *ends_section(run)]
+
+
+def model_a_row(label, a):
+    return row(label, f"{a['cracks']} ({a['tension']} by tension)", f"{a['in_middle']:.0%}", f"{a['compaction']:.4f}",
+               f"{a['rise']:.3f}", a["stick_slip_drops"], orientation_text(a["orientation"]), f"{a['wall_s']:.0f}")
+
+
+def changes_text(scene):
+    """": name value, ..." of the parameters that differ from the scene's defaults, or ""."""
+    defaults = type(scene)()
+    changed = [f"{f.name} {getattr(scene, f.name):g}" for f in dataclasses.fields(scene)
+               if getattr(scene, f.name) != getattr(defaults, f.name)]
+    return ": " + ", ".join(changed) if changed else ""
+
+
+def model_a_text(model_a):
+    """What the Model A table shows, in words, from its numbers."""
+    said = [f"{label} gathers {c['in_middle']:.0%} of the cracks in the middle fifth" for label, c in model_a.items()
+            if cases.localised(c)]
+    said += [f"{label} compacts by {c['compaction']:.3f} m before it dilates by {c['rise']:.3f} m"
+             for label, c in model_a.items() if cases.dips_then_rises(c)]
+    along = [label for label, c in model_a.items() if cases.along_the_plane(c)]
+    if along:
+        said.append(f"in {', '.join(along)} the crack segments line up along the shear plane (the band), not at an angle")
+    at_angle = [label for label, c in model_a.items() if cases.echelon(c)]
+    said.append(f"in {', '.join(at_angle)} the segments line up at an angle to the shear plane" if at_angle else
+                "in no case do the cracks line up in en-echelon segments at an angle to the shear plane: Model A's "
+                "echelon fissures are not reproduced")
+    text = "; ".join(said)
+    return text[0].upper() + text[1:] + "."
+
+
+def model_a_section(model_a, nprocs):
+    defaults = model_a["defaults"]
+    return ["## Model A", "",
+            f"`edemgen fault-a` ({defaults['elements']} log-normal disks, {defaults['wall_s']:.0f} s on {nprocs} ranks at "
+            "its defaults) and variants with physically motivated changes (options of `edemgen fault-a`): 1. brittle "
+            "rock, the springs' cohesion five times the confinement's force on them (100 MPa against 20 MPa) and a "
+            "longer shear; 2. with a band across the middle fifth of the height whose springs have half the cohesion "
+            "(a fault zone of damaged rock); 3. with the grains packed with friction 0.5 (a natural, looser packing); "
+            "4. as 3 with half the cohesion. Cracks in the middle fifth (20 % if spread evenly), the dilatancy's "
+            "first decrease (compaction) and the rise after it, the stick-slip drops, and the crack segments' "
+            "orientation (`edemgen.analysis.cracks`: failures within 1.1 median diameters joined into segments; "
+            f"the mean axial angle from the shear direction x of those of at least {cases.ALIGNED_SEGMENTS} failures "
+            "and elongation 2):", "",
+            *header_row("case", "cracks", "in the middle fifth", "compaction (m)", "rise after it (m)",
+                        "stick-slip drops", "segment orientation", "wall time (s)"),
+            *(model_a_row(label + changes_text(c["scene"]), c) for label, c in model_a.items()),
+            "", model_a_text(model_a), "",
+            "At the defaults: dilatancy and friction force (Fig. 5) and the cracks (Fig. 6):", "",
+            "![Model A dilatancy and friction](faults/model-a-dilatancy-friction.png)", "",
+            "![Model A cracks](faults/model-a-crack-map.png)", "",
+            f"The most localised case ({most_localised(model_a)}), the cracks as the shear proceeds:", "",
+            "![Model A progressive cracks](faults/model-a-progressive.png)", ""]
+
+
+def write_report(doc, work, nprocs=2):
+    """Runs every case and writes doc/faults.md with its figures in doc/faults/."""
+    doc, work = pathlib.Path(doc), pathlib.Path(work)
+    figures = doc / "faults"
+    figures.mkdir(parents=True, exist_ok=True)
+    run = run_cases(work, nprocs)
+    fields = draw_figures(figures, run)
+    lines = [*introduction(nprocs), "## The paper's claims", "",
+             *header_row("claim (the paper, in our words)", "measured here", "matches"),
+             *model_b_claims(run, fields), *model_a_claims(run["model_a"]), "",
+             "Model A's rows: the generator's Model A at its defaults and the variants of the table below.", "",
+             *model_b_section(run, fields), *model_a_section(run["model_a"], nprocs)]
+    report = doc / "faults.md"
+    report.write_text("\n".join(lines))
+    (figures / "faults.json").write_text(json.dumps(numbers(run), indent=2) + "\n")
+    return report
+
+
+def numbers(run):
+    """The report's measures as JSON."""
+    def model_b(case):
+        return {"speed_over_vp": case["speed"], "reach_m": case["reach"], "failures": len(case["times"]),
+                "wall_s": case["wall_s"], "elements": case["summary"]["elements"]}
+
+    def model_a(a):
+        return {"scene": {k: getattr(a["scene"], k) for k in ("cohesion", "band", "band_cohesion", "packing_friction",
+                                                              "shear_strain")},
+                **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "stick_slip_drops", "wall_s")},
+                "orientation": {k: a["orientation"][k] for k in ("mean", "spread", "segments")}}
+
+    return {"speeds": run["speeds"], "chain_reflection": run["chain"],
+            "barriers": {b: model_b(c) for b, c in run["barriers"].items()},
+            "strength_ratio": {f"{r:g} {b}": model_b(c) for (r, b), c in run["sweep"].items()},
+            "resolution": {f"{r:g} {b}": model_b(c) for (r, b), c in run["resolution"].items()},
+            "speed_matched": {f"{r:g} {b}": model_b(c) for r, pair in run["matched"].items() for b, c in pair.items()},
+            "absorbing": {b: model_b(c) for b, c in run["absorbing"].items()},
+            "model_a": {label: model_a(a) for label, a in run["model_a"].items()}}

@@ -1,0 +1,89 @@
+"""The measures and verdicts of the fault paper's report (edemgen.reports) on synthetic cases
+whose answer is known, so that a verdict follows from the numbers."""
+import numpy as np
+import pytest
+
+from edemgen.reports import fault_cases as cases
+from edemgen.reports import faults
+
+
+def front_case(x, t):
+    x, t = np.asarray(x, float), np.asarray(t, float)
+    reach = float(x.max())
+    return {"x": x, "times": t, "reach": reach, "stopped": reach < cases.STOPPED}
+
+
+def test_a_steady_front_does_not_zigzag_an_uneven_one_does():
+    x = np.arange(0.0, 1500.0, 2.5)
+    steady = front_case(x, x / 3000.0)
+    assert cases.zigzag(steady) < 0.05
+    uneven_time = x / 3000.0 + np.where((x // 100) % 2 == 0, 0.0, 0.02) * (x > 750)
+    assert cases.zigzag(front_case(x, uneven_time)) > 0.5
+
+
+def test_late_breaks_count_failures_well_behind_the_front():
+    x = np.arange(0.0, 1500.0, 2.5)
+    t = x / 3000.0
+    late_x, late_t = np.array([900.0, 1200.0, 400.0]), np.array([0.6, 0.9, 0.9])    # the one at 400 m is not in the barrier
+    case = front_case(np.r_[x, late_x], np.r_[t, late_t])
+    assert cases.late_breaks(case) == 2
+
+
+def test_outcome_names_the_stop_or_the_speed():
+    assert cases.outcome({"stopped": True, "reach": 851.2, "speed": {"barrier": None}}) == "stops at 851 m"
+    assert cases.outcome({"stopped": False, "reach": 1490, "speed": {"barrier": 0.4321}}) == "passes, 0.43 Vp"
+    assert cases.outcome({"stopped": False, "reach": 1490, "speed": {"barrier": None}}) == "passes, -"
+
+
+def test_force_ahead_of_a_stopped_front():
+    x = np.linspace(0, 1500, 601)
+    growth = np.where((x > 850) & (x < 1000), 2.0, 0.0)    # grown up to 150 m ahead of a front at 850 m
+    field = [(0.8, x, np.zeros_like(x), growth, 900.0)]
+    ahead = cases.force_ahead(850.0, field)
+    assert ahead["reach_ahead"] == pytest.approx(147.5, abs=3.0)
+    assert ahead["mean"] == pytest.approx(2.0 * 140 / 190, rel=0.05)
+    nothing = cases.force_ahead(1495.0, [(0.8, x, x * 0, -np.ones_like(x), 0.0)])
+    assert nothing == {"mean": None, "reach_ahead": 0.0}
+
+
+def test_the_reflection_overtakes_a_front_slower_than_the_wave():
+    assert faults.reflection_catch_up(30.0, 1.0, 1.1) == pytest.approx(30.0 + 600.0)
+    assert faults.reflection_catch_up(30.0, 1.2, 1.1) is None
+
+
+def test_the_speed_verdict():
+    assert faults.speed_verdict(0.92, 0.82) == "yes"
+    assert faults.speed_verdict(1.03, 0.92).startswith("partly")
+    assert faults.speed_verdict(1.3, 1.16) == "no"
+
+
+def model_a_case(**values):
+    case = {"compaction": 0.0, "rise": 1.0, "in_middle": 0.2,
+            "orientation": {"mean": None, "spread": None, "segments": 0}}
+    case.update(values)
+    return case
+
+
+def test_model_a_claims():
+    assert cases.dips_then_rises(model_a_case(compaction=0.1, rise=0.5))
+    assert not cases.dips_then_rises(model_a_case(compaction=0.001, rise=0.5))    # too small to see
+    assert not cases.dips_then_rises(model_a_case(compaction=0.5, rise=0.1))      # mostly compaction
+    assert cases.localised(model_a_case(in_middle=0.45)) and not cases.localised(model_a_case(in_middle=0.25))
+    at_angle = model_a_case(orientation={"mean": 20.0, "spread": 8.0, "segments": 9})
+    along = model_a_case(orientation={"mean": 1.0, "spread": 8.0, "segments": 9})
+    scattered = model_a_case(orientation={"mean": 20.0, "spread": 40.0, "segments": 9})
+    assert cases.echelon(at_angle) and not cases.echelon(along) and not cases.echelon(scattered)
+    assert cases.along_the_plane(along) and not cases.along_the_plane(at_angle)
+    assert cases.which({"a": at_angle, "b": along}, cases.echelon) == "yes: a"
+    assert cases.which({"b": along}, cases.echelon) == "no"
+
+
+def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():
+    def case(stopped, speed):
+        return {"stopped": stopped, "speed": {"barrier": speed}, "reach": 800 if stopped else 1490}
+
+    sweep = {(0.9, "0"): case(False, 1.0), (0.9, "10"): case(False, 0.8), (0.9, "20"): case(False, 0.5),
+             (0.9, "30"): case(True, None),
+             (0.8, "0"): case(False, 1.0), (0.8, "10"): case(False, 0.8), (0.8, "20"): case(True, None),
+             (0.8, "30"): case(True, None)}
+    assert faults.behaves_as_the_paper(sweep, 0.9) and not faults.behaves_as_the_paper(sweep, 0.8)
