@@ -166,16 +166,15 @@ def viscous_boundary(group, gamma_normal, gamma_tangential, normal):
     """A viscous boundary ("Finite dynamic model for infinite media") on the elements of
     `group`, whose outward normal is the axis `normal` (x or y, 2D): each keeps the force it
     carried at the moment of this command (the static load of a held boundary, fix store/state
-    after a run 0) while it keeps an intact pore spring (the load comes through the material:
-    an element broken off carries none) and feels -gamma v, gamma_normal along the normal and
-    gamma_tangential across it. With gamma = m c / d a wave of speed c leaves a lattice of
-    elements of mass m at spacing d unreflected in the long-wave limit (the exact impedance of
-    a chain: sqrt(K m)). Needs spring_counts()."""
+    after a run 0) and feels -gamma v, gamma_normal along the normal and gamma_tangential
+    across it. With gamma = m c / d a wave of speed c leaves a lattice of elements of mass m at
+    spacing d unreflected in the long-wave limit (the exact impedance of a chain: sqrt(K m)).
+    The load stays whatever breaks: keep the boundary elements joined to each other (as Model B's
+    unbreakable boundary springs do), or an element broken off is pushed away by it."""
     tangential = {"x": "y", "y": "x"}[normal]
     gammas = {normal: gamma_normal, tangential: gamma_tangential}
-    bonded = f"(c_{SPRINGS_COMPUTE}[1]>0)"
     return [command("fix", f"{group}_load", group, "store/state 0 fx fy"),
-            *(command("variable", f"{group}_f{axis} atom", f"-{bonded}*f_{group}_load[{k}]-{gammas[axis]!r}*v{axis}")
+            *(command("variable", f"{group}_f{axis} atom", f"-f_{group}_load[{k}]-{gammas[axis]!r}*v{axis}")
               for k, axis in enumerate("xy", 1)),
             command("fix", f"{group}_boundary", group, "addforce", f"v_{group}_fx", f"v_{group}_fy", 0.0)]
 

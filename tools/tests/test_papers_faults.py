@@ -69,6 +69,8 @@ def test_model_a_claims():
     assert not cases.dips_then_rises(model_a_case(compaction=0.001, rise=0.5))    # too small to see
     assert not cases.dips_then_rises(model_a_case(compaction=0.5, rise=0.1))      # mostly compaction
     assert cases.localised(model_a_case(in_middle=0.45)) and not cases.localised(model_a_case(in_middle=0.25))
+    assert cases.sticks_and_slips(model_a_case(stick_slip_drops=3))
+    assert not cases.sticks_and_slips(model_a_case(stick_slip_drops=1))
     at_angle = model_a_case(orientation={"mean": 20.0, "spread": 8.0, "segments": 9})
     along = model_a_case(orientation={"mean": 1.0, "spread": 8.0, "segments": 9})
     scattered = model_a_case(orientation={"mean": 20.0, "spread": 40.0, "segments": 9})

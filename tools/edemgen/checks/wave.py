@@ -151,7 +151,7 @@ def chain_input(springs, end):
     box, body = f"-1 {CHAIN_ELEMENTS + 1} -2 2 -0.5 0.5", f"-0.25 {CHAIN_ELEMENTS - 0.5} -0.25 0.25 INF INF"
     impedance = (math.sqrt(springs.kn_pore * springs.mass), math.sqrt(springs.ks_pore * springs.mass))
     end_lines = (["fix hold last move linear 0 0 0"] if end == "held" else
-                 ["fix move_last last nve", w.spring_counts(), "run 0 post no",
+                 ["fix move_last last nve", "run 0 post no",
                   *w.viscous_boundary("last", *impedance, "x")])
     lines = [*lattice_preamble(2, "s f p", d), *lattice_block("square", d, box, body, CONCRETE.rho),
              *spring_lines(springs, pair="none"),

@@ -17,6 +17,7 @@ STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopp
 # front crosses 25 m in 10 ms; 50 ms is five times that)
 LATE = 0.05
 STICK_SLIP = 0.1     # a stick-slip drop: the friction force falls by this share of its peak between rows
+STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
 # aligned crack segments: at least this many, their axial spread under this (the paper's
 # echelon fissures are parallel); at an angle: between the two limits from the shear plane
 ALIGNED_SEGMENTS, ALIGNED_SPREAD, ANGLE_LIMITS = 5, 15.0, (5.0, 85.0)
@@ -159,6 +160,10 @@ def model_a(work, nprocs, **changes):
             "in_middle": float(middle.mean()) if len(middle) else 0.0,
             "orientation": cracks.orientation(log["x"], log["y"], link=1.1 * 2 * scene.radius),
             "elements": summary["elements"], "steps": fault_a.shear_steps(scene, summary["dt"])}
+
+
+def sticks_and_slips(a):
+    return a["stick_slip_drops"] >= STICK_SLIP_EVENTS
 
 
 def dips_then_rises(a):

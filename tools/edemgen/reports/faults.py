@@ -166,7 +166,7 @@ def model_a_claims(model_a):
             which(model_a, cases.dips_then_rises)),
         row("Model A: stick-slip friction forces (Fig. 5)",
             f"drops of more than {cases.STICK_SLIP:.0%} of the peak force between thermo rows: "
-            + listed(lambda c: c["stick_slip_drops"]), which(model_a, lambda c: c["stick_slip_drops"] >= 3)),
+            + listed(lambda c: c["stick_slip_drops"]), which(model_a, cases.sticks_and_slips)),
         row("Model A: the cracks form a shear zone (Fig. 6)",
             "share of the cracks in the middle fifth of the height (20 % if spread evenly): "
             + listed(lambda c: f"{c['in_middle']:.0%}"), which(model_a, cases.localised)),
@@ -205,8 +205,10 @@ def speeds_section(run):
             "materials module; the paper's \"P-wave velocity assumed at the outset\"). The hexagonal lattice of "
             f"compressed springs carries long P waves at {speeds['p'] / speeds['vp']:.3f} Vp = {speeds['p']:.0f} m/s and "
             f"S waves at {speeds['s'] / speeds['vp']:.3f} Vp = {speeds['s']:.0f} m/s (its long-wave speeds with "
-            f"K_S / K_N = {speeds['ks_over_kn']:.3f}; the P speed is the one the impulse test measures, "
-            f"doc/validation.md). The standard rupture runs at {left:.2f} Vp: {regime}, at "
+            f"K_S / K_N = {speeds['ks_over_kn']:.3f}, `edemgen.lattices.lattice_speed`; the impulse test on "
+            "pore springs alone measures both within 0.5 %, `tools/tests/test_absorbing_boundary.py`, and the P "
+            "speed with element springs, doc/validation.md). The "
+            f"standard rupture runs at {left:.2f} Vp: {regime}, at "
             f"{rupture_speed / speeds['p']:.2f} of the lattice's own P speed.", ""]
 
 

@@ -238,8 +238,9 @@ def absorbing_ends(springs):
     rho = m / (sqrt(3) d^2 / 2), which is m c / d, with the lattice's own long-wave P speed
     normal to the end and S speed along it. The S speed is that of turning elements; the end
     elements are kept from turning (walls), so S waves are matched less well than P waves. The
-    end column stays joined by its unbreakable boundary springs, so each end element keeps its
-    load. Run after a run 0 (the end elements' forces are the stressed state's)."""
+    end column stays joined to the walls by its unbreakable boundary springs, so no end element
+    is broken off and pushed away by its load. Run after a run 0 (the end elements' forces are
+    the stressed state's)."""
     vp, vs = (lattices.lattice_speed("hex", springs, polarisation) for polarisation in ("longitudinal", "transverse"))
     d = 2 * springs.radius
     return w.viscous_boundary("ends", springs.mass * vp / d, springs.mass * vs / d, "x")
