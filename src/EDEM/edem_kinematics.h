@@ -164,9 +164,12 @@ namespace EDEM {
     }
   }
 
-  // Coefficients of the element spring between two atom types (pair_coeff of pair_style edem).
+  // Coefficients of the element spring between two atom types (pair_coeff of pair_style edem):
+  // the spring, its friction and dashpots, and the rolling resistance (k_r = gamma_r = 0: none).
   struct ContactCoefficients {
     double kn, ks, mu, gamma_n, gamma_s;
+    double k_roll, gamma_roll, mu_roll;
+    bool rolls() const { return k_roll > 0.0 || gamma_roll > 0.0; }
   };
 
   // The element spring between touching elements (overlap > 0; Fig. 5 of the bridge collapse
@@ -196,6 +199,39 @@ namespace EDEM {
                                       const ContactCoefficients &c)
   {
     return 0.5 * c.kn * overlap * overlap + 0.5 * c.ks * MathExtra::lensq3(h);
+  }
+
+  // Rolling resistance of touching elements: a spring k_r and dashpot gamma_r on the rolling
+  // displacement h_r, capped by mu_r Fn (the spring-dashpot-slider of Iwashita and Oda 1998,
+  // "Rolling resistance at contacts in simulation of shear band development by DEM"). The
+  // rolling velocity is v_r = R_eff (w_i - w_j) x n with R_eff = r_i r_j / (r_i + r_j) (Wang
+  // et al. 2015, eq. 31, as LAMMPS's pair granular rolling sds); h_r is kept in the tangent
+  // plane, advanced and capped as the tangential displacement. It makes a couple only: the
+  // moment R_eff n x F_r on i and its opposite on j, no force. Adds those moments.
+  template <bool EVOLVING>
+  inline void rolling_resistance(const double n[3], const double wi[3], const double wj[3],
+                                 double r_eff, double fn, const ContactCoefficients &c, double dt,
+                                 double h_roll[3], double torque_i[3], double torque_j[3])
+  {
+    double relative_spin[3], v_roll[3], f_roll[3], moment[3];
+    MathExtra::sub3(wi, wj, relative_spin);
+    MathExtra::cross3(relative_spin, n, v_roll);
+    MathExtra::scale3(r_eff, v_roll);
+    const double limit = c.mu_roll * fn;
+    if (EVOLVING) {
+      rotate_into_tangent_plane(h_roll, n, c.k_roll, limit);
+      accumulate_tangential(h_roll, v_roll, dt);
+    }
+    tangential_force(h_roll, v_roll, c.k_roll, c.gamma_roll, f_roll);
+    cap_tangential(f_roll, h_roll, v_roll, c.k_roll, c.gamma_roll, limit);
+    MathExtra::cross3(n, f_roll, moment);
+    MathExtra::scaleadd3(r_eff, moment, torque_i, torque_i);
+    MathExtra::scaleadd3(-r_eff, moment, torque_j, torque_j);
+  }
+
+  inline double rolling_energy(const double h_roll[3], const ContactCoefficients &c)
+  {
+    return 0.5 * c.k_roll * MathExtra::lensq3(h_roll);
   }
 
 }    // namespace EDEM

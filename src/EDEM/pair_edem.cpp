@@ -14,9 +14,11 @@
    Between touching elements (overlap delta = r_i + r_j - R > 0): a normal spring and
    dashpot, never attractive; a tangential spring on the displacement accumulated at the
    contact point and a tangential dashpot, capped by Coulomb friction |Fs| <= mu Fn; the
-   moments of the tangential force on both elements. The kinematics are those of the pore
-   spring (edem_kinematics.h). The per-contact tangential displacement lives in LAMMPS's
-   neighbor history (fix NEIGH_HISTORY), so it survives reneighboring, migration and restarts.
+   moments of the tangential force on both elements; optionally a rolling resistance (a couple
+   on the rolling displacement, capped by mu_r Fn). The kinematics are those of the pore
+   spring (edem_kinematics.h). The per-contact tangential (and rolling) displacement lives in
+   LAMMPS's neighbor history (fix NEIGH_HISTORY), so it survives reneighboring, migration and
+   restarts.
 ------------------------------------------------------------------------- */
 
 #include "pair_edem.h"
@@ -44,14 +46,17 @@ using namespace EDEM;
 
 namespace {
 const char *const STYLE = "pair_style edem";
-constexpr int NHISTORY = 3;    // tangential displacement
+constexpr int NTANGENTIAL = 3;                   // tangential displacement, history[0..2]
+constexpr int NROLLING = 3;                      // rolling displacement, history[3..5]
+constexpr int NCOEFFICIENTS = 8;                 // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairEDEM::PairEDEM(LAMMPS *lmp) :
     Pair(lmp), kn(nullptr), ks(nullptr), mu(nullptr), gamma_n(nullptr), gamma_s(nullptr),
-    maxrad(nullptr), packed_stride(0), fix_history(nullptr)
+    k_roll(nullptr), gamma_roll(nullptr), mu_roll(nullptr), maxrad(nullptr), packed_stride(0),
+    nhistory(NTANGENTIAL), fix_history(nullptr)
 {
   cite_method(lmp);
   single_enable = 1;
@@ -85,6 +90,9 @@ PairEDEM::~PairEDEM()
     memory->destroy(mu);
     memory->destroy(gamma_n);
     memory->destroy(gamma_s);
+    memory->destroy(k_roll);
+    memory->destroy(gamma_roll);
+    memory->destroy(mu_roll);
     delete[] maxrad;
   }
 }
@@ -132,7 +140,7 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       // weight 0: a bonded pair whose element spring bond_style edem computes, or switched off
       if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      double *h = &allhistory[NHISTORY * jj];
+      double *h = &allhistory[nhistory * jj];
 
       double del[3];
       MathExtra::sub3(x[i], x[j], del);
@@ -141,7 +149,7 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       if (rsq >= radsum * radsum) {    // apart: the contact and its history are gone
         if (touch[jj]) {
           touch[jj] = 0;
-          h[0] = h[1] = h[2] = 0.0;
+          for (int k = 0; k < nhistory; k++) h[k] = 0.0;
         }
         continue;
       }
@@ -160,12 +168,14 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       const double fn = element_spring<EVOLVING>(m, overlap, c, dt, h, fs);
       contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
                                 force_i, torque_i, torque_j);
+      if (c.rolls())
+        rolling_resistance<EVOLVING>(m.n, omega[i], omega[j], radius[i] * radius[j] / radsum, fn,
+                                     c, dt, h + NTANGENTIAL, torque_i, torque_j);
       apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,
                               torque_j);
 
       if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? element_spring_energy(overlap, h, c) : 0.0,
-                     0.0, force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
+        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? contact_energy(overlap, h, c) : 0.0, 0.0, force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
     }
   }
 }
@@ -185,6 +195,9 @@ void PairEDEM::allocate()
   memory->create(mu, np1, np1, "pair:mu");
   memory->create(gamma_n, np1, np1, "pair:gamma_n");
   memory->create(gamma_s, np1, np1, "pair:gamma_s");
+  memory->create(k_roll, np1, np1, "pair:k_roll");
+  memory->create(gamma_roll, np1, np1, "pair:gamma_roll");
+  memory->create(mu_roll, np1, np1, "pair:mu_roll");
   maxrad = new double[np1];
 }
 
@@ -198,29 +211,30 @@ void PairEDEM::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I J kn ks mu gamma_n gamma_s
+   pair_coeff I J kn ks mu gamma_n gamma_s [rolling k_r gamma_r mu_r]
 ------------------------------------------------------------------------- */
 
 void PairEDEM::coeff(int narg, char **arg)
 {
-  if (narg != 7)
+  const bool rolling = narg == 11 && strcmp(arg[7], "rolling") == 0;
+  if (narg != 7 && !rolling)
     error->all(FLERR,
                "pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s "
-               "(7 values), found {}",
-               narg);
+               "(7 values), optionally followed by rolling k_r gamma_r mu_r; found {} values{}",
+               narg, narg > 7 ? fmt::format(" ({} after gamma_s)", arg[7]) : "");
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
 
-  const char *const names[5] = {"kn", "ks", "mu", "gamma_n", "gamma_s"};
-  double value[5];
-  read_nonnegative(lmp, fmt::format("pair_coeff {} {} for pair style edem", arg[0], arg[1]), 5,
-                   &arg[2], names, value);
-  if (value[0] <= 0.0)
-    error->all(FLERR, "pair_coeff {} {} for pair style edem: kn = {} must be > 0", arg[0], arg[1],
-               arg[2]);
+  const char *const names[NCOEFFICIENTS] = {"kn",      "ks",  "mu",      "gamma_n",
+                                            "gamma_s", "k_r", "gamma_r", "mu_r"};
+  double value[NCOEFFICIENTS] = {0.0};
+  const std::string command = fmt::format("pair_coeff {} {} for pair style edem", arg[0], arg[1]);
+  read_nonnegative(lmp, command, 5, &arg[2], names, value);
+  if (rolling) read_nonnegative(lmp, command, 3, &arg[8], names + 5, value + 5);
+  if (value[0] <= 0.0) error->all(FLERR, "{}: kn = {} must be > 0", command, arg[2]);
 
   int count = 0;
   for (int i = ilo; i <= ihi; i++)
@@ -230,6 +244,9 @@ void PairEDEM::coeff(int narg, char **arg)
       mu[i][j] = value[2];
       gamma_n[i][j] = value[3];
       gamma_s[i][j] = value[4];
+      k_roll[i][j] = value[5];
+      gamma_roll[i][j] = value[6];
+      mu_roll[i][j] = value[7];
       setflag[i][j] = 1;
       count++;
     }
@@ -251,13 +268,29 @@ void PairEDEM::init_style()
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
 
+  // the rolling displacement is kept only where some pair of types rolls; the history's size
+  // is fixed when the first run creates it
+  const int needed = any_rolling() ? NTANGENTIAL + NROLLING : NTANGENTIAL;
   if (!fix_history) {
+    nhistory = needed;
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(fmt::format("{}_DUMMY", id_fix_history),
-                            fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, NHISTORY), 1));
+                            fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, nhistory), 1));
     fix_history->pair = this;
-  }
+  } else if (needed != nhistory)
+    error->all(FLERR,
+               "{}: rolling resistance was {} after the first run; give every pair_coeff's "
+               "rolling keyword before it (the contacts' history has {} values per contact)",
+               STYLE, needed > nhistory ? "switched on" : "switched off", nhistory);
   find_largest_radii();
+}
+
+bool PairEDEM::any_rolling() const
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0)) return true;
+  return false;
 }
 
 void PairEDEM::find_largest_radii()
@@ -286,11 +319,15 @@ double PairEDEM::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   gamma_n[j][i] = gamma_n[i][j];
   gamma_s[j][i] = gamma_s[i][j];
+  k_roll[j][i] = k_roll[i][j];
+  gamma_roll[j][i] = gamma_roll[i][j];
+  mu_roll[j][i] = mu_roll[i][j];
   const int np1 = atom->ntypes + 1;
   packed.resize(np1 * np1);
   packed_stride = np1;
-  packed[i * np1 + j] =
-      packed[j * np1 + i] = {kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j], gamma_s[i][j]};
+  packed[i * np1 + j] = packed[j * np1 + i] = {
+      kn[i][j],     ks[i][j],         mu[i][j],          gamma_n[i][j],
+      gamma_s[i][j], k_roll[i][j], gamma_roll[i][j], mu_roll[i][j]};
   return maxrad[i] + maxrad[j];
 }
 
@@ -302,7 +339,7 @@ void PairEDEM::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j])
-        for (double **coeff : {kn, ks, mu, gamma_n, gamma_s})
+        for (double **coeff : {kn, ks, mu, gamma_n, gamma_s, k_roll, gamma_roll, mu_roll})
           fwrite(&coeff[i][j], sizeof(double), 1, fp);
     }
 }
@@ -315,7 +352,7 @@ void PairEDEM::read_restart(FILE *fp)
       if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      for (double **coeff : {kn, ks, mu, gamma_n, gamma_s}) {
+      for (double **coeff : {kn, ks, mu, gamma_n, gamma_s, k_roll, gamma_roll, mu_roll}) {
         if (comm->me == 0)
           utils::sfread(FLERR, &coeff[i][j], sizeof(double), 1, fp, nullptr, error);
         MPI_Bcast(&coeff[i][j], 1, MPI_DOUBLE, 0, world);
@@ -323,19 +360,26 @@ void PairEDEM::read_restart(FILE *fp)
     }
 }
 
+// the coefficients of types i j as pair_coeff reads them after the types
+std::string PairEDEM::coefficient_text(int i, int j) const
+{
+  std::string text = fmt::format("{} {} {} {} {}", kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j],
+                                 gamma_s[i][j]);
+  if (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0 || mu_roll[i][j] > 0.0)
+    text += fmt::format(" rolling {} {} {}", k_roll[i][j], gamma_roll[i][j], mu_roll[i][j]);
+  return text;
+}
+
 void PairEDEM::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    fmt::print(fp, "{} {} {} {} {} {}\n", i, kn[i][i], ks[i][i], mu[i][i], gamma_n[i][i],
-               gamma_s[i][i]);
+  for (int i = 1; i <= atom->ntypes; i++) fmt::print(fp, "{} {}\n", i, coefficient_text(i, i));
 }
 
 void PairEDEM::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      fmt::print(fp, "{} {} {} {} {} {} {}\n", i, j, kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j],
-                 gamma_s[i][j]);
+      fmt::print(fp, "{} {} {}\n", i, j, coefficient_text(i, j));
 }
 
 /* ----------------------------------------------------------------------
@@ -351,7 +395,7 @@ bool PairEDEM::find_contact(int i, int j, double *&history, int *&touch, double 
     const int *jlist = list->firstneigh[a];
     for (int jj = 0; jj < list->numneigh[a]; jj++)
       if ((jlist[jj] & NEIGHMASK) == b) {
-        history = &fix_history->firstvalue[a][NHISTORY * jj];
+        history = &fix_history->firstvalue[a][nhistory * jj];
         touch = &fix_history->firstflag[a][jj];
         sign = pass ? -1.0 : 1.0;
         return true;
@@ -369,18 +413,20 @@ void PairEDEM::contact_history(int i, int j, double h[3])
     h[0] = h[1] = h[2] = 0.0;
     return;
   }
-  for (int d = 0; d < NHISTORY; d++) h[d] = sign * history[d];
+  for (int d = 0; d < NTANGENTIAL; d++) h[d] = sign * history[d];
 }
 
 // bond_style edem hands over the element spring of a pair whose pore spring is gone: from the
-// next step (the special bits cleared) this style computes it, with the same history
+// next step (the special bits cleared) this style computes it, with the same tangential
+// history; its rolling displacement starts from zero (the pore spring held the rotation)
 void PairEDEM::adopt_contact(int i, int j, const double h[3], bool touching)
 {
   double *history, sign;
   int *touch;
   if (!find_contact(i, j, history, touch, sign)) return;
   *touch = touching ? 1 : 0;
-  for (int d = 0; d < NHISTORY; d++) history[d] = touching ? sign * h[d] : 0.0;
+  for (int d = 0; d < nhistory; d++)
+    history[d] = (touching && d < NTANGENTIAL) ? sign * h[d] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -413,26 +459,37 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
   relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], atom->radius[i],
                   atom->radius[j], m);
   const ContactCoefficients &c = coefficients(itype, jtype);
-  double h[3], fs[3];
-  contact_history(i, j, h);
+  double h[NTANGENTIAL + NROLLING] = {0.0}, fs[3];
+  double *history, sign;
+  int *touch;
+  if (find_contact(i, j, history, touch, sign))
+    for (int d = 0; d < nhistory; d++) h[d] = sign * history[d];
   const double fn = element_spring<false>(m, overlap, c, 0.0, h, fs);
 
   fforce = fn / r;
   svector[0] = fn;
   svector[1] = MathExtra::len3(fs);
   svector[2] = overlap;
-  return element_spring_energy(overlap, h, c);
+  return contact_energy(overlap, h, c);
+}
+
+// the elastic energy of a contact: its element spring and, where it rolls, the rolling spring
+// (h: the tangential then the rolling displacement)
+double PairEDEM::contact_energy(double overlap, const double *h, const ContactCoefficients &c) const
+{
+  const double energy = element_spring_energy(overlap, h, c);
+  return c.rolls() ? energy + rolling_energy(h + NTANGENTIAL, c) : energy;
 }
 
 /* ---------------------------------------------------------------------- */
 
-// the per-type-pair arrays (setflag, cutsq and the five coefficients), the largest radii and
-// the packed coefficients; the contacts' history is counted by fix NEIGH_HISTORY
+// the per-type-pair arrays (setflag, cutsq and the coefficients), the largest radii and the
+// packed coefficients; the contacts' history is counted by fix NEIGH_HISTORY
 double PairEDEM::memory_usage()
 {
   if (!allocated) return 0.0;
   const double npairs = (atom->ntypes + 1.0) * (atom->ntypes + 1.0);
-  return npairs * (sizeof(int) + 6.0 * sizeof(double)) + (atom->ntypes + 1.0) * sizeof(double) +
+  return npairs * (sizeof(int) + (1.0 + NCOEFFICIENTS) * sizeof(double)) + (atom->ntypes + 1.0) * sizeof(double) +
       static_cast<double>(packed.capacity()) * sizeof(EDEM::ContactCoefficients);
 }
 

@@ -25,6 +25,7 @@ PairStyle(edem,PairEDEM);
 #include "edem_kinematics.h"
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -61,14 +62,19 @@ class PairEDEM : public Pair {
 
  protected:
   double **kn, **ks, **mu, **gamma_n, **gamma_s;
+  double **k_roll, **gamma_roll, **mu_roll;         // rolling resistance (0: none)
   double *maxrad;                                   // largest radius of each atom type
   std::vector<EDEM::ContactCoefficients> packed;    // the coefficients by type pair, in one place
   int packed_stride;                                // ntypes + 1
+  int nhistory;    // values per contact: the tangential displacement, and the rolling one if any
   class FixNeighHistory *fix_history;
   char *id_fix_history;
 
   void allocate();
   void find_largest_radii();
+  bool any_rolling() const;
+  std::string coefficient_text(int i, int j) const;
+  double contact_energy(double overlap, const double *h, const EDEM::ContactCoefficients &c) const;
   bool find_contact(int i, int j, double *&history, int *&touch, double &sign);
   template <bool EVOLVING, bool EVFLAG> void compute_contacts(int eflag);
 };

@@ -9,8 +9,8 @@
 ------------------------------------------------------------------------- */
 
 // Tests of pair_style edem through the LAMMPS C++ API: the restitution of a head-on collision,
-// sliding and sticking on a slope, the composite stiffness with a pore spring, single(), and
-// error messages for bad input.
+// sliding and sticking on a slope, the composite stiffness with a pore spring, single(), the
+// rolling resistance's spring and slider, and error messages for bad input.
 #include "atom.h"
 #include "compute.h"
 #include "modify.h"
@@ -23,7 +23,7 @@
 
 namespace {
 
-const double PI = 3.14159265358979323846;
+constexpr double PI = 3.14159265358979323846;
 
 // Restitution of the linear spring-dashpot whose contact ends when the (never attractive)
 // force reaches zero: overlap d = A exp(-a t) sin(wd t); kn d + gamma d' = 0 at
@@ -193,12 +193,88 @@ TEST_F(PairEDEMTest, SingleMatchesTheForceOnTheAtoms)
     EXPECT_NEAR(std::hypot(f[0], f[1]), std::hypot(row[3], row[4]), 1e-6 * row[3]);
 }
 
+// Two unit spheres (density 1000) held in place with an overlap of 0.01 (normal force
+// 1e6 x 0.01), the first spinning at w0 about z, no tangential spring: only the rolling couple
+// acts between their spins.
+class RollingTest : public PairEDEMTest {
+protected:
+    void spinning_pair(double k_roll, double mu_roll, double w0)
+    {
+        HIDE_OUTPUT([&] {
+            command("units si");
+            command("atom_style sphere");
+            command("atom_modify map array");
+            command("boundary f f f");
+            command("comm_modify vel yes");
+            command("region box block -5 5 -5 5 -5 5");
+            command("create_box 1 box");
+            command("create_atoms 1 single 0 0 0");
+            command("create_atoms 1 single 0.99 0 0");
+            command("set group all diameter 1.0");
+            command("set group all density 1000");
+            command("pair_style edem");
+            command(fmt::format("pair_coeff 1 1 1e6 0 0.5 0 0 rolling {} 0 {}", k_roll, mu_roll));
+            command("neighbor 0.5 bin");
+            command("fix move all nve/sphere");
+            command("fix hold all setforce 0 0 0");    // the centres stay; the torques act
+            command(fmt::format("set atom 1 omega 0 0 {}", w0));
+            command("timestep 1e-5");
+        });
+    }
+    double spin(int tag) { return lmp->atom->omega[lmp->atom->map(tag)][2]; }
+    static constexpr double INERTIA = 0.4 * (1000.0 * PI / 6.0) * 0.25;    // 2/5 m r^2
+    static constexpr double R_EFF = 0.25;                                  // r r / (r + r)
+};
+
+TEST_F(RollingTest, RollingSpringExchangesTheSpinsAtItsFrequency)
+{
+    // I w_i' = -K (th_i - th_j), I w_j' = +K (th_i - th_j), K = k_r R_eff^2: the relative
+    // angle oscillates at w = sqrt(2 K / I) and w_i = w0 (1 + cos w t) / 2; at t = pi / w the
+    // first sphere has handed all its spin to the second
+    const double k_roll = 1e6, w0 = 0.1;
+    const double w = std::sqrt(2.0 * k_roll * R_EFF * R_EFF / INERTIA);
+    spinning_pair(k_roll, 1e3, w0);
+    const int steps = static_cast<int>(std::lround(PI / w / 1e-5));
+    HIDE_OUTPUT([&] { command(fmt::format("run {} post no", steps)); });
+    EXPECT_NEAR(spin(1), 0.0, 2e-3 * w0);
+    EXPECT_NEAR(spin(2), w0, 2e-3 * w0);
+    EXPECT_NEAR(spin(1) + spin(2), w0, 1e-12);    // a couple: angular momentum is kept
+}
+
+TEST_F(RollingTest, RollingSliderCapsTheCoupleAtMuRTimesTheNormalForce)
+{
+    // sliding: the couple is R_eff mu_r Fn, so the relative spin falls at 2 R_eff mu_r Fn / I
+    const double mu_roll = 0.01, fn = 1e6 * 0.01, w0 = 1.0, t = 0.5;
+    spinning_pair(1e6, mu_roll, w0);
+    HIDE_OUTPUT([&] { command("run 50000 post no"); });
+    const double expected = w0 - 2.0 * R_EFF * mu_roll * fn / INERTIA * t;
+    EXPECT_NEAR(spin(1) - spin(2), expected, 2e-3 * w0);
+    EXPECT_NEAR(spin(1) + spin(2), w0, 1e-12);
+}
+
+TEST_F(PairEDEMTest, RollingSwitchedOnAfterTheFirstRunIsAnError)
+{
+    collision("1e6 5e5 0.5 0 0", 0.1);
+    HIDE_OUTPUT([&] { command("run 0 post no"); });
+    HIDE_OUTPUT([&] { command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling 1e5 0 0.1"); });
+    TEST_FAILURE(".*pair_style edem: rolling resistance was switched on after the first run.*",
+                 command("run 0 post no"););
+}
+
 TEST_F(PairEDEMTest, BadInputGivesErrorsNamingTheProblem)
 {
     collision("1e6 5e5 0.5 2000 1000", 0.1);
     TEST_FAILURE(".*pair_coeff for pair style edem: expected I J kn ks mu gamma_n gamma_s \\(7 "
-                 "values\\), found 6.*",
+                 "values\\), optionally followed by rolling k_r gamma_r mu_r; found 6 values.*",
                  command("pair_coeff 1 1 1e6 5e5 0.5 2000"););
+    TEST_FAILURE(".*found 10 values \\(rolling after gamma_s\\).*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling 1e5 0"););
+    TEST_FAILURE(".*found 11 values \\(twisting after gamma_s\\).*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 0 twisting 1e5 0 0.1"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: k_r = -1 must be >= 0.*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling -1 0 0.1"););
+    TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: mu_r = -0.1 must be >= 0.*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling 1e5 0 -0.1"););
     TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: kn = -1 must be >= 0.*",
                  command("pair_coeff 1 1 -1 5e5 0.5 0 0"););
     TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: kn = 0 must be > 0.*",
