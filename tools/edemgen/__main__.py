@@ -107,8 +107,8 @@ def add_parameters(parser, parameters):
     for field in scene.options(parameters):
         options = dict(field.metadata["argparse"])
         flag = field.metadata["flag"] or "--" + field.name.replace("_", "-")
-        if isinstance(field.default, bool):
-            options["action"] = "store_true"
+        if isinstance(field.default, bool):     # --name and --no-name
+            options.update(action=argparse.BooleanOptionalAction, default=field.default)
         else:
             options.setdefault("type", type(field.default))
             options.setdefault("metavar", flag[2:].upper().replace("-", "_"))

@@ -72,13 +72,23 @@ def lattice_block(lattice, scale, box, body, diameter, rho, dim):
 # -- springs ----------------------------------------------------------------------------------
 
 @dataclasses.dataclass(frozen=True)
+class Rolling:
+    """pair_style edem's rolling keyword: spring, dashpot and rolling friction coefficient."""
+    k: float
+    gamma: float
+    mu: float
+
+
+@dataclasses.dataclass(frozen=True)
 class ContactCoefficients:
-    """pair_coeff of pair_style edem: the element springs."""
+    """pair_coeff of pair_style edem: the element springs (rolling: their rolling resistance,
+    None for none)."""
     kn: float
     ks: float
     mu: float
     gamma_n: float
     gamma_s: float
+    rolling: Rolling = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,10 +110,28 @@ POSITIONAL_PORE_COEFFICIENTS = tuple(field.name for field in dataclasses.fields(
                                      if field.default is dataclasses.MISSING)
 
 
-def contact_coefficients(springs, mu):
-    """The element springs and dashpots of a material's springs (materials.springs_for)."""
+def contact_coefficients(springs, mu, rolling=None):
+    """The element springs and dashpots of a material's springs (materials.springs_for), with
+    the rolling resistance `rolling` (a Rolling, or None)."""
     return ContactCoefficients(springs.kn_element, springs.ks_element, mu, springs.gamma_n_element,
-                               springs.gamma_s_element)
+                               springs.gamma_s_element, rolling)
+
+
+def debris_contact(springs, debris):
+    """The element springs of a material's springs touching as debris (a materials.Debris):
+    its friction and rolling resistance (none where debris.rolling_mu is 0)."""
+    rolling = (Rolling(debris.rolling_stiffness * springs.kn_element, 0.0, repr(debris.rolling_mu))
+               if debris.rolling_mu > 0 else None)
+    return contact_coefficients(springs, repr(debris.mu), rolling)
+
+
+def rolling_keywords(contact, style):
+    """The rolling resistance of `contact` as pair_style edem ("edem") or pair granular and
+    fix wall/gran ("granular": rolling sds) write it; empty without one."""
+    r = contact.rolling
+    if r is None:
+        return []
+    return ["rolling", *(["sds"] if style == "granular" else []), f"{r.k:.6g}", f"{r.gamma:.6g}", r.mu]
 
 
 def pore_coefficients(springs, beta, cohesion, mu):
@@ -114,7 +142,8 @@ def pore_coefficients(springs, beta, cohesion, mu):
 
 def pair_coeff(contact):
     """pair_coeff of pair_style edem from a ContactCoefficients record, for every type pair."""
-    return command("pair_coeff", "* *", *(getattr(contact, f.name) for f in dataclasses.fields(contact)))
+    springs = (contact.kn, contact.ks, contact.mu, contact.gamma_n, contact.gamma_s)
+    return command("pair_coeff", "* *", *springs, *rolling_keywords(contact, "edem"))
 
 
 def pair_edem(contact):
@@ -183,14 +212,20 @@ def gravity(group, dim, fix_id="weight"):
     return command("fix", fix_id, group, "gravity", repr(G), "vector", "0 0 -1" if dim == 3 else "0 -1 0")
 
 
-def ground_wall(fix_id, group, contact, plane, position):
-    """A granular wall at `plane` (xplane, yplane, zplane) `position` with the element springs'
-    contact law (pair granular's equivalent: hooke and linear_history, the tangential dashpot
-    as a fraction of the normal one)."""
+def granular_model(contact):
+    """The element springs' contact law in pair granular's words (hooke and linear_history,
+    the tangential dashpot as a fraction of the normal one, rolling sds for the rolling
+    resistance), for fix wall/gran and wall/gran/region."""
     damping = contact.gamma_s / contact.gamma_n if contact.gamma_n > 0 else 0.0
-    return command("fix", fix_id, group, "wall/gran granular hooke", f"{contact.kn:.6g}", f"{contact.gamma_n:.6g}",
-                   "tangential linear_history", f"{contact.ks:.6g}", f"{damping:.6g}", contact.mu,
-                   "damping velocity limit_damping", plane, position, "NULL")
+    return ["granular hooke", f"{contact.kn:.6g}", f"{contact.gamma_n:.6g}", "tangential linear_history",
+            f"{contact.ks:.6g}", f"{damping:.6g}", contact.mu, *rolling_keywords(contact, "granular"),
+            "damping velocity limit_damping"]
+
+
+def ground_wall(fix_id, group, contact, plane, position, upper="NULL"):
+    """A granular wall at `plane` (xplane, yplane, zplane) `position` (and a second one at
+    `upper`) with the element springs' contact law."""
+    return command("fix", fix_id, group, "wall/gran", *granular_model(contact), plane, position, upper)
 
 
 def excite_sine(group, frequency, amplitudes, ramp):

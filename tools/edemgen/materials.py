@@ -48,6 +48,30 @@ class Material:
         return math.sqrt(self.E / (2 * self.rho * (1 + self.nu)))
 
 
+@dataclass(frozen=True)
+class Debris:
+    """How loose elements of broken concrete touch one another (the element springs' friction
+    and rolling resistance, pair_style edem's rolling keyword). The defaults are measured to
+    heap up as broken concrete rubble does, at about 30-40 degrees (checks/repose.py,
+    doc/structures.md):
+      mu = 0.6: concrete sliding on concrete (the shear-friction coefficient of concrete cast
+        against hardened concrete not intentionally roughened, ACI 318);
+      rolling_mu = 0.5: the rolling couple is capped at rolling_mu R_eff Fn with R_eff = r / 2
+        for equal elements, a quarter of the radius times the normal force: the lever arm of
+        an angular lump's corners about its centre, which round elements lack (Iwashita and
+        Oda 1998; shape by rolling friction as in Wensrich and Katterfeld 2012);
+      rolling_stiffness: k_r as a multiple of the element spring's kn.
+    Without the rolling resistance the same elements spread at about 20 degrees."""
+    mu: float = 0.6
+    rolling_mu: float = 0.5
+    rolling_stiffness: float = 1.0
+
+    def __post_init__(self):
+        for name in ("mu", "rolling_mu", "rolling_stiffness"):
+            if not getattr(self, name) >= 0:
+                raise ParameterError(f"debris {name} = {getattr(self, name)} must be >= 0")
+
+
 def element_mass(rho, radius, dim):
     """Mass of one element: a sphere in 3D, a disk per unit thickness in 2D."""
     check_radius(radius)

@@ -102,8 +102,11 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     screen = lammps_run.run("in.frame", tmp_path / "f", nprocs=2, log="log.frame")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
-    text = frames.report(tmp_path / "f", summary["dt"], 0.02, "pancake")
-    assert "collapse mode: standing" in text and "warning" not in text
+    text = frames.report(tmp_path / "f", summary["dt"], 0.02, "pancake", frames.Frame().layout())
+    assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
+    assert "stories crushed: none" in text
+    footing = (frames.FrameGeometry(frames.Frame()).types == frames.GROUND).sum()
+    assert f"fragments at the end: 1 from {summary['elements'] - footing} elements" in text
     steps = [step for step, _ in pictures.snapshot_images(tmp_path / "f")]
     assert steps[0] == 0 and steps == sorted(steps) and len(steps) == 13
     pictures.contact_sheet(tmp_path / "f", summary["dt"], tmp_path / "f" / "snapshots.png", "pancake")

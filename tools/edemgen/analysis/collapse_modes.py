@@ -1,0 +1,136 @@
+"""The six collapse modes of "Simulation of collapse of structures due to earthquakes using the
+extended distinct element method" (the collapse paper), each recognised from a frame run.
+
+The measures, from a frame's snapshots and failure log (frames.FrameRun gathers them):
+  story height ratio: the distance between the centroids of the floors below and above a
+    story (the ground for the first) over its initial value; a story is crushed when it
+    falls below CRUSHED;
+  tilt of the part above a level: the angle from vertical of the line from that floor's
+    centroid (the ground's for the whole frame) to the roof's;
+  intact share of a part: the fraction of its pore springs that have not failed (a cracked
+    two-stage spring has failed), from the failure log.
+Each mode is a test on them with its criterion written out; the report prints both.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+CRUSHED = 0.5          # a story below half its height is crushed
+MOSTLY_INTACT = 0.5    # "largely intact": at least half of the part's springs
+
+
+@dataclass
+class CollapseHistory:
+    """times (s); ratios (times x stories); tilts {level: degrees over time}, level 0 the ground
+    and s the floor on top of story s; intact(part) -> share over time, part a set of member
+    names; stories; weak: the kind's weak story (1-based) or None."""
+    times: np.ndarray
+    ratios: np.ndarray
+    tilts: dict
+    intact: object
+    stories: int
+    weak: int = None
+
+    def crushed_at(self, story):
+        """Time story (1-based) is first crushed, or None."""
+        below = np.flatnonzero(self.ratios[:, story - 1] < CRUSHED)
+        return float(self.times[below[0]]) if len(below) else None
+
+    def first_crushed(self):
+        times = {s: self.crushed_at(s) for s in range(1, self.stories + 1)}
+        crushed = {s: t for s, t in times.items() if t is not None}
+        return min(crushed, key=crushed.get) if crushed else None
+
+    def tilted_past(self, level, degrees):
+        past = np.flatnonzero(self.tilts[level] > degrees)
+        return float(self.times[past[0]]) if len(past) else None
+
+    def intact_share(self, part, when=None):
+        """The share of part's springs intact at time `when` (the end if None)."""
+        share = self.intact(part)
+        return float(share[-1] if when is None else np.interp(when, self.times, share))
+
+
+def above(story, stories):
+    """Member names of the part above story (1-based): the floor on top of it and everything
+    higher."""
+    return {f"floor {s}" for s in range(story, stories + 1)} | {f"story {s} columns" for s in range(story + 1, stories + 1)}
+
+
+def below(story):
+    """Member names of the stories under story (1-based) and their floors."""
+    return {f"floor {s}" for s in range(1, story)} | {f"story {s} columns" for s in range(1, story)}
+
+
+def _result(verdict, criterion, measured):
+    return {"matches": bool(verdict), "criterion": criterion, "measured": measured}
+
+
+def _crushed_list(h):
+    crushed = [(s, h.crushed_at(s)) for s in range(1, h.stories + 1) if h.crushed_at(s) is not None]
+    return ", ".join(f"{s} at {t:.2f} s" for s, t in sorted(crushed, key=lambda c: c[1])) or "none"
+
+
+def pancake(h):
+    crushed = [s for s in range(1, h.stories + 1) if h.crushed_at(s) is not None]
+    return _result(len(crushed) == h.stories,
+                   f"every story crushed (height below {CRUSHED:.0%} of its initial), one onto the other",
+                   f"stories crushed: {_crushed_list(h)}")
+
+
+def _weak_story_alone(h, story, name):
+    first = h.first_crushed()
+    up = h.intact_share(above(story, h.stories)) if story < h.stories else 1.0
+    down = h.intact_share(below(story)) if story > 1 else 1.0
+    others = [s for s in range(1, h.stories + 1) if s != story and h.crushed_at(s) is not None]
+    criterion = (f"{name} (story {story}) crushed first, no other story crushed, and the stories above"
+                 + (" and below" if story > 1 else "") + f" keep at least {MOSTLY_INTACT:.0%} of their springs")
+    measured = (f"first crushed: {first if first is not None else 'none'}; also crushed: "
+                f"{', '.join(map(str, others)) or 'none'}; springs intact at the end above {100 * up:.0f} %"
+                + (f", below {100 * down:.0f} %" if story > 1 else ""))
+    verdict = first == story and not others and up >= MOSTLY_INTACT and down >= MOSTLY_INTACT
+    return _result(verdict, criterion, measured)
+
+
+def soft_story(h):
+    return _weak_story_alone(h, 1, "the soft first story")
+
+
+def weak_floor(h):
+    return _weak_story_alone(h, h.weak, "the weak middle floor")
+
+
+def slender(h):
+    t60 = h.tilted_past(0, 60.0)
+    share = h.intact_share(above(1, h.stories), t60) if t60 is not None else None
+    measured = (f"largest tilt {h.tilts[0].max():.0f} deg" if t60 is None else
+                f"past 60 deg at {t60:.2f} s with {100 * share:.0f} % of the springs above story 1 intact")
+    return _result(t60 is not None and share >= MOSTLY_INTACT,
+                   f"the frame tilts past 60 deg as a body: at that moment at least {MOSTLY_INTACT:.0%} of the "
+                   "springs above the first story intact", measured)
+
+
+def tumbling(h):
+    level = h.weak
+    t30 = h.tilted_past(level, 30.0)
+    part = above(level, h.stories)
+    share = h.intact_share(part, t30) if t30 is not None else None
+    measured = (f"largest tilt of the part above story {level}: {h.tilts[level].max():.0f} deg" if t30 is None else
+                f"the part above story {level} past 30 deg at {t30:.2f} s with {100 * share:.0f} % of its "
+                "springs intact")
+    return _result(t30 is not None and share >= MOSTLY_INTACT,
+                   f"the part above the weak story {level} rotates as a block past 30 deg: at that moment at least "
+                   f"{MOSTLY_INTACT:.0%} of its springs intact", measured)
+
+
+def cypress(h, hinges_lost_at):
+    upper, lower = h.crushed_at(2), h.crushed_at(1)
+    drops = upper is not None and hinges_lost_at is not None and upper >= hinges_lost_at and lower is None
+    hinge_text = f"{hinges_lost_at:.2f} s" if hinges_lost_at is not None else "never"
+    return _result(drops, f"the hinges lose half their springs, then the upper deck drops onto the lower deck "
+                   f"(the upper story's height below {CRUSHED:.0%}) while the lower story stands",
+                   f"hinges lost half at {hinge_text}; stories crushed: {_crushed_list(h)}")
+
+
+MODES = {"pancake": pancake, "soft-story": soft_story, "weak-floor": weak_floor, "slender": slender,
+         "tumbling": tumbling, "cypress": cypress}

@@ -1,0 +1,81 @@
+"""The collapse-mode tests of analysis/collapse_modes.py on synthetic histories, and the
+fragments of analysis/fragments.py on small graphs: each test must tell the mode from its
+look-alike."""
+import numpy as np
+
+from edemgen.analysis import collapse_modes as cm
+from edemgen.analysis import fragments
+
+TIMES = np.linspace(0.0, 4.0, 41)
+
+
+def history(stories, crushed=(), tilt=None, intact=None, weak=None):
+    """A synthetic run: crushed {story: time}, tilt {level: (start time, degrees per s)},
+    intact {member name: time its springs all fail} (others stay intact)."""
+    ratios = np.ones((len(TIMES), stories))
+    for story, t in dict(crushed).items():
+        ratios[TIMES >= t, story - 1] = 0.2
+    tilts = {level: np.zeros_like(TIMES) for level in range(stories + 1)}
+    for level, (start, rate) in (tilt or {}).items():
+        tilts[level] = np.clip((TIMES - start) * rate, 0.0, None)
+    failing = intact or {}
+
+    def share(part):
+        return np.mean([np.where(TIMES >= failing.get(name, np.inf), 0.0, 1.0) for name in part], axis=0)
+
+    return cm.CollapseHistory(TIMES, ratios, tilts, share, stories, weak)
+
+
+def everything(stories):
+    return cm.above(1, stories) | {"story 1 columns"}
+
+
+def test_pancake_needs_every_story_crushed():
+    assert cm.pancake(history(5, {s: 1.0 + 0.2 * s for s in range(1, 6)}))["matches"]
+    assert not cm.pancake(history(5, {4: 1.0, 5: 1.2}))["matches"]
+
+
+def test_soft_story_is_the_first_story_alone_with_the_rest_intact():
+    assert cm.soft_story(history(5, {1: 1.0}, weak=1))["matches"]
+    crushed_on = cm.soft_story(history(5, {1: 1.0, 2: 1.5, 3: 2.0}, weak=1))
+    assert not crushed_on["matches"] and "also crushed: 2, 3" in crushed_on["measured"]
+    shattered = {name: 2.0 for name in cm.above(1, 5)}
+    assert not cm.soft_story(history(5, {1: 1.0}, intact=shattered, weak=1))["matches"]
+
+
+def test_weak_floor_keeps_the_stories_above_and_below():
+    assert cm.weak_floor(history(7, {4: 1.0}, weak=4))["matches"]
+    below_broken = {name: 2.0 for name in cm.below(4)}
+    assert not cm.weak_floor(history(7, {4: 1.0}, intact=below_broken, weak=4))["matches"]
+    assert not cm.weak_floor(history(7, {1: 1.0}, weak=4))["matches"]
+
+
+def test_slender_overturns_as_a_body():
+    assert cm.slender(history(12, tilt={0: (1.0, 40.0)}))["matches"]             # 60 deg at 2.5 s
+    broken_first = {name: 2.0 for name in everything(12)}
+    assert not cm.slender(history(12, tilt={0: (1.0, 40.0)}, intact=broken_first))["matches"]
+    assert not cm.slender(history(12, tilt={0: (1.0, 5.0)}))["matches"]         # rocks, 15 deg
+
+
+def test_tumbling_rotates_the_part_above_the_weak_story():
+    assert cm.tumbling(history(12, {4: 1.0}, tilt={4: (1.0, 30.0)}, weak=4))["matches"]
+    shattered = {name: 1.2 for name in cm.above(4, 12)}
+    assert not cm.tumbling(history(12, {4: 1.0}, tilt={4: (1.0, 30.0)}, intact=shattered, weak=4))["matches"]
+    assert not cm.tumbling(history(12, {4: 1.0}, tilt={0: (1.0, 30.0)}, weak=4))["matches"]
+
+
+def test_cypress_upper_deck_drops_after_the_hinges():
+    assert cm.cypress(history(2, {2: 1.5}), hinges_lost_at=1.0)["matches"]
+    assert not cm.cypress(history(2, {2: 1.5, 1: 1.6}), hinges_lost_at=1.0)["matches"]
+    assert not cm.cypress(history(2, {2: 1.5}), hinges_lost_at=None)["matches"]
+
+
+def test_fragments_are_the_connected_pieces():
+    # 0-1-2 joined, 3-4 joined, 5 loose, 6 fixed (left out) joined to 5
+    pairs = [(0, 1), (1, 2), (3, 4), (5, 6)]
+    movable = np.array([True] * 6 + [False])
+    sizes = fragments.fragment_sizes(pairs, 7, movable)
+    assert list(sizes) == [3, 2, 1]
+    table = fragments.size_distribution(sizes)
+    assert table["classes"]["1"] == (1, 1 / 6) and table["classes"]["2-9"] == (2, 5 / 6)
+    assert table["largest"] == 3 and table["fragments"] == 3 and table["elements"] == 6
