@@ -152,6 +152,7 @@ void BondEDEM::store_natural_length(int n, int i, int j)
   history[R0] = MathExtra::len3(del);
   history[HX] = history[HY] = history[HZ] = 0.0;
   history[STATE] = INTACT;
+  history[PLASTIC] = 0.0;
   // a spring created between touching elements carries on their contact's history
   if (element_springs)
     element_springs->contact_history(i, j, &history[EX]);
@@ -313,13 +314,17 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
       history[STATE] = state;
     }
   }
-  if (EVOLVING && state != INTACT && r > remove_ratio * r0) {
+  if (EVOLVING && state != INTACT && (r > remove_ratio * r0 || reinforcement_ruptured(c, r, r0))) {
     break_spring(g, SEPARATION);
     return false;
   }
 
   out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, h, out.fs);
   out.energy = (EVFLAG && eflag) ? pore_spring_energy(c, state, r, r0, h) : 0.0;
+  if (state != INTACT && c.steel_k > 0.0) {    // the bars across the crack
+    out.fn -= reinforcement_tension<EVOLVING>(c, r - r0, history[PLASTIC]);
+    if (EVFLAG && eflag) out.energy += reinforcement_energy(c, r - r0, history[PLASTIC]);
+  }
   return true;
 }
 
@@ -380,7 +385,9 @@ void BondEDEM::check_time_step()
     const double translation = 1.0 / rmass[i] + 1.0 / rmass[j];
     const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // r^2 / I
     const int ti = atype[i], tj = atype[j];
-    const double k_normal = coefficients[type].kn + (kn_element ? kn_element[ti][tj] : 0.0);
+    // a cracked spring's reinforcement adds to it in compression (a bound, not the exact sum)
+    const double k_normal = coefficients[type].kn + coefficients[type].steel_k +
+        (kn_element ? kn_element[ti][tj] : 0.0);
     const double k_shear = coefficients[type].ks + (ks_element ? ks_element[ti][tj] : 0.0);
     const double omega2 = MAX(k_normal * translation, k_shear * (translation + turning));
     highest_pair = MAX(highest_pair, omega2);
@@ -945,8 +952,9 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
                   atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
   const PoreSpringCoefficients &c = coefficients[type];
-  double h[3] = {history[HX], history[HY], history[HZ]}, fs[3];
-  const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs);
+  double h[3] = {history[HX], history[HY], history[HZ]}, fs[3], plastic = history[PLASTIC];
+  double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs);
+  if (state != INTACT && c.steel_k > 0.0) fn -= reinforcement_tension<false>(c, r - r0, plastic);
 
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;
@@ -954,7 +962,8 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   svector[2] = MathExtra::len3(fs);
   svector[3] = state;
   for (int d = 0; d < 3; ++d) svector[4 + d] = swapped ? -fs[d] : fs[d];
-  return pore_spring_energy(c, state, r, r0, h);
+  const double steel = (state != INTACT) ? reinforcement_energy(c, r - r0, plastic) : 0.0;
+  return pore_spring_energy(c, state, r, r0, h) + steel;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -36,10 +36,11 @@ namespace LAMMPS_NS {
 class BondEDEM : public BondBPM {
  public:
   // per-bond history layout (FixBondHistory): natural length, tangential displacement, state,
-  // and the tangential displacement of the element spring between the two elements (used when
-  // this style computes it, overlay/pair no)
+  // the tangential displacement of the element spring between the two elements (used when
+  // this style computes it, overlay/pair no), and the plastic elongation of a cracked spring's
+  // reinforcement
   // STATE: EDEM::INTACT or the cause of the spring's crack (edem_pore_spring.h)
-  enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, NHISTORY };
+  enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, PLASTIC, NHISTORY };
 
   BondEDEM(class LAMMPS *);
   ~BondEDEM() override;

@@ -17,7 +17,9 @@
 
    Equations: "Three dimensional extended distinct element method applied to bridge collapse
    analysis" (eq. 2-6: the pore spring, its failure by tension and by shear); the cracked,
-   two-stage pore spring: "Simulation of concrete frame collapse due to dynamic loading".
+   two-stage pore spring: "Simulation of concrete frame collapse due to dynamic loading", and
+   the reinforcement that a cracked spring of reinforced concrete keeps (its Fig. 2b: the
+   reinforced specimen).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EDEM_PORE_SPRING_H
@@ -34,6 +36,7 @@ namespace EDEM {
   // The coefficients of the pore springs of one bond type.
   struct PoreSpringCoefficients {
     double kn, ks, beta, cohesion, mu, gamma_n, gamma_s, crush;
+    double steel_k, steel_yield, steel_strain;    // the reinforcement of a cracked spring
   };
 
   // What a coefficient must be (checked by bond_coeff).
@@ -64,6 +67,12 @@ namespace EDEM {
       {"gamma_s", &PoreSpringCoefficients::gamma_s, Bound::NONNEGATIVE, "", false, 0.0},
       {"crush", &PoreSpringCoefficients::crush, Bound::POSITIVE,
        " (the spring is crushed when its compressive force exceeds crush)", true, UNLIMITED},
+      {"steel_k", &PoreSpringCoefficients::steel_k, Bound::NONNEGATIVE,
+       " (the axial stiffness of the reinforcement across a cracked spring)", true, 0.0},
+      {"steel_yield", &PoreSpringCoefficients::steel_yield, Bound::NONNEGATIVE,
+       " (the reinforcement's yield force)", true, 0.0},
+      {"steel_strain", &PoreSpringCoefficients::steel_strain, Bound::POSITIVE,
+       " (the reinforcement ruptures when R > (1 + steel_strain) R0)", true, UNLIMITED},
   };
   constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
 
@@ -156,6 +165,35 @@ namespace EDEM {
     else if (state != INTACT)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
     return fn;
+  }
+
+  // The reinforcement of a cracked spring of reinforced concrete: the bars across the crack,
+  // elastic-perfectly plastic in tension and compression on the spring's stretch R - R0 with
+  // the plastic elongation `plastic` (the permanent set of the bars): f = k_s (R - R0 - p),
+  // |f| <= F_y; yielding moves p. Returns the bars' tension (positive when they pull the
+  // elements together). EVOLVING: p follows the yielding of this step. Zero without steel.
+  template <bool EVOLVING>
+  inline double reinforcement_tension(const PoreSpringCoefficients &c, double stretch,
+                                      double &plastic)
+  {
+    const double trial = c.steel_k * (stretch - plastic);
+    const double tension = std::min(std::max(trial, -c.steel_yield), c.steel_yield);
+    if (EVOLVING && tension != trial) plastic = stretch - tension / c.steel_k;
+    return tension;
+  }
+
+  // The reinforcement has ruptured: the cracked spring's elements are apart by more than the
+  // bars' rupture strain.
+  inline bool reinforcement_ruptured(const PoreSpringCoefficients &c, double r, double r0)
+  {
+    return r > (1.0 + c.steel_strain) * r0;
+  }
+
+  inline double reinforcement_energy(const PoreSpringCoefficients &c, double stretch,
+                                     double plastic)
+  {
+    const double elastic = stretch - plastic;
+    return c.steel_k > 0.0 ? 0.5 * c.steel_k * elastic * elastic : 0.0;
   }
 
   // The elastic energy of a pore spring (a cracked one stores none in tension).

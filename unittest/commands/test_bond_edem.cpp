@@ -302,6 +302,42 @@ TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)
     EXPECT_EQ(springs(2), 1.0);              // still counted as failed by tension
 }
 
+TEST_F(BondEDEMTest, CrackedSpringKeepsItsReinforcementElasticPlasticUntilRupture)
+{
+    // a tension crack at R = 1.01 R0, then the bars: f = k_s (R - R0 - p), |f| <= F_y, the
+    // plastic elongation p left by yielding, and rupture (removal) past (1 + strain) R0
+    const double ks = 2e5, fy = 3e3, strain = 0.1;
+    two_spheres(1.0, "edem two-stage yes remove 1.5 store/local fail 1 time cause",
+                fmt::format("1e6 5e5 1.01 1e9 0.5 0 0 steel_k {} steel_yield {} steel_strain {}", ks,
+                            fy, strain));
+    HIDE_OUTPUT([&] {
+        command("fix pull right move linear 0.02 0 0");
+        command("run 600 post no");    // R = 1.012: cracked by tension
+        command("unfix pull");
+    });
+    ASSERT_EQ(springs(1), 1.0);
+    auto place_and_step = [&](double x) {
+        HIDE_OUTPUT([&] {
+            command("set atom 2 x " + std::to_string(x) + " vx 0 vy 0 vz 0");
+            command("run 1 post no");
+        });
+        return force_on(2)[0];
+    };
+    EXPECT_NEAR(place_and_step(1.01), -ks * 0.01, 1e-9 * ks);     // elastic: 2e3 < F_y
+    EXPECT_NEAR(place_and_step(1.05), -fy, 1e-9 * fy);            // yields: p = 0.05 - 0.015
+    const double plastic = 0.05 - fy / ks;
+    EXPECT_NEAR(place_and_step(1.04), -ks * (0.04 - plastic), 1e-9 * ks);    // unloads elastically
+    // pushed back to R0 the bars are in compression by their set, with the concrete
+    EXPECT_NEAR(place_and_step(0.99), 1e6 * 0.01 + fy, 1e-6 * fy);
+    EXPECT_EQ(springs(1), 1.0);
+    place_and_step(1.0 + strain + 0.001);    // the bars rupture: the spring is removed
+    EXPECT_EQ(springs(1), 0.0);
+    EXPECT_EQ(springs(0), 0.0);
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 3);    // separation
+}
+
 TEST_F(BondEDEMTest, RigidBodyMotionMakesNoSpringForce)
 {
     // a gap between the spheres, so the lever arms differ from the radii
@@ -464,7 +500,8 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 bogus 1"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: keyword crush needs a value.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush"););
-    TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*optional keywords \\(crush\\).*found 7.*",
+    TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*optional keywords \\(crush steel_k "
+                 "steel_yield steel_strain\\).*found 7.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be > 0.*",
                  command("bond_coeff 1 -1 5e5 1.01 100 0.5 0 0"););
@@ -558,7 +595,8 @@ TEST_F(BondEDEMTest, RestartSettingsWithOtherCoefficientsOrCriteriaAreAnError)
     TEST_FAILURE(".*bond_style edem: the restart file holds \"bond_style edem restart version 2: 8 "
                  "history values per spring; coefficients kn ks beta C mu gamma_n gamma_s; failure "
                  "criteria tension shear\", this version reads \".*coefficients kn ks beta C mu "
-                 "gamma_n gamma_s crush; failure criteria tension shear crushing\".*",
+                 "gamma_n gamma_s crush steel_k steel_yield steel_strain; failure criteria tension shear "
+                 "crushing\".*",
                  bond->read_restart_settings(fp););
     fclose(fp);
 }
