@@ -12,10 +12,10 @@ from . import materials, scene
 from .analysis import pictures, viewer
 from .checks import calibration, validation
 from .errors import ParameterError
-from .reports import faults
+from .reports import faults, structures
 from .scenes import fault_b
 
-PAPER_REPORTS = {"faults": faults}    # edemgen papers NAME: the module whose write_report runs it
+PAPER_REPORTS = {"faults": faults, "structures": structures}    # edemgen papers NAME: the module whose write_report runs it
 
 
 def add_elastic_options(parser):
@@ -201,7 +201,8 @@ def parser():
     p = sub.add_parser("papers", help="reproduce a paper's results: runs every case, writes NAME.md and its figures",
                        formatter_class=defaults)
     p.add_argument("paper", choices=sorted(PAPER_REPORTS),
-                   help="faults: Model A and B of the fault paper")
+                   help="faults: Model A and B of the fault paper; structures: the bridge, the frames' "
+                   "collapse modes and the debris of the structure papers")
     p.add_argument("--out", required=True, help="folder for the report (the project keeps it in doc/)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
     p.set_defaults(handler=run_papers)

@@ -103,6 +103,9 @@ class PoreCoefficients:
     gamma_n: float
     gamma_s: float
     crush: object = None     # compressive strength (force): the spring is crushed beyond it
+    steel_k: object = None       # a cracked spring's reinforcement: axial stiffness (force/distance),
+    steel_yield: object = None   # yield force
+    steel_strain: object = None  # and rupture strain
 
 
 # bond_coeff's positional coefficients: the fields before the first optional one

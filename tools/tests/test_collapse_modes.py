@@ -38,7 +38,7 @@ def test_pancake_needs_every_story_crushed():
 def test_soft_story_is_the_first_story_alone_with_the_rest_intact():
     assert cm.soft_story(history(5, {1: 1.0}, weak=1))["matches"]
     crushed_on = cm.soft_story(history(5, {1: 1.0, 2: 1.5, 3: 2.0}, weak=1))
-    assert not crushed_on["matches"] and "also crushed: 2, 3" in crushed_on["measured"]
+    assert not crushed_on["matches"] and "stories crushed: 1 at 1.00 s, 2 at 1.50 s, 3 at 2.00 s" in crushed_on["measured"]
     shattered = {name: 2.0 for name in cm.above(1, 5)}
     assert not cm.soft_story(history(5, {1: 1.0}, intact=shattered, weak=1))["matches"]
 

@@ -106,7 +106,7 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
     assert "stories crushed: none" in text
     footing = (frames.FrameGeometry(frames.Frame()).types == frames.GROUND).sum()
-    assert f"fragments at the end: 1 from {summary['elements'] - footing} elements" in text
+    assert f"fragments held by intact springs at the end: 1 from {summary['elements'] - footing} elements" in text
     steps = [step for step, _ in pictures.snapshot_images(tmp_path / "f")]
     assert steps[0] == 0 and steps == sorted(steps) and len(steps) == 13
     pictures.contact_sheet(tmp_path / "f", summary["dt"], tmp_path / "f" / "snapshots.png", "pancake")

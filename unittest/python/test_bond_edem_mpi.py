@@ -41,7 +41,7 @@ read_data block.data extra/bond/per/atom 12 extra/special/per/atom 50
 {pair}
 neighbor 0.3 bin
 bond_style {bond_style} store/local failures 2000 id1 id2 time x y z cause
-bond_coeff 1 1e6 5e5 1.003 1400 0.4 {dashpots}
+bond_coeff 1 1e6 5e5 1.003 1400 0.4 {dashpots}{steel}
 create_pore_springs all all 1 1.05
 region leftend block INF 0.5 INF INF INF INF
 region rightend block 6.5 INF INF INF INF INF
@@ -71,7 +71,10 @@ MODELS = {"removal": ("edem", PAIR_ZERO, BONDED_SKIPPED),
           "removal-contacts": ("edem", PAIR_EDEM, BONDED_SKIPPED),
           "two-stage-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED),
           "removal-contacts-by-pair": ("edem overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
-          "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS)}
+          "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
+          "two-stage-steel-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED)}
+# the reinforcement of cracked springs: yields (its plastic elongation is history) and ruptures
+STEEL = {"two-stage-steel-contacts": " steel_k 2e5 steel_yield 300 steel_strain 0.05"}
 DASHPOTS = "500 200"
 
 
@@ -100,7 +103,7 @@ def run_block_script(tmp_path, name, script, nprocs):
 def block_setup(model, dashpots=DASHPOTS, newton="on off"):
     bond_style, pair, special = MODELS[model]
     return SETUP.format(bond_style=bond_style, pair=pair, special=special, dashpots=dashpots,
-                        newton=newton)
+                        newton=newton, steel=STEEL.get(model, ""))
 
 
 def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS, newton="on off"):

@@ -85,9 +85,8 @@ def _weak_story_alone(h, story, name):
     others = [s for s in range(1, h.stories + 1) if s != story and h.crushed_at(s) is not None]
     criterion = (f"{name} (story {story}) crushed first, no other story crushed, and the stories above"
                  + (" and below" if story > 1 else "") + f" keep at least {MOSTLY_INTACT:.0%} of their springs")
-    measured = (f"first crushed: {first if first is not None else 'none'}; also crushed: "
-                f"{', '.join(map(str, others)) or 'none'}; springs intact at the end above {100 * up:.0f} %"
-                + (f", below {100 * down:.0f} %" if story > 1 else ""))
+    measured = (f"stories crushed: {_crushed_list(h)}; springs intact at the end above story {story} "
+                f"{100 * up:.0f} %" + (f", below it {100 * down:.0f} %" if story > 1 else ""))
     verdict = first == story and not others and up >= MOSTLY_INTACT and down >= MOSTLY_INTACT
     return _result(verdict, criterion, measured)
 

@@ -29,11 +29,13 @@ def fragment_sizes(pairs, n_elements, movable):
     return np.sort(sizes[sizes > 0])[::-1]
 
 
-def final_fragments(outdir, n_elements, movable):
-    """Fragment sizes at the last snapshot of the springs dump (atom IDs 1..n_elements)."""
+def final_fragments(outdir, n_elements, movable, cracked_hold=False):
+    """Fragment sizes at the last snapshot of the springs dump (atom IDs 1..n_elements).
+    cracked_hold: cracked springs still in place hold their elements too (the reinforcement of
+    a cracked spring of reinforced concrete does)."""
     _, springs = read_dump_by_step(pathlib.Path(outdir) / SPRINGS_DUMP)[-1]
-    intact = springs["state"] == 0
-    pairs = np.c_[springs["atom1"][intact], springs["atom2"][intact]].astype(int) - 1
+    holding = np.ones(len(springs["state"]), dtype=bool) if cracked_hold else springs["state"] == 0
+    pairs = np.c_[springs["atom1"][holding], springs["atom2"][holding]].astype(int) - 1
     return fragment_sizes(pairs, n_elements, movable)
 
 
@@ -49,10 +51,10 @@ def size_distribution(sizes):
             "elements": int(total)}
 
 
-def summary_text(distribution):
+def summary_text(distribution, held_by="intact springs"):
     """One line per size class: fragments and the share of the elements they hold."""
-    lines = [f"fragments at the end: {distribution['fragments']} from {distribution['elements']} elements, "
-             f"the largest {distribution['largest']} elements"]
+    lines = [f"fragments held by {held_by} at the end: {distribution['fragments']} from "
+             f"{distribution['elements']} elements, the largest {distribution['largest']} elements"]
     for label, (count, share) in distribution["classes"].items():
         lines.append(f"  {label:>7s} elements: {count:5d} fragments, {100 * share:5.1f} % of the elements")
     return "\n".join(lines)

@@ -35,13 +35,13 @@ def snapshot_images(folder, pattern=r"snapshot\.(\d+)\.png"):
     return sorted(found)
 
 
-def contact_sheet(folder, dt, out, title, columns=4):
-    """One PNG with every snapshot, labelled with its time (s)."""
+def contact_sheet(folder, dt, out, title, columns=4, every=1, dpi=100):
+    """One PNG with every snapshot (every `every`-th one), labelled with its time (s)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    images = snapshot_images(folder)
+    images = snapshot_images(folder)[::every]
     if not images:
         raise ParameterError(f"no snapshot.*.png in {folder}")
     rows = -(-len(images) // columns)
@@ -56,7 +56,7 @@ def contact_sheet(folder, dt, out, title, columns=4):
         ax.set_title(f"t = {step * dt:.2f} s", fontsize=9)
     fig.suptitle(title)
     fig.tight_layout()
-    fig.savefig(out, dpi=100)
+    fig.savefig(out, dpi=dpi)
     plt.close(fig)
 
 

@@ -36,7 +36,7 @@ the pieces left at the end (analysis/fragments.py).
 import json
 import math
 import pathlib
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -58,13 +58,15 @@ FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the
 # factor, strength factors of the foundation and hinges, the weak column line (story from 1,
 # column line from 0, factor), floor mass factor
 DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None,
-                  "weak_line": None, "floor_mass": 3.0}
+                  "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01}
 # kind: stories, bays, the column strength factor of each story (from the ground), and what
 # differs from DEFAULT_LAYOUT
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
 POSITIONS = ("id", "type", "x", "y")
 KINDS = {
-    "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3)),
+    # the collapse paper: pancakes happen "when pillars and walls are weak; for instance, when
+    # they are composed of brick masonry": unreinforced
+    "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3), steel_ratio=0.0),
     "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
     "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
     "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3),
@@ -85,6 +87,13 @@ class Frame:
     rho: float = 2400.0
     tension: float = 8.0e6           # Pa: effective tensile strength of a reinforced member
     shear: float = 6.0e6             # Pa
+    # the reinforcement that holds a cracked spring together (see member_table)
+    steel_ratio: float = parameter(None, "", "reinforcement per spring's area, each face of a member "
+                                   "(0: plain concrete or masonry, cracked springs carry no tension; "
+                                   "the kinds: 0.01, pancake 0)", type=float)
+    steel_modulus: float = 200e9     # Pa
+    steel_yield: float = 400e6       # Pa
+    steel_rupture: float = 0.1       # rupture strain of reinforcing bars (ductile grades: 7.5 % and more)
     mu: float = 0.5                  # the pore springs' Coulomb friction (shear strength C + mu N)
     rolling_mu: float = parameter(materials.Debris().rolling_mu, "", "rolling friction of loose elements "
                                   "(materials.Debris; 0: free rolling)")
@@ -92,7 +101,9 @@ class Frame:
     damping: float = 0.05
     safety: float = 0.2
     amplitude_g: float = parameter(0.4, "g", "horizontal sine amplitude", flag="--amplitude")
-    duration: float = parameter(6.0, "s", "simulated time of shaking")
+    duration: float = parameter(6.0, "s", "simulated time after settling")
+    shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the frame "
+                               "moves on freely after it", type=float)
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction (the frame paper's "
                                 "two stages); --no-two-stage: a failed spring is removed")
     settle_time: float = 0.5         # s of damped settling under gravity first
@@ -102,7 +113,9 @@ class Frame:
             raise ParameterError(f"unknown frame {self.kind!r} (choose from {', '.join(KINDS)})")
         materials.Material(self.E, self.nu, self.rho)
         self.debris()
-        for name in ("element", "story_height", "bay", "duration", "amplitude_g", "floor_mass"):
+        if self.steel_ratio is not None and not self.steel_ratio >= 0:
+            raise ParameterError(f"steel_ratio = {self.steel_ratio} must be >= 0")
+        for name in ("element", "story_height", "bay", "duration", "shaking", "amplitude_g", "floor_mass"):
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ParameterError(f"{name} = {value} must be > 0")
@@ -118,7 +131,8 @@ class Frame:
 
     def layout(self):
         """The kind's layout with this frame's story height, bay and floor mass where given."""
-        given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass}
+        given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass,
+                 "steel_ratio": self.steel_ratio}
         return {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
 
 
@@ -225,8 +239,10 @@ def member_table(frame, geometry, springs, pairs, spring_members):
 
     def coefficients(name, factor):
         # beta from the tensile strength on a section of one element (d per unit thickness)
-        return (name, w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
-                                          factor * frame.shear * frame.element, repr(frame.mu)))
+        pore = w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
+                                   factor * frame.shear * frame.element, repr(frame.mu))
+        steel = frame.layout()["steel_ratio"]
+        return (name, replace(pore, **reinforcement(frame, steel, factor)) if steel > 0 else pore)
 
     table = [coefficients(name, factors[name]) for name in names]
     types = spring_members + 1
@@ -235,6 +251,18 @@ def member_table(frame, geometry, springs, pairs, spring_members):
         table.append(coefficients("weak column line", factor))
         types = np.where(weak, len(table), types)
     return types, table
+
+
+def reinforcement(frame, steel_ratio, factor):
+    """bond_coeff's steel keywords of a member whose strength is `factor` times the frame's.
+    Each of the two rows of springs along a member (its two faces) holds half its bars: an area
+    of steel_ratio x d per unit thickness over the spring's length d, so k_s = steel_ratio E_s
+    and F_y = steel_ratio d f_y; a weak member has that much less steel. Before a spring
+    cracks its kn stands for concrete and steel together; after, the bars keep the crack's
+    faces together until they rupture (the frame paper's reinforced specimen, Fig. 2b)."""
+    area = steel_ratio * frame.element
+    return {"steel_k": f"{frame.steel_modulus * area / frame.element:.6g}",
+            "steel_yield": f"{factor * frame.steel_yield * area:.6g}", "steel_strain": repr(frame.steel_rupture)}
 
 
 def first_frequency(frame, geometry, springs, pairs):
@@ -272,8 +300,9 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
               *w.failure_log_dump("failures", nsteps),
               *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
-              *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4),
-              w.run(nsteps)]
+              *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
+    shaking = nsteps if frame.shaking is None else min(nsteps, round(frame.shaking / springs.dt))
+    lines += [w.run(shaking)] + ([w.command("unfix", "shake"), w.run(nsteps - shaking)] if shaking < nsteps else [])
     return "\n".join(lines) + "\n"
 
 
@@ -370,16 +399,27 @@ def report(outdir, dt, duration, kind, layout):
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         f"{kind} frame: pore springs intact per member")
     mode = paper_mode(outdir, dt, kind, layout, sequence)
-    saved = np.load(outdir / "members.npz")
-    debris = fragments.size_distribution(fragments.final_fragments(outdir, len(saved["kind"]), saved["kind"] != "ground"))
+    pieces = final_pieces(outdir, layout["steel_ratio"] > 0)
     settling = settling_failures(outdir, sum(entry["springs"] for entry in sequence.values()))
     (outdir / "collapse.json").write_text(json.dumps({"members": sequence, "failed_while_settling": settling,
-                                                      "mode": mode, "fragments": debris}, indent=2) + "\n")
+                                                      "mode": mode, "fragments": pieces}, indent=2) + "\n")
     verdict = "matches" if mode["matches"] else "does not match"
-    return (members.summary_text(sequence) + "\n" + fragments.summary_text(debris) + "\n" +
+    pieces_text = [fragments.summary_text(table, held_by) for held_by, table in pieces.items()]
+    return (members.summary_text(sequence) + "\n" + "\n".join(pieces_text) + "\n" +
             f"collapse mode of the collapse paper ({kind}): {verdict}\n  criterion: {mode['criterion']}\n"
             f"  measured: {mode['measured']}" +
             (f"\nwarning: {settling} springs failed while settling under gravity" if settling else ""))
+
+
+def final_pieces(outdir, reinforced):
+    """{what holds them: size distribution} of the pieces at the end: held by intact springs,
+    and, in a reinforced frame, by the springs still in place (cracked ones held by their bars)."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    kind = saved["kind"]
+    ways = {"intact springs": False, **({"springs in place (cracked ones by their reinforcement)": True}
+                                        if reinforced else {})}
+    return {held_by: fragments.size_distribution(fragments.final_fragments(outdir, len(kind), kind != "ground", cracked))
+            for held_by, cracked in ways.items()}
 
 
 def settling_failures(outdir, springs):

@@ -1,0 +1,276 @@
+"""`edemgen papers structures`: the structure claims of "Three dimensional extended distinct
+element method applied to bridge collapse analysis" (the bridge paper), "Simulation of
+concrete frame collapse due to dynamic loading" (the frame paper) and "Simulation of collapse
+of structures due to earthquakes using the extended distinct element method" (the collapse
+paper) beside what the generator's scenes measure at their defaults; writes structures.md and
+its figures in structures/ (the project keeps them in doc/). Every verdict is computed from the
+runs: the collapse modes by analysis/collapse_modes.py, the debris by checks/repose.py and
+analysis/fragments.py, the bridge's sequence from its failure log.
+"""
+import json
+import math
+import pathlib
+import shutil
+import time
+from dataclasses import replace
+
+from .. import lammps_run, materials
+from ..analysis import pictures
+from ..checks import repose
+from ..papers import BRIDGE, COLLAPSE, FRAME, cited
+from ..scenes import bridge, frames
+
+# the collapse paper's words for each kind's mode, and its figure
+PAPER_MODES = {
+    "cypress": ("a double-deck bridge with hinges at the bottom ends of the upper-deck columns: the upper deck "
+                "comes down onto the lower one (the Cypress viaduct, Loma Prieta 1989)", "Fig. 4"),
+    "slender": ("a slender building overturns from resonance", "Fig. 5"),
+    "weak-floor": ("a building with a weak middle floor: fracture concentrates in that floor (Philippines 1990)",
+                   "Fig. 6"),
+    "soft-story": ("a soft-first-story building: the damage is the fracture of the first story", "Fig. 7"),
+    "tumbling": ("the Hyatt Terrace Hotel type: the upper part tumbles (Baguio 1990)", "Fig. 8"),
+    "pancake": ("pancake collapse, likely where pillars and walls are weak, e.g. brick masonry (Mexico 1985)",
+                "Fig. 9; the frame paper's Fig. 3"),
+}
+BROKEN_CONCRETE = (30.0, 40.0)    # degrees: the angle of repose of broken concrete rubble
+HEAP_SEEDS = (1, 2, 3)
+SOFT = 0.01                       # the heaps' stiffness factor (see checks/repose.py)
+
+
+def row(*cells):
+    return "| " + " | ".join(str(c) for c in cells) + " |"
+
+
+def header_row(*cells):
+    return [row(*cells), row(*["---"] * len(cells))]
+
+
+def yes_no(flag):
+    return "yes" if flag else "no"
+
+
+# -- the runs ----------------------------------------------------------------------------------
+
+def run_frame(work, kind, nprocs):
+    frame = frames.Frame(kind=kind)
+    folder = pathlib.Path(work) / f"frame-{kind}"
+    summary = frames.generate(frame, folder)
+    start = time.perf_counter()
+    lammps_run.run("in.frame", folder, nprocs, log="log.frame")
+    wall = time.perf_counter() - start
+    text = frames.report(folder, summary["dt"], frame.duration, kind, frame.layout())
+    result = json.loads((folder / "collapse.json").read_text())
+    return {"frame": frame, "folder": folder, "summary": summary, "text": text, "wall_s": wall, **result}
+
+
+def run_heaps(work):
+    """Mean angles of the 2D heaps (three packings) and one 3D heap, with the debris' rolling
+    resistance and without it."""
+    heaps = {}
+    for label, debris in (("debris", materials.Debris()), ("round", materials.Debris(rolling_mu=0.0))):
+        heap = repose.Heap(stiffness_factor=SOFT, debris=debris)
+        mean, angles = repose.mean_angle(heap, pathlib.Path(work) / f"heap-2d-{label}", HEAP_SEEDS)
+        angle3, height3, _ = repose.angle_of_repose(replace(heap, dim=3, width=14, height=10),
+                                                   pathlib.Path(work) / f"heap-3d-{label}")
+        heaps[label] = {"2d_mean": mean, "2d": angles, "3d": angle3, "3d_height": height3}
+    return heaps
+
+
+def run_bridge(work, nprocs):
+    scene = bridge.Bridge()
+    folder = pathlib.Path(work) / "bridge"
+    summary = bridge.generate(scene, folder)
+    start = time.perf_counter()
+    lammps_run.run("in.bridge", folder, nprocs, log="log.bridge")
+    wall = time.perf_counter() - start
+    text = bridge.report(folder, scene, summary["dt"], scene.duration)
+    result = json.loads((folder / "failure-sequence.json").read_text())
+    return {"scene": scene, "folder": folder, "summary": summary, "text": text, "wall_s": wall, **result}
+
+
+# -- figures -----------------------------------------------------------------------------------
+
+def frame_figure(figures, case):
+    """Every third snapshot of a frame run in one row."""
+    name = f"frame-{case['frame'].kind}.png"
+    pictures.contact_sheet(case["folder"], case["summary"]["dt"], figures / name,
+                           f"{case['frame'].kind} frame: white elements keep intact pore springs, red ones have lost "
+                           "them", columns=5, every=3, dpi=70)
+    return name
+
+
+def heap_figure(figures, work):
+    """The 2D heaps of the first packing with and without rolling resistance."""
+    def draw(ax):
+        for label, colour in (("debris", "tab:red"), ("round", "tab:blue")):
+            _, columns = lammps_run.read_dump_by_step(pathlib.Path(work) / f"heap-2d-{label}" / "seed-1" /
+                                                      "heap.dump")[-1]
+            ax.scatter(columns["x"], columns["y"], s=4, color=colour,
+                       label="with the debris' rolling resistance" if label == "debris" else "round, rolling freely")
+        ax.set_aspect("equal")
+
+    pictures.plot(figures / "heaps.png", draw, "x (m)", "height (m)",
+                  "Loose elements (d = 0.4 m) let out of a column by a lifting gate")
+    return "heaps.png"
+
+
+# -- the claims --------------------------------------------------------------------------------
+
+def mode_rows(cases):
+    lines = []
+    for kind, (claim, figure) in PAPER_MODES.items():
+        case = cases[kind]
+        mode = case["mode"]
+        lines.append(row(f"{claim} ({cited(COLLAPSE)}, {figure})", f"`frame --kind {kind}`: {mode['measured']} "
+                         f"(criterion: {mode['criterion']})", yes_no(mode["matches"])))
+    return lines
+
+
+def _lost_10(case, name):
+    value = case["members"][name]["lost_10pc_s"]
+    return math.inf if value is None else value
+
+
+def first_failed_columns(case):
+    """The story whose columns first lost 10 % of their springs."""
+    columns = [name for name in case["members"] if name.endswith(" columns")]
+    first = min(columns, key=lambda name: _lost_10(case, name))
+    return int(first.split()[1]) if _lost_10(case, first) < math.inf else None
+
+
+def frame_paper_rows(cases):
+    case = cases["pancake"]
+    story = first_failed_columns(case)
+    stories = case["frame"].layout()["stories"]
+    upper = story is not None and story > stories / 2
+    return [row(f"a five-story frame whose columns taper upwards: fracture begins in the columns of the upper floors "
+                f"({cited(FRAME)}, Fig. 3)", f"first columns to lose 10 % of their springs: story {story}",
+                yes_no(upper)),
+            row(f"... and the frame collapses like a pancake ({cited(FRAME)}, Fig. 3)", case["mode"]["measured"],
+                yes_no(case["mode"]["matches"]))]
+
+
+def debris_rows(heaps, cases):
+    low, high = BROKEN_CONCRETE
+    angle = heaps["debris"]["2d_mean"]
+    pieces = {kind: case["fragments"] for kind, case in cases.items()}
+    largest = ", ".join(f"{kind} {max(t['largest'] for t in tables.values())}" for kind, tables in pieces.items())
+    return [row("broken concrete rubble heaps up at about 30-40 deg (the angle of repose of rubble; the issue's "
+                "target for loose elements)", f"2D {angle:.1f} deg (mean of {len(HEAP_SEEDS)} packings: "
+                f"{', '.join(f'{a:.1f}' for a in heaps['debris']['2d'])}), 3D {heaps['debris']['3d']:.1f} deg; "
+                f"without rolling resistance 2D {heaps['round']['2d_mean']:.1f}, 3D {heaps['round']['3d']:.1f} deg",
+                yes_no(low <= angle <= high)),
+            row(f"the elements are the lumps of material left after the collapse ({cited(COLLAPSE)}, section 1): a "
+                "collapse leaves pieces", f"largest piece at the end (elements): {largest}", "see the table below")]
+
+
+def bridge_rows(case):
+    sequence = case["members"]
+    order = sorted((name for name in sequence if sequence[name]["lost_10pc_s"] is not None),
+                   key=lambda name: sequence[name]["lost_10pc_s"])
+    pier3 = sequence["pier3"]
+    pier3_intact = 1.0 - pier3["failed"] / pier3["springs"]
+    pier2_peak = case["peak_shear_t"]["pier2"]
+    capacity = case["scene"].pier2_capacity_t
+    restrainers_first = bool(order) and order[0] == "restrainers"
+    pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
+    return [row(f"the hinge restrainers fail first ({cited(BRIDGE)})", "members by the time they lost 10 % of their "
+                f"springs: {' -> '.join(order) or 'none'}", yes_no(restrainers_first)),
+            row(f"pier 2 is crushed in shear, before pier 3 ({cited(BRIDGE)})",
+                f"pier 2 lost 10 % at {_time(sequence['pier2']['lost_10pc_s'])}, pier 3 at "
+                f"{_time(pier3['lost_10pc_s'])}", yes_no(pier2_before_3)),
+            row(f"pier 3 remains standing ({cited(BRIDGE)})",
+                f"pier 3 keeps {100 * pier3_intact:.0f} % of its springs at the end", yes_no(pier3_intact >= 0.5)),
+            row(f"pier 2's shear strength is 830 t ({cited(BRIDGE)}; the scene assigns it): it fails near it",
+                f"peak mid-height shear of pier 2: {pier2_peak:.0f} t ({pier2_peak / capacity:.2f} of {capacity:.0f} t)",
+                yes_no(abs(pier2_peak / capacity - 1.0) < 0.2))]
+
+
+def _time(value):
+    return f"{value:.2f} s" if value is not None else "never"
+
+
+# -- the report --------------------------------------------------------------------------------
+
+def introduction(nprocs):
+    return ["# The structure papers' results, reproduced", "",
+            "Written by `edemgen papers structures --out doc` (from `tools/`; every verdict below is computed "
+            f"from the runs, on {nprocs} MPI ranks). Each claim of {cited(BRIDGE)} (the bridge paper), "
+            f"{cited(FRAME)} (the frame paper) and {cited(COLLAPSE)} (the collapse paper) is given in our words "
+            "beside the measured figure of the generator's scene at its defaults, and whether it matches. "
+            "Where it does not, the report says so: these are the scenes as they stand.", ""]
+
+
+def frames_section(cases, figures, names):
+    lines = ["## The frames", "",
+             "Each frame: the frame paper's two-stage pore springs (a cracked spring keeps resisting compression and "
+             "friction), with the reinforcement of reinforced concrete across its cracks (bond_style edem's steel "
+             "keywords: 1 % of steel per face, yielding at 400 MPa, rupturing at 10 % strain; none in the pancake "
+             "frame, whose columns the collapse paper calls masonry), loose elements touching as concrete debris, and "
+             "the horizontal sine at the frame's first sway frequency. The criterion of each mode is printed with "
+             "its measure.", "",
+             *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
+    for kind, case in cases.items():
+        tables = case["fragments"]
+        pieces = "; ".join(f"by {held_by}: {t['fragments']} pieces, largest {t['largest']}, loose "
+                           f"{100 * t['classes']['1'][1]:.0f} %" for held_by, t in tables.items())
+        lines.append(row(kind, case["summary"]["elements"], yes_no(case["mode"]["matches"]), case["mode"]["criterion"],
+                         case["mode"]["measured"], pieces, f"{case['wall_s']:.0f}"))
+    lines += ["", "Pieces: elements joined by intact pore springs (a loose element is a piece of one); in the "
+              "reinforced frames also by the springs still in place, whose cracks the bars hold together.", ""]
+    for kind, name in names.items():
+        lines += [f"![{kind} frame](structures/{name})", ""]
+    return lines
+
+
+def debris_section(heaps):
+    return ["## Debris", "",
+            "Loose elements let out of a column by a slowly lifted gate (checks/repose.py) heap up at the angle of "
+            "repose. Round elements roll where lumps of broken concrete interlock; the element springs' rolling "
+            "resistance (pair_style edem's rolling keyword, materials.Debris: friction 0.6, rolling friction 0.5) "
+            f"stands for the lumps' shape. The heaps' springs are {SOFT:g} times concrete's (the angle depends on "
+            "friction and shape while the overlaps stay small; the check is 10 times faster).", "",
+            *header_row("elements", "2D angle (deg)", "3D angle (deg)"),
+            row("with the debris' rolling resistance", f"{heaps['debris']['2d_mean']:.1f}",
+                f"{heaps['debris']['3d']:.1f}"),
+            row("rolling freely", f"{heaps['round']['2d_mean']:.1f}", f"{heaps['round']['3d']:.1f}"), "",
+            "![heaps](structures/heaps.png)", ""]
+
+
+def bridge_section(case):
+    peaks = case["peak_shear_t"]
+    return ["## The bridge", "",
+            f"`edemgen bridge` at its defaults ({case['summary']['elements']} elements of r = "
+            f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks). Its pore springs are "
+            "removed when they fail (the bridge paper's eq. 5 and 6); this report does not change the scene.", "",
+            "```", case["text"], "```", "",
+            f"Peak mid-height shear: pier 2 {peaks['pier2']:.0f} t against its assigned 830 t, pier 3 "
+            f"{peaks['pier3']:.0f} t.", "", "![bridge](structures/bridge.png)", ""]
+
+
+def write_report(doc, work, nprocs=2):
+    """Runs every case and writes doc/structures.md with its figures in doc/structures/."""
+    doc, work = pathlib.Path(doc), pathlib.Path(work)
+    figures = doc / "structures"
+    figures.mkdir(parents=True, exist_ok=True)
+    cases = {kind: run_frame(work, kind, nprocs) for kind in PAPER_MODES}
+    heaps = run_heaps(work)
+    bridge_case = run_bridge(work, nprocs)
+    names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
+    heap_figure(figures, work)
+    pictures.contact_sheet(bridge_case["folder"], bridge_case["summary"]["dt"], figures / "bridge.png",
+                           "SR-14 / I-5: white elements keep intact pore springs", columns=4, every=2, dpi=70)
+    modes = mode_rows(cases)
+    lines = [*introduction(nprocs), "## The papers' claims", "",
+             *header_row("claim (the paper, in our words)", "measured here", "matches"),
+             *bridge_rows(bridge_case), *frame_paper_rows(cases), *modes, *debris_rows(heaps, cases), "",
+             *frames_section(cases, figures, names), *debris_section(heaps), *bridge_section(bridge_case)]
+    report = doc / "structures.md"
+    report.write_text("\n".join(lines))
+    numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
+                          for kind, case in cases.items()},
+               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "wall_s")}}
+    (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
+    for case in (*cases.values(), bridge_case):
+        shutil.rmtree(case["folder"] / "view", ignore_errors=True)
+    return report

@@ -1,0 +1,42 @@
+"""The verdicts of `edemgen papers structures` (reports/structures.py) on synthetic runs: each
+claim's test must say no to the look-alike."""
+from edemgen.reports import structures
+from edemgen.scenes import bridge, frames
+
+
+def member(springs, failed, lost_10):
+    return {"springs": springs, "failed": failed, "first_failure_s": lost_10, "lost_10pc_s": lost_10,
+            "lost_50pc_s": None}
+
+
+def bridge_case(restrainers, pier2, pier3, pier3_failed, peak):
+    members = {"deck": member(100, 0, None), "pier2": member(50, 40, pier2), "pier3": member(50, pier3_failed, pier3),
+               "joints": member(20, 0, None), "restrainers": member(8, 8, restrainers)}
+    return {"members": members, "peak_shear_t": {"pier2": peak, "pier3": 300.0}, "scene": bridge.Bridge()}
+
+
+def verdicts(rows):
+    return [line.rsplit("|", 2)[-2].strip() for line in rows]
+
+
+def test_the_papers_bridge_sequence():
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0))) == ["yes"] * 4
+    # pier 3 lost and pier 2 far below its strength: the issue's case at today's defaults
+    assert verdicts(structures.bridge_rows(bridge_case(0.19, 0.40, 1.49, 49, 335.0))) == ["yes", "yes", "no", "no"]
+    # pier 2 first, pier 3 before pier 2
+    assert verdicts(structures.bridge_rows(bridge_case(0.5, 0.4, 0.3, 10, 800.0)))[:2] == ["no", "no"]
+
+
+def frame_case(first_story):
+    names = frames.FrameGeometry(frames.Frame(kind="pancake")).member_names()
+    members = {name: member(10, 0, None) for name in names}
+    members[f"story {first_story} columns"] = member(10, 5, 1.0)
+    members["story 1 columns"] = member(10, 5, 2.0) if first_story != 1 else members["story 1 columns"]
+    return {"members": members, "frame": frames.Frame(kind="pancake"),
+            "mode": {"matches": True, "measured": "stories crushed: all", "criterion": "every story"}}
+
+
+def test_fracture_begins_in_the_upper_columns():
+    assert structures.first_failed_columns(frame_case(4)) == 4
+    assert verdicts(structures.frame_paper_rows({"pancake": frame_case(4)}))[0] == "yes"
+    assert verdicts(structures.frame_paper_rows({"pancake": frame_case(2)}))[0] == "no"
