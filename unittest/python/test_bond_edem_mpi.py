@@ -137,8 +137,13 @@ def test_springs_fail_and_every_spring_is_accounted_for(reference):
         assert intact + tension + shear == NSPRINGS    # nothing lost or doubled
         if model.startswith("removal"):
             assert cracked == 0
+        elif model in STEEL:
+            assert cracked <= tension + shear      # some bars may have ruptured: those springs are gone
         else:
             assert cracked == tension + shear      # all still present, none apart yet
+    if model in STEEL:
+        _, _, cracked, tension, shear = counts[-1]
+        assert cracked < tension + shear           # bars ruptured past 5 % strain
 
 
 @pytest.mark.parametrize("nprocs", [2, 4])
@@ -213,7 +218,7 @@ def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_wri
     granular = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
                 "damping velocity limit_damping")
     script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0",
-                          newton="on off")
+                          newton="on off", steel="")
     script = script.replace("create_pore_springs all all 1 1.05\n", "")
     whole, _ = run_block_script(tmp_path, "whole", script + RUN + "run 1010\n" + DUMP, 4)
     halves, _ = run_block_script(tmp_path, "halves", script + RUN + "run 1000\n" + before_writing +
