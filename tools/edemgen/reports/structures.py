@@ -155,8 +155,8 @@ def debris_rows(heaps, cases):
     angle = heaps["debris"]["2d_mean"]
     pieces = {kind: case["fragments"] for kind, case in cases.items()}
     largest = ", ".join(f"{kind} {max(t['largest'] for t in tables.values())}" for kind, tables in pieces.items())
-    return [row("broken concrete rubble heaps up at about 30-40 deg (the angle of repose of rubble; the issue's "
-                "target for loose elements)", f"2D {angle:.1f} deg (mean of {len(HEAP_SEEDS)} packings: "
+    return [row("loose elements heap up as broken concrete rubble does, at about 30-40 deg (the angle of repose "
+                "of rubble)", f"2D {angle:.1f} deg (mean of {len(HEAP_SEEDS)} packings: "
                 f"{', '.join(f'{a:.1f}' for a in heaps['debris']['2d'])}), 3D {heaps['debris']['3d']:.1f} deg; "
                 f"without rolling resistance 2D {heaps['round']['2d_mean']:.1f}, 3D {heaps['round']['3d']:.1f} deg",
                 yes_no(low <= angle <= high)),
