@@ -46,9 +46,9 @@ using namespace EDEM;
 
 namespace {
 const char *const STYLE = "pair_style edem";
-constexpr int NTANGENTIAL = 3;                   // tangential displacement, history[0..2]
-constexpr int NROLLING = 3;                      // rolling displacement, history[3..5]
-constexpr int NCOEFFICIENTS = 8;                 // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
+constexpr int NTANGENTIAL = 3;      // tangential displacement, history[0..2]
+constexpr int NROLLING = 3;         // rolling displacement, history[3..5]
+constexpr int NCOEFFICIENTS = 8;    // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -169,13 +169,14 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
                                 force_i, torque_i, torque_j);
       if (c.rolls())
-        rolling_resistance<EVOLVING>(m.n, omega[i], omega[j], radius[i] * radius[j] / radsum, fn,
-                                     c, dt, h + NTANGENTIAL, torque_i, torque_j);
+        rolling_resistance<EVOLVING>(m.n, omega[i], omega[j], radius[i] * radius[j] / radsum, fn, c,
+                                     dt, h + NTANGENTIAL, torque_i, torque_j);
       apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,
                               torque_j);
 
       if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? contact_energy(overlap, h, c) : 0.0, 0.0, force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
+        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? contact_energy(overlap, h, c) : 0.0, 0.0,
+                     force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
     }
   }
 }
@@ -325,9 +326,9 @@ double PairEDEM::init_one(int i, int j)
   const int np1 = atom->ntypes + 1;
   packed.resize(np1 * np1);
   packed_stride = np1;
-  packed[i * np1 + j] = packed[j * np1 + i] = {
-      kn[i][j],     ks[i][j],         mu[i][j],          gamma_n[i][j],
-      gamma_s[i][j], k_roll[i][j], gamma_roll[i][j], mu_roll[i][j]};
+  packed[i * np1 + j] =
+      packed[j * np1 + i] = {kn[i][j],      ks[i][j],     mu[i][j],         gamma_n[i][j],
+                             gamma_s[i][j], k_roll[i][j], gamma_roll[i][j], mu_roll[i][j]};
   return maxrad[i] + maxrad[j];
 }
 
@@ -363,8 +364,8 @@ void PairEDEM::read_restart(FILE *fp)
 // the coefficients of types i j as pair_coeff reads them after the types
 std::string PairEDEM::coefficient_text(int i, int j) const
 {
-  std::string text = fmt::format("{} {} {} {} {}", kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j],
-                                 gamma_s[i][j]);
+  std::string text =
+      fmt::format("{} {} {} {} {}", kn[i][j], ks[i][j], mu[i][j], gamma_n[i][j], gamma_s[i][j]);
   if (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0 || mu_roll[i][j] > 0.0)
     text += fmt::format(" rolling {} {} {}", k_roll[i][j], gamma_roll[i][j], mu_roll[i][j]);
   return text;
@@ -425,8 +426,7 @@ void PairEDEM::adopt_contact(int i, int j, const double h[3], bool touching)
   int *touch;
   if (!find_contact(i, j, history, touch, sign)) return;
   *touch = touching ? 1 : 0;
-  for (int d = 0; d < nhistory; d++)
-    history[d] = (touching && d < NTANGENTIAL) ? sign * h[d] : 0.0;
+  for (int d = 0; d < nhistory; d++) history[d] = (touching && d < NTANGENTIAL) ? sign * h[d] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -489,7 +489,8 @@ double PairEDEM::memory_usage()
 {
   if (!allocated) return 0.0;
   const double npairs = (atom->ntypes + 1.0) * (atom->ntypes + 1.0);
-  return npairs * (sizeof(int) + (1.0 + NCOEFFICIENTS) * sizeof(double)) + (atom->ntypes + 1.0) * sizeof(double) +
+  return npairs * (sizeof(int) + (1.0 + NCOEFFICIENTS) * sizeof(double)) +
+      (atom->ntypes + 1.0) * sizeof(double) +
       static_cast<double>(packed.capacity()) * sizeof(EDEM::ContactCoefficients);
 }
 
