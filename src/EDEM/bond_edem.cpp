@@ -578,12 +578,29 @@ void BondEDEM::coeff(int narg, char **arg)
   read_keyword_coefficients(narg - iarg, &arg[iarg], command, values, given);
   for (int k = 0; k < NCOEFFICIENTS; k++)
     if (given[k]) check_bound(command, PORE_SPRING_COEFFICIENTS[k], values[k], given[k]);
+  check_reinforcement(command, values);
 
   for (int t = ilo; t <= ihi; t++) {
     for (int k = 0; k < NCOEFFICIENTS; k++) coefficient_values[k][t] = values[k];
     setflag[t] = 1;
   }
   pack_coefficients();
+}
+
+// the reinforcement's keywords go together: bars need a stiffness and a yield force, and a
+// rupture strain without bars would remove cracked springs early with no bars to rupture
+void BondEDEM::check_reinforcement(const std::string &command, const double *values)
+{
+  PoreSpringCoefficients c{};
+  for (int k = 0; k < NCOEFFICIENTS; k++) c.*(PORE_SPRING_COEFFICIENTS[k].member) = values[k];
+  const bool bars = c.steel_k > 0.0, yields = c.steel_yield > 0.0;
+  if (bars != yields)
+    error->all(FLERR, "{}: {} = {} needs {} > 0 (the bars' stiffness and yield force go together)",
+               command, bars ? "steel_k" : "steel_yield", bars ? c.steel_k : c.steel_yield,
+               bars ? "steel_yield" : "steel_k");
+  if (c.steel_strain != UNLIMITED && !bars)
+    error->all(FLERR, "{}: steel_strain = {} needs steel_k and steel_yield (no bars to rupture)",
+               command, c.steel_strain);
 }
 
 // an error naming the coefficient and the value given when it is out of its bound

@@ -49,6 +49,8 @@ const char *const STYLE = "pair_style edem";
 constexpr int NTANGENTIAL = 3;      // tangential displacement, history[0..2]
 constexpr int NROLLING = 3;         // rolling displacement, history[3..5]
 constexpr int NCOEFFICIENTS = 8;    // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
+// restart settings begin with this marker (files without it hold five coefficients per pair)
+constexpr int RESTART_MARKER = -2026;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -56,15 +58,17 @@ constexpr int NCOEFFICIENTS = 8;    // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
 PairEDEM::PairEDEM(LAMMPS *lmp) :
     Pair(lmp), kn(nullptr), ks(nullptr), mu(nullptr), gamma_n(nullptr), gamma_s(nullptr),
     k_roll(nullptr), gamma_roll(nullptr), mu_roll(nullptr), maxrad(nullptr), packed_stride(0),
-    nhistory(NTANGENTIAL), fix_history(nullptr)
+    nhistory(NTANGENTIAL), restart_nhistory(0), fix_history(nullptr)
 {
   cite_method(lmp);
   single_enable = 1;
   no_virial_fdotr_compute = 1;
   centroidstressflag = CENTROID_NOTAVAIL;
   finitecutflag = 1;
-  beyond_contact = 0;                 // history only for touching pairs
-  nondefault_history_transfer = 0;    // h of j-i is -h of i-j
+  beyond_contact = 0;    // history only for touching pairs
+  // the tangential displacement of j-i is -h of i-j; the rolling one is the same for both
+  // (transfer_history), so the transfer is this style's once a pair of types rolls
+  nondefault_history_transfer = 0;
   single_extra = 3;
   svector = new double[single_extra];
 
@@ -217,6 +221,10 @@ void PairEDEM::settings(int narg, char **arg)
 
 void PairEDEM::coeff(int narg, char **arg)
 {
+  if (narg == 12 && strcmp(arg[7], "rolling") == 0 && strcmp(arg[8], "sds") == 0)
+    error->all(FLERR,
+               "pair_coeff for pair style edem: rolling takes k_r gamma_r mu_r, no model name "
+               "(it is pair granular's rolling sds); remove sds");
   const bool rolling = narg == 11 && strcmp(arg[7], "rolling") == 0;
   if (narg != 7 && !rolling)
     error->all(FLERR,
@@ -272,12 +280,20 @@ void PairEDEM::init_style()
   // the rolling displacement is kept only where some pair of types rolls; the history's size
   // is fixed when the first run creates it
   const int needed = any_rolling() ? NTANGENTIAL + NROLLING : NTANGENTIAL;
+  if (!fix_history && restart_nhistory > 0 && needed != restart_nhistory)
+    error->all(
+        FLERR,
+        "{}: the restart file's contacts hold {} history values, these coefficients need {}: "
+        "rolling resistance was {} after the restart file was written",
+        STYLE, restart_nhistory, needed,
+        needed > restart_nhistory ? "switched on" : "switched off");
   if (!fix_history) {
     nhistory = needed;
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(fmt::format("{}_DUMMY", id_fix_history),
                             fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, nhistory), 1));
     fix_history->pair = this;
+    nondefault_history_transfer = (nhistory > NTANGENTIAL) ? 1 : 0;
   } else if (needed != nhistory)
     error->all(FLERR,
                "{}: rolling resistance was {} after the first run; give every pair_coeff's "
@@ -288,6 +304,7 @@ void PairEDEM::init_style()
 
 bool PairEDEM::any_rolling() const
 {
+  if (!allocated) return false;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j] && (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0)) return true;
@@ -334,8 +351,33 @@ double PairEDEM::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+// the marker and the number of history values per contact (the neighbor history's per-atom data
+// in the same file is laid out by it)
+void PairEDEM::write_restart_settings(FILE *fp)
+{
+  const int settings[2] = {RESTART_MARKER,
+                           fix_history ? nhistory
+                                       : (any_rolling() ? NTANGENTIAL + NROLLING : NTANGENTIAL)};
+  fwrite(settings, sizeof(int), 2, fp);
+}
+
+void PairEDEM::read_restart_settings(FILE *fp)
+{
+  int settings[2] = {0, 0};
+  if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 2, fp, nullptr, error);
+  MPI_Bcast(settings, 2, MPI_INT, 0, world);
+  if (settings[0] != RESTART_MARKER)
+    error->all(FLERR,
+               "{}: the restart file was written by an earlier version (no rolling resistance "
+               "in its coefficients): it cannot be read; run the input script again with this "
+               "version",
+               STYLE);
+  restart_nhistory = settings[1];
+}
+
 void PairEDEM::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -347,6 +389,7 @@ void PairEDEM::write_restart(FILE *fp)
 
 void PairEDEM::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
@@ -417,6 +460,14 @@ void PairEDEM::contact_history(int i, int j, double h[3])
   for (int d = 0; d < NTANGENTIAL; d++) h[d] = sign * history[d];
 }
 
+// The history of contact j-i from that of i-j, when the neighbor lists store the pair the other
+// way round: the tangential displacement changes sign with the normal; the rolling one does
+// not, as v_r = R_eff (w_i - w_j) x n is the same seen from either element.
+void PairEDEM::transfer_history(double *source, double *target, int, int)
+{
+  for (int d = 0; d < nhistory; d++) target[d] = (d < NTANGENTIAL) ? -source[d] : source[d];
+}
+
 // bond_style edem hands over the element spring of a pair whose pore spring is gone: from the
 // next step (the special bits cleared) this style computes it, with the same tangential
 // history; its rolling displacement starts from zero (the pore spring held the rotation)
@@ -463,7 +514,7 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
   double *history, sign;
   int *touch;
   if (find_contact(i, j, history, touch, sign))
-    for (int d = 0; d < nhistory; d++) h[d] = sign * history[d];
+    for (int d = 0; d < nhistory; d++) h[d] = (d < NTANGENTIAL ? sign : 1.0) * history[d];
   const double fn = element_spring<false>(m, overlap, c, 0.0, h, fs);
 
   fforce = fn / r;

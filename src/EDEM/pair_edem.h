@@ -41,14 +41,15 @@ class PairEDEM : public Pair {
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
-  void write_restart_settings(FILE *) override {}
-  void read_restart_settings(FILE *) override {}
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   double memory_usage() override;
   double atom2cut(int) override;
+  void transfer_history(double *, double *, int, int) override;
   double radii2cut(double, double) override;
 
   // the element spring's coefficients of a pair of atom types (after init)
@@ -67,6 +68,7 @@ class PairEDEM : public Pair {
   std::vector<EDEM::ContactCoefficients> packed;    // the coefficients by type pair, in one place
   int packed_stride;                                // ntypes + 1
   int nhistory;    // values per contact: the tangential displacement, and the rolling one if any
+  int restart_nhistory;    // values per contact in the restart file read (0: none read)
   class FixNeighHistory *fix_history;
   char *id_fix_history;
 

@@ -51,9 +51,9 @@ class Material:
 @dataclass(frozen=True)
 class Debris:
     """How loose elements of broken concrete touch one another (the element springs' friction
-    and rolling resistance, pair_style edem's rolling keyword). The defaults are measured to
-    heap up as broken concrete rubble does, at about 30-40 degrees (checks/repose.py,
-    doc/structures.md):
+    and rolling resistance, pair_style edem's rolling keyword), chosen so that loose elements
+    heap up as broken concrete rubble does, at about 30-40 degrees; measured (checks/repose.py,
+    doc/structures.md): 29.9 degrees in 2D (three packings), 26.1 in 3D:
       mu = 0.6: concrete sliding on concrete (the shear-friction coefficient of concrete cast
         against hardened concrete not intentionally roughened, ACI 318);
       rolling_mu = 0.5: the rolling couple is capped at rolling_mu R_eff Fn with R_eff = r / 2
@@ -61,7 +61,7 @@ class Debris:
         an angular lump's corners about its centre, which round elements lack (Iwashita and
         Oda 1998; shape by rolling friction as in Wensrich and Katterfeld 2012);
       rolling_stiffness: k_r as a multiple of the element spring's kn.
-    Without the rolling resistance the same elements spread at about 20 degrees."""
+    Without the rolling resistance the same elements spread at 17.5 degrees (2D), 22.7 (3D)."""
     mu: float = 0.6
     rolling_mu: float = 0.5
     rolling_stiffness: float = 1.0

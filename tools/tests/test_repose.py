@@ -33,7 +33,9 @@ def test_debris_heaps_up_and_round_elements_spread(tmp_path):
     resisted, angles = repose.mean_angle(SOFT, tmp_path / "debris")
     free, free_angles = repose.mean_angle(repose.Heap(stiffness_factor=0.0025, debris=materials.Debris(rolling_mu=0.0)),
                                           tmp_path / "round")
-    assert 26.0 < resisted < 40.0, angles          # broken concrete rubble: about 30-40 degrees
+    # broken concrete rubble rests at about 30-40 degrees; this softer check gives 27.7 (the
+    # report's, at 0.01 of concrete's stiffness, 29.9): a bound a few degrees below the band
+    assert 26.0 < resisted < 40.0, angles
     assert free < resisted - 6.0, (free_angles, angles)
 
 

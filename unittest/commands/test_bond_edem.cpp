@@ -496,6 +496,13 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: crush = -1 must be > 0 \\(the spring is "
                  "crushed when its compressive force exceeds crush\\).*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush -1"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: steel_k = 1000 needs steel_yield > 0.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 steel_k 1e3"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: steel_yield = 50 needs steel_k > 0.*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 steel_yield 50"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: steel_strain = 0.1 needs steel_k and "
+                 "steel_yield \\(no bars to rupture\\).*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 steel_strain 0.1"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: unknown keyword bogus.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 bogus 1"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: keyword crush needs a value.*",

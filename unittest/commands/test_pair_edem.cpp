@@ -13,11 +13,14 @@
 // rolling resistance's spring and slider, and error messages for bad input.
 #include "atom.h"
 #include "compute.h"
+#include "force.h"
+#include "pair.h"
 #include "modify.h"
 
 #include "../testing/core.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -252,6 +255,48 @@ TEST_F(RollingTest, RollingSliderCapsTheCoupleAtMuRTimesTheNormalForce)
     EXPECT_NEAR(spin(1) + spin(2), w0, 1e-12);
 }
 
+TEST_F(RollingTest, RollingHistoryKeepsItsSignWhenThePairIsSeenFromItsOtherElement)
+{
+    // the neighbor lists may store a contact as j-i after a rebuild: the tangential displacement
+    // turns with the normal, the rolling one (R_eff (w_i - w_j) x n, the same from both sides)
+    // must not, or the rolling spring would push the spins it resists
+    spinning_pair(1e6, 1e3, 0.1);
+    HIDE_OUTPUT([&] { command("run 0 post no"); });
+    auto *pair = lmp->force->pair;
+    EXPECT_EQ(pair->nondefault_history_transfer, 1);
+    double source[6] = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0}, target[6] = {0.0};
+    pair->transfer_history(source, target, 1, 1);
+    const double expected[6] = {-1.0, -2.0, -3.0, 4.0, 5.0, 6.0};
+    for (int d = 0; d < 6; d++) EXPECT_EQ(target[d], expected[d]) << "history value " << d;
+}
+
+TEST_F(PairEDEMTest, WithoutRollingTheHistoryIsTheTangentialDisplacementAlone)
+{
+    collision("1e6 5e5 0.5 0 0", 0.1);
+    HIDE_OUTPUT([&] { command("run 0 post no"); });
+    EXPECT_EQ(lmp->force->pair->nondefault_history_transfer, 0);    // LAMMPS negates all three
+}
+
+TEST_F(PairEDEMTest, RollingSwitchedOnAfterARestartIsAnError)
+{
+    // the restart file's contact histories hold three values each: six cannot be read from them
+    collision("1e6 5e5 0.5 0 0", 0.1);
+    HIDE_OUTPUT([&] {
+        command("run 0 post no");
+        command("write_restart pair-edem-rolling.restart");
+        command("clear");
+        command("read_restart pair-edem-rolling.restart");
+        command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling 1e5 0 0.1");
+        command("comm_modify vel yes");
+        command("fix move all nve/sphere");
+    });
+    TEST_FAILURE(".*pair_style edem: the restart file's contacts hold 3 history values, these "
+                 "coefficients need 6: rolling resistance was switched on after the restart file "
+                 "was written.*",
+                 command("run 0 post no"););
+    std::remove("pair-edem-rolling.restart");
+}
+
 TEST_F(PairEDEMTest, RollingSwitchedOnAfterTheFirstRunIsAnError)
 {
     collision("1e6 5e5 0.5 0 0", 0.1);
@@ -271,6 +316,9 @@ TEST_F(PairEDEMTest, BadInputGivesErrorsNamingTheProblem)
                  command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling 1e5 0"););
     TEST_FAILURE(".*found 11 values \\(twisting after gamma_s\\).*",
                  command("pair_coeff 1 1 1e6 5e5 0.5 0 0 twisting 1e5 0 0.1"););
+    TEST_FAILURE(".*rolling takes k_r gamma_r mu_r, no model name \\(it is pair granular's rolling "
+                 "sds\\); remove sds.*",
+                 command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling sds 1e5 0 0.1"););
     TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: k_r = -1 must be >= 0.*",
                  command("pair_coeff 1 1 1e6 5e5 0.5 0 0 rolling -1 0 0.1"););
     TEST_FAILURE(".*pair_coeff 1 1 for pair style edem: mu_r = -0.1 must be >= 0.*",

@@ -74,7 +74,7 @@ def _crushed_list(h):
 def pancake(h):
     crushed = [s for s in range(1, h.stories + 1) if h.crushed_at(s) is not None]
     return _result(len(crushed) == h.stories,
-                   f"every story crushed (height below {CRUSHED:.0%} of its initial), one onto the other",
+                   f"every story crushed (height below {CRUSHED:.0%} of its initial)",
                    f"stories crushed: {_crushed_list(h)}")
 
 

@@ -44,7 +44,7 @@ def size_distribution(sizes):
     total = sizes.sum()
     table = {}
     for low, high in SIZE_CLASSES:
-        chosen = (sizes >= low) & (sizes <= (high if high is not None else sizes.max()))
+        chosen = (sizes >= low) & (sizes <= high) if high is not None else sizes >= low
         label = f"{low}" if low == high else f"{low}-{high}" if high else f"{low}+"
         table[label] = (int(chosen.sum()), float(sizes[chosen].sum() / total) if total else 0.0)
     return {"classes": table, "largest": int(sizes[0]) if len(sizes) else 0, "fragments": int(len(sizes)),

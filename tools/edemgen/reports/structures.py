@@ -65,7 +65,8 @@ def run_frame(work, kind, nprocs):
 
 def run_heaps(work):
     """Mean angles of the 2D heaps (three packings) and one 3D heap, with the debris' rolling
-    resistance and without it."""
+    resistance and without it, on one rank as the test does (a heap is chaotic: on other rank
+    counts round-off makes other packings, with angles within the packings' spread)."""
     heaps = {}
     for label, debris in (("debris", materials.Debris()), ("round", materials.Debris(rolling_mu=0.0))):
         heap = repose.Heap(stiffness_factor=SOFT, debris=debris)
@@ -176,7 +177,7 @@ def bridge_rows(case):
     pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
     return [row(f"the hinge restrainers fail first ({cited(BRIDGE)})", "members by the time they lost 10 % of their "
                 f"springs: {' -> '.join(order) or 'none'}", yes_no(restrainers_first)),
-            row(f"pier 2 is crushed in shear, before pier 3 ({cited(BRIDGE)})",
+            row(f"pier 2 fails (the paper: crushed in shear) before pier 3 ({cited(BRIDGE)})",
                 f"pier 2 lost 10 % at {_time(sequence['pier2']['lost_10pc_s'])}, pier 3 at "
                 f"{_time(pier3['lost_10pc_s'])}", yes_no(pier2_before_3)),
             row(f"pier 3 remains standing ({cited(BRIDGE)})",

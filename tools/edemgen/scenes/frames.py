@@ -257,7 +257,8 @@ def reinforcement(frame, steel_ratio, factor):
     """bond_coeff's steel keywords of a member whose strength is `factor` times the frame's.
     Each of the two rows of springs along a member (its two faces) holds half its bars: an area
     of steel_ratio x d per unit thickness over the spring's length d, so k_s = steel_ratio E_s
-    and F_y = steel_ratio d f_y; a weak member has that much less steel. Before a spring
+    and F_y = steel_ratio d f_y; a weak member's bars yield at `factor` times that force (their
+    stiffness is the same). Before a spring
     cracks its kn stands for concrete and steel together; after, the bars keep the crack's
     faces together until they rupture (the frame paper's reinforced specimen, Fig. 2b)."""
     area = steel_ratio * frame.element
@@ -392,14 +393,14 @@ def paper_mode(outdir, dt, kind, layout, sequence):
     return collapse_modes.MODES[kind](history)
 
 
-def report(outdir, dt, duration, kind, layout):
+def report(outdir, dt, duration, kind, layout, two_stage=True):
     outdir = pathlib.Path(outdir)
     sequence = members.failure_sequence(outdir, dt)
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         f"{kind} frame: pore springs intact per member")
     mode = paper_mode(outdir, dt, kind, layout, sequence)
-    pieces = final_pieces(outdir, layout["steel_ratio"] > 0)
+    pieces = final_pieces(outdir, layout["steel_ratio"] > 0 and two_stage)
     settling = settling_failures(outdir, sum(entry["springs"] for entry in sequence.values()))
     (outdir / "collapse.json").write_text(json.dumps({"members": sequence, "failed_while_settling": settling,
                                                       "mode": mode, "fragments": pieces}, indent=2) + "\n")
@@ -454,7 +455,7 @@ class FrameScene(Scene):
                 f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
 
     def report(self, outdir, params, summary):
-        return report(outdir, summary["dt"], params.duration, params.kind, params.layout())
+        return report(outdir, summary["dt"], params.duration, params.kind, params.layout(), params.two_stage)
 
     def checked(self):
         return {"frame (pancake)": Frame()}
