@@ -107,21 +107,32 @@ void PairEDEM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   // no history update while setup computes the forces of the current state
+  if (nhistory > NTANGENTIAL)
+    dispatch_contacts<true>(eflag);
+  else
+    dispatch_contacts<false>(eflag);
+}
+
+// ROLLING: the contacts keep the rolling displacement too (some pair of types rolls); without
+// it the kernel is the element spring's alone, with its three history values
+template <bool ROLLING> void PairEDEM::dispatch_contacts(int eflag)
+{
   if (!update->setupflag) {
     if (evflag)
-      compute_contacts<true, true>(eflag);
+      compute_contacts<true, true, ROLLING>(eflag);
     else
-      compute_contacts<true, false>(eflag);
+      compute_contacts<true, false, ROLLING>(eflag);
   } else {
     if (evflag)
-      compute_contacts<false, true>(eflag);
+      compute_contacts<false, true, ROLLING>(eflag);
     else
-      compute_contacts<false, false>(eflag);
+      compute_contacts<false, false, ROLLING>(eflag);
   }
 }
 
-template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
+template <bool EVOLVING, bool EVFLAG, bool ROLLING> void PairEDEM::compute_contacts(int eflag)
 {
+  constexpr int STRIDE = ROLLING ? NTANGENTIAL + NROLLING : NTANGENTIAL;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
@@ -144,7 +155,7 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       // weight 0: a bonded pair whose element spring bond_style edem computes, or switched off
       if (special_lj[sbmask(jlist[jj])] == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      double *h = &allhistory[nhistory * jj];
+      double *h = &allhistory[STRIDE * jj];
 
       double del[3];
       MathExtra::sub3(x[i], x[j], del);
@@ -153,7 +164,7 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       if (rsq >= radsum * radsum) {    // apart: the contact and its history are gone
         if (touch[jj]) {
           touch[jj] = 0;
-          for (int k = 0; k < nhistory; k++) h[k] = 0.0;
+          for (int k = 0; k < STRIDE; k++) h[k] = 0.0;
         }
         continue;
       }
@@ -172,7 +183,7 @@ template <bool EVOLVING, bool EVFLAG> void PairEDEM::compute_contacts(int eflag)
       const double fn = element_spring<EVOLVING>(m, overlap, c, dt, h, fs);
       contact_force_and_torques(m.n, fn, fs, radius[i] - 0.5 * overlap, radius[j] - 0.5 * overlap,
                                 force_i, torque_i, torque_j);
-      if (c.rolls())
+      if (ROLLING && c.rolls())
         rolling_resistance<EVOLVING>(m.n, omega[i], omega[j], radius[i] * radius[j] / radsum, fn, c,
                                      dt, h + NTANGENTIAL, torque_i, torque_j);
       apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,

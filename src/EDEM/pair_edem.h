@@ -78,7 +78,8 @@ class PairEDEM : public Pair {
   std::string coefficient_text(int i, int j) const;
   double contact_energy(double overlap, const double *h, const EDEM::ContactCoefficients &c) const;
   bool find_contact(int i, int j, double *&history, int *&touch, double &sign);
-  template <bool EVOLVING, bool EVFLAG> void compute_contacts(int eflag);
+  template <bool ROLLING> void dispatch_contacts(int eflag);
+  template <bool EVOLVING, bool EVFLAG, bool ROLLING> void compute_contacts(int eflag);
 };
 
 }    // namespace LAMMPS_NS
