@@ -319,12 +319,10 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     return false;
   }
 
-  out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, h, out.fs);
-  out.energy = (EVFLAG && eflag) ? pore_spring_energy(c, state, r, r0, h) : 0.0;
-  if (state != INTACT && c.steel_k > 0.0) {    // the bars across the crack
-    out.fn -= reinforcement_tension<EVOLVING>(c, r - r0, history[PLASTIC]);
-    if (EVFLAG && eflag) out.energy += reinforcement_energy(c, r - r0, history[PLASTIC]);
-  }
+  double plastic = history[PLASTIC];
+  out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, h, out.fs, plastic);
+  if (EVOLVING) history[PLASTIC] = plastic;
+  out.energy = (EVFLAG && eflag) ? pore_spring_energy(c, state, r, r0, h, plastic) : 0.0;
   return true;
 }
 
@@ -970,8 +968,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
                   atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
   const PoreSpringCoefficients &c = coefficients[type];
   double h[3] = {history[HX], history[HY], history[HZ]}, fs[3], plastic = history[PLASTIC];
-  double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs);
-  if (state != INTACT && c.steel_k > 0.0) fn -= reinforcement_tension<false>(c, r - r0, plastic);
+  const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs, plastic);
 
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;
@@ -979,8 +976,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   svector[2] = MathExtra::len3(fs);
   svector[3] = state;
   for (int d = 0; d < 3; ++d) svector[4 + d] = swapped ? -fs[d] : fs[d];
-  const double steel = (state != INTACT) ? reinforcement_energy(c, r - r0, plastic) : 0.0;
-  return pore_spring_energy(c, state, r, r0, h) + steel;
+  return pore_spring_energy(c, state, r, r0, h, plastic);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -148,37 +148,17 @@ namespace EDEM {
     }
   }
 
-  // The force of a pore spring on its first element: returns the normal force (compression
-  // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
-  // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
-  // slides at mu Fn. cracked_now: the cause of a crack at this step; at a shear crack the
-  // tangential force becomes the strength C + mu Fn, and h the displacement that makes it.
-  inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
-                                  double fn_elastic, double r, double r0, const RelativeMotion &m,
-                                  double h[3], double fs[3])
-  {
-    double fn = fn_elastic - c.gamma_n * m.vn;
-    if (state != INTACT) fn = (r < r0) ? std::max(fn, 0.0) : 0.0;
-    tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
-    if (cracked_now == SHEAR)
-      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
-    else if (state != INTACT)
-      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
-    return fn;
-  }
-
   // The reinforcement of a cracked spring of reinforced concrete: the bars across the crack,
   // elastic-perfectly plastic in tension and compression on the spring's stretch R - R0 with
   // the plastic elongation `plastic` (the permanent set of the bars): f = k_s (R - R0 - p),
   // |f| <= F_y; yielding moves p. Returns the bars' tension (positive when they pull the
-  // elements together). EVOLVING: p follows the yielding of this step. Zero without steel.
-  template <bool EVOLVING>
+  // elements together). Only for springs with bars (steel_k > 0).
   inline double reinforcement_tension(const PoreSpringCoefficients &c, double stretch,
                                       double &plastic)
   {
     const double trial = c.steel_k * (stretch - plastic);
     const double tension = std::min(std::max(trial, -c.steel_yield), c.steel_yield);
-    if (EVOLVING && tension != trial) plastic = stretch - tension / c.steel_k;
+    if (tension != trial) plastic = stretch - tension / c.steel_k;
     return tension;
   }
 
@@ -189,19 +169,43 @@ namespace EDEM {
     return r > (1.0 + c.steel_strain) * r0;
   }
 
-  inline double reinforcement_energy(const PoreSpringCoefficients &c, double stretch,
-                                     double plastic)
+  // A cracked spring whose bars hold it (steel_k > 0): the bars act.
+  inline bool reinforced_crack(const PoreSpringCoefficients &c, int state)
   {
-    const double elastic = stretch - plastic;
-    return c.steel_k > 0.0 ? 0.5 * c.steel_k * elastic * elastic : 0.0;
+    return state != INTACT && c.steel_k > 0.0;
   }
 
-  // The elastic energy of a pore spring (a cracked one stores none in tension).
+  // The force of a pore spring on its first element: returns the normal force (compression
+  // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
+  // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
+  // slides at mu Fn of its concrete; its bars, if any, add their tension (and may yield, moving
+  // `plastic`; a caller that must not advance the history passes a copy). cracked_now: the
+  // cause of a crack at this step; at a shear crack the tangential force becomes the strength
+  // C + mu Fn, and h the displacement that makes it.
+  inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
+                                  double fn_elastic, double r, double r0, const RelativeMotion &m,
+                                  double h[3], double fs[3], double &plastic)
+  {
+    double fn = fn_elastic - c.gamma_n * m.vn;
+    if (state != INTACT) fn = (r < r0) ? std::max(fn, 0.0) : 0.0;
+    tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
+    if (cracked_now == SHEAR)
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
+    else if (state != INTACT)
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
+    if (reinforced_crack(c, state)) fn -= reinforcement_tension(c, r - r0, plastic);
+    return fn;
+  }
+
+  // The elastic energy of a pore spring (a cracked one stores none in tension; its bars store
+  // theirs).
   inline double pore_spring_energy(const PoreSpringCoefficients &c, int state, double r, double r0,
-                                   const double h[3])
+                                   const double h[3], double plastic)
   {
     const double stretch = (state == INTACT) ? r - r0 : std::min(r - r0, 0.0);
-    return 0.5 * c.kn * stretch * stretch + 0.5 * c.ks * MathExtra::lensq3(h);
+    const double bars = reinforced_crack(c, state) ? r - r0 - plastic : 0.0;
+    return 0.5 * c.kn * stretch * stretch + 0.5 * c.ks * MathExtra::lensq3(h) +
+        0.5 * c.steel_k * bars * bars;
   }
 
 }    // namespace EDEM

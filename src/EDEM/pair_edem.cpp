@@ -51,6 +51,14 @@ constexpr int NROLLING = 3;         // rolling displacement, history[3..5]
 constexpr int NCOEFFICIENTS = 8;    // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
 // restart settings begin with this marker (files without it hold five coefficients per pair)
 constexpr int RESTART_MARKER = -2026;
+
+// history value d of a contact seen from its other element, from the stored one (the pair in
+// the other atom's list: sign -1): the tangential displacement changes sign with the normal;
+// the rolling one does not, as v_r = R_eff (w_i - w_j) x n is the same seen from either element
+double seen_from(int d, double sign, double value)
+{
+  return (d < NTANGENTIAL) ? sign * value : value;
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -106,7 +114,6 @@ PairEDEM::~PairEDEM()
 void PairEDEM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  // no history update while setup computes the forces of the current state
   if (nhistory > NTANGENTIAL)
     dispatch_contacts<true>(eflag);
   else
@@ -117,6 +124,7 @@ void PairEDEM::compute(int eflag, int vflag)
 // it the kernel is the element spring's alone, with its three history values
 template <bool ROLLING> void PairEDEM::dispatch_contacts(int eflag)
 {
+  // no history update while setup computes the forces of the current state
   if (!update->setupflag) {
     if (evflag)
       compute_contacts<true, true, ROLLING>(eflag);
@@ -290,7 +298,7 @@ void PairEDEM::init_style()
 
   // the rolling displacement is kept only where some pair of types rolls; the history's size
   // is fixed when the first run creates it
-  const int needed = any_rolling() ? NTANGENTIAL + NROLLING : NTANGENTIAL;
+  const int needed = history_size();
   if (!fix_history && restart_nhistory > 0 && needed != restart_nhistory)
     error->all(
         FLERR,
@@ -313,13 +321,16 @@ void PairEDEM::init_style()
   find_largest_radii();
 }
 
-bool PairEDEM::any_rolling() const
+// history values per contact these coefficients need: the rolling displacement only where
+// some pair of types rolls
+int PairEDEM::history_size() const
 {
-  if (!allocated) return false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0)) return true;
-  return false;
+  if (allocated)
+    for (int i = 1; i <= atom->ntypes; i++)
+      for (int j = i; j <= atom->ntypes; j++)
+        if (setflag[i][j] && (k_roll[i][j] > 0.0 || gamma_roll[i][j] > 0.0))
+          return NTANGENTIAL + NROLLING;
+  return NTANGENTIAL;
 }
 
 void PairEDEM::find_largest_radii()
@@ -366,9 +377,7 @@ double PairEDEM::init_one(int i, int j)
 // in the same file is laid out by it)
 void PairEDEM::write_restart_settings(FILE *fp)
 {
-  const int settings[2] = {RESTART_MARKER,
-                           fix_history ? nhistory
-                                       : (any_rolling() ? NTANGENTIAL + NROLLING : NTANGENTIAL)};
+  const int settings[2] = {RESTART_MARKER, fix_history ? nhistory : history_size()};
   fwrite(settings, sizeof(int), 2, fp);
 }
 
@@ -472,11 +481,10 @@ void PairEDEM::contact_history(int i, int j, double h[3])
 }
 
 // The history of contact j-i from that of i-j, when the neighbor lists store the pair the other
-// way round: the tangential displacement changes sign with the normal; the rolling one does
-// not, as v_r = R_eff (w_i - w_j) x n is the same seen from either element.
+// way round (LAMMPS's default negates every value, which is wrong for the rolling part)
 void PairEDEM::transfer_history(double *source, double *target, int, int)
 {
-  for (int d = 0; d < nhistory; d++) target[d] = (d < NTANGENTIAL) ? -source[d] : source[d];
+  for (int d = 0; d < nhistory; d++) target[d] = seen_from(d, -1.0, source[d]);
 }
 
 // bond_style edem hands over the element spring of a pair whose pore spring is gone: from the
@@ -488,7 +496,8 @@ void PairEDEM::adopt_contact(int i, int j, const double h[3], bool touching)
   int *touch;
   if (!find_contact(i, j, history, touch, sign)) return;
   *touch = touching ? 1 : 0;
-  for (int d = 0; d < nhistory; d++) history[d] = (touching && d < NTANGENTIAL) ? sign * h[d] : 0.0;
+  for (int d = 0; d < nhistory; d++)
+    history[d] = (touching && d < NTANGENTIAL) ? seen_from(d, sign, h[d]) : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -525,7 +534,7 @@ double PairEDEM::single(int i, int j, int itype, int jtype, double rsq, double /
   double *history, sign;
   int *touch;
   if (find_contact(i, j, history, touch, sign))
-    for (int d = 0; d < nhistory; d++) h[d] = (d < NTANGENTIAL ? sign : 1.0) * history[d];
+    for (int d = 0; d < nhistory; d++) h[d] = seen_from(d, sign, history[d]);
   const double fn = element_spring<false>(m, overlap, c, 0.0, h, fs);
 
   fforce = fn / r;

@@ -74,7 +74,7 @@ class PairEDEM : public Pair {
 
   void allocate();
   void find_largest_radii();
-  bool any_rolling() const;
+  int history_size() const;
   std::string coefficient_text(int i, int j) const;
   double contact_energy(double overlap, const double *h, const EDEM::ContactCoefficients &c) const;
   bool find_contact(int i, int j, double *&history, int *&touch, double &sign);

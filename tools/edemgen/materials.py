@@ -53,7 +53,7 @@ class Debris:
     """How loose elements of broken concrete touch one another (the element springs' friction
     and rolling resistance, pair_style edem's rolling keyword), chosen so that loose elements
     heap up as broken concrete rubble does, at about 30-40 degrees; measured (checks/repose.py,
-    doc/structures.md): 29.9 degrees in 2D (three packings), 26.1 in 3D:
+    doc/structures.md): 31.2 degrees in 2D (three packings), 34.0 in 3D:
       mu = 0.6: concrete sliding on concrete (the shear-friction coefficient of concrete cast
         against hardened concrete not intentionally roughened, ACI 318);
       rolling_mu = 0.5: the rolling couple is capped at rolling_mu R_eff Fn with R_eff = r / 2

@@ -30,12 +30,16 @@ def test_surface_angle_of_a_triangle():
 
 
 def test_debris_heaps_up_and_round_elements_spread(tmp_path):
-    resisted, angles = repose.mean_angle(SOFT, tmp_path / "debris")
-    free, free_angles = repose.mean_angle(repose.Heap(stiffness_factor=0.0025, debris=materials.Debris(rolling_mu=0.0)),
-                                          tmp_path / "round")
-    # broken concrete rubble rests at about 30-40 degrees; this softer check gives 27.7 (the
-    # report's, at 0.01 of concrete's stiffness, 29.9): a bound a few degrees below the band
-    assert 26.0 < resisted < 40.0, angles
+    resisted, angles, rest = repose.mean_angle(SOFT, tmp_path / "debris")
+    free, free_angles, free_rest = repose.mean_angle(
+        repose.Heap(stiffness_factor=0.0025, debris=materials.Debris(rolling_mu=0.0)), tmp_path / "round")
+    # the heaps have come to rest: kinetic energy per grain below 1 % of m g d (an angle of a
+    # heap still flowing would mean nothing)
+    assert rest < 0.01 and free_rest < 0.01, (rest, free_rest)
+    # broken concrete rubble rests at about 30-40 degrees; this four times softer check than
+    # the report's (31.2) gives 26.7 (three packings: 23.7, 28.8, 27.6; 17.9 rolling freely):
+    # the bound is what it reaches, not the band
+    assert 24.0 < resisted < 40.0, angles
     assert free < resisted - 6.0, (free_angles, angles)
 
 

@@ -26,6 +26,7 @@ from .. import lammps_input as w
 from .. import lammps_run, materials
 from ..lammps_data import write_data
 from ..materials import G
+from .wave import CONCRETE
 
 GRAIN, FLOOR = 1, 2
 
@@ -45,19 +46,20 @@ class Heap:
     seed: int = 1
 
     def material(self):
-        return materials.Material(30e9 * self.stiffness_factor, 0.2, 2400.0)
+        """The frames' concrete, its stiffness scaled."""
+        return replace(CONCRETE, E=CONCRETE.E * self.stiffness_factor)
 
 
 def column(heap):
-    """(atoms for write_data, box): the grains on a grid of spacing d above a floor of
-    fixed elements, the column's axis at x = 0 (and y = 0 in 3D)."""
+    """(atoms for write_data, box): the loose grains above a floor of fixed elements d apart,
+    the column's axis at x = 0 (and y = 0 in 3D)."""
     rng = np.random.default_rng(heap.seed)
-    d, n = heap.d, heap.width
+    d, n, rho = heap.d, heap.width, CONCRETE.rho
     half_floor = 3 * heap.height + n     # the floor reaches past where the heap can run out
     atoms = []
     for i in range(-half_floor, half_floor + 1):
         for j in (range(-half_floor, half_floor + 1) if heap.dim == 3 else [None]):
-            atoms.append((FLOOR, d, 2400.0, i * d, 0.0 if j is None else j * d, 0.0))
+            atoms.append((FLOOR, d, rho, i * d, 0.0 if j is None else j * d, 0.0))
     # loose: 1.25 d apart along a row, each row shifted by half of that and every grain jittered
     # by up to 0.12 d, so that the grains fall into a random packing, not into stacks
     pitch = 1.25 * d
@@ -68,7 +70,7 @@ def column(heap):
         for x in span + shift:
             for y in (span + shift if heap.dim == 3 else [0.0]):
                 jitter = rng.uniform(-0.12, 0.12, 2) * d
-                atoms.append((GRAIN, d * rng.uniform(0.8, 1.0), 2400.0, x + jitter[0],
+                atoms.append((GRAIN, d * rng.uniform(0.8, 1.0), rho, x + jitter[0],
                               y + (jitter[1] if heap.dim == 3 else 0.0), (k + 1.05) * d))
     if heap.dim == 2:    # the plane is x-z's counterpart x-y in LAMMPS's 2D
         atoms = [(t, dia, rho, x, z, 0.0) for t, dia, rho, x, y, z in atoms]
@@ -113,7 +115,7 @@ def heap_script(heap):
     lines = [w.command("units", "si"), w.command("dimension", heap.dim),
              w.command("boundary", "f f f" if heap.dim == 3 else "f f p"), w.command("atom_style", "sphere"),
              w.command("atom_modify", "map array"), w.command("comm_modify", "vel yes"),
-             w.command("read_data", "heap.data"), w.density("2400.0", heap.dim),
+             w.command("read_data", "heap.data"), w.density(repr(CONCRETE.rho), heap.dim),
              *w.pair_edem(coefficients), w.neighbor(f"{0.2 * d:.6g}"),
              w.command("group", f"grains type {GRAIN}"), *w.integrate("grains", heap.dim),
              w.gravity("grains", heap.dim), *walls, w.timestep(springs.dt),
@@ -167,14 +169,15 @@ def surface_angle(points, radii, dim, d):
 def angle_of_repose(heap, folder, nprocs=1):
     """(angle in degrees, heap height over d, rest measure of run())."""
     points, radii, rest = run(heap, folder, nprocs)
-    grains = points[:, 2 if heap.dim == 3 else 1] > 0.5 * heap.d
-    angle, _ = surface_angle(points[grains], radii[grains], heap.dim, heap.d)
-    top = (points[grains, 2 if heap.dim == 3 else 1] + radii[grains]).max()
+    angle, _ = surface_angle(points, radii, heap.dim, heap.d)
+    top = (points[:, 2 if heap.dim == 3 else 1] + radii).max()
     return angle, top / heap.d, rest
 
 
 def mean_angle(heap, folder, seeds=(1, 2, 3), nprocs=1):
-    """(mean angle, the angles) of heaps from packings of the given seeds, in folder/seed-N."""
-    angles = [angle_of_repose(replace(heap, seed=seed), pathlib.Path(folder) / f"seed-{seed}", nprocs)[0]
-              for seed in seeds]
-    return float(np.mean(angles)), angles
+    """(mean angle, the angles, the largest rest measure) of heaps from packings of the given
+    seeds, in folder/seed-N."""
+    heaps = [angle_of_repose(replace(heap, seed=seed), pathlib.Path(folder) / f"seed-{seed}", nprocs)
+             for seed in seeds]
+    angles = [angle for angle, _, _ in heaps]
+    return float(np.mean(angles)), angles, max(rest for _, _, rest in heaps)

@@ -22,6 +22,7 @@ from ..papers import FAULT, cited
 from ..scenes import fault_b
 from . import fault_cases as cases
 from .fault_cases import outcome, speed_text, which
+from .markdown import header_row, row
 
 STRENGTH_RATIOS = (0.75, 0.8, 0.85, 0.875, 0.9)
 BARRIER_LEVELS = ("0", "10", "20", "30")
@@ -37,14 +38,6 @@ MODEL_A_VARIANTS = ({"cohesion": 5e8, "shear_strain": 0.1},
                     {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5},
                     {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
                     {"cohesion": 2.5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5})
-
-
-def row(*cells):
-    return "| " + " | ".join(str(c) for c in cells) + " |"
-
-
-def header_row(*cells):
-    return [row(*cells), row(*["---"] * len(cells))]
 
 
 # -- the runs ----------------------------------------------------------------------------------

@@ -19,6 +19,7 @@ from ..analysis import pictures
 from ..checks import repose
 from ..papers import BRIDGE, COLLAPSE, FRAME, cited
 from ..scenes import bridge, frames
+from .markdown import header_row, row
 
 # the collapse paper's words for each kind's mode, and its figure
 PAPER_MODES = {
@@ -35,14 +36,6 @@ PAPER_MODES = {
 BROKEN_CONCRETE = (30.0, 40.0)    # degrees: the angle of repose of broken concrete rubble
 HEAP_SEEDS = (1, 2, 3)
 SOFT = 0.01                       # the heaps' stiffness factor (see checks/repose.py)
-
-
-def row(*cells):
-    return "| " + " | ".join(str(c) for c in cells) + " |"
-
-
-def header_row(*cells):
-    return [row(*cells), row(*["---"] * len(cells))]
 
 
 def yes_no(flag):
@@ -70,7 +63,7 @@ def run_heaps(work):
     heaps = {}
     for label, debris in (("debris", materials.Debris()), ("round", materials.Debris(rolling_mu=0.0))):
         heap = repose.Heap(stiffness_factor=SOFT, debris=debris)
-        mean, angles = repose.mean_angle(heap, pathlib.Path(work) / f"heap-2d-{label}", HEAP_SEEDS)
+        mean, angles, _ = repose.mean_angle(heap, pathlib.Path(work) / f"heap-2d-{label}", HEAP_SEEDS)
         angle3, height3, _ = repose.angle_of_repose(replace(heap, dim=3, width=14, height=10),
                                                    pathlib.Path(work) / f"heap-3d-{label}")
         heaps[label] = {"2d_mean": mean, "2d": angles, "3d": angle3, "3d_height": height3}
