@@ -1,6 +1,8 @@
 """Writing LAMMPS data files."""
 import pathlib
 
+import numpy as np
+
 
 def write_data(path, title, box, style, ntypes, atoms, velocities=None, nbondtypes=0, bonds=()):
     """Write a LAMMPS data file.
@@ -37,13 +39,15 @@ def _format(value):
 
 def write_elements(path, title, points, types, diameter, rho, ntypes, margin, z_range=(None, None), nbondtypes=0,
                    bonds=None):
-    """A bpm/sphere data file of elements of one diameter and density: points (N, 3) with their
-    atom types; the box is their extent plus `margin`, its z range replaced where z_range says
-    (the slab of 2D disks, a floor); bonds: (bond type of each, pairs (0-based)) or None."""
+    """A bpm/sphere data file of elements of one diameter: points (N, 3) with their atom types
+    and densities (rho: one for all, or one each); the box is their extent plus `margin`, its z
+    range replaced where z_range says (the slab of 2D disks, a floor); bonds: (bond type of
+    each, pairs (0-based)) or None."""
     lo, hi = points.min(axis=0) - margin, points.max(axis=0) + margin
     for bound, value in zip((lo, hi), z_range):
         if value is not None:
             bound[2] = value
-    atoms = [(1, int(t), diameter, rho, *p) for t, p in zip(types, points)]
+    densities = np.broadcast_to(np.asarray(rho, dtype=float), (len(points),))
+    atoms = [(1, int(t), diameter, float(r), *p) for t, r, p in zip(types, densities, points)]
     bond_rows = () if bonds is None else [(int(t), int(i) + 1, int(j) + 1) for t, (i, j) in zip(*bonds)]
     write_data(path, title, tuple(zip(lo, hi)), "bpm/sphere", ntypes, atoms, nbondtypes=nbondtypes, bonds=bond_rows)

@@ -72,6 +72,22 @@ class Debris:
                 raise ParameterError(f"debris {name} = {getattr(self, name)} must be >= 0")
 
 
+@dataclass(frozen=True)
+class Steel:
+    """Reinforcing bars as bond_style edem's reinforcement of a cracked pore spring: elastic,
+    perfectly plastic, rupturing at `rupture` (ductile grades: 7.5 % and more)."""
+    modulus: float = 200e9
+    yield_stress: float = 414e6      # Pa: ASTM A615 grade 60, the bars of 1970s Caltrans columns
+    rupture: float = 0.1
+
+    def keywords(self, area, length, yield_factor=1.0):
+        """bond_coeff's steel keywords of bars of cross-section `area` across a spring of natural
+        length `length`: k_s = E A / L and F_y = yield_factor f_y A (a weakened member's bars
+        yield sooner, at the same stiffness)."""
+        return {"steel_k": f"{self.modulus * area / length:.6g}",
+                "steel_yield": f"{yield_factor * self.yield_stress * area:.6g}", "steel_strain": repr(self.rupture)}
+
+
 def element_mass(rho, radius, dim):
     """Mass of one element: a sphere in 3D, a disk per unit thickness in 2D."""
     check_radius(radius)

@@ -261,9 +261,8 @@ def reinforcement(frame, steel_ratio, factor):
     stiffness is the same). Before a spring
     cracks its kn stands for concrete and steel together; after, the bars keep the crack's
     faces together until they rupture (the frame paper's reinforced specimen, Fig. 2b)."""
-    area = steel_ratio * frame.element
-    return {"steel_k": f"{frame.steel_modulus * area / frame.element:.6g}",
-            "steel_yield": f"{factor * frame.steel_yield * area:.6g}", "steel_strain": repr(frame.steel_rupture)}
+    steel = materials.Steel(frame.steel_modulus, frame.steel_yield, frame.steel_rupture)
+    return steel.keywords(steel_ratio * frame.element, frame.element, factor)
 
 
 def first_frequency(frame, geometry, springs, pairs):
@@ -302,8 +301,7 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
               *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
-    shaking = nsteps if frame.shaking is None else min(nsteps, round(frame.shaking / springs.dt))
-    lines += [w.run(shaking)] + ([w.command("unfix", "shake"), w.run(nsteps - shaking)] if shaking < nsteps else [])
+    lines += w.shaken_run(nsteps, springs.dt, frame.shaking)
     return "\n".join(lines) + "\n"
 
 
