@@ -6,7 +6,7 @@ failure summary."""
 import numpy as np
 import pytest
 
-from edemgen import lammps_run, materials
+from edemgen import lammps_run
 from edemgen.analysis import members
 from edemgen.errors import ParameterError
 from edemgen.scenes import bridge
@@ -30,15 +30,10 @@ def test_springs_by_member():
     assert (pairs[:, 0] != pairs[:, 1]).all()
 
 
-def test_pier_strengths_add_up_to_the_papers_capacities():
+def test_restrainers_share_their_capacity():
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
-    springs = materials.springs_for(materials.Material(scene.E, scene.nu, scene.rho), 0.5, 3)
-    coefficients = bridge.member_coefficients(scene, geometry, springs)
-    weight_per_m = 17 * 2 * springs.mass * bridge.G
-    for pier, capacity, tributary in (("pier2", 830.0, 52.5), ("pier3", 1390.0, 42.5)):
-        _, _, _, cohesion, mu = coefficients[pier]
-        assert 6 * cohesion + mu * tributary * weight_per_m == pytest.approx(capacity * bridge.TONNE_FORCE)
+    coefficients = bridge.member_coefficients(scene, geometry, bridge.bridge_springs(scene))
     kn, ks, beta, _, _ = coefficients["restrainers"]
     assert ks == 0.0
     assert 34 * kn * (beta - 1) * 1.1 == pytest.approx(1382.0 * bridge.TONNE_FORCE)
@@ -52,8 +47,9 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     report = members.failure_sequence(tmp_path / "bridge", summary["dt"])
     assert sum(entry["springs"] for entry in report.values()) == sum(summary["springs"].values())
     text = bridge.report(tmp_path / "bridge", bridge.Bridge(radius=1.0), summary["dt"], 0.01)
-    assert "failure sequence" in text and "peak shear" in text
-    for picture in ("intact-springs.png", "pier-shear.png"):
+    assert "failure sequence" in text and "peak shear" in text and "forces at failure" in text
+    assert "pier 3 at the end: 100 % of its springs intact" in text and ": standing" in text
+    for picture in ("intact-springs.png", "member-forces.png", "elevation.png"):
         assert (tmp_path / "bridge" / picture).stat().st_size > 1000
     # the restrainers are installed on the settled deck: every deck-end element to the hinge
     log = (tmp_path / "bridge" / "log.bridge").read_text()
@@ -76,26 +72,66 @@ def test_pier_sections_are_the_two_layers_at_mid_height():
     assert gap == pytest.approx((1 + bridge.HINGE_GAP) * geometry.d)
 
 
-def test_pier_shear_sums_the_force_across_the_section(tmp_path):
-    """A synthetic section record: two springs crossing the cut, one listed from below, one from
-    above, and a spring within a layer that must not count."""
+def test_member_forces_sum_the_force_across_each_section(tmp_path):
+    """Synthetic section records. Piers: two springs crossing the cut, one listed from below,
+    one from above, and a spring within a layer that must not count. Restrainers: one spring
+    across the hinge in tension, listed from each side, and one along the deck's end."""
     folder = tmp_path / "bridge"
     folder.mkdir()
-    points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0], [1, 0, 1]], dtype=float)
+    points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0], [1, 0, 1], [2.1, 0, 0], [2.1, 0, 1]], dtype=float)
     members.save(folder / "members.npz", [[1, 2], [3, 4], [1, 3]], [1, 1, 1], bridge.MEMBERS,
                  points=points, spacing=1.0)
     t = bridge.TONNE_FORCE
-    rows = [f"1 2 {t} 0 0 {t} {2 * t} 0",          # first atom below: the upper one feels the opposite
-            f"4 3 {3 * t} 0 0 0 {t} 0",            # first atom above
-            f"1 3 {50 * t} 0 0 0 0 0"]            # horizontal: no crossing
-    for pier in ("pier2", "pier3"):
-        (folder / f"section_{pier}.dump").write_text(
+    rows = {"pier2": [f"1 2 {t} 0 0 {t} {2 * t} 0",        # first atom below: the upper one feels the opposite
+                      f"4 3 {3 * t} 0 0 0 {t} 0",          # first atom above
+                      f"1 3 {50 * t} 0 0 0 0 0"],          # horizontal: no crossing
+            "restrainers": [f"3 5 {7 * t} 0 0 0 0 0",      # the deck's end pulled towards the hinge
+                            f"6 4 {-5 * t} 0 0 0 0 0",     # the hinge's face pulled towards the deck
+                            f"3 4 0 0 {9 * t} 0 0 0"]}     # within the deck's end: no crossing
+    rows["pier3"] = rows["pier2"]
+    for name, lines in rows.items():
+        (folder / f"section_{name}.dump").write_text(
             "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES "
-            + " ".join(bridge.SECTION_IDS + bridge.SECTION_FORCES) + "\n" + "\n".join(rows) + "\n")
-    times, shear = bridge.pier_shear(folder, 0.5)
+            + " ".join(bridge.SECTION_IDS + bridge.SECTION_FORCES) + "\n" + "\n".join(lines) + "\n")
+    forces = bridge.member_forces(folder, 0.5)
+    times, shear = forces["pier2"]
     assert times.tolist() == [5.0]
     # on the upper atoms: -(2, 2) + (3, 1) = (1, -1) tonnes
-    assert shear["pier2"][0] == pytest.approx(np.hypot(1.0, -1.0))
+    assert shear[0] == pytest.approx(np.hypot(1.0, -1.0))
+    assert forces["restrainers"][1][0] == pytest.approx(7.0 + 5.0)
+
+
+def test_forces_at_failure_read_the_record_at_the_members_failures():
+    times = np.array([0.0, 1.0, 2.0, 3.0])
+    forces = {"pier2": (times, np.array([0.0, 500.0, 900.0, 100.0]))}
+    sequence = {"pier2": {"first_failure_s": 1.5, "lost_10pc_s": 2.0}}
+    entry = bridge.forces_at_failure(sequence, forces, bridge.Bridge())["pier2"]
+    assert entry == {"assigned_t": 830.0, "at_first_failure_t": pytest.approx(700.0), "largest_before_10pc_t": 900.0}
+
+
+def test_pier_strength_carries_the_bending_of_double_curvature():
+    """The section's tension-face spring reaches C + mu Fn (eq. 6) at the assigned shear: V / n =
+    C + mu (N / n - V a c / sum x^2), a = h / 2."""
+    scene = bridge.Bridge()
+    geometry = bridge.Geometry(scene)
+    springs = bridge.bridge_springs(scene)
+    coefficients = bridge.member_coefficients(scene, geometry, springs)
+    for pier, height in (("pier2", 9.0), ("pier3", 12.25)):
+        _, _, _, cohesion, mu = coefficients[pier]
+        shear = bridge.pier_capacity(scene, pier) * bridge.TONNE_FORCE
+        axial = bridge.pier_axial_load(scene, pier)
+        bending_on_face = shear * 0.5 * height * 0.5 / (6 * 0.25)    # 2 x 3 springs at x = +-0.5 m
+        assert shear / 6 == pytest.approx(cohesion + mu * (axial / 6 - bending_on_face))
+
+
+def test_the_deck_weighs_what_the_box_weighs():
+    scene = bridge.Bridge()
+    geometry = bridge.Geometry(scene)
+    springs = bridge.bridge_springs(scene)
+    deck = geometry.kind == "deck"
+    mass_per_m = (springs.mass * geometry.densities()[deck] / scene.rho).sum() / (geometry.ncol * geometry.d)
+    assert mass_per_m == pytest.approx(scene.rho * scene.deck_area)
+    assert (geometry.densities()[~deck] == scene.rho).all()
 
 
 def test_bad_parameters():

@@ -9,10 +9,13 @@ def member(springs, failed, lost_10):
             "lost_50pc_s": None}
 
 
-def bridge_case(restrainers, pier2, pier3, pier3_failed, peak):
+def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2):
     members = {"deck": member(100, 0, None), "pier2": member(50, 40, pier2), "pier3": member(50, pier3_failed, pier3),
                "joints": member(20, 0, None), "restrainers": member(8, 8, restrainers)}
-    return {"members": members, "peak_shear_t": {"pier2": peak, "pier3": 300.0}, "scene": bridge.Bridge()}
+    state = {"intact": 1.0 - pier3_failed / 50, "top_moved_m": top_moved,
+             "standing": pier3_failed <= 25 and top_moved <= 1.0}
+    forces = {"pier2": {"assigned_t": 830.0, "at_first_failure_t": shear, "largest_before_10pc_t": shear}}
+    return {"members": members, "pier3": state, "forces_at_failure": forces, "scene": bridge.Bridge()}
 
 
 def verdicts(rows):
@@ -23,6 +26,8 @@ def test_the_papers_bridge_sequence():
     assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0))) == ["yes"] * 4
     # pier 3 lost and pier 2 far below its strength: the case at today's defaults
     assert verdicts(structures.bridge_rows(bridge_case(0.19, 0.40, 1.49, 49, 335.0))) == ["yes", "yes", "no", "no"]
+    # pier 3 keeps its springs but its top has gone 1.8 m
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, top_moved=1.8)))[2] == "no"
     # pier 2 first, pier 3 before pier 2
     assert verdicts(structures.bridge_rows(bridge_case(0.5, 0.4, 0.3, 10, 800.0)))[:2] == ["no", "no"]
 

@@ -162,22 +162,23 @@ def bridge_rows(case):
     sequence = case["members"]
     order = sorted((name for name in sequence if sequence[name]["lost_10pc_s"] is not None),
                    key=lambda name: sequence[name]["lost_10pc_s"])
-    pier3 = sequence["pier3"]
-    pier3_intact = 1.0 - pier3["failed"] / pier3["springs"]
-    pier2_peak = case["peak_shear_t"]["pier2"]
-    capacity = case["scene"].pier2_capacity_t
+    pier3 = case["pier3"]
+    pier2 = case["forces_at_failure"]["pier2"]
+    shear, capacity = pier2["largest_before_10pc_t"] or 0.0, pier2["assigned_t"]
     restrainers_first = bool(order) and order[0] == "restrainers"
     pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
     return [row(f"the hinge restrainers fail first ({cited(BRIDGE)})", "members by the time they lost 10 % of their "
                 f"springs: {' -> '.join(order) or 'none'}", yes_no(restrainers_first)),
             row(f"pier 2 fails (the paper: crushed in shear) before pier 3 ({cited(BRIDGE)})",
                 f"pier 2 lost 10 % at {_time(sequence['pier2']['lost_10pc_s'])}, pier 3 at "
-                f"{_time(pier3['lost_10pc_s'])}", yes_no(pier2_before_3)),
+                f"{_time(sequence['pier3']['lost_10pc_s'])}", yes_no(pier2_before_3)),
             row(f"pier 3 remains standing ({cited(BRIDGE)})",
-                f"pier 3 keeps {100 * pier3_intact:.0f} % of its springs at the end", yes_no(pier3_intact >= 0.5)),
+                f"pier 3 keeps {100 * pier3['intact']:.0f} % of its springs intact, its top "
+                f"{pier3['top_moved_m']:.1f} m from its place (standing: at least "
+                f"{100 * bridge.STANDING_INTACT:.0f} % and one element diameter)", yes_no(pier3["standing"])),
             row(f"pier 2's shear strength is 830 t ({cited(BRIDGE)}; the scene assigns it): it fails near it",
-                f"peak mid-height shear of pier 2: {pier2_peak:.0f} t ({pier2_peak / capacity:.2f} of {capacity:.0f} t)",
-                yes_no(abs(pier2_peak / capacity - 1.0) < 0.2))]
+                f"largest mid-height shear of pier 2 before it lost 10 % of its springs: {shear:.0f} t "
+                f"({shear / capacity:.2f} of {capacity:.0f} t)", yes_no(abs(shear / capacity - 1.0) < 0.2))]
 
 
 def _time(value):
@@ -232,14 +233,14 @@ def debris_section(heaps):
 
 
 def bridge_section(case):
-    peaks = case["peak_shear_t"]
     return ["## The bridge", "",
             f"`edemgen bridge` at its defaults ({case['summary']['elements']} elements of r = "
-            f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks). Its pore springs are "
-            "removed when they fail (the bridge paper's eq. 5 and 6); this report does not change the scene.", "",
+            f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks): two-stage pore springs, "
+            "the columns' bars holding their cracks, the deck weighing what the box weighs, the piers' "
+            "springs as strong as the section's assigned shear strength under the bending of double curvature "
+            "(the scene's module gives the reasons); this report does not change the scene.", "",
             "```", case["text"], "```", "",
-            f"Peak mid-height shear: pier 2 {peaks['pier2']:.0f} t against its assigned 830 t, pier 3 "
-            f"{peaks['pier3']:.0f} t.", "", "![bridge](structures/bridge.png)", ""]
+            "![bridge](structures/bridge.png)", ""]
 
 
 def write_report(doc, work, nprocs=2):
@@ -252,8 +253,7 @@ def write_report(doc, work, nprocs=2):
     bridge_case = run_bridge(work, nprocs)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
-    pictures.contact_sheet(bridge_case["folder"], bridge_case["summary"]["dt"], figures / "bridge.png",
-                           "SR-14 / I-5: white elements keep intact pore springs", columns=4, every=2, dpi=70)
+    shutil.copyfile(bridge_case["folder"] / "elevation.png", figures / "bridge.png")
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
@@ -263,7 +263,8 @@ def write_report(doc, work, nprocs=2):
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
                           for kind, case in cases.items()},
-               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "wall_s")}}
+               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure", "pier3",
+                                                      "wall_s")}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
     for case in (*cases.values(), bridge_case):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)

@@ -19,21 +19,28 @@ hinge restrainers (bond types: these, and the piers' horizontal springs). The de
 the abutment seat and on the hinge seat with contacts only (the paper: simply supported); the
 abutment, the hinge-pier 4 part and the pier bases are fixed elements; the restrainers are
 created taut once the deck has settled. Member strengths come from the paper's capacities: a
-pier's springs across a horizontal section share its shear strength, C = (capacity - mu N) / n,
-with N the deck weight the pier carries; the restrainers share 1382 t in tension; the rest get
-concrete strengths on the area of one element, with effective tensile strengths for the
-deck's prestress and the piers' reinforcement (member_coefficients gives the reasons).
+pier's springs across a horizontal section carry its shear strength under the bending of double
+curvature, C = (capacity x flexure_shear_factor - mu N) / n, with N the deck weight the pier
+carries (without the factor, 1.9 for pier 2, the section's tension-face spring would fail at
+half the assigned strength); the restrainers share 1382 t in tension; the rest get concrete
+strengths on the area of one element, with effective tensile strengths for the deck's prestress
+and the piers' reinforcement (member_coefficients gives the reasons). The pore springs are the
+frame paper's two-stage springs, and the columns' bars (the bridge paper's 40 #18 bars and #4
+hoops) hold their cracks (member_bars); the deck's elements weigh what the box weighs
+(Geometry.densities).
 """
 import json
 import math
 import pathlib
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
 from .. import lammps_input as w
 from .. import lammps_run, materials
 from ..analysis import members, pictures
+from ..analysis.elevation import View, elevation_sheet
+from ..analysis.viewer import ELEMENTS_DUMP
 from ..edem_outputs import spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_elements
@@ -43,6 +50,7 @@ from ..papers import BRIDGE, cited
 from ..scene import Scene, SpringNetwork, parameter
 
 TONNE_FORCE = 1000.0 * G
+BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 and a #4 bar (ASTM A615)
 FREE, FIXED = 1, 2                                    # atom types
 HINGE_GAP = 0.1                                       # in element diameters
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
@@ -53,6 +61,7 @@ BOND_TYPES = MEMBERS + ("pier2 horizontal", "pier3 horizontal")
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "v_hinge_gap",
           "cpuremain")
 POSITIONS = ("id", "type", "x", "y", "z")
+STANDING_INTACT = 0.5    # pier 3 stands with at least this fraction of its springs intact (and its top in place)
 
 
 @dataclass
@@ -71,6 +80,13 @@ class Bridge:
     pier2_height: float = 9.00
     pier3_height: float = 12.25
     column: tuple = (2.0, 3.0)      # along, across (m)
+    deck_area: float = 8.5          # m^2: the box's concrete (see Geometry.densities)
+    column_bars: int = 40           # #18 longitudinal bars a column (see member_bars)
+    hoop_spacing: float = 0.30      # m, #4 hoops
+    steel: materials.Steel = materials.Steel()
+    two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction and the columns' "
+                                "bars hold their cracks (the frame paper's two stages); --no-two-stage: a failed "
+                                "spring is removed")
     pier2_capacity_t: float = 830.0
     pier3_capacity_t: float = 1390.0
     restrainer_capacity_t: float = 1382.0
@@ -83,15 +99,18 @@ class Bridge:
     deck_shear: float = 1.0e7          # Pa
     frequency: float = parameter(3.0, "Hz", "sine frequency")
     amplitude_g: float = parameter(0.5, "g", "sine amplitude in x, y, z", flag="--amplitude")
-    duration: float = parameter(6.0, "s", "simulated time of shaking")
+    duration: float = parameter(6.0, "s", "simulated time after settling")
+    shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the bridge "
+                               "moves on freely after it", type=float)
     settle_time: float = 1.0         # s of damped settling under gravity first
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
         for name in ("radius", "span1", "span2", "hinge_offset", "pier2_height", "pier3_height",
-                     "duration", "frequency"):
-            if not getattr(self, name) > 0:
-                raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+                     "duration", "shaking", "frequency", "deck_area"):
+            value = getattr(self, name)
+            if value is not None and not value > 0:
+                raise ParameterError(f"{name} = {value} must be > 0")
         if self.pier2_height >= self.pier3_height:
             raise ParameterError("pier 2 must be lower than pier 3 (the deck rises towards the hinge)")
 
@@ -164,6 +183,16 @@ class Geometry:
                     if z > 0:
                         self._add(x, y, z, name)
 
+    def densities(self):
+        """Each element's density. The deck's two layers of elements fill the 16.8 m x 2.15 m
+        box, whose cells they do not resolve; their density gives them the box's mass per
+        metre, rho deck_area: 8.5 m^2 of concrete in a five-cell box of 0.20 m top and
+        0.15 m bottom slabs and six 0.30 m webs (assumed, typical of Caltrans boxes; the bridge
+        paper gives the outline only). The solid lattice would weigh twice the box."""
+        lattice_volume_per_m = self.ny * self.nz * (4.0 / 3.0) * math.pi * self.scene.radius ** 3 / self.d
+        deck = self.scene.rho * self.scene.deck_area / lattice_volume_per_m
+        return np.where(self.kind == "deck", deck, self.scene.rho)
+
     def fixed(self):
         """The held elements: the abutment, the hinge block and the pier bases."""
         return np.isin(self.kind, ("abutment", "hinge", "base"))
@@ -228,12 +257,42 @@ def bond_types(geometry, pairs, spring_members):
     return np.array([BOND_TYPES.index(str(name)) + 1 for name in names])
 
 
+def pier_capacity(scene, pier):
+    """The pier's shear strength the scene assigns (t)."""
+    return {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t}[pier]
+
+
+def pier_axial_load(scene, pier):
+    """The deck's weight on the pier (N): the box's weight per metre over half of each span
+    beside it."""
+    tributary = {"pier2": 0.5 * (scene.span1 + scene.span2), "pier3": 0.5 * (scene.span2 + scene.hinge_offset)}
+    return tributary[pier] * scene.rho * scene.deck_area * G
+
+
+def flexure_shear_factor(scene, d, pier):
+    """How much the pier's bending lowers the shear its section carries, 1 + mu n a c / sum x^2.
+
+    The springs across a horizontal section share its shear V evenly, V / n each, and each
+    fails at C + mu Fn (eq. 6). Fn is the axial load's share N / n less the bending's: the
+    column, held by the deck at its top and its footing at its bottom, bends in double
+    curvature, M = V a at its ends with the shear span a = h / 2, and the spring at the
+    section's tension face, c from its axis, takes M c / sum x^2 (x: each spring's distance
+    from the axis, along the bridge, the direction of the shaking the bridge paper's field
+    reports name). That spring fails first, at V = (n C + mu N) / factor; the scene's C puts
+    that at the assigned strength."""
+    n_along, n_across = (max(1, round(size / d)) for size in scene.column)
+    x = (np.arange(n_along) - 0.5 * (n_along - 1)) * d
+    inertia = n_across * np.sum(x * x)
+    if inertia == 0.0:
+        return 1.0
+    height = scene.pier2_height if pier == "pier2" else scene.pier3_height
+    return 1.0 + scene.pier_mu * n_along * n_across * (0.5 * height) * x.max() / inertia
+
+
 def member_coefficients(scene, geometry, springs):
     """(kn, ks, beta, C, mu) of each member: see the module's doc."""
     d = geometry.d
     area = d * d
-    m = springs.mass
-    deck_weight_per_m = geometry.ny * geometry.nz * m * G / d
     # the piers are reinforced: with plain concrete's 3 MPa the 2 x 3 element columns would
     # crack in bending at a fifth of their shear capacity, whereas the bridge paper's piers failed in
     # shear. 25 MPa on the springs gives pier 2 a flexural capacity (about 3 d^2 sigma_t per
@@ -249,13 +308,11 @@ def member_coefficients(scene, geometry, springs):
     # column heads is plain concrete in shear: where the slab punches through
     joints = (springs.kn_pore, springs.ks_pore, pier_beta, scene.concrete_shear * area, scene.mu)
     n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
-    tributary = {"pier2": 0.5 * (scene.span1 + scene.span2),
-                 "pier3": 0.5 * scene.span2 + 0.5 * scene.hinge_offset}
-    capacity = {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t}
     coefficients = {"deck": deck, "joints": joints}
     for pier in ("pier2", "pier3"):
-        axial = tributary[pier] * deck_weight_per_m
-        cohesion = (capacity[pier] * TONNE_FORCE - scene.pier_mu * axial) / n_section
+        axial = pier_axial_load(scene, pier)
+        capacity = pier_capacity(scene, pier) * TONNE_FORCE
+        cohesion = (capacity * flexure_shear_factor(scene, d, pier) - scene.pier_mu * axial) / n_section
         if cohesion <= 0:
             raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
                                  f"exceeds its shear capacity; lower pier_mu")
@@ -276,44 +333,67 @@ def member_coefficients(scene, geometry, springs):
     return coefficients
 
 
+def member_bars(scene, geometry):
+    """{bond type name: bond_coeff's steel keywords} of the reinforced members. The bridge paper
+    gives the columns' bars: 40 #18 (57 mm) longitudinal bars, shared by the vertical springs
+    across a horizontal section and running on into the deck through the joints, and #4
+    (13 mm) hoops every 30 cm, which the horizontal springs carry (two legs across a vertical
+    plane per hoop, hoop_spacing apart over the spring's height d). The light hoops are why
+    the columns fail in shear; the heavy bars keep a cracked column in one piece."""
+    d = geometry.d
+    n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
+    vertical = scene.steel.keywords(scene.column_bars * BAR_18 / n_section, d)
+    horizontal = scene.steel.keywords(2.0 * HOOP_4 * d / scene.hoop_spacing, d)
+    return {"pier2": vertical, "pier3": vertical, "joints": vertical,
+            "pier2 horizontal": horizontal, "pier3 horizontal": horizontal}
+
+
 def id_group(name, ids):
     return w.command("group", name, "id", *(int(i) for i in ids))
 
 
 SECTION_IDS = ("batom1", "batom2")
 SECTION_FORCES = ("fx", "fy", "fz", "b5", "b6", "b7")    # normal and tangential force on the first atom
+# the sections whose forces are recorded: the piers' at mid-height (shear), the restrainers
+# across the hinge (tension); the axis the springs cross
+SECTIONS = {"pier2": 2, "pier3": 2, "restrainers": 0}
 
 
 def section_lines(geometry):
-    """Groups and computes of the pier sections (see pier_shear) and the hinge gap."""
-    lines = []
-    for pier in ("pier2", "pier3"):
-        below, above = geometry.pier_section(pier)
-        lines += [id_group(f"section_{pier}", np.r_[below, above]),
-                  w.local_compute(f"force_{pier}", f"section_{pier}", "bond/local", SECTION_FORCES),
-                  w.local_compute(f"ids_{pier}", f"section_{pier}", "property/local", SECTION_IDS)]
+    """Groups and computes of the sections (see section_force) and the hinge gap."""
     deck_end, face = geometry.hinge_sides()
+    elements = {pier: np.r_[geometry.pier_section(pier)] for pier in ("pier2", "pier3")}
+    elements["restrainers"] = np.r_[deck_end, face]
+    lines = []
+    for name in SECTIONS:
+        lines += [id_group(f"section_{name}", elements[name]),
+                  w.local_compute(f"force_{name}", f"section_{name}", "bond/local", SECTION_FORCES),
+                  w.local_compute(f"ids_{name}", f"section_{name}", "property/local", SECTION_IDS)]
     lines += [id_group("deck_end", deck_end), id_group("hinge_face", face),
               w.command("variable", "hinge_gap equal xcm(hinge_face,x)-xcm(deck_end,x)")]
     return lines
 
 
 def section_dumps(every):
-    return [line for pier in ("pier2", "pier3")
-            for line in w.local_dump(f"section_{pier}", f"section_{pier}", every, f"section_{pier}.dump",
-                                     [(f"c_ids_{pier}", SECTION_IDS), (f"c_force_{pier}", SECTION_FORCES)])]
+    return [line for name in SECTIONS
+            for line in w.local_dump(f"section_{name}", f"section_{name}", every, f"section_{name}.dump",
+                                     [(f"c_ids_{name}", SECTION_IDS), (f"c_force_{name}", SECTION_FORCES)])]
 
 
 def bridge_script(scene, geometry, springs, coefficients, nsteps):
     d = geometry.d
+    bars = member_bars(scene, geometry)
     contact = w.contact_coefficients(springs, repr(scene.mu))
     lines = [f"# SR-14 / I-5 south-end frame ({cited(BRIDGE)}), generated by edemgen bridge: {json.dumps(asdict(scene))}",
              *w.preamble(3, "s s s", w.ghosts(f"{4.0 * d:.6g}")), w.read_data("bridge.data", 2, 60),
-             *w.pair_edem(contact), w.neighbor(f"{0.2 * d:.6g}"), w.bond_style(w.failure_log(nsteps))]
+             *w.pair_edem(contact), w.neighbor(f"{0.2 * d:.6g}"),
+             w.bond_style(("two-stage yes " if scene.two_stage else "") + w.failure_log(nsteps))]
     for t, member in enumerate(BOND_TYPES, start=1):
         kn, ks, beta, cohesion, mu = coefficients[member]
         pore = w.PoreCoefficients(kn, ks, beta, cohesion, repr(mu), springs.gamma_n_pore,
                                   springs.gamma_s_pore if ks > 0 else 0.0)
+        if scene.two_stage and member in bars:
+            pore = replace(pore, **bars[member])
         lines.append(w.bond_coeff(t, pore, member))
     settle = round(scene.settle_time / springs.dt)
     amplitude = f"{scene.amplitude_g * G:.6g}"
@@ -342,7 +422,7 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               *section_dumps(section_every(nsteps)),
               w.positions_dump(max(1, nsteps // 24), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),
-              w.run(nsteps)]
+              *w.shaken_run(nsteps, springs.dt, scene.shaking)]
     return "\n".join(lines) + "\n"
 
 
@@ -372,7 +452,7 @@ def generate(scene, outdir):
         # the restrainers are created on the settled deck (bridge_script)
         in_data = types != BOND_TYPES.index("restrainers") + 1
         write_elements(staging / "bridge.data", f"SR-14 / I-5 south-end frame ({cited(BRIDGE)})", geometry.points,
-                       np.where(fixed, FIXED, FREE), geometry.d, scene.rho, 2, 2 * geometry.d, (-geometry.d, None),
+                       np.where(fixed, FIXED, FREE), geometry.d, geometry.densities(), 2, 2 * geometry.d, (-geometry.d, None),
                        len(BOND_TYPES), (types[in_data], pairs[in_data]))
         (staging / "in.bridge").write_text(bridge_script(scene, geometry, springs, coefficients, nsteps))
         members.save(staging / "members.npz", pairs + 1, spring_members, MEMBERS, kind=geometry.kind,
@@ -395,59 +475,150 @@ def section_every(nsteps):
     return max(1, nsteps // 3000)
 
 
-def pier_shear(outdir, dt):
-    """(times, {pier: horizontal shear force across its mid-height section, in tonnes-force}):
-    the sum over the springs crossing the section of their horizontal force on the element
-    above it (normal plus tangential part, compute bond/local fx fy fz b5 b6 b7)."""
+def section_force(outdir, name, dt):
+    """(times, force (N, one row of x y z per record)): the sum over the springs crossing the
+    section `name` of their force (normal plus tangential part, compute bond/local fx fy fz b5
+    b6 b7) on the element beyond it along its axis (SECTIONS: above a pier's section, on the
+    hinge's side of the restrainers)."""
     outdir = pathlib.Path(outdir)
     saved = np.load(outdir / "members.npz")
-    height = saved["points"][:, 2]
-    times, shear = None, {}
-    for pier in ("pier2", "pier3"):
-        by_step = lammps_run.read_dump_by_step(outdir / f"section_{pier}.dump")
-        times = np.array([step for step, _ in by_step]) * dt
-        values = []
-        for _, columns in by_step:
-            id1, id2 = (columns[name].astype(int) for name in SECTION_IDS)
-            crossing = np.abs(height[id1 - 1] - height[id2 - 1]) > 0.5 * saved["spacing"]
-            # force on the first atom; on the upper element it is the same with the sign of
-            # (first atom above)
-            sign = np.where(height[id1 - 1] > height[id2 - 1], 1.0, -1.0)
-            normal = np.c_[columns["fx"], columns["fy"], columns["fz"]]
-            tangential = np.c_[columns["b5"], columns["b6"], columns["b7"]]
-            force = (normal + tangential) * (sign * crossing)[:, None]
-            values.append(np.hypot(*force[:, :2].sum(axis=0)) / TONNE_FORCE)
-        shear[pier] = np.array(values)
-    return times, shear
+    along = saved["points"][:, SECTIONS[name]]
+    by_step = lammps_run.read_dump_by_step(outdir / f"section_{name}.dump")
+    totals = []
+    for _, columns in by_step:
+        id1, id2 = (columns[key].astype(int) for key in SECTION_IDS)
+        crossing = np.abs(along[id1 - 1] - along[id2 - 1]) > 0.5 * saved["spacing"]
+        # the force on the first atom; on the element beyond it has the sign of (first atom beyond)
+        sign = np.where(along[id1 - 1] > along[id2 - 1], 1.0, -1.0)
+        force = np.c_[columns["fx"], columns["fy"], columns["fz"]] + np.c_[columns["b5"], columns["b6"], columns["b7"]]
+        totals.append((force * (sign * crossing)[:, None]).sum(axis=0))
+    return np.array([step for step, _ in by_step]) * dt, np.reshape(totals, (-1, 3))
 
 
-def plot_pier_shear(path, times, shear, scene):
+def member_forces(outdir, dt):
+    """{member: (times, force in tonnes-force)}: the piers' horizontal shear at mid-height and
+    the restrainers' tension (they pull the hinge's side towards the deck, -x)."""
+    forces = {}
+    for name in SECTIONS:
+        times, force = section_force(outdir, name, dt)
+        value = np.hypot(force[:, 0], force[:, 1]) if SECTIONS[name] == 2 else -force[:, 0]
+        forces[name] = (times, value / TONNE_FORCE)
+    return forces
+
+
+def assigned_strengths(scene):
+    """{member: the strength the scene assigns it (t)}: the piers' shear, the restrainers' tension."""
+    return {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t,
+            "restrainers": scene.restrainer_capacity_t}
+
+
+def forces_at_failure(sequence, forces, scene):
+    """Per member with a recorded section: the force when its first spring failed and the
+    largest before it had lost 10 % of its springs, against the strength the scene assigns."""
+    result = {}
+    for name, (times, force) in forces.items():
+        entry = sequence[name]
+        first, lost = entry["first_failure_s"], entry["lost_10pc_s"]
+        before = times <= (lost if lost is not None else times[-1] if len(times) else 0.0)
+        result[name] = {"assigned_t": assigned_strengths(scene)[name],
+                        "at_first_failure_t": float(np.interp(first, times, force)) if first is not None and len(times)
+                        else None,
+                        "largest_before_10pc_t": float(force[before].max()) if before.any() else None}
+    return result
+
+
+def pier_top_displacement(outdir, pier="pier3"):
+    """How far (m) the top layer of the pier has moved from its place by the last view dump."""
+    outdir = pathlib.Path(outdir)
+    saved = np.load(outdir / "members.npz")
+    of_pier = np.flatnonzero(saved["kind"] == pier)
+    top = of_pier[np.isclose(saved["points"][of_pier, 2], saved["points"][of_pier, 2].max())]
+    _, last = lammps_run.read_dump_by_step(outdir / ELEMENTS_DUMP)[-1]
+    where = dict(zip(last["id"].astype(int).tolist(), np.c_[last["x"], last["y"], last["z"]]))
+    now = np.array([where[i + 1] for i in top if i + 1 in where])
+    return float(np.linalg.norm(now.mean(axis=0) - saved["points"][top].mean(axis=0))) if len(now) else float("inf")
+
+
+def pier3_state(outdir, sequence, spacing):
+    """Pier 3 at the end: its springs intact (fraction), how far its top moved (m) and whether it
+    stands: at least STANDING_INTACT of its springs intact and its top within one element
+    diameter of its place."""
+    entry = sequence["pier3"]
+    intact = 1.0 - entry["failed"] / entry["springs"]
+    moved = pier_top_displacement(outdir)
+    return {"intact": intact, "top_moved_m": moved, "standing": bool(intact >= STANDING_INTACT and moved <= spacing)}
+
+
+def plot_member_forces(path, forces, scene):
     def draw(ax):
-        for pier, capacity in (("pier2", scene.pier2_capacity_t), ("pier3", scene.pier3_capacity_t)):
-            line, = ax.plot(times, shear[pier], label=f"{pier} (capacity {capacity:.0f} t)")
-            ax.axhline(capacity, color=line.get_color(), ls=":")
+        for name, strength in assigned_strengths(scene).items():
+            times, force = forces[name]
+            line, = ax.plot(times, force, label=f"{name} (strength {strength:.0f} t)", lw=0.8)
+            ax.axhline(strength, color=line.get_color(), ls=":")
 
-    pictures.plot(path, draw, "time of shaking (s)", "horizontal shear at mid-height (t)",
-                  "SR-14 / I-5: pier shear (the bridge paper's Fig. 4: FEM peaks 3110 t and 1390 t)")
+    pictures.plot(path, draw, "time of shaking (s)", "force (t): piers' shear at mid-height, restrainers' tension",
+                  "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears 3110 t and 1390 t)")
+
+
+ELEVATION_TIMES = (0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
+
+
+def elevation(outdir, scene, dt, duration):
+    """elevation.png: the whole frame and a close-up of pier 3, from the side, over the run."""
+    geometry = Geometry(scene)
+    top = geometry.points[:, 2].max() + 2.0 * geometry.d
+    lo, hi = geometry.points[:, 0].min() - 2.0 * geometry.d, geometry.points[:, 0].max() + 2.0 * geometry.d
+    views = [View((lo, hi), (-4.0, top), "SR-14 / I-5, seen from the side"),
+             View((geometry.x_pier3 - 13.0, geometry.x_pier3 + 13.0), (-4.0, top), "pier 3")]
+    labels = [("abutment", lo + 4.0), ("pier 2", geometry.x_pier2), ("pier 3", geometry.x_pier3),
+              ("hinge", geometry.ncol * geometry.d)]
+    times = [t for t in ELEVATION_TIMES if t <= duration] or [0.0, duration]
+    elevation_sheet(pathlib.Path(outdir), dt, pathlib.Path(outdir) / "elevation.png",
+                    f"SR-14 / I-5 under the {scene.frequency:g} Hz, {scene.amplitude_g:g} g sine", times, views,
+                    labels, held_types=(FIXED,))
 
 
 def report(outdir, scene, dt, duration):
-    """Writes failure-sequence.json, intact-springs.png and pier-shear.png; returns the text
-    summary: the failure sequence, the peak pier shears and their ratio."""
+    """Writes failure-sequence.json, intact-springs.png, member-forces.png and elevation.png;
+    returns the text summary: the failure sequence, the forces at failure against the
+    strengths, pier 3's state at the end and the peak pier shears."""
     outdir = pathlib.Path(outdir)
     sequence = members.failure_sequence(outdir, dt)
-    times, shear = pier_shear(outdir, dt)
-    peaks = {pier: float(values.max()) if len(values) else 0.0 for pier, values in shear.items()}
+    forces = member_forces(outdir, dt)
+    peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
+    at_failure = forces_at_failure(sequence, forces, scene)
+    pier3 = pier3_state(outdir, sequence, 2.0 * scene.radius)
     (outdir / "failure-sequence.json").write_text(json.dumps(
-        {"members": sequence, "peak_shear_t": peaks}, indent=2) + "\n")
+        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure, "pier3": pier3},
+        indent=2) + "\n")
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         "SR-14 / I-5: pore springs intact per member")
-    plot_pier_shear(outdir / "pier-shear.png", times, shear, scene)
+    plot_member_forces(outdir / "member-forces.png", forces, scene)
+    elevation(outdir, scene, dt, duration)
     ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
-    return (members.summary_text(sequence) + "\n" +
-            f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
-            f"ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24)")
+    return "\n".join([members.summary_text(sequence), forces_text(at_failure), pier3_text(pier3, scene),
+                      f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
+                      f"ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24)"])
+
+
+def forces_text(at_failure):
+    def tonnes(value):
+        return f"{value:.0f} t" if value is not None else "-"
+
+    lines = ["forces at failure (piers: shear at mid-height; restrainers: tension), against the strengths assigned:",
+             f"{'member':14s} {'strength':>9s} {'at 1st failure':>15s} {'largest to 10 %':>16s}"]
+    for name, entry in at_failure.items():
+        lines.append(f"{name:14s} {tonnes(entry['assigned_t']):>9s} {tonnes(entry['at_first_failure_t']):>15s} "
+                     f"{tonnes(entry['largest_before_10pc_t']):>16s}")
+    return "\n".join(lines)
+
+
+def pier3_text(state, scene):
+    verdict = "standing" if state["standing"] else "not standing"
+    return (f"pier 3 at the end: {100 * state['intact']:.0f} % of its springs intact, its top "
+            f"{state['top_moved_m']:.1f} m from its place: {verdict} (standing: at least "
+            f"{100 * STANDING_INTACT:.0f} % intact and the top within {2.0 * scene.radius:g} m)")
 
 
 class BridgeScene(Scene):
@@ -456,7 +627,7 @@ class BridgeScene(Scene):
     parameters = Bridge
     input_name = "in.bridge"
     run_help = "also run it and print the failure sequence"
-    written = "failure-sequence.json, intact-springs.png, pier-shear.png, snapshots.png, log.bridge"
+    written = "failure-sequence.json, intact-springs.png, member-forces.png, elevation.png, snapshots.png, log.bridge"
 
     generate = staticmethod(generate)
 
@@ -480,5 +651,6 @@ class BridgeScene(Scene):
         coefficients = member_coefficients(params, geometry, springs)
         kn = np.array([coefficients[BOND_TYPES[t - 1]][0] for t in types])
         ks = np.array([coefficients[BOND_TYPES[t - 1]][1] for t in types])
-        return SpringNetwork(geometry.points, pairs, kn, ks, springs, np.full(len(geometry.points), springs.mass),
+        mass = springs.mass * geometry.densities() / params.rho
+        return SpringNetwork(geometry.points, pairs, kn, ks, springs, mass,
                              geometry.fixed(), 3)
