@@ -540,7 +540,7 @@ void BondEDEM::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff T kn ks beta C mu gamma_n gamma_s [crush Fc]: the positional coefficients of
+   bond_coeff T kn ks beta C mu gamma_n gamma_s [keyword value ...]: the positional coefficients of
    PORE_SPRING_COEFFICIENTS in their order, then its keyword ones as "name value"
 ------------------------------------------------------------------------- */
 
@@ -576,6 +576,11 @@ void BondEDEM::coeff(int narg, char **arg)
   read_keyword_coefficients(narg - iarg, &arg[iarg], command, values, given);
   for (int k = 0; k < NCOEFFICIENTS; k++)
     if (given[k]) check_bound(command, PORE_SPRING_COEFFICIENTS[k], values[k], given[k]);
+  // the stage-2 spring "resists compressive and shearing deformation only while the compressive
+  // force acts" (Simulation of concrete frame collapse due to dynamic loading): its faces slide
+  // at crack_mu Fn, by default the intact spring's mu of eq. 6
+  constexpr int crack_mu = coefficient_index(&PoreSpringCoefficients::crack_mu);
+  if (!given[crack_mu]) values[crack_mu] = values[coefficient_index(&PoreSpringCoefficients::mu)];
   check_reinforcement(command, values);
 
   for (int t = ilo; t <= ihi; t++) {

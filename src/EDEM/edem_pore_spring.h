@@ -37,6 +37,7 @@ namespace EDEM {
   struct PoreSpringCoefficients {
     double kn, ks, beta, cohesion, mu, gamma_n, gamma_s, crush;
     double steel_k, steel_yield, steel_strain;    // the reinforcement of a cracked spring
+    double crack_mu;    // the friction of a cracked spring's faces (default: mu)
   };
 
   // What a coefficient must be (checked by bond_coeff).
@@ -73,8 +74,19 @@ namespace EDEM {
        " (the reinforcement's yield force)", true, 0.0},
       {"steel_strain", &PoreSpringCoefficients::steel_strain, Bound::POSITIVE,
        " (the reinforcement ruptures when R > (1 + steel_strain) R0)", true, UNLIMITED},
+      // the default, a negative value no input can give, stands for "mu" (coefficient_index)
+      {"crack_mu", &PoreSpringCoefficients::crack_mu, Bound::NONNEGATIVE,
+       " (the friction of a cracked spring's faces)", true, -1.0},
   };
   constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
+
+  // The index in PORE_SPRING_COEFFICIENTS of the coefficient stored in `member`.
+  constexpr int coefficient_index(double PoreSpringCoefficients::*member)
+  {
+    int k = 0;
+    while (PORE_SPRING_COEFFICIENTS[k].member != member) k++;
+    return k;
+  }
 
   // Why a spring failed, as the failure log records it; a cracked spring's state keeps the cause
   // of its crack (state INTACT: not failed). SEPARATION: a cracked spring removed because its
@@ -178,7 +190,7 @@ namespace EDEM {
   // The force of a pore spring on its first element: returns the normal force (compression
   // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
   // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
-  // slides at mu Fn of its concrete; its bars, if any, add their tension (and may yield, moving
+  // slides at crack_mu Fn of its concrete; its bars, if any, add their tension (and may yield, moving
   // `plastic`; a caller that must not advance the history passes a copy). cracked_now: the
   // cause of a crack at this step; at a shear crack the tangential force becomes the strength
   // C + mu Fn, and h the displacement that makes it.
@@ -192,7 +204,7 @@ namespace EDEM {
     if (cracked_now == SHEAR)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
     else if (state != INTACT)
-      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.mu * fn);
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.crack_mu * fn);
     if (reinforced_crack(c, state)) fn -= reinforcement_tension(c, r - r0, plastic);
     return fn;
   }

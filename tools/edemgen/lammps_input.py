@@ -106,6 +106,7 @@ class PoreCoefficients:
     steel_k: object = None       # a cracked spring's reinforcement: axial stiffness (force/distance),
     steel_yield: object = None   # yield force
     steel_strain: object = None  # and rupture strain
+    crack_mu: object = None      # the friction of a cracked spring's faces (None: mu)
 
 
 # bond_coeff's positional coefficients: the fields before the first optional one

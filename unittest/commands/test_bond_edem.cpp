@@ -268,6 +268,33 @@ TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
     EXPECT_NEAR(ft, mu * fn, 1e-9 * fn);    // sliding at mu Fn
 }
 
+TEST_F(BondEDEMTest, ACrackSlidesAtItsOwnFrictionWhenCrackMuIsGiven)
+{
+    // the crack still comes at C + mu N (eq. 6); afterwards the faces slide at crack_mu Fn
+    const double C = 500.0, mu = 0.5, crack_mu = 0.8, N = 1000.0;
+    two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
+                "1e6 5e5 1.5 500 0.5 4e4 0 crack_mu 0.8");
+    HIDE_OUTPUT([&] {
+        command("fix press right addforce -1000 0 0");
+        command("fix slide right move linear NULL 1e-3 NULL");
+    });
+    int crack_step = 0;
+    for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
+        HIDE_OUTPUT([&] { command("run 1 post no"); });
+        if (fix("fail")->size_local_rows > 0) crack_step = step;
+    }
+    ASSERT_GT(crack_step, 0);
+    const double applied[3] = {-N, 0.0, 0.0};
+    double fn, ft;
+    spring_force_on_2(applied, fn, ft);
+    EXPECT_NEAR(ft, C + mu * N, 0.01 * (C + mu * N));
+
+    HIDE_OUTPUT([&] { command("run 200 post no"); });
+    spring_force_on_2(applied, fn, ft);
+    EXPECT_NEAR(fn, N, 0.01 * N);
+    EXPECT_NEAR(ft, crack_mu * fn, 1e-9 * fn);
+}
+
 TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)
 {
     const double kn = 1e6;
@@ -508,7 +535,7 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: keyword crush needs a value.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush"););
     TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*optional keywords \\(crush steel_k "
-                 "steel_yield steel_strain\\).*found 7.*",
+                 "steel_yield steel_strain crack_mu\\).*found 7.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be > 0.*",
                  command("bond_coeff 1 -1 5e5 1.01 100 0.5 0 0"););
@@ -518,6 +545,9 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
                  command("bond_coeff 1 1e6 5e5 1.0 100 0.5 0 0"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: beta = 0.5 must be > 1.*",
                  command("bond_coeff 1 1e6 5e5 0.5 100 0.5 0 0"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: crack_mu = -0.2 must be >= 0 \\(the friction "
+                 "of a cracked spring's faces\\).*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crack_mu -0.2"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: mu = -0.1 must be >= 0.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 -0.1 0 0"););
     TEST_FAILURE(".*Numeric index 3 is out of bounds \\(1-2\\).*",
@@ -602,7 +632,7 @@ TEST_F(BondEDEMTest, RestartSettingsWithOtherCoefficientsOrCriteriaAreAnError)
     TEST_FAILURE(".*bond_style edem: the restart file holds \"bond_style edem restart version 2: 8 "
                  "history values per spring; coefficients kn ks beta C mu gamma_n gamma_s; failure "
                  "criteria tension shear\", this version reads \".*coefficients kn ks beta C mu "
-                 "gamma_n gamma_s crush steel_k steel_yield steel_strain; failure criteria tension shear "
+                 "gamma_n gamma_s crush steel_k steel_yield steel_strain crack_mu; failure criteria tension shear "
                  "crushing\".*",
                  bond->read_restart_settings(fp););
     fclose(fp);

@@ -73,8 +73,9 @@ MODELS = {"removal": ("edem", PAIR_ZERO, BONDED_SKIPPED),
           "removal-contacts-by-pair": ("edem overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
           "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
           "two-stage-steel-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED)}
-# the reinforcement of cracked springs: yields (its plastic elongation is history) and ruptures
-STEEL = {"two-stage-steel-contacts": " steel_k 2e5 steel_yield 300 steel_strain 0.05"}
+# the reinforcement of cracked springs: yields (its plastic elongation is history) and ruptures;
+# the cracks slide at a friction of their own
+STEEL = {"two-stage-steel-contacts": " steel_k 2e5 steel_yield 300 steel_strain 0.05 crack_mu 0.7"}
 DASHPOTS = "500 200"
 
 
