@@ -23,10 +23,13 @@ def test_default_resolution_is_close_to_the_papers_5578_spheres():
 
 def test_springs_by_member():
     geometry = bridge.Geometry(bridge.Bridge())
-    pairs, members = geometry.springs()
-    count = np.bincount(members, minlength=len(bridge.MEMBERS))
+    pairs, spring_members = geometry.springs()
+    count = np.bincount(spring_members, minlength=len(bridge.MEMBERS))
     assert count[bridge.MEMBERS.index("restrainers")] == 17 * 2    # every deck-end element to the hinge
-    assert count[bridge.MEMBERS.index("joints")] == 2 * 6          # column heads into the deck
+    for pier in ("pier2", "pier3"):                                # column heads into the deck
+        joints = spring_members == bridge.MEMBERS.index(f"{pier} joints")
+        assert joints.sum() == 6
+        assert ((geometry.kind[pairs[joints]] == pier).sum(axis=1) == 1).all()
     assert (pairs[:, 0] != pairs[:, 1]).all()
 
 
@@ -53,7 +56,7 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
         assert (tmp_path / "bridge" / picture).stat().st_size > 1000
     # the restrainers are installed on the settled deck: every deck-end element to the hinge
     log = (tmp_path / "bridge" / "log.bridge").read_text()
-    assert f"added {summary['springs']['restrainers']} pore springs of type 5" in log
+    assert f"added {summary['springs']['restrainers']} pore springs of type {bridge.RESTRAINER_TYPE}" in log
     script = (tmp_path / "bridge" / "in.bridge").read_text()
     assert "edem/excite sine 3.0" in script and " gravity " in script
 
@@ -122,6 +125,7 @@ def test_pier_strength_carries_the_bending_of_double_curvature():
         axial = bridge.pier_axial_load(scene, pier)
         bending_on_face = shear * 0.5 * height * 0.5 / (6 * 0.25)    # 2 x 3 springs at x = +-0.5 m
         assert shear / 6 == pytest.approx(cohesion + mu * (axial / 6 - bending_on_face))
+        assert coefficients[f"{pier} joints"] == coefficients[pier]      # the column's top section
 
 
 def test_the_deck_weighs_what_the_box_weighs():

@@ -9,13 +9,15 @@ def member(springs, failed, lost_10):
             "lost_50pc_s": None}
 
 
-def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2):
+def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2, connection=1.0, on_ground=0.8):
     members = {"deck": member(100, 0, None), "pier2": member(50, 40, pier2), "pier3": member(50, pier3_failed, pier3),
-               "joints": member(20, 0, None), "restrainers": member(8, 8, restrainers)}
+               "pier2 joints": member(6, 6, pier2), "pier3 joints": member(6, 3, connection),
+               "restrainers": member(8, 8, restrainers)}
     state = {"intact": 1.0 - pier3_failed / 50, "top_moved_m": top_moved,
              "standing": pier3_failed <= 25 and top_moved <= 1.0}
     forces = {"pier2": {"assigned_t": 830.0, "at_first_failure_t": shear, "largest_before_10pc_t": shear}}
-    return {"members": members, "pier3": state, "forces_at_failure": forces, "scene": bridge.Bridge()}
+    return {"members": members, "pier3": state, "forces_at_failure": forces, "span_on_ground": on_ground,
+            "scene": bridge.Bridge()}
 
 
 def verdicts(rows):
@@ -23,11 +25,16 @@ def verdicts(rows):
 
 
 def test_the_papers_bridge_sequence():
-    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0))) == ["yes"] * 4
-    # pier 3 lost and pier 2 far below its strength: the issue's case at today's defaults
-    assert verdicts(structures.bridge_rows(bridge_case(0.19, 0.40, 1.49, 49, 335.0))) == ["yes", "yes", "no", "no"]
+    # restrainers, pier 2, the pier-3 connection, the slab on the ground, pier 3 standing, pier 2's strength
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0))) == ["yes"] * 6
+    # pier 3 lost and pier 2 far below its strength: the issue's case
+    assert verdicts(structures.bridge_rows(bridge_case(0.19, 0.40, 1.49, 49, 335.0))) == \
+        ["yes", "yes", "yes", "yes", "no", "no"]
     # pier 3 keeps its springs but its top has gone 1.8 m
-    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, top_moved=1.8)))[2] == "no"
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, top_moved=1.8)))[4] == "no"
+    # the connection before pier 2, the slab still up
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, connection=0.3,
+                                                       on_ground=0.1)))[2:4] == ["no", "no"]
     # pier 2 first, pier 3 before pier 2
     assert verdicts(structures.bridge_rows(bridge_case(0.5, 0.4, 0.3, 10, 800.0)))[:2] == ["no", "no"]
 

@@ -158,6 +158,9 @@ def debris_rows(heaps, cases):
                 "collapse leaves pieces", f"largest piece at the end (elements): {largest}", "see the table below")]
 
 
+SLAB_ON_GROUND = 0.5    # the slab rests on the ground: at least this fraction of the span's deck on it
+
+
 def bridge_rows(case):
     sequence = case["members"]
     order = sorted((name for name in sequence if sequence[name]["lost_10pc_s"] is not None),
@@ -167,11 +170,19 @@ def bridge_rows(case):
     shear, capacity = pier2["largest_before_10pc_t"] or 0.0, pier2["assigned_t"]
     restrainers_first = bool(order) and order[0] == "restrainers"
     pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
+    connection_after_pier2 = ("pier2" in order and "pier3 joints" in order
+                              and order.index("pier2") < order.index("pier3 joints"))
     return [row(f"the hinge restrainers fail first ({cited(BRIDGE)})", "members by the time they lost 10 % of their "
                 f"springs: {' -> '.join(order) or 'none'}", yes_no(restrainers_first)),
             row(f"pier 2 fails (the paper: crushed in shear) before pier 3 ({cited(BRIDGE)})",
                 f"pier 2 lost 10 % at {_time(sequence['pier2']['lost_10pc_s'])}, pier 3 at "
                 f"{_time(sequence['pier3']['lost_10pc_s'])}", yes_no(pier2_before_3)),
+            row(f"then the pier-3 connection fails, the long span's moment tearing it ({cited(BRIDGE)})",
+                f"pier 3's joints lost 10 % at {_time(sequence['pier3 joints']['lost_10pc_s'])}",
+                yes_no(connection_after_pier2)),
+            row(f"the slab comes down and rests on the ground ({cited(BRIDGE)})",
+                f"{100 * case['span_on_ground']:.0f} % of the span's deck elements on the ground at the end "
+                f"(criterion: at least {100 * SLAB_ON_GROUND:.0f} %)", yes_no(case["span_on_ground"] >= SLAB_ON_GROUND)),
             row(f"pier 3 remains standing ({cited(BRIDGE)})",
                 f"pier 3 keeps {100 * pier3['intact']:.0f} % of its springs intact, its top "
                 f"{pier3['top_moved_m']:.1f} m from its place (standing: at least "
@@ -264,7 +275,7 @@ def write_report(doc, work, nprocs=2):
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
                           for kind, case in cases.items()},
                "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure", "pier3",
-                                                      "wall_s")}}
+                                                      "span_on_ground", "wall_s")}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
     for case in (*cases.values(), bridge_case):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)

@@ -14,8 +14,8 @@ model near the paper's 5578 elements); columns 2 m along the bridge and 3 m
 across; the deck's grade follows from the pier heights. At the default resolution (r =
 0.5 m) the 2.15 m box is two element layers deep and its cells are not resolved.
 
-Members and their pore springs: deck, pier 2, pier 3, the monolithic pier-deck joints, the
-hinge restrainers (bond types: these, and the piers' horizontal springs). The deck rests on
+Members and their pore springs: deck, pier 2, pier 3, the monolithic joints of each pier with
+the deck, the hinge restrainers (bond types: these, and the piers' horizontal springs). The deck rests on
 the abutment seat and on the hinge seat with contacts only (the paper: simply supported); the
 abutment, the hinge-pier 4 part and the pier bases are fixed elements; the restrainers are
 created taut once the deck has settled. Member strengths come from the paper's capacities: a
@@ -24,10 +24,15 @@ curvature, C = (capacity x flexure_shear_factor - mu N) / n, with N the deck wei
 carries (without the factor, 1.9 for pier 2, the section's tension-face spring would fail at
 half the assigned strength); the restrainers share 1382 t in tension; the rest get concrete
 strengths on the area of one element, with effective tensile strengths for the deck's prestress
-and the piers' reinforcement (member_coefficients gives the reasons). The pore springs are the
-frame paper's two-stage springs, and the columns' bars (the bridge paper's 40 #18 bars and #4
-hoops) hold their cracks (member_bars); the deck's elements weigh what the box weighs
-(Geometry.densities).
+and the piers' reinforcement (member_coefficients gives the reasons). The joints of each pier
+are its column's top section. The pore springs are the frame paper's two-stage springs: the
+columns' bars (the bridge paper's 40 #18 bars and #4 hoops) hold their cracks (member_bars), and
+a crack's faces slide at the friction of concrete on concrete, as the loose elements do
+(materials.Debris: 0.6), not at the small mu that sets the intact piers' strength. The deck's
+elements weigh what the box weighs (Geometry.densities).
+
+The shaking: the bridge paper's 3 Hz sine in x, y and z at 0.5 g (its record's peaks were
+above 0.5 g) for 8 s, then 4 s more under gravity alone (see the duration's comment).
 """
 import json
 import math
@@ -54,10 +59,11 @@ BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 
 FREE, FIXED = 1, 2                                    # atom types
 HINGE_GAP = 0.1                                       # in element diameters
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
-MEMBERS = ("deck", "pier2", "pier3", "joints", "restrainers")
+MEMBERS = ("deck", "pier2", "pier3", "pier2 joints", "pier3 joints", "restrainers")
 # bond types: the members, then the piers' horizontal springs (their own strength, see
 # member_coefficients)
 BOND_TYPES = MEMBERS + ("pier2 horizontal", "pier3 horizontal")
+RESTRAINER_TYPE = BOND_TYPES.index("restrainers") + 1
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "v_hinge_gap",
           "cpuremain")
 POSITIONS = ("id", "type", "x", "y", "z")
@@ -71,7 +77,9 @@ class Bridge:
     nu: float = 0.2
     rho: float = 2400.0
     damping: float = 0.05
-    safety: float = 0.1
+    # time step 0.2 D/Vp (the frames' margin): a chain of elements is stable below D/Vp (its
+    # highest frequency Vp / r), and the deck's lighter elements bring that to 0.7 D/Vp
+    safety: float = 0.2
     span1: float = 50.0
     span2: float = 55.0
     hinge_offset: float = 30.0       # pier 3 to hinge
@@ -84,6 +92,7 @@ class Bridge:
     column_bars: int = 40           # #18 longitudinal bars a column (see member_bars)
     hoop_spacing: float = 0.30      # m, #4 hoops
     steel: materials.Steel = materials.Steel()
+    debris: materials.Debris = materials.Debris()    # how broken concrete touches and slides
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction and the columns' "
                                 "bars hold their cracks (the frame paper's two stages); --no-two-stage: a failed "
                                 "spring is removed")
@@ -99,9 +108,12 @@ class Bridge:
     deck_shear: float = 1.0e7          # Pa
     frequency: float = parameter(3.0, "Hz", "sine frequency")
     amplitude_g: float = parameter(0.5, "g", "sine amplitude in x, y, z", flag="--amplitude")
-    duration: float = parameter(6.0, "s", "simulated time after settling")
-    shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the bridge "
-                               "moves on freely after it", type=float)
+    # 8 s of shaking: the Northridge earthquake's strong motion lasted about 8 s (the bridge
+    # paper's FEM peaks come 5.6 s and 5.9 s into the record); then 4 s for the collapse to
+    # come to rest under gravity
+    duration: float = parameter(12.0, "s", "simulated time after settling")
+    shaking: float = parameter(8.0, "s", "how long the sine lasts (at most the duration); the bridge moves on "
+                               "freely after it", type=float)
     settle_time: float = 1.0         # s of damped settling under gravity first
 
     def validate(self):
@@ -235,7 +247,9 @@ class Geometry:
             chosen = near & axis_aligned & (np.sort(kinds, axis=1) == sorted(("base", pier))).all(axis=1)
             members[chosen] = MEMBERS.index(pier)
         deck_pier = axis_aligned & np.isin(kinds, ("pier2", "pier3")).any(axis=1) & (kinds == "deck").any(axis=1)
-        members[deck_pier & (np.abs(delta[:, 2]) > 0.3 * self.d)] = MEMBERS.index("joints")
+        for pier in ("pier2", "pier3"):
+            joint = deck_pier & (kinds == pier).any(axis=1) & (np.abs(delta[:, 2]) > 0.3 * self.d)
+            members[joint] = MEMBERS.index(f"{pier} joints")
         end_x = (self.ncol - 1) * self.d
         across_hinge = np.linalg.norm(delta, axis=1) < (1.05 + HINGE_GAP) * self.d
         restrainer = (np.sort(kinds, axis=1) == ["deck", "hinge"]).all(axis=1) & axis_aligned & across_hinge
@@ -304,11 +318,8 @@ def member_coefficients(scene, geometry, springs):
     # the deck gets an effective tensile strength that stands for the prestress
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
-    # the joints: the column bars run into the deck (tension as the piers), the slab around the
-    # column heads is plain concrete in shear: where the slab punches through
-    joints = (springs.kn_pore, springs.ks_pore, pier_beta, scene.concrete_shear * area, scene.mu)
     n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
-    coefficients = {"deck": deck, "joints": joints}
+    coefficients = {"deck": deck}
     for pier in ("pier2", "pier3"):
         axial = pier_axial_load(scene, pier)
         capacity = pier_capacity(scene, pier) * TONNE_FORCE
@@ -317,6 +328,12 @@ def member_coefficients(scene, geometry, springs):
             raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
                                  f"exceeds its shear capacity; lower pier_mu")
         coefficients[pier] = (springs.kn_pore, springs.ks_pore, pier_beta, cohesion, scene.pier_mu)
+        # the joints are the column's top section, its bars running on into the deck: the
+        # column's springs. Across the joint the bars' shear friction, 1.0 x 40 x 2581 mm^2 x
+        # 414 MPa = 4350 t (ACI 318, concrete cast monolithically), is above the column's shear
+        # strength, so the column, not the joint, limits the shear; the connection fails in
+        # tension, torn by the deck's moment over the pier (the bridge paper's step 3)
+        coefficients[f"{pier} joints"] = coefficients[pier]
         # inside the column the horizontal springs carry the vertical shear of spreading the
         # deck's weight and its vertical shaking over the section; the pier's shear capacity
         # is that of a horizontal section, so they get the concrete's shear strength
@@ -344,7 +361,7 @@ def member_bars(scene, geometry):
     n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
     vertical = scene.steel.keywords(scene.column_bars * BAR_18 / n_section, d)
     horizontal = scene.steel.keywords(2.0 * HOOP_4 * d / scene.hoop_spacing, d)
-    return {"pier2": vertical, "pier3": vertical, "joints": vertical,
+    return {"pier2": vertical, "pier3": vertical, "pier2 joints": vertical, "pier3 joints": vertical,
             "pier2 horizontal": horizontal, "pier3 horizontal": horizontal}
 
 
@@ -383,7 +400,7 @@ def section_dumps(every):
 def bridge_script(scene, geometry, springs, coefficients, nsteps):
     d = geometry.d
     bars = member_bars(scene, geometry)
-    contact = w.contact_coefficients(springs, repr(scene.mu))
+    contact = w.debris_contact(springs, scene.debris)
     lines = [f"# SR-14 / I-5 south-end frame ({cited(BRIDGE)}), generated by edemgen bridge: {json.dumps(asdict(scene))}",
              *w.preamble(3, "s s s", w.ghosts(f"{4.0 * d:.6g}")), w.read_data("bridge.data", 2, 60),
              *w.pair_edem(contact), w.neighbor(f"{0.2 * d:.6g}"),
@@ -392,8 +409,9 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
         kn, ks, beta, cohesion, mu = coefficients[member]
         pore = w.PoreCoefficients(kn, ks, beta, cohesion, repr(mu), springs.gamma_n_pore,
                                   springs.gamma_s_pore if ks > 0 else 0.0)
-        if scene.two_stage and member in bars:
-            pore = replace(pore, **bars[member])
+        if scene.two_stage and member != "restrainers":
+            # a crack's faces slide as the debris do, concrete on concrete
+            pore = replace(pore, crack_mu=repr(scene.debris.mu), **bars.get(member, {}))
         lines.append(w.bond_coeff(t, pore, member))
     settle = round(scene.settle_time / springs.dt)
     amplitude = f"{scene.amplitude_g * G:.6g}"
@@ -411,7 +429,7 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               w.command("unfix", "settle"),
               w.command("velocity", "free set 0 0 0"),
               # the restrainers, taut on the settled deck
-              w.create_pore_springs("deck_end", "hinge_face", MEMBERS.index("restrainers") + 1,
+              w.create_pore_springs("deck_end", "hinge_face", RESTRAINER_TYPE,
                                     f"{RESTRAINER_REACH * (1.0 + HINGE_GAP) * d / (2.0 * scene.radius):.6g}"),
               w.command("reset_timestep", 0),
               # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
@@ -450,7 +468,7 @@ def generate(scene, outdir):
     fixed = geometry.fixed()
     with staged_folder(outdir) as staging:
         # the restrainers are created on the settled deck (bridge_script)
-        in_data = types != BOND_TYPES.index("restrainers") + 1
+        in_data = types != RESTRAINER_TYPE
         write_elements(staging / "bridge.data", f"SR-14 / I-5 south-end frame ({cited(BRIDGE)})", geometry.points,
                        np.where(fixed, FIXED, FREE), geometry.d, geometry.densities(), 2, 2 * geometry.d, (-geometry.d, None),
                        len(BOND_TYPES), (types[in_data], pairs[in_data]))
@@ -527,16 +545,30 @@ def forces_at_failure(sequence, forces, scene):
     return result
 
 
+def final_positions(outdir, indices):
+    """Positions (m) at the last view dump of the elements at these 0-based indices."""
+    _, last = lammps_run.read_dump_by_step(pathlib.Path(outdir) / ELEMENTS_DUMP)[-1]
+    where = dict(zip(last["id"].astype(int).tolist(), np.c_[last["x"], last["y"], last["z"]]))
+    return np.array([where[i + 1] for i in indices]).reshape(-1, 3)
+
+
 def pier_top_displacement(outdir, pier="pier3"):
     """How far (m) the top layer of the pier has moved from its place by the last view dump."""
-    outdir = pathlib.Path(outdir)
-    saved = np.load(outdir / "members.npz")
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
     of_pier = np.flatnonzero(saved["kind"] == pier)
     top = of_pier[np.isclose(saved["points"][of_pier, 2], saved["points"][of_pier, 2].max())]
-    _, last = lammps_run.read_dump_by_step(outdir / ELEMENTS_DUMP)[-1]
-    where = dict(zip(last["id"].astype(int).tolist(), np.c_[last["x"], last["y"], last["z"]]))
-    now = np.array([where[i + 1] for i in top if i + 1 in where])
-    return float(np.linalg.norm(now.mean(axis=0) - saved["points"][top].mean(axis=0))) if len(now) else float("inf")
+    return float(np.linalg.norm(final_positions(outdir, top).mean(axis=0) - saved["points"][top].mean(axis=0)))
+
+
+def span_on_the_ground(outdir):
+    """Fraction of the span's deck elements (from the abutment to two element diameters short of
+    pier 3's column) within 2.5 element diameters of the ground at the end: how much of the
+    slab has come to rest on the ground."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    d = float(saved["spacing"])
+    x_pier3 = saved["points"][saved["kind"] == "pier3", 0].min()
+    span = np.flatnonzero((saved["kind"] == "deck") & (saved["points"][:, 0] < x_pier3 - 2.0 * d))
+    return float(np.mean(final_positions(outdir, span)[:, 2] < 2.5 * d))
 
 
 def pier3_state(outdir, sequence, spacing):
@@ -560,9 +592,6 @@ def plot_member_forces(path, forces, scene):
                   "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears 3110 t and 1390 t)")
 
 
-ELEVATION_TIMES = (0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0)
-
-
 def elevation(outdir, scene, dt, duration):
     """elevation.png: the whole frame and a close-up of pier 3, from the side, over the run."""
     geometry = Geometry(scene)
@@ -572,7 +601,7 @@ def elevation(outdir, scene, dt, duration):
              View((geometry.x_pier3 - 13.0, geometry.x_pier3 + 13.0), (-4.0, top), "pier 3")]
     labels = [("abutment", lo + 4.0), ("pier 2", geometry.x_pier2), ("pier 3", geometry.x_pier3),
               ("hinge", geometry.ncol * geometry.d)]
-    times = [t for t in ELEVATION_TIMES if t <= duration] or [0.0, duration]
+    times = np.linspace(0.0, duration, 8)
     elevation_sheet(pathlib.Path(outdir), dt, pathlib.Path(outdir) / "elevation.png",
                     f"SR-14 / I-5 under the {scene.frequency:g} Hz, {scene.amplitude_g:g} g sine", times, views,
                     labels, held_types=(FIXED,))
@@ -588,9 +617,10 @@ def report(outdir, scene, dt, duration):
     peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
     at_failure = forces_at_failure(sequence, forces, scene)
     pier3 = pier3_state(outdir, sequence, 2.0 * scene.radius)
+    on_ground = span_on_the_ground(outdir)
     (outdir / "failure-sequence.json").write_text(json.dumps(
-        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure, "pier3": pier3},
-        indent=2) + "\n")
+        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure, "pier3": pier3,
+         "span_on_ground": on_ground}, indent=2) + "\n")
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         "SR-14 / I-5: pore springs intact per member")
@@ -598,6 +628,8 @@ def report(outdir, scene, dt, duration):
     elevation(outdir, scene, dt, duration)
     ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
     return "\n".join([members.summary_text(sequence), forces_text(at_failure), pier3_text(pier3, scene),
+                      f"the span from the abutment to pier 3 at the end: {100 * on_ground:.0f} % of its deck "
+                      "elements on the ground",
                       f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
                       f"ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24)"])
 
