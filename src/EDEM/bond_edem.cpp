@@ -17,8 +17,8 @@
    the force law are in edem_pore_spring.h. A failed spring is removed ("Three dimensional
    extended distinct element method applied to bridge collapse analysis") or, with two-stage
    yes ("Simulation of concrete frame collapse due to dynamic loading"), cracked: it then
-   resists compression only, its tangential force capped at mu Fn, and is removed once its
-   elements are farther apart than remove_ratio R0.
+   resists compression only, its tangential force capped at crack_mu Fn (at most C + mu Fn),
+   and is removed once its elements are farther apart than remove_ratio R0.
 ------------------------------------------------------------------------- */
 
 #include "bond_edem.h"

@@ -74,7 +74,7 @@ namespace EDEM {
        " (the reinforcement's yield force)", true, 0.0},
       {"steel_strain", &PoreSpringCoefficients::steel_strain, Bound::POSITIVE,
        " (the reinforcement ruptures when R > (1 + steel_strain) R0)", true, UNLIMITED},
-      // the default, a negative value no input can give, stands for "mu" (coefficient_index)
+      // the default, a negative value no input can give, stands for "mu" (BondEDEM::coeff)
       {"crack_mu", &PoreSpringCoefficients::crack_mu, Bound::NONNEGATIVE,
        " (the friction of a cracked spring's faces)", true, -1.0},
   };
@@ -104,6 +104,14 @@ namespace EDEM {
   inline double shear_strength(const PoreSpringCoefficients &c, double fn_elastic)
   {
     return c.cohesion + c.mu * fn_elastic;
+  }
+
+  // The sliding resistance of a cracked spring's faces under the compression fn: crack_mu fn,
+  // never more than the intact spring's C + mu fn (a crack is not stronger than the concrete it
+  // went through; with crack_mu > mu the cap binds under a large compression).
+  inline double cracked_shear_strength(const PoreSpringCoefficients &c, double fn)
+  {
+    return std::min(c.crack_mu * fn, shear_strength(c, fn));
   }
 
   // eq. 5: R > beta R0.
@@ -190,7 +198,7 @@ namespace EDEM {
   // The force of a pore spring on its first element: returns the normal force (compression
   // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
   // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
-  // slides at crack_mu Fn of its concrete; its bars, if any, add their tension (and may yield, moving
+  // slides at cracked_shear_strength of its concrete's Fn; its bars, if any, add their tension (and may yield, moving
   // `plastic`; a caller that must not advance the history passes a copy). cracked_now: the
   // cause of a crack at this step; at a shear crack the tangential force becomes the strength
   // C + mu Fn, and h the displacement that makes it.
@@ -204,7 +212,7 @@ namespace EDEM {
     if (cracked_now == SHEAR)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
     else if (state != INTACT)
-      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, c.crack_mu * fn);
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, cracked_shear_strength(c, fn));
     if (reinforced_crack(c, state)) fn -= reinforcement_tension(c, r - r0, plastic);
     return fn;
   }

@@ -104,6 +104,37 @@ protected:
         }
         ft = std::sqrt(ft);
     }
+
+    // (tangential force at the crack, normal and tangential force while sliding)
+    struct ShearCrack {
+        double ft_at_crack, fn_sliding, ft_sliding;
+    };
+
+    // Two spheres with one two-stage spring of these coefficients, atom 2 pressed onto atom 1 by
+    // 1000 and slid along y until the spring cracks in shear, then 200 steps more.
+    ShearCrack slide_until_cracked(const std::string &coefficients)
+    {
+        ShearCrack result{};
+        two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause", coefficients);
+        HIDE_OUTPUT([&] {
+            command("fix press right addforce -1000 0 0");
+            command("fix slide right move linear NULL 1e-3 NULL");
+        });
+        int crack_step = 0;    // advance to the crack one step at a time
+        for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
+            HIDE_OUTPUT([&] { command("run 1 post no"); });
+            if (fix("fail")->size_local_rows > 0) crack_step = step;
+        }
+        EXPECT_GT(crack_step, 0);
+        const double applied[3] = {-1000.0, 0.0, 0.0};
+        double fn;
+        spring_force_on_2(applied, fn, result.ft_at_crack);
+        EXPECT_EQ(springs(1), 1.0);    // cracked, not removed
+        EXPECT_EQ(springs(3), 1.0);
+        HIDE_OUTPUT([&] { command("run 200 post no"); });
+        spring_force_on_2(applied, result.fn_sliding, result.ft_sliding);
+        return result;
+    }
     double *torque_on(int tag) { return lmp->atom->torque[lmp->atom->map(tag)]; }
 };
 
@@ -242,57 +273,27 @@ TEST_F(BondEDEMTest, ACrushedSpringIsRemovedAlsoInTheTwoStageModel)
 TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
 {
     const double C = 500.0, mu = 0.5, N = 1000.0;
-    two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
-                "1e6 5e5 1.5 500 0.5 4e4 0");
-    HIDE_OUTPUT([&] {
-        command("fix press right addforce -1000 0 0");
-        command("fix slide right move linear NULL 1e-3 NULL");
-    });
-    // advance to the crack one step at a time
-    int crack_step = 0;
-    for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
-        HIDE_OUTPUT([&] { command("run 1 post no"); });
-        if (fix("fail")->size_local_rows > 0) crack_step = step;
-    }
-    ASSERT_GT(crack_step, 0);
-    const double applied[3] = {-N, 0.0, 0.0};
-    double fn, ft;
-    spring_force_on_2(applied, fn, ft);
-    EXPECT_NEAR(ft, C + mu * N, 0.01 * (C + mu * N));    // = tau
-    EXPECT_EQ(springs(1), 1.0);    // cracked, not removed
-    EXPECT_EQ(springs(3), 1.0);
-
-    HIDE_OUTPUT([&] { command("run 200 post no"); });
-    spring_force_on_2(applied, fn, ft);
-    EXPECT_NEAR(fn, N, 0.01 * N);
-    EXPECT_NEAR(ft, mu * fn, 1e-9 * fn);    // sliding at mu Fn
+    const ShearCrack crack = slide_until_cracked("1e6 5e5 1.5 500 0.5 4e4 0");
+    EXPECT_NEAR(crack.ft_at_crack, C + mu * N, 0.01 * (C + mu * N));    // = tau
+    EXPECT_NEAR(crack.fn_sliding, N, 0.01 * N);
+    EXPECT_NEAR(crack.ft_sliding, mu * crack.fn_sliding, 1e-9 * N);    // sliding at mu Fn
 }
 
 TEST_F(BondEDEMTest, ACrackSlidesAtItsOwnFrictionWhenCrackMuIsGiven)
 {
     // the crack still comes at C + mu N (eq. 6); afterwards the faces slide at crack_mu Fn
-    const double C = 500.0, mu = 0.5, crack_mu = 0.8, N = 1000.0;
-    two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause",
-                "1e6 5e5 1.5 500 0.5 4e4 0 crack_mu 0.8");
-    HIDE_OUTPUT([&] {
-        command("fix press right addforce -1000 0 0");
-        command("fix slide right move linear NULL 1e-3 NULL");
-    });
-    int crack_step = 0;
-    for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
-        HIDE_OUTPUT([&] { command("run 1 post no"); });
-        if (fix("fail")->size_local_rows > 0) crack_step = step;
-    }
-    ASSERT_GT(crack_step, 0);
-    const double applied[3] = {-N, 0.0, 0.0};
-    double fn, ft;
-    spring_force_on_2(applied, fn, ft);
-    EXPECT_NEAR(ft, C + mu * N, 0.01 * (C + mu * N));
+    const double C = 500.0, mu = 0.5, N = 1000.0;
+    const ShearCrack crack = slide_until_cracked("1e6 5e5 1.5 500 0.5 4e4 0 crack_mu 0.8");
+    EXPECT_NEAR(crack.ft_at_crack, C + mu * N, 0.01 * (C + mu * N));
+    EXPECT_NEAR(crack.ft_sliding, 0.8 * crack.fn_sliding, 1e-9 * N);
+}
 
-    HIDE_OUTPUT([&] { command("run 200 post no"); });
-    spring_force_on_2(applied, fn, ft);
-    EXPECT_NEAR(fn, N, 0.01 * N);
-    EXPECT_NEAR(ft, crack_mu * fn, 1e-9 * fn);
+TEST_F(BondEDEMTest, ACrackNeverSlidesAboveTheIntactStrength)
+{
+    // crack_mu 2: 2 Fn = 2000 would exceed C + mu Fn = 1000, which caps it
+    const double C = 500.0, mu = 0.5;
+    const ShearCrack crack = slide_until_cracked("1e6 5e5 1.5 500 0.5 4e4 0 crack_mu 2.0");
+    EXPECT_NEAR(crack.ft_sliding, C + mu * crack.fn_sliding, 1e-9 * (C + mu * crack.fn_sliding));
 }
 
 TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)

@@ -333,7 +333,8 @@ def write_report(doc, work, nprocs=2):
               "Asserted by the tests in `unittest/commands/test_bond_edem.cpp` (run by `scripts/test.sh`): "
               "the first step past beta R0 fails in tension (and within one step of (beta - 1) R0 / 2v); "
               "shear failure at (C + mu N) / (k_s v) within 0.5 %; the two-stage crack's tau then sliding "
-              "at mu Fn to 1e-9; a cracked spring pushes back with k_n and carries no tension; removal at "
+              "at mu Fn to 1e-9 (at crack_mu Fn where given, never above C + mu Fn); a cracked "
+              "spring pushes back with k_n and carries no tension; removal at "
               "remove R0; rigid-body motion gives zero force and torque to 1e-10.", "",
               "## Not covered", "",
               "The time-step check covers the pore springs and the element springs between bonded "
