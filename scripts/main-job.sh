@@ -2,8 +2,9 @@
 # The main job: set-up and build, then the SR-14 / I-5 bridge collapse of "Three dimensional
 # extended distinct element method applied to bridge collapse analysis" at its
 # default resolution (5566 spheres of r = 0.5 m) on 2 MPI ranks: damped settling under
-# gravity, then 6 s of the 3 Hz sine in x, y and z. Prints LAMMPS's progress and ends with
-# the failure-sequence summary; everything is written under one output folder.
+# gravity, then 8 s of the 3 Hz sine in x, y and z and 4 s under gravity alone. Prints LAMMPS's
+# progress and ends with the failure-sequence summary (with the forces at failure against the
+# strengths and pier 3's state); everything is written under one output folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${OUT_DIR:-out/bridge}

@@ -314,7 +314,8 @@ def run(steps, *options):
 def shaken_run(nsteps, dt, shaking, fix_id="shake"):
     """The run of nsteps with the excitation `fix_id` for the first `shaking` seconds of it (None:
     all of it), then without. The fix applies its ground motion as an inertial force; ended at a
-    zero of the sine's acceleration (a whole number of its periods), the ground then moves on at a
-    constant velocity, an inertial frame: the structure feels nothing more."""
+    zero of the sine's acceleration (the caller's `shaking` a whole number of half periods), the
+    ground then moves on at a constant velocity, an inertial frame: the structure feels nothing
+    more."""
     shaken = nsteps if shaking is None else min(nsteps, round(shaking / dt))
     return [run(shaken)] + ([command("unfix", fix_id), run(nsteps - shaken)] if shaken < nsteps else [])

@@ -8,6 +8,7 @@ import pytest
 
 from edemgen import lammps_run
 from edemgen.analysis import members
+from edemgen.analysis.viewer import ELEMENT_COLUMNS
 from edemgen.errors import ParameterError
 from edemgen.scenes import bridge
 
@@ -43,7 +44,7 @@ def test_restrainers_share_their_capacity():
 
 
 def test_a_short_coarse_run_keeps_every_element(tmp_path):
-    summary = bridge.generate(bridge.Bridge(radius=1.0, duration=0.01), tmp_path / "bridge")
+    summary = bridge.generate(bridge.Bridge(radius=1.0, duration=0.01, shaking=None), tmp_path / "bridge")
     screen = lammps_run.run("in.bridge", tmp_path / "bridge", nprocs=2, log="log.bridge")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
@@ -59,6 +60,12 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     assert f"added {summary['springs']['restrainers']} pore springs of type {bridge.RESTRAINER_TYPE}" in log
     script = (tmp_path / "bridge" / "in.bridge").read_text()
     assert "edem/excite sine 3.0" in script and " gravity " in script
+    assert "bond_style      edem two-stage yes" in script
+    for line in (line for line in script.splitlines() if line.startswith("bond_coeff")):
+        member = line.split("#")[-1].strip()
+        # cracks slide as the debris do, the cables' excepted; bars only in the columns and joints
+        assert ("crack_mu 0.6" in line) == (member != "restrainers")
+        assert ("steel_k" in line) == (member.startswith("pier")), line
 
 
 def test_pier_sections_are_the_two_layers_at_mid_height():
@@ -121,7 +128,7 @@ def test_pier_strength_carries_the_bending_of_double_curvature():
     coefficients = bridge.member_coefficients(scene, geometry, springs)
     for pier, height in (("pier2", 9.0), ("pier3", 12.25)):
         _, _, _, cohesion, mu = coefficients[pier]
-        shear = bridge.pier_capacity(scene, pier) * bridge.TONNE_FORCE
+        shear = bridge.assigned_strengths(scene)[pier] * bridge.TONNE_FORCE
         axial = bridge.pier_axial_load(scene, pier)
         bending_on_face = shear * 0.5 * height * 0.5 / (6 * 0.25)    # 2 x 3 springs at x = +-0.5 m
         assert shear / 6 == pytest.approx(cohesion + mu * (axial / 6 - bending_on_face))
@@ -138,8 +145,58 @@ def test_the_deck_weighs_what_the_box_weighs():
     assert (geometry.densities()[~deck] == scene.rho).all()
 
 
-def test_bad_parameters():
-    with pytest.raises(ParameterError, match="pier 2"):
-        bridge.Bridge(pier2_height=13.0).validate()
-    with pytest.raises(ParameterError, match="radius"):
-        bridge.Bridge(radius=-1).validate()
+def test_the_columns_bars_are_the_papers():
+    """40 #18 bars over the 2 x 3 vertical springs of a section; #4 hoops at 0.30 m: two legs
+    per hoop across a plane, shared by the 3 (across x) or 2 (across y) springs in a layer."""
+    scene = bridge.Bridge()
+    bars = bridge.member_bars(scene, bridge.Geometry(scene))
+    vertical = 40 * 2.581e-3 / 6
+    assert float(bars["pier2"]["steel_k"]) == pytest.approx(200e9 * vertical, rel=1e-5)
+    assert float(bars["pier3 joints"]["steel_yield"]) == pytest.approx(414e6 * vertical, rel=1e-5)
+    hoops = 2 * 1.29e-4 / 0.30 * 0.5 * (1 / 3 + 1 / 2)
+    assert float(bars["pier2 horizontal"]["steel_k"]) == pytest.approx(200e9 * hoops, rel=1e-5)
+    assert set(bars) == {"pier2", "pier3", "pier2 joints", "pier3 joints", "pier2 horizontal", "pier3 horizontal"}
+
+
+def synthetic_run(folder, final):
+    """members.npz of a 2-layer pier (layer 0 on top) and a 4-element deck span, and a view
+    dump whose last step puts the elements at `final` (N x 3)."""
+    folder.mkdir()
+    kind = np.array(["pier3", "pier3", "pier3", "pier3", "deck", "deck", "deck", "deck"])
+    points = np.array([[10, 0, 2.05], [11, 0, 2.0], [10, 0, 1], [11, 0, 1],
+                       [0, 0, 5], [1, 0, 5], [2, 0, 5], [3, 0, 5]], dtype=float)
+    layer = np.array([0, 0, 1, 1, -1, -1, -1, -1])
+    members.save(folder / "members.npz", [[1, 3]], [2], bridge.MEMBERS, kind=kind, points=points, layer=layer,
+                 spacing=1.0)
+    header = "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n8\nITEM: ATOMS " + " ".join(ELEMENT_COLUMNS) + "\n"
+    rows = lambda xyz: "".join(f"{i + 1} 1 {x} {y} {z} 0.5 4 0\n" for i, (x, y, z) in enumerate(xyz))  # noqa: E731
+    (folder / "view.dump").write_text(header.format(0) + rows(points) + header.format(100) + rows(final))
+
+
+def test_pier3_state_and_the_span_on_the_ground(tmp_path):
+    final = np.array([[10, 0, 2.05], [11, 0, 2.0], [10, 0, 1], [11, 0, 1],
+                      [0, 0, 0.5], [1, 0, 0.5], [2, 0, 5], [3, 0, 5]], dtype=float)
+    final[:2, 0] += 1.5                                   # both top elements (their z differ) moved 1.5 m
+    synthetic_run(tmp_path / "bridge", final)
+    assert bridge.pier_top_displacement(tmp_path / "bridge") == pytest.approx(1.5)
+    sequence = {"pier3": {"springs": 10, "failed": 2}}
+    state = bridge.pier3_state(tmp_path / "bridge", sequence, 1.0)
+    assert state == {"intact": pytest.approx(0.8), "top_moved_m": pytest.approx(1.5), "standing": False}
+    assert bridge.pier3_state(tmp_path / "bridge", sequence, 2.0)["standing"]
+    assert not bridge.pier3_state(tmp_path / "bridge", {"pier3": {"springs": 10, "failed": 6}}, 2.0)["standing"]
+    # the span: deck elements short of pier 3's column by two diameters (x < 8), half of them down
+    assert bridge.span_on_the_ground(tmp_path / "bridge") == pytest.approx(0.5)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(pier2_height=13.0), "pier 2"), (dict(radius=-1), "radius"), (dict(deck_area=0.0), "deck_area"),
+    (dict(hoop_spacing=0.0), "hoop_spacing"), (dict(column_bars=-1), "column_bars"),
+    (dict(shaking=13.0), "at most the duration"), (dict(shaking=4.1), "half periods")])
+def test_bad_parameters(kwargs, message):
+    with pytest.raises(ParameterError, match=message):
+        bridge.Bridge(**kwargs).validate()
+
+
+def test_the_shaking_may_stop_at_any_half_period_or_last_the_run():
+    bridge.Bridge(shaking=4.5).validate()                 # 27 half periods of 3 Hz
+    bridge.Bridge(shaking=None).validate()

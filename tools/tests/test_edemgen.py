@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from edemgen import lammps_run, lattices, materials
+from edemgen import lammps_input, lammps_run, lattices, materials
 from edemgen.edem_outputs import spring_count
 from edemgen.errors import ParameterError
 from edemgen.materials import Material
@@ -160,3 +160,10 @@ Other   |            | 0.75       |            |       |  6.12
     assert (second["loop_s"], second["procs"], second["steps"], second["atoms"]) == (12.25, 2, 300, 1500)
     assert second["sections"] == {"Pair": 1.5, "Bond": 3.25, "Output": 0.2, "Other": 0.75}
     assert lammps_run.loop_times(screen) == [0.5, 12.25]
+
+
+def test_shaken_run_ends_the_excitation_after_its_seconds():
+    w = lammps_input
+    assert w.shaken_run(100, 0.01, None) == [w.run(100)]
+    assert w.shaken_run(100, 0.01, 0.3) == [w.run(30), w.command("unfix", "shake"), w.run(70)]
+    assert w.shaken_run(100, 0.01, 5.0) == [w.run(100)]            # longer than the run: all of it

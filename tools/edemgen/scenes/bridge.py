@@ -119,12 +119,27 @@ class Bridge:
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
         for name in ("radius", "span1", "span2", "hinge_offset", "pier2_height", "pier3_height",
-                     "duration", "shaking", "frequency", "deck_area"):
-            value = getattr(self, name)
-            if value is not None and not value > 0:
-                raise ParameterError(f"{name} = {value} must be > 0")
+                     "duration", "frequency", "deck_area", "hoop_spacing"):
+            if not getattr(self, name) > 0:
+                raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+        if not self.column_bars >= 0:
+            raise ParameterError(f"column_bars = {self.column_bars} must be >= 0")
+        if self.shaking is not None:
+            self.validate_shaking()
         if self.pier2_height >= self.pier3_height:
             raise ParameterError("pier 2 must be lower than pier 3 (the deck rises towards the hinge)")
+
+    def validate_shaking(self):
+        """The sine must stop within the run and at a zero of its acceleration (a whole number
+        of half periods), so that the ground moves on at a constant velocity (shaken_run)."""
+        if not 0 < self.shaking <= self.duration:
+            raise ParameterError(f"shaking = {self.shaking} s must be > 0 and at most the duration "
+                                 f"({self.duration} s)")
+        half_periods = 2.0 * self.shaking * self.frequency
+        if abs(half_periods - round(half_periods)) > 1e-6:
+            raise ParameterError(f"shaking = {self.shaking} s must be a whole number of half periods of the "
+                                 f"{self.frequency} Hz sine ({0.5 / self.frequency:g} s), so that it stops at a "
+                                 "zero of its acceleration")
 
 
 class Geometry:
@@ -195,15 +210,19 @@ class Geometry:
                     if z > 0:
                         self._add(x, y, z, name)
 
-    def densities(self):
-        """Each element's density. The deck's two layers of elements fill the 16.8 m x 2.15 m
-        box, whose cells they do not resolve; their density gives them the box's mass per
-        metre, rho deck_area: 8.5 m^2 of concrete in a five-cell box of 0.20 m top and
-        0.15 m bottom slabs and six 0.30 m webs (assumed, typical of Caltrans boxes; the bridge
-        paper gives the outline only). The solid lattice would weigh twice the box."""
+    def deck_density(self):
+        """The deck elements' density. The deck's two layers of elements fill the 16.8 m x
+        2.15 m box, whose cells they do not resolve; their density gives them the box's mass
+        per metre, rho deck_area: 8.5 m^2 of concrete in a five-cell box of a 0.20 m top slab
+        16.8 m wide, a 0.15 m bottom slab about 12 m wide (the rest overhangs) and six 0.30 m
+        webs (assumed, typical of Caltrans boxes; the bridge paper gives the outline only). The
+        solid lattice would weigh twice the box."""
         lattice_volume_per_m = self.ny * self.nz * (4.0 / 3.0) * math.pi * self.scene.radius ** 3 / self.d
-        deck = self.scene.rho * self.scene.deck_area / lattice_volume_per_m
-        return np.where(self.kind == "deck", deck, self.scene.rho)
+        return self.scene.rho * self.scene.deck_area / lattice_volume_per_m
+
+    def densities(self):
+        """Each element's density: the deck's (deck_density), the material's elsewhere."""
+        return np.where(self.kind == "deck", self.deck_density(), self.scene.rho)
 
     def fixed(self):
         """The held elements: the abutment, the hinge block and the pier bases."""
@@ -229,7 +248,7 @@ class Geometry:
         return self.ids(deck_end), self.ids(face)
 
     def springs(self):
-        """(pairs, member index 0..4): nearest neighbours within each member, pier tops to the
+        """(pairs, member index into MEMBERS): nearest neighbours within each member, pier tops to the
         deck above them, and the restrainers from the deck's end to the hinge block."""
         from scipy.spatial import cKDTree
 
@@ -271,9 +290,15 @@ def bond_types(geometry, pairs, spring_members):
     return np.array([BOND_TYPES.index(str(name)) + 1 for name in names])
 
 
-def pier_capacity(scene, pier):
-    """The pier's shear strength the scene assigns (t)."""
-    return {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t}[pier]
+def assigned_strengths(scene):
+    """{member: the strength the scene assigns it (t)}: the piers' shear, the restrainers' tension."""
+    return {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t,
+            "restrainers": scene.restrainer_capacity_t}
+
+
+def column_section(scene, d):
+    """(elements along the bridge, across it) of a column's section."""
+    return tuple(max(1, round(size / d)) for size in scene.column)
 
 
 def pier_axial_load(scene, pier):
@@ -291,10 +316,12 @@ def flexure_shear_factor(scene, d, pier):
     column, held by the deck at its top and its footing at its bottom, bends in double
     curvature, M = V a at its ends with the shear span a = h / 2, and the spring at the
     section's tension face, c from its axis, takes M c / sum x^2 (x: each spring's distance
-    from the axis, along the bridge, the direction of the shaking the bridge paper's field
-    reports name). That spring fails first, at V = (n C + mu N) / factor; the scene's C puts
-    that at the assigned strength."""
-    n_along, n_across = (max(1, round(size / d)) for size in scene.column)
+    from the axis along the bridge, the direction the bridge paper's field reports say the
+    motion mainly had). That spring fails first, at V = (n C + mu N) / factor; the scene's C
+    puts that at the assigned strength. The sine shakes across the bridge as much: bending
+    about both axes at once, the corner spring fails sooner, at 0.90 of it for a shear at 45
+    degrees (1 + mu n a (c_x / sum x^2 + c_y / sum y^2) / sqrt 2 = 2.11 against 1.90 for pier 2)."""
+    n_along, n_across = column_section(scene, d)
     x = (np.arange(n_along) - 0.5 * (n_along - 1)) * d
     inertia = n_across * np.sum(x * x)
     if inertia == 0.0:
@@ -314,25 +341,26 @@ def member_coefficients(scene, geometry, springs):
     # above its 830 t shear capacity times half its height.
     pier_beta = 1.0 + scene.pier_tension * area / (springs.kn_pore * d)
     # the prestressed box carries its own weight over 55 m uncracked; two element layers of
-    # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 14 MPa > 3 MPa), so
+    # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 6 MPa > 3 MPa), so
     # the deck gets an effective tensile strength that stands for the prestress
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
-    n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
+    n_section = np.prod(column_section(scene, d))
     coefficients = {"deck": deck}
     for pier in ("pier2", "pier3"):
         axial = pier_axial_load(scene, pier)
-        capacity = pier_capacity(scene, pier) * TONNE_FORCE
-        cohesion = (capacity * flexure_shear_factor(scene, d, pier) - scene.pier_mu * axial) / n_section
+        capacity = assigned_strengths(scene)[pier] * TONNE_FORCE * flexure_shear_factor(scene, d, pier)
+        cohesion = (capacity - scene.pier_mu * axial) / n_section
         if cohesion <= 0:
             raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
-                                 f"exceeds its shear capacity; lower pier_mu")
+                                 f"exceeds the section's strength under its bending; lower pier_mu")
         coefficients[pier] = (springs.kn_pore, springs.ks_pore, pier_beta, cohesion, scene.pier_mu)
         # the joints are the column's top section, its bars running on into the deck: the
-        # column's springs. Across the joint the bars' shear friction, 1.0 x 40 x 2581 mm^2 x
-        # 414 MPa = 4350 t (ACI 318, concrete cast monolithically), is above the column's shear
-        # strength, so the column, not the joint, limits the shear; the connection fails in
-        # tension, torn by the deck's moment over the pier (the bridge paper's step 3)
+        # column's springs. Across the joint the bars' shear friction (ACI 318: 1.4 A_s f_y for
+        # concrete cast monolithically, 6100 t for the 40 #18 bars, capped at 0.2 f'c A_c, about
+        # 3400 t for the 6 m^2 section at 28 MPa) is above the column's shear strength, so the
+        # column, not the joint, limits the shear; the connection fails in tension, torn by the
+        # deck's moment over the pier (the bridge paper's step 3)
         coefficients[f"{pier} joints"] = coefficients[pier]
         # inside the column the horizontal springs carry the vertical shear of spreading the
         # deck's weight and its vertical shaking over the section; the pier's shear capacity
@@ -343,6 +371,9 @@ def member_coefficients(scene, geometry, springs):
     # 1382 t at an opening of the hinge of restrainer_elongation. 5 mm: taut high-strength
     # cables about a metre long at their 0.5 % yield strain; stiffer than pier 2 (about 1e9 N/m
     # laterally, 830 t at ~8 mm), as the bridge paper's sequence (restrainers first) needs.
+    # Pore springs resist compression: when the hinge closes the cables, intact or broken
+    # (a two-stage spring cracks), push as a soft spring (34 x 8e7 N/m) over the gap of
+    # HINGE_GAP element diameters, until the elements touch at a hundred times that stiffness.
     pull = scene.restrainer_capacity_t * TONNE_FORCE / (geometry.ny * geometry.nz)
     length = (1.0 + HINGE_GAP) * d
     kn = pull / scene.restrainer_elongation
@@ -354,13 +385,18 @@ def member_bars(scene, geometry):
     """{bond type name: bond_coeff's steel keywords} of the reinforced members. The bridge paper
     gives the columns' bars: 40 #18 (57 mm) longitudinal bars, shared by the vertical springs
     across a horizontal section and running on into the deck through the joints, and #4
-    (13 mm) hoops every 30 cm, which the horizontal springs carry (two legs across a vertical
-    plane per hoop, hoop_spacing apart over the spring's height d). The light hoops are why
-    the columns fail in shear; the heavy bars keep a cracked column in one piece."""
+    (13 mm) hoops every 30 cm, which the horizontal springs carry: a hoop's two legs cross a
+    vertical plane, shared by the springs crossing it in one layer (n_across of them for a
+    plane across the bridge, n_along for one along it; the springs of both directions have
+    one bond type, so they take the mean), hoop_spacing apart over the layer's height d. The
+    light hoops are why the columns fail in shear; the heavy bars keep a cracked column in one
+    piece. The springs' effective tensile strength (pier_tension) stands for the bars in the
+    intact column; once a spring cracks its bars act alone."""
     d = geometry.d
-    n_section = max(1, round(scene.column[0] / d)) * max(1, round(scene.column[1] / d))
-    vertical = scene.steel.keywords(scene.column_bars * BAR_18 / n_section, d)
-    horizontal = scene.steel.keywords(2.0 * HOOP_4 * d / scene.hoop_spacing, d)
+    n_along, n_across = column_section(scene, d)
+    vertical = scene.steel.keywords(scene.column_bars * BAR_18 / (n_along * n_across), d)
+    legs = 2.0 * (d / scene.hoop_spacing) * 0.5 * (1.0 / n_across + 1.0 / n_along)
+    horizontal = scene.steel.keywords(legs * HOOP_4, d)
     return {"pier2": vertical, "pier3": vertical, "pier2 joints": vertical, "pier3 joints": vertical,
             "pier2 horizontal": horizontal, "pier3 horizontal": horizontal}
 
@@ -424,7 +460,7 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
               *w.thermo(max(1, nsteps // 60), *THERMO),
               w.timestep(springs.dt),
               # 1. the bridge settles under its own weight, damped, before the shaking
-              w.command("fix", "settle free viscous", f"{settle_damping(springs, scene):.6g}"),
+              w.command("fix", "settle free viscous", f"{settle_damping(springs, scene, geometry.deck_density()):.6g}"),
               w.run(settle),
               w.command("unfix", "settle"),
               w.command("velocity", "free set 0 0 0"),
@@ -444,12 +480,15 @@ def bridge_script(scene, geometry, springs, coefficients, nsteps):
     return "\n".join(lines) + "\n"
 
 
-def settle_damping(springs, scene):
+def settle_damping(springs, scene, deck_density):
     """Viscous damping (force per velocity) that damps the deck's first bending mode, of period
-    about 2 L^2 / (pi c h) for span L, depth h and wave speed c, within a few periods."""
+    about 2 L^2 / (pi c h) for span L, depth h and the deck's wave speed c, within a few
+    periods: 2 m omega for a deck element of mass m. The deck's lighter elements carry the
+    material's stiffness: c = Vp sqrt(rho / deck_density)."""
     span = max(scene.span1, scene.span2)
-    omega = math.pi * springs.vp * scene.deck_depth / (2.0 * span * span) * math.pi
-    return 2.0 * springs.mass * omega
+    ratio = deck_density / scene.rho
+    omega = math.pi * springs.vp / math.sqrt(ratio) * scene.deck_depth / (2.0 * span * span) * math.pi
+    return 2.0 * springs.mass * ratio * omega
 
 
 def bridge_springs(scene):
@@ -474,7 +513,7 @@ def generate(scene, outdir):
                        len(BOND_TYPES), (types[in_data], pairs[in_data]))
         (staging / "in.bridge").write_text(bridge_script(scene, geometry, springs, coefficients, nsteps))
         members.save(staging / "members.npz", pairs + 1, spring_members, MEMBERS, kind=geometry.kind,
-                            points=geometry.points, spacing=geometry.d)
+                     points=geometry.points, layer=geometry.layer, spacing=geometry.d)
         summary = {"scene": asdict(scene), "elements": len(geometry.points),
                    "by_part": {k: int((geometry.kind == k).sum()) for k in sorted(set(geometry.kind))},
                    "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(MEMBERS)},
@@ -524,12 +563,6 @@ def member_forces(outdir, dt):
     return forces
 
 
-def assigned_strengths(scene):
-    """{member: the strength the scene assigns it (t)}: the piers' shear, the restrainers' tension."""
-    return {"pier2": scene.pier2_capacity_t, "pier3": scene.pier3_capacity_t,
-            "restrainers": scene.restrainer_capacity_t}
-
-
 def forces_at_failure(sequence, forces, scene):
     """Per member with a recorded section: the force when its first spring failed and the
     largest before it had lost 10 % of its springs, against the strength the scene assigns."""
@@ -555,8 +588,7 @@ def final_positions(outdir, indices):
 def pier_top_displacement(outdir, pier="pier3"):
     """How far (m) the top layer of the pier has moved from its place by the last view dump."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
-    of_pier = np.flatnonzero(saved["kind"] == pier)
-    top = of_pier[np.isclose(saved["points"][of_pier, 2], saved["points"][of_pier, 2].max())]
+    top = np.flatnonzero((saved["kind"] == pier) & (saved["layer"] == 0))    # layers count down from the deck
     return float(np.linalg.norm(final_positions(outdir, top).mean(axis=0) - saved["points"][top].mean(axis=0)))
 
 
@@ -588,7 +620,7 @@ def plot_member_forces(path, forces, scene):
             line, = ax.plot(times, force, label=f"{name} (strength {strength:.0f} t)", lw=0.8)
             ax.axhline(strength, color=line.get_color(), ls=":")
 
-    pictures.plot(path, draw, "time of shaking (s)", "force (t): piers' shear at mid-height, restrainers' tension",
+    pictures.plot(path, draw, "time (s)", "force (t): piers' shear at mid-height, restrainers' tension",
                   "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears 3110 t and 1390 t)")
 
 
