@@ -198,10 +198,10 @@ namespace EDEM {
   // The force of a pore spring on its first element: returns the normal force (compression
   // positive, with its dashpot) and sets the tangential force fs on the displacement h (with its
   // dashpot). A cracked spring (state != INTACT; the two-stage spring) carries no tension and
-  // slides at cracked_shear_strength of its concrete's Fn; its bars, if any, add their tension (and may yield, moving
-  // `plastic`; a caller that must not advance the history passes a copy). cracked_now: the
-  // cause of a crack at this step; at a shear crack the tangential force becomes the strength
-  // C + mu Fn, and h the displacement that makes it.
+  // slides at cracked_shear_strength of its concrete's Fn; its bars, if any, add their tension
+  // (and may yield, moving `plastic`; a caller that must not advance the history passes a copy).
+  // cracked_now: the cause of a crack at this step; at a shear crack the tangential force
+  // becomes the strength C + mu Fn, and h the displacement that makes it.
   inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
                                   double fn_elastic, double r, double r0, const RelativeMotion &m,
                                   double h[3], double fs[3], double &plastic)
