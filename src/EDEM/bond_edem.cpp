@@ -574,13 +574,13 @@ void BondEDEM::coeff(int narg, char **arg)
     values[k] = given[k] ? utils::numeric(FLERR, given[k], false, lmp) : field.default_value;
   }
   read_keyword_coefficients(narg - iarg, &arg[iarg], command, values, given);
-  for (int k = 0; k < NCOEFFICIENTS; k++)
-    if (given[k]) check_bound(command, PORE_SPRING_COEFFICIENTS[k], values[k], given[k]);
-  // the stage-2 spring "resists compressive and shearing deformation only while the compressive
-  // force acts" (Simulation of concrete frame collapse due to dynamic loading): its faces slide
-  // at crack_mu Fn, by default the intact spring's mu of eq. 6
-  constexpr int crack_mu = coefficient_index(&PoreSpringCoefficients::crack_mu);
-  if (!given[crack_mu]) values[crack_mu] = values[coefficient_index(&PoreSpringCoefficients::mu)];
+  for (int k = 0; k < NCOEFFICIENTS; k++) {
+    const CoefficientField &field = PORE_SPRING_COEFFICIENTS[k];
+    if (given[k])
+      check_bound(command, field, values[k], given[k]);
+    else if (field.default_from)
+      values[k] = values[coefficient_index(field.default_from)];
+  }
   check_reinforcement(command, values);
 
   for (int t = ilo; t <= ihi; t++) {
@@ -604,6 +604,18 @@ void BondEDEM::check_reinforcement(const std::string &command, const double *val
   if (c.steel_strain != UNLIMITED && !bars)
     error->all(FLERR, "{}: steel_strain = {} needs steel_k and steel_yield (no bars to rupture)",
                command, c.steel_strain);
+}
+
+// the bars act on cracked springs only: without two-stage a failed spring is removed with them
+void BondEDEM::check_bars_need_cracks()
+{
+  if (two_stage) return;
+  for (int t = 1; t <= atom->nbondtypes; t++)
+    if (setflag[t] && coefficients[t].steel_k > 0.0)
+      error->all(FLERR,
+                 "{}: bond type {} has steel_k = {}, but the bars hold cracks, which only "
+                 "two-stage yes keeps (without it a failed spring is removed with its bars)",
+                 STYLE, t, coefficients[t].steel_k);
 }
 
 // an error naming the coefficient and the value given when it is out of its bound
@@ -765,6 +777,7 @@ void BondEDEM::init_style()
   check_special_weights();
   BondBPM::init_style();
   pack_coefficients();
+  check_bars_need_cracks();
   find_element_springs();
 
   setup_failure_log();

@@ -130,6 +130,7 @@ class BondEDEM : public BondBPM {
                                  const char **given);
   void check_bound(const std::string &command, const EDEM::CoefficientField &field, double value,
                    const char *given);
+  void check_bars_need_cracks();
   void check_reinforcement(const std::string &command, const double *values);
   void pack_coefficients();
   void parse_failure_log(int narg, char **arg, int &iarg);

@@ -45,7 +45,7 @@ namespace EDEM {
 
   // A coefficient of bond_coeff: its name, where it lives, its bound and why. The positional ones
   // come first, in bond_coeff's order; a keyword coefficient is given as "name value" after them,
-  // or takes its default.
+  // or takes its default: default_value, or the value of the coefficient default_from.
   struct CoefficientField {
     const char *name;
     double PoreSpringCoefficients::*member;
@@ -53,6 +53,7 @@ namespace EDEM {
     const char *reason;    // appended to the error message of a value out of bounds
     bool keyword;
     double default_value;
+    double PoreSpringCoefficients::*default_from = nullptr;
   };
 
   constexpr double UNLIMITED = std::numeric_limits<double>::infinity();
@@ -74,9 +75,11 @@ namespace EDEM {
        " (the reinforcement's yield force)", true, 0.0},
       {"steel_strain", &PoreSpringCoefficients::steel_strain, Bound::POSITIVE,
        " (the reinforcement ruptures when R > (1 + steel_strain) R0)", true, UNLIMITED},
-      // the default, a negative value no input can give, stands for "mu" (BondEDEM::coeff)
+      // the stage-2 spring "resists compressive and shearing deformation only while the
+      // compressive force acts" (Simulation of concrete frame collapse due to dynamic loading):
+      // its faces slide at crack_mu Fn, by default the intact spring's mu of eq. 6
       {"crack_mu", &PoreSpringCoefficients::crack_mu, Bound::NONNEGATIVE,
-       " (the friction of a cracked spring's faces)", true, -1.0},
+       " (the friction of a cracked spring's faces)", true, 0.0, &PoreSpringCoefficients::mu},
   };
   constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
 

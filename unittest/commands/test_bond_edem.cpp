@@ -296,6 +296,14 @@ TEST_F(BondEDEMTest, ACrackNeverSlidesAboveTheIntactStrength)
     EXPECT_NEAR(crack.ft_sliding, C + mu * crack.fn_sliding, 1e-9 * (C + mu * crack.fn_sliding));
 }
 
+TEST_F(BondEDEMTest, BarsWithoutTwoStageAreAnError)
+{
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 100 0.5 0 0 steel_k 1e3 steel_yield 50", "off", false);
+    TEST_FAILURE(".*bond_style edem: bond type 1 has steel_k = 1000, but the bars hold cracks, which "
+                 "only two-stage yes keeps.*",
+                 command("create_pore_springs all all 1 1.05"););
+}
+
 TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)
 {
     const double kn = 1e6;

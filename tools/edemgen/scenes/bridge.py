@@ -570,10 +570,9 @@ def forces_at_failure(sequence, forces, scene):
     for name, (times, force) in forces.items():
         entry = sequence[name]
         first, lost = entry["first_failure_s"], entry["lost_10pc_s"]
-        before = times <= (lost if lost is not None else times[-1] if len(times) else 0.0)
-        result[name] = {"assigned_t": assigned_strengths(scene)[name],
-                        "at_first_failure_t": float(np.interp(first, times, force)) if first is not None and len(times)
-                        else None,
+        before = times <= (np.inf if lost is None else lost)
+        at_first = float(np.interp(first, times, force)) if first is not None and len(times) else None
+        result[name] = {"assigned_t": assigned_strengths(scene)[name], "at_first_failure_t": at_first,
                         "largest_before_10pc_t": float(force[before].max()) if before.any() else None}
     return result
 

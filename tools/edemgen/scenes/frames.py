@@ -242,7 +242,8 @@ def member_table(frame, geometry, springs, pairs, spring_members):
         pore = w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
                                    factor * frame.shear * frame.element, repr(frame.mu))
         steel = frame.layout()["steel_ratio"]
-        return (name, replace(pore, **reinforcement(frame, steel, factor)) if steel > 0 else pore)
+        # the bars hold cracks, which only two-stage springs keep (bond_style edem's check)
+        return (name, replace(pore, **reinforcement(frame, steel, factor)) if steel > 0 and frame.two_stage else pore)
 
     table = [coefficients(name, factors[name]) for name in names]
     types = spring_members + 1
