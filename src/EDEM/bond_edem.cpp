@@ -152,7 +152,7 @@ void BondEDEM::store_natural_length(int n, int i, int j)
   history[R0] = MathExtra::len3(del);
   history[HX] = history[HY] = history[HZ] = 0.0;
   history[STATE] = INTACT;
-  history[PLASTIC] = 0.0;
+  history[PLASTIC] = history[SLIP] = 0.0;
   // a spring created between touching elements carries on their contact's history
   if (element_springs)
     element_springs->contact_history(i, j, &history[EX]);
@@ -302,7 +302,9 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
 
   Cause cracked_now = INTACT;
   if (EVOLVING && break_flag && state == INTACT) {
-    const FailureCriterion *failed = failed_criterion({r, r0, fn_elastic, MathExtra::lensq3(h)}, c);
+    if (c.slip_weakening > 0.0) weaken_in_shear(c, fn_elastic, h, history[SLIP]);
+    const FailureCriterion *failed =
+        failed_criterion({r, r0, fn_elastic, MathExtra::lensq3(h), history[SLIP]}, c);
     if (failed) {
       record_failure(g.i, g.j, failed->cause);
       if (!two_stage || failed->always_removed) {
@@ -320,7 +322,8 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
   }
 
   double plastic = history[PLASTIC];
-  out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, h, out.fs, plastic);
+  out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, history[SLIP], h, out.fs,
+                             plastic);
   if (EVOLVING) history[PLASTIC] = plastic;
   out.energy = (EVFLAG && eflag) ? pore_spring_energy(c, state, r, r0, h, plastic) : 0.0;
   return true;
@@ -986,7 +989,8 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
                   atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
   const PoreSpringCoefficients &c = coefficients[type];
   double h[3] = {history[HX], history[HY], history[HZ]}, fs[3], plastic = history[PLASTIC];
-  const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, h, fs, plastic);
+  const double fn =
+      pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, history[SLIP], h, fs, plastic);
 
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;

@@ -37,10 +37,10 @@ class BondEDEM : public BondBPM {
  public:
   // per-bond history layout (FixBondHistory): natural length, tangential displacement, state,
   // the tangential displacement of the element spring between the two elements (used when
-  // this style computes it, overlay/pair no), and the plastic elongation of a cracked spring's
-  // reinforcement
+  // this style computes it, overlay/pair no), the plastic elongation of a cracked spring's
+  // reinforcement, and the slip of an intact spring with slip weakening
   // STATE: EDEM::INTACT or the cause of the spring's crack (edem_pore_spring.h)
-  enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, PLASTIC, NHISTORY };
+  enum History { R0, HX, HY, HZ, STATE, EX, EY, EZ, PLASTIC, SLIP, NHISTORY };
 
   BondEDEM(class LAMMPS *);
   ~BondEDEM() override;

@@ -19,7 +19,9 @@
    analysis" (eq. 2-6: the pore spring, its failure by tension and by shear); the cracked,
    two-stage pore spring: "Simulation of concrete frame collapse due to dynamic loading", and
    the reinforcement that a cracked spring of reinforced concrete keeps (its Fig. 2b: the
-   reinforced specimen).
+   reinforced specimen). The linear slip weakening of a sliding spring's cohesion: "Cohesive
+   force across the tip of a longitudinal-shear crack and Griffith's specific surface energy"
+   (Ida) and "Rupture velocity of plane strain shear cracks" (Andrews).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_EDEM_PORE_SPRING_H
@@ -37,7 +39,8 @@ namespace EDEM {
   struct PoreSpringCoefficients {
     double kn, ks, beta, cohesion, mu, gamma_n, gamma_s, crush;
     double steel_k, steel_yield, steel_strain;    // the reinforcement of a cracked spring
-    double crack_mu;    // the friction of a cracked spring's faces (default: mu)
+    double crack_mu;          // the friction of a cracked spring's faces (default: mu)
+    double slip_weakening;    // the slip over which a sliding spring loses its cohesion (0: none)
   };
 
   // What a coefficient must be (checked by bond_coeff).
@@ -80,6 +83,9 @@ namespace EDEM {
       // its faces slide at crack_mu Fn, by default the intact spring's mu of eq. 6
       {"crack_mu", &PoreSpringCoefficients::crack_mu, Bound::NONNEGATIVE,
        " (the friction of a cracked spring's faces)", true, 0.0, &PoreSpringCoefficients::mu},
+      // D_c of linear slip weakening (weaken_in_shear); 0: the brittle spring of eq. 6
+      {"slip_weakening", &PoreSpringCoefficients::slip_weakening, Bound::NONNEGATIVE,
+       " (the slip over which a sliding spring loses its cohesion)", true, 0.0},
   };
   constexpr int NCOEFFICIENTS = sizeof(PORE_SPRING_COEFFICIENTS) / sizeof(CoefficientField);
 
@@ -101,12 +107,41 @@ namespace EDEM {
     double r, r0;         // centre distance and natural length
     double fn_elastic;    // the spring's elastic normal force kn (R0 - R), compression positive
     double h2;            // |h|^2, h the accumulated tangential displacement
+    double slip;          // how far it has slid while intact (slip weakening)
   };
 
   // Mohr-Coulomb shear strength C + mu Fn (eq. 6, Fn the elastic normal force).
   inline double shear_strength(const PoreSpringCoefficients &c, double fn_elastic)
   {
     return c.cohesion + c.mu * fn_elastic;
+  }
+
+  // The cohesion left to a spring that has slid `slip`: C (1 - slip / D_c), none past D_c; all
+  // of it without slip weakening (D_c = 0).
+  inline double cohesion_left(const PoreSpringCoefficients &c, double slip)
+  {
+    if (c.slip_weakening <= 0.0) return c.cohesion;
+    return c.cohesion * std::max(1.0 - slip / c.slip_weakening, 0.0);
+  }
+
+  // Linear slip weakening (Ida; Andrews, named above): an intact spring whose elastic tangential
+  // force ks |h| exceeds its strength C (1 - slip / D_c) + mu Fn slides instead of failing. h is
+  // brought back onto the strength, and the slip grows by what h lost; the spring fails in shear
+  // once the slip reaches D_c (fails_in_shear), or at once if no strength is left (tension).
+  // The cohesion's work over the slip is C D_c / 2 per spring, a fracture energy that does not
+  // depend on the element size when D_c is a length of the fault. Only with D_c > 0.
+  inline void weaken_in_shear(const PoreSpringCoefficients &c, double fn_elastic, double h[3],
+                              double &slip)
+  {
+    const double strength = cohesion_left(c, slip) + c.mu * fn_elastic;
+    if (strength <= 0.0) {
+      slip = c.slip_weakening;
+      return;
+    }
+    const double length = MathExtra::len3(h), held = strength / c.ks;
+    if (length <= held) return;
+    MathExtra::scale3(held / length, h);
+    slip += length - held;
   }
 
   // The sliding resistance of a cracked spring's faces under the compression fn: crack_mu fn,
@@ -123,9 +158,10 @@ namespace EDEM {
     return s.r > c.beta * s.r0;
   }
 
-  // eq. 6: ks |h| > C + mu Fn.
+  // eq. 6: ks |h| > C + mu Fn; with slip weakening the spring has slid D_c (weaken_in_shear).
   inline bool fails_in_shear(const SpringLoad &s, const PoreSpringCoefficients &c)
   {
+    if (c.slip_weakening > 0.0) return s.slip >= c.slip_weakening;
     return exceeds(c.ks, s.h2, shear_strength(c, s.fn_elastic));
   }
 
@@ -204,16 +240,18 @@ namespace EDEM {
   // slides at cracked_shear_strength of its concrete's Fn; its bars, if any, add their tension
   // (and may yield, moving `plastic`; a caller that must not advance the history passes a copy).
   // cracked_now: the cause of a crack at this step; at a shear crack the tangential force
-  // becomes the strength C + mu Fn, and h the displacement that makes it.
+  // becomes the strength C + mu Fn (with slip weakening, the cohesion left after `slip`), and h
+  // the displacement that makes it.
   inline double pore_spring_force(const PoreSpringCoefficients &c, int state, Cause cracked_now,
                                   double fn_elastic, double r, double r0, const RelativeMotion &m,
-                                  double h[3], double fs[3], double &plastic)
+                                  double slip, double h[3], double fs[3], double &plastic)
   {
     double fn = fn_elastic - c.gamma_n * m.vn;
     if (state != INTACT) fn = (r < r0) ? std::max(fn, 0.0) : 0.0;
     tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
     if (cracked_now == SHEAR)
-      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, std::max(shear_strength(c, fn_elastic), 0.0));
+      cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s,
+                     std::max(cohesion_left(c, slip) + c.mu * fn_elastic, 0.0));
     else if (state != INTACT)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, cracked_shear_strength(c, fn));
     if (reinforced_crack(c, state)) fn -= reinforcement_tension(c, r - r0, plastic);

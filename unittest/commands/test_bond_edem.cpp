@@ -21,6 +21,7 @@
 
 #include "../testing/core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -121,7 +122,7 @@ protected:
             command("fix slide right move linear NULL 1e-3 NULL");
         });
         int crack_step = 0;    // advance to the crack one step at a time
-        for (int step = 1; step <= 3000 && crack_step == 0; ++step) {
+        for (int step = 1; step <= 6000 && crack_step == 0; ++step) {
             HIDE_OUTPUT([&] { command("run 1 post no"); });
             if (fix("fail")->size_local_rows > 0) crack_step = step;
         }
@@ -294,6 +295,51 @@ TEST_F(BondEDEMTest, ACrackNeverSlidesAboveTheIntactStrength)
     const double C = 500.0, mu = 0.5;
     const ShearCrack crack = slide_until_cracked("1e6 5e5 1.5 500 0.5 4e4 0 crack_mu 2.0");
     EXPECT_NEAR(crack.ft_sliding, C + mu * crack.fn_sliding, 1e-9 * (C + mu * crack.fn_sliding));
+}
+
+TEST_F(BondEDEMTest, WithSlipWeakeningTheCohesionFallsLinearlyWithTheSlipThenTheSpringFails)
+{
+    // atom 2 pressed onto atom 1 by N and slid along y at v: at C + mu N the spring slides, its
+    // strength C (1 - s / D_c) + mu N with the slip s = u - F / ks (u the displacement, F the
+    // tangential force), and it fails in shear when s = D_c, at u = D_c + mu N / ks
+    const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3, dc = 2e-3;
+    two_spheres(1.0, "edem store/local fail 1 time cause",
+                "1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 2e-3");
+    HIDE_OUTPUT([&] {
+        command("fix press right addforce -1000 0 0");
+        command("fix slide right move linear NULL 1e-3 NULL");
+    });
+    const double applied[3] = {-1000.0, 0.0, 0.0};
+    int sliding_samples = 0, fail_step = 0;
+    for (int step = 100; step <= 4000 && fail_step == 0; step += 100) {
+        HIDE_OUTPUT([&] { command("run 100 post no"); });
+        if (fix("fail")->size_local_rows > 0) {
+            fail_step = step;
+            break;
+        }
+        double fn, ft;
+        spring_force_on_2(applied, fn, ft);
+        const double u = lmp->atom->x[lmp->atom->map(2)][1], slip = std::max(u - ft / ks, 0.0);
+        // elastic up to the strength, then on the weakening strength
+        EXPECT_NEAR(ft, std::min(ks * u, C * (1.0 - slip / dc) + mu * fn), 0.01 * (C + mu * N));
+        if (slip > 1e-4) sliding_samples++;
+    }
+    EXPECT_GE(sliding_samples, 8);
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 2);    // cause: shear
+    const double u_fail = v * log->array_local[0][0] * 1e-3;
+    EXPECT_NEAR(u_fail, dc + mu * N / ks, 0.01 * (dc + mu * N / ks));
+    EXPECT_EQ(springs(0), 0.0);    // removed
+}
+
+TEST_F(BondEDEMTest, ATwoStageSpringCracksAtTheEndOfItsSlipWeakeningAndSlidesAtMuFn)
+{
+    // the crack comes when the cohesion is gone: at mu N, not at C + mu N
+    const double mu = 0.5, N = 1000.0;
+    const ShearCrack crack = slide_until_cracked("1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 2e-3");
+    EXPECT_NEAR(crack.ft_at_crack, mu * N, 0.01 * mu * N);
+    EXPECT_NEAR(crack.ft_sliding, mu * crack.fn_sliding, 1e-9 * N);
 }
 
 TEST_F(BondEDEMTest, BarsWithoutTwoStageAreAnError)
@@ -544,7 +590,7 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: keyword crush needs a value.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crush"););
     TEST_FAILURE(".*bond_coeff for bond style edem: expected 8 values.*optional keywords \\(crush steel_k "
-                 "steel_yield steel_strain crack_mu\\).*found 7.*",
+                 "steel_yield steel_strain crack_mu slip_weakening\\).*found 7.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: kn = -1 must be > 0.*",
                  command("bond_coeff 1 -1 5e5 1.01 100 0.5 0 0"););
@@ -557,6 +603,9 @@ TEST_F(BondEDEMTest, BadInputGivesErrorsNamingTheProblem)
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: crack_mu = -0.2 must be >= 0 \\(the friction "
                  "of a cracked spring's faces\\).*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 crack_mu -0.2"););
+    TEST_FAILURE(".*bond_coeff 1 for bond style edem: slip_weakening = -1e-3 must be >= 0 \\(the "
+                 "slip over which a sliding spring loses its cohesion\\).*",
+                 command("bond_coeff 1 1e6 5e5 1.01 100 0.5 0 0 slip_weakening -1e-3"););
     TEST_FAILURE(".*bond_coeff 1 for bond style edem: mu = -0.1 must be >= 0.*",
                  command("bond_coeff 1 1e6 5e5 1.01 100 -0.1 0 0"););
     TEST_FAILURE(".*Numeric index 3 is out of bounds \\(1-2\\).*",
@@ -641,7 +690,8 @@ TEST_F(BondEDEMTest, RestartSettingsWithOtherCoefficientsOrCriteriaAreAnError)
     TEST_FAILURE(".*bond_style edem: the restart file holds \"bond_style edem restart version 2: 8 "
                  "history values per spring; coefficients kn ks beta C mu gamma_n gamma_s; failure "
                  "criteria tension shear\", this version reads \".*coefficients kn ks beta C mu "
-                 "gamma_n gamma_s crush steel_k steel_yield steel_strain crack_mu; failure criteria tension shear "
+                 "gamma_n gamma_s crush steel_k steel_yield steel_strain crack_mu slip_weakening; failure "
+                 "criteria tension shear "
                  "crushing\".*",
                  bond->read_restart_settings(fp););
     fclose(fp);

@@ -41,7 +41,7 @@ read_data block.data extra/bond/per/atom 12 extra/special/per/atom 50
 {pair}
 neighbor 0.3 bin
 bond_style {bond_style} store/local failures 2000 id1 id2 time x y z cause
-bond_coeff 1 1e6 5e5 1.003 1400 0.4 {dashpots}{steel}
+bond_coeff 1 1e6 5e5 1.003 1400 0.4 {dashpots}{keywords}
 create_pore_springs all all 1 1.05
 region leftend block INF 0.5 INF INF INF INF
 region rightend block 6.5 INF INF INF INF INF
@@ -72,10 +72,13 @@ MODELS = {"removal": ("edem", PAIR_ZERO, BONDED_SKIPPED),
           "two-stage-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED),
           "removal-contacts-by-pair": ("edem overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
           "two-stage-contacts-by-pair": ("edem two-stage yes overlay/pair yes", PAIR_EDEM, ALL_PAIRS),
-          "two-stage-steel-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED)}
+          "two-stage-steel-contacts": ("edem two-stage yes", PAIR_EDEM, BONDED_SKIPPED),
+          "removal-slip-weakening-contacts": ("edem", PAIR_EDEM, BONDED_SKIPPED)}
 # the reinforcement of cracked springs: yields (its plastic elongation is history) and ruptures;
 # the cracks slide at a friction of their own
 STEEL = {"two-stage-steel-contacts": " steel_k 2e5 steel_yield 300 steel_strain 0.05 crack_mu 0.7"}
+# springs that slide and lose their cohesion over 2 mm before they fail (their slip is history)
+SLIP_WEAKENING = {"removal-slip-weakening-contacts": " slip_weakening 2e-3"}
 DASHPOTS = "500 200"
 
 
@@ -104,7 +107,7 @@ def run_block_script(tmp_path, name, script, nprocs):
 def block_setup(model, dashpots=DASHPOTS, newton="on off"):
     bond_style, pair, special = MODELS[model]
     return SETUP.format(bond_style=bond_style, pair=pair, special=special, dashpots=dashpots,
-                        newton=newton, steel=STEEL.get(model, ""))
+                        newton=newton, keywords=STEEL.get(model, "") + SLIP_WEAKENING.get(model, ""))
 
 
 def run_block(tmp_path, name, model, nprocs, script, dashpots=DASHPOTS, newton="on off"):
@@ -219,7 +222,7 @@ def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_wri
     granular = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
                 "damping velocity limit_damping")
     script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0",
-                          newton="on off", steel="")
+                          newton="on off", keywords="")
     script = script.replace("create_pore_springs all all 1 1.05\n", "")
     whole, _ = run_block_script(tmp_path, "whole", script + RUN + "run 1010\n" + DUMP, 4)
     halves, _ = run_block_script(tmp_path, "halves", script + RUN + "run 1000\n" + before_writing +
