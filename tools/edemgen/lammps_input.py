@@ -107,6 +107,7 @@ class PoreCoefficients:
     steel_yield: object = None   # yield force
     steel_strain: object = None  # and rupture strain
     crack_mu: object = None      # the friction of a cracked spring's faces (None: mu)
+    slip_weakening: object = None  # the slip over which a sliding spring loses its cohesion (None: brittle)
 
 
 # bond_coeff's positional coefficients: the fields before the first optional one

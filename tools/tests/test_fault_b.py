@@ -112,6 +112,22 @@ def test_rupture_speed_survives_finer_elements(barrier_runs, tmp_path):
     assert fine == pytest.approx(coarse, rel=0.1)
 
 
+def test_slip_weakening_slows_the_rupture_and_only_the_fault_springs_weaken(barrier_runs, tmp_path):
+    """Springs that slide 1 cm before they fail (slip_weakening) take the cohesion's work C D_c / 2
+    from the front: it runs slower than with the paper's brittle springs, and still through the
+    strip. The incited and the boundary springs do not weaken."""
+    scene = fault_b.FaultB(slip_weakening=0.01)
+    summary = fault_b.generate(scene, tmp_path / "b")
+    coefficients = [line for line in (tmp_path / "b" / "in.rupture").read_text().splitlines()
+                    if line.startswith("bond_coeff")]
+    assert sum("slip_weakening 0.01" in line for line in coefficients) == summary["spring_classes"]
+    times, x, _, _ = fault_b.run_rupture(tmp_path / "b", nprocs=2)
+    brittle = fault_b.front_speeds(*barrier_runs["0"][:2])["before_barrier"]
+    weakening = fault_b.front_speeds(times, x)["before_barrier"]
+    assert x.max() > 1400
+    assert weakening < 0.95 * brittle
+
+
 def test_nucleation_patch_has_a_physical_length():
     """The incited springs join the bottom row to the row above within the patch: one at the
     paper's r = 2.5 m, four at r = 0.625 m for the same 2.5 m, eight for 5 m."""
@@ -156,7 +172,8 @@ def run_cli(*args):
                                            (["--strength-ratio", "1.5"], "strength_ratio"),
                                            (["--shear", "-1"], "shear"),
                                            (["--nucleation", "1"], "nucleation"),
-                                           (["--ends", "open"], "ends")])
+                                           (["--ends", "open"], "ends"),
+                                           (["--slip-weakening", "-0.01"], "slip_weakening")])
 def test_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
     done = run_cli("fault-b", *args, "--out", str(tmp_path / "b"))
     assert done.returncode == 2

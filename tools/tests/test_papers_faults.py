@@ -35,6 +35,15 @@ def test_outcome_names_the_stop_or_the_speed():
     assert cases.outcome({"stopped": False, "reach": 1490, "speed": {"barrier": None}}) == "passes, -"
 
 
+def test_the_failed_zone_is_the_height_of_the_middle_failures():
+    rng = np.random.default_rng(3)
+    one_row = {"y": np.r_[np.full(95, 15.0), rng.uniform(0, 17, 5)]}    # a fault and a few stray failures
+    assert cases.failed_zone(one_row) < 1.0
+    spread = {"y": rng.uniform(2.0, 12.0, 2000)}
+    assert cases.failed_zone(spread) == pytest.approx(9.0, abs=0.3)
+    assert cases.failed_zone({"y": np.array([])}) == 0.0
+
+
 def test_force_ahead_of_a_stopped_front():
     x = np.linspace(0, 1500, 601)
     growth = np.where((x > 850) & (x < 1000), 2.0, 0.0)    # grown up to 150 m ahead of a front at 850 m

@@ -62,6 +62,15 @@ def outcome(case):
     return f"passes, {speed_text(case['speed']['barrier'])}"
 
 
+def failed_zone(case, share=0.9):
+    """The height (m) that holds the middle `share` of a case's failures: how many rows of the
+    strip slip."""
+    if len(case["y"]) == 0:
+        return 0.0
+    low, high = np.percentile(case["y"], [50 * (1 - share), 50 * (1 + share)])
+    return float(high - low)
+
+
 def barrier_name(case):
     return "standard case" if case["scene"].barrier == "0" else f"{fault_b.barrier_label(case['scene'].barrier)} barrier"
 

@@ -31,6 +31,13 @@ PAPER_SPEED = 0.9    # the fault paper's rupture speed over its assumed Vp
 # the strength ratio that gives the standard case, at each finer resolution, the speed it has at
 # r = 2.5 m (found by trial here, as the paper found its strengths; the report prints the speed)
 SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
+# slip weakening (bond_coeff slip_weakening): the fault's springs slide D_c = 1 cm, a length of the
+# fault and not of the lattice, while their cohesion falls to zero, a fracture energy of C D_c / 2
+# per spring whose share per unit area does not change with the element size. 1 cm: the largest
+# of 3 mm, 6 mm and 1 cm at which the rupture still runs through the strip (3 cm stops it within
+# 60 m: the strip's stored shear releases a few cm of slip); the strength ratio the lowest of
+# 0.875, 0.9 and 0.925 at which the 10 % and 20 % barriers are passed at r = 2.5 m with it
+SLIP_WEAKENING = {"slip_weakening": 0.01, "strength_ratio": 0.925}
 # Model A variants: brittle rock (the springs' cohesion, 100 MPa on a 5 m disk, five times the
 # confinement), a weaker band across the middle (a fault zone of damaged rock), a looser packing
 # (grains settled with friction), half the cohesion; each sheared to 0.1 to give a band time to form
@@ -52,6 +59,8 @@ def run_cases(work, nprocs):
                   cases.model_b(work, nprocs, radius=radius, barrier=b) for radius in RADII for b in BARRIER_LEVELS}
     matched = {radius: {b: cases.model_b(work, nprocs, radius=radius, strength_ratio=ratio, barrier=b) for b in ("0", "30")}
                for radius, ratio in SPEED_MATCHED_RATIOS.items()}
+    weakening = {(radius, b): cases.model_b(work, nprocs, radius=radius, barrier=b, **SLIP_WEAKENING)
+                 for radius in RADII for b in BARRIER_LEVELS}
     absorbing = {b: cases.model_b(work, nprocs, barrier=b, ends="absorbing") for b in ("0", "30")}
     chain = {end: wave.reflected_energy(materials.springs_for(wave.CONCRETE, 0.5, 2), end, work / f"chain-{end}")
              for end in ("held", "absorbing")}
@@ -60,7 +69,8 @@ def run_cases(work, nprocs):
     springs = barriers["0"]["springs"]
     speeds = {"vp": springs.vp, "p": lattices.lattice_speed("hex", springs, "longitudinal"),
               "s": lattices.lattice_speed("hex", springs, "transverse"), "ks_over_kn": springs.KS / springs.KN}
-    return {"barriers": barriers, "sweep": sweep, "resolution": resolution, "matched": matched, "absorbing": absorbing,
+    return {"barriers": barriers, "sweep": sweep, "resolution": resolution, "matched": matched, "weakening": weakening,
+            "absorbing": absorbing,
             "chain": chain, "model_a": model_a, "speeds": speeds}
 
 
@@ -236,24 +246,63 @@ def strength_section(run):
             "", said + ".", ""]
 
 
+def resolution_table(resolution):
+    """The standard case and each barrier at every radius, with the failed zone's thickness and
+    the standard run's wall time."""
+    return [*header_row("radius (m)", "elements", "standard speed", *(f"{b} % barrier" for b in BARRIER_LEVELS[1:]),
+                        "failed zone, standard (m)", "wall time, standard (s)"),
+            *(row(f"{radius:g}", resolution[(radius, "0")]["summary"]["elements"],
+                  speed_text(resolution[(radius, "0")]["speed"]["left"]),
+                  *(outcome(resolution[(radius, b)]) for b in BARRIER_LEVELS[1:]),
+                  f"{cases.failed_zone(resolution[(radius, '0')]):.1f}",
+                  f"{resolution[(radius, '0')]['wall_s']:.1f}") for radius in RADII)]
+
+
 def resolution_section(run):
     resolution, matched, nucleation = run["resolution"], run["matched"], fault_b.FaultB().nucleation
     return ["### Resolution", "",
             f"The same strip at finer elements, the incitation a {nucleation:g} m patch (1, 2 and 4 springs), the "
-            "strengths calibrated by the same ratio:", "",
-            *header_row("radius (m)", "elements", "standard speed", *(f"{b} % barrier" for b in BARRIER_LEVELS[1:]),
-                        "wall time, standard (s)"),
-            *(row(f"{radius:g}", resolution[(radius, "0")]["summary"]["elements"],
-                  speed_text(resolution[(radius, "0")]["speed"]["left"]),
-                  *(outcome(resolution[(radius, b)]) for b in BARRIER_LEVELS[1:]),
-                  f"{resolution[(radius, '0')]['wall_s']:.1f}") for radius in RADII),
+            "strengths calibrated by the same ratio (the failed zone: the height that holds the middle 90 % of the "
+            "failures):", "",
+            *resolution_table(resolution),
             "", resolution_text(resolution), "",
             "With the strength ratio chosen at each finer resolution so that the standard case keeps its speed (found by "
             "trial, as the paper found its strengths):", "",
             *header_row("radius (m)", "strength ratio", "standard speed", "30 % barrier"),
             *(row(f"{radius:g}", f"{SPEED_MATCHED_RATIOS[radius]:g}", speed_text(pair["0"]["speed"]["left"]),
                   outcome(pair["30"])) for radius, pair in matched.items()),
-            "", matched_text(matched), ""]
+            "", matched_text(matched), "", *weakening_section(run["weakening"])]
+
+
+def weakening_section(weakening):
+    dc, ratio = SLIP_WEAKENING["slip_weakening"], SLIP_WEAKENING["strength_ratio"]
+    return ["### Slip weakening", "",
+            f"The fault's springs slide {dc * 100:g} cm while their cohesion falls linearly to zero before they fail "
+            "(`edemgen fault-b --slip-weakening`, bond_coeff *slip_weakening*: the linear slip-weakening law of \"Cohesive "
+            "force across the tip of a longitudinal-shear crack and Griffith's specific surface energy\" and \"Rupture "
+            "velocity of plane strain shear cracks\"), a fracture energy of C D_c / 2 per spring, the same per unit area "
+            f"at every element size; strength ratio {ratio:g}:", "",
+            *resolution_table(weakening), "", weakening_text(weakening), ""]
+
+
+def weakening_text(weakening):
+    speeds = [weakening[(radius, "0")]["speed"]["left"] for radius in RADII]
+    if None in speeds:
+        return "At one resolution the standard rupture does not run through the strip."
+    spread = (max(speeds) - min(speeds)) / min(speeds)
+    paper_like = [radius for radius in RADII
+                  if slows_more_and_more({b: weakening[(radius, b)] for b in BARRIER_LEVELS})
+                  and weakening[(radius, "30")]["stopped"]]
+    zones = [cases.failed_zone(weakening[(radius, "0")]) for radius in RADII]
+    return (f"With slip weakening the standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to "
+            f"r = {RADII[-1]:g} m ({'within' if spread <= 0.1 else 'outside'} 10 %), falling as the elements shrink; "
+            "the barriers behave as the paper's (10 % and 20 % passed, each slower, 30 % stopped) at r = "
+            + (", ".join(f"{r:g}" for r in paper_like) or "none") + " m. A fixed D_c does not make the rupture "
+            "resolution-independent here, because the fault is not a fixed plane: every class of springs is "
+            "calibrated equally close to failure, and the failed zone, the rows that slip, is "
+            + ", ".join(f"{z:.1f} m" for z in zones) + " thick at r = " + ", ".join(f"{r:g}" for r in RADII)
+            + " m, so the fracture energy per unit length of the strip (C D_c / 2 over every row that slips) and "
+            "the number of elements across its cohesive zone change with the element size.")
 
 
 def resolution_text(resolution):
@@ -273,8 +322,8 @@ def resolution_text(resolution):
             "stretch, both proportional to the element size in 2D, and there are 1/d springs per metre of crack: "
             "the lattice's fracture energy is proportional to the element size, so finer elements make a more "
             "brittle fault that a barrier of the same strength holds less well. A resolution-independent barrier "
-            "needs the fracture energy calibrated as well as the strength, which the two-parameter (beta, C + mu Fn) "
-            "pore spring cannot do.")
+            "needs the fracture energy calibrated as well as the strength, which the paper's brittle pore spring "
+            "(beta, C + mu Fn) cannot do; slip weakening (below) adds one.")
 
 
 def matched_text(matched):
@@ -428,5 +477,6 @@ def numbers(run):
             "strength_ratio": {f"{r:g} {b}": model_b(c) for (r, b), c in run["sweep"].items()},
             "resolution": {f"{r:g} {b}": model_b(c) for (r, b), c in run["resolution"].items()},
             "speed_matched": {f"{r:g} {b}": model_b(c) for r, pair in run["matched"].items() for b, c in pair.items()},
+            "slip_weakening": {f"{r:g} {b}": model_b(c) for (r, b), c in run["weakening"].items()},
             "absorbing": {b: model_b(c) for b, c in run["absorbing"].items()},
             "model_a": {label: model_a(a) for label, a in run["model_a"].items()}}

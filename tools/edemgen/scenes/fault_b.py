@@ -82,6 +82,8 @@ class FaultB:
                           "absorbing (their static load and a viscous boundary matched to the lattice's P and S "
                           "impedance)", choices=ENDS)
     radius: float = parameter(2.5, "m", "disk radius: 2.5 is the paper's 5 rows of 300; smaller keeps the 1500 m strip")
+    slip_weakening: float = parameter(0.0, "m", "slip over which a fault spring that reached its strength loses its "
+                                      "cohesion (bond_coeff slip_weakening D_c; 0: brittle, the paper's springs)")
 
     @property
     def rows(self):
@@ -106,6 +108,8 @@ class FaultB:
         if not self.radius <= self.nucleation < 0.5 * LENGTH - END_ZONE_LENGTH:
             raise ParameterError(f"nucleation = {self.nucleation} m must be at least the radius ({self.radius} m: "
                                  f"one spring) and end before the strip's middle")
+        if not self.slip_weakening >= 0:
+            raise ParameterError(f"slip_weakening = {self.slip_weakening} m must be >= 0 (0: brittle springs)")
         for name in ("compression", "shear", "rupture_time"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
@@ -207,9 +211,10 @@ def contact(scene, springs):
     return w.ContactCoefficients(springs.kn_element, springs.ks_element, repr(scene.mu), 0, 0)
 
 
-def pore(scene, springs, cohesion, mu, beta=None):
+def pore(scene, springs, cohesion, mu, beta=None, slip_weakening=None):
     beta = repr(scene.beta) if beta is None else beta
-    return w.PoreCoefficients(springs.kn_pore, springs.ks_pore, beta, cohesion, mu, 0, 0)
+    return w.PoreCoefficients(springs.kn_pore, springs.ks_pore, beta, cohesion, mu, 0, 0,
+                              slip_weakening=slip_weakening)
 
 
 # the strengths of a spring that no load of the model reaches: a stretch to a million times
@@ -292,6 +297,11 @@ def prestress_script(scene, springs, data_name):
     return "\n".join(lines) + "\n"
 
 
+def fault_slip_weakening(scene):
+    """bond_coeff's slip_weakening of the fault's springs: None for the paper's brittle ones."""
+    return repr(scene.slip_weakening) if scene.slip_weakening > 0 else None
+
+
 def rupture_steps(scene, springs):
     return round(scene.rupture_time / springs.dt)
 
@@ -310,7 +320,8 @@ def rupture_script(scene, springs, cohesion):
     for c, class_cohesion in enumerate(cohesion):
         for k, percent in enumerate(levels):
             up = 1.0 + percent / 100.0
-            lines.append(w.bond_coeff(1 + c * len(levels) + k, pore(scene, springs, class_cohesion * up, scene.mu * up)))
+            lines.append(w.bond_coeff(1 + c * len(levels) + k, pore(scene, springs, class_cohesion * up, scene.mu * up,
+                                                                    slip_weakening=fault_slip_weakening(scene))))
     # 3. incite: the bottom-left patch loses its friction (the fault paper) and its cohesion, so that
     # it fails at the first step whatever its normal force
     incited_type = 1 + len(cohesion) * len(levels)
