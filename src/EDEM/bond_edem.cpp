@@ -43,6 +43,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace EDEM;
@@ -357,54 +358,89 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
 
 /* ----------------------------------------------------------------------
    time-step check at every run's setup. In mass-weighted coordinates a pore spring (with the
-   element spring of pair edem, which acts between touching bonded elements) has two
-   frequencies: normal omega_n^2 = K_N (1/m_i + 1/m_j), K_N = kn + kn_element, and tangential
-   omega_s^2 = K_S (1/m_i + 1/m_j + r_i^2/I_i + r_j^2/I_j), K_S = ks + ks_element (the contact
-   point turns with the elements; I = 2/5 m r^2, or 1/2 m r^2 for 2d disks). With omega_b the
-   larger of the two for spring b, velocity Verlet is stable for dt < 2 / omega_max, and
-     omega_b <= omega_max <= max over elements i of sqrt(sum of omega_b^2 over i's springs)
-   (the left: the lattice's highest mode is at least a pair's; the right: x.Ax = sum_b x.A_b x
-   <= sum_b omega_b^2 |x_b|^2). A dt above 2 / max omega_b is certainly unstable: an error.
-   Between the two bounds it may be: a warning. Element springs between elements that are not
-   bonded (granular contacts) are not counted.
+   element spring of pair edem, which acts between touching bonded elements) has two modes:
+   normal, with omega_n^2 = K_N w_n and damping rate c_n = G_N w_n, w_n = 1/m_i + 1/m_j,
+   K_N = kn + kn_element, G_N = gamma_n + gamma_n_element; and tangential, with
+   omega_s^2 = K_S w_s and c_s = G_S w_s, w_s = w_n + r_i^2/I_i + r_j^2/I_j (the contact point
+   turns with the elements; I = 2/5 m r^2, or 1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
+   computes the dashpots with the half-step velocity u: x' = x + dt u, u' = u - dt (omega^2 x' +
+   c u), whose eigenvalues lie in the unit circle iff omega^2 dt^2 + 2 c dt < 4, i.e.
+     dt < 4 / (c + sqrt(c^2 + 4 omega^2))                                   (stable_step)
+   (2 / omega without dashpots). For the lattice, with stiffness and damping matrices K and G,
+   each eigenvalue solves that scalar condition with omega^2 = x.Kx and c = x.Gx of its own
+   (unit) eigenvector x, and the condition is monotonic in both, so the lattice is stable when
+   it holds for the largest eigenvalues of K and G, which are at most
+     max over elements i of the sums of omega_b^2 and of c_b over i's springs
+   (x.Kx = sum_b x.K_b x <= sum_b omega_b^2 |x_b|^2, omega_b^2 and c_b the larger of spring b's
+   two modes). A dt above the bound of one spring's own modes (its two elements alone) is
+   unstable: an error. Between that and the lattice bound it may be: a warning. Element springs
+   between elements that are not bonded (granular contacts) are not counted.
 ------------------------------------------------------------------------- */
+
+namespace {
+
+// The largest time step at which velocity Verlet integrates a mode of squared frequency
+// omega2 and damping rate `rate` (damping coefficient over mass) stably (see check_time_step).
+double stable_step(double omega2, double rate)
+{
+  if (omega2 <= 0.0 && rate <= 0.0) return std::numeric_limits<double>::infinity();
+  return 4.0 / (rate + sqrt(rate * rate + 4.0 * omega2));
+}
+
+}    // namespace
 
 void BondEDEM::check_time_step()
 {
-  double **kn_element = element_spring_stiffness("kn"),
-         **ks_element = element_spring_stiffness("ks");
+  double **kn_element = element_spring_coefficient("kn"),
+         **ks_element = element_spring_coefficient("ks"),
+         **gn_element = element_spring_coefficient("gamma_n"),
+         **gs_element = element_spring_coefficient("gamma_s");
+  auto element_value = [](double **values, int ti, int tj) {
+    return values ? values[ti][tj] : 0.0;
+  };
   const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
   const double *rmass = atom->rmass;
   const int *atype = atom->type;
   const int nlocal = atom->nlocal;
   int **bondlist = neighbor->bondlist;
-  std::vector<double> per_element(nlocal, 0.0);
-  double highest_pair = 0.0;
+  std::vector<double> omega2_sum(nlocal, 0.0), rate_sum(nlocal, 0.0);
+  double local[2] = {std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};    // one spring's, the lattice's
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2], i = bondlist[n][0], j = bondlist[n][1];
     if (type <= 0) continue;
-    const double translation = 1.0 / rmass[i] + 1.0 / rmass[j];
-    const double turning = 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // r^2 / I
+    const PoreSpringCoefficients &c = coefficients[type];
     const int ti = atype[i], tj = atype[j];
+    const double w_n = 1.0 / rmass[i] + 1.0 / rmass[j];
+    const double w_s =
+        w_n + 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // + r^2 / I
     // a cracked spring's reinforcement adds to it in compression (a bound, not the exact sum)
-    const double k_normal = coefficients[type].kn + coefficients[type].steel_k +
-        (kn_element ? kn_element[ti][tj] : 0.0);
-    const double k_shear = coefficients[type].ks + (ks_element ? ks_element[ti][tj] : 0.0);
-    const double omega2 = MAX(k_normal * translation, k_shear * (translation + turning));
-    highest_pair = MAX(highest_pair, omega2);
-    if (i < nlocal) per_element[i] += omega2;
-    if (j < nlocal) per_element[j] += omega2;
+    const double k_normal = c.kn + c.steel_k + element_value(kn_element, ti, tj);
+    const double k_shear = c.ks + element_value(ks_element, ti, tj);
+    const double g_normal = c.gamma_n + element_value(gn_element, ti, tj);
+    const double g_shear = c.gamma_s + element_value(gs_element, ti, tj);
+    local[0] = MIN(local[0],
+                   MIN(stable_step(k_normal * w_n, g_normal * w_n),
+                       stable_step(k_shear * w_s, g_shear * w_s)));
+    const double omega2 = MAX(k_normal * w_n, k_shear * w_s),
+                 rate = MAX(g_normal * w_n, g_shear * w_s);
+    for (int atom_index : {i, j}) {
+      if (atom_index >= nlocal) continue;
+      omega2_sum[atom_index] += omega2;
+      rate_sum[atom_index] += rate;
+    }
   }
-  double local[2] = {highest_pair, 0.0}, global[2];
-  for (double value : per_element) local[1] = MAX(local[1], value);
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, world);
-  if (global[0] <= 0.0) return;
-  const double unstable = 2.0 / sqrt(global[0]), stable = 2.0 / sqrt(global[1]), dt = update->dt;
+  for (int i = 0; i < nlocal; i++)
+    local[1] = MIN(local[1], stable_step(omega2_sum[i], rate_sum[i]));
+  double global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  const double unstable = global[0], stable = global[1], dt = update->dt;
+  if (std::isinf(unstable)) return;
   if (dt > unstable)
     error->all(FLERR,
-               "{}: timestep {} exceeds {}, above which the stiffest pore spring and the "
-               "two elements it joins are unstable on their own: reduce the timestep "
-               "(below {} is certainly stable)",
+               "{}: timestep {} exceeds {}, above which a pore spring and the two elements it "
+               "joins are unstable on their own (its stiffness and dashpots): reduce the "
+               "timestep (below {} is certainly stable)",
                STYLE, dt, unstable, stable);
   if (dt > stable && !warned_time_step && comm->me == 0) {
     error->warning(FLERR,
@@ -415,7 +451,7 @@ void BondEDEM::check_time_step()
   }
 }
 
-double **BondEDEM::element_spring_stiffness(const char *name)
+double **BondEDEM::element_spring_coefficient(const char *name)
 {
   int dim = 0;
   auto values = force->pair ? static_cast<double **>(force->pair->extract(name, dim)) : nullptr;

@@ -146,7 +146,7 @@ class BondEDEM : public BondBPM {
   void check_time_step();
   void check_special_weights();
   void find_element_springs();
-  double **element_spring_stiffness(const char *name);
+  double **element_spring_coefficient(const char *name);
   bool warned_time_step;
   int find_bond(int i, int j);
 };

@@ -510,6 +510,8 @@ void *PairEDEM::extract(const char *name, int &dim)
   dim = 2;
   if (strcmp(name, "kn") == 0) return (void *) kn;
   if (strcmp(name, "ks") == 0) return (void *) ks;
+  if (strcmp(name, "gamma_n") == 0) return (void *) gamma_n;
+  if (strcmp(name, "gamma_s") == 0) return (void *) gamma_s;
   return nullptr;
 }
 

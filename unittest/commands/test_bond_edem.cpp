@@ -539,8 +539,8 @@ TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
 
     three_spheres("");
     HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * unstable)); });
-    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds 0.0244.*, above which the stiffest "
-                 "pore spring .* unstable.*below 0.0172.* is certainly stable.*",
+    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds 0.0244.*, above which a pore spring "
+                 ".* unstable.*below 0.0172.* is certainly stable.*",
                  command("run 1 post no"););
     EXPECT_THAT(setup_output(0.5 * (stable + unstable)),
                 ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* may be unstable: it "
@@ -556,6 +556,41 @@ TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
 
 // Elements at the same place have no direction for a spring or a contact: an error naming the
 // atoms, never NaN forces.
+TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
+{
+    // velocity Verlet with the dashpot on the half-step velocity is stable for
+    // dt < 4 / (c + sqrt(c^2 + 4 omega^2)), c = gamma w, omega^2 = k w: normal w = 2/m, tangential
+    // w = 2/m + 2 r^2/I = 7/m
+    const double m = 1000.0 * M_PI / 6.0, gamma_n = 2e5, gamma_s = 1e3;
+    auto limit = [](double omega2, double rate) {
+        return 4.0 / (rate + std::sqrt(rate * rate + 4.0 * omega2));
+    };
+    const double normal = limit(1e6 * 2.0 / m, gamma_n * 2.0 / m),
+                 tangential = limit(5e5 * 7.0 / m, gamma_s * 7.0 / m);
+    const double bound = std::min(normal, tangential);
+    ASSERT_LT(normal, tangential);    // the normal dashpot decides
+    ASSERT_LT(normal, 0.5 * 2.0 / std::sqrt(5e5 * 7.0 / m));    // far below the springs' own bound
+    for (double factor : {1.01, 0.99}) {
+        two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 2e5 1e3");
+        HIDE_OUTPUT([&] { command("timestep " + std::to_string(factor * bound)); });
+        if (factor > 1.0) {
+            TEST_FAILURE(".*bond_style edem: timestep .* exceeds .*, above which a pore spring and the two "
+                         "elements it joins are unstable on their own \\(its stiffness and dashpots\\).*",
+                         command("run 1 post no"););
+        } else {
+            ::testing::internal::CaptureStdout();
+            command("run 100 post no");    // two elements alone: stable up to the bound itself
+            const std::string output = ::testing::internal::GetCapturedStdout();
+            EXPECT_THAT(output, ::testing::Not(::testing::HasSubstr("ERROR")));
+            EXPECT_THAT(output, ::testing::Not(::testing::HasSubstr("may be unstable")));
+        }
+    }
+    // dashpots of 1e9 at dt 1e-4: the damping rate times the step is 380, far beyond 2
+    two_spheres(1.0, "edem", "1e6 5e5 1.01 1e3 0.4 1e9 1e9");
+    HIDE_OUTPUT([&] { command("timestep 1e-4"); });
+    TEST_FAILURE(".*bond_style edem: timestep 0.0001 exceeds .*dashpots.*", command("run 1 post no"););
+}
+
 TEST_F(BondEDEMTest, CoincidentElementsAreAnError)
 {
     two_spheres(0.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);
