@@ -17,6 +17,7 @@
 #include "tokenizer.h"
 #include "utils.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -125,6 +126,22 @@ namespace EDEM {
       if (dt <= 0.0) fail(path, 4, fmt::format("DT = {} must be positive", dt));
     }
 
+    // The values of an AT2 data line. The records are written in fixed-width E format, and a
+    // negative value that fills its field runs into the one before ("1.234E-03-5.678E-03", as
+    // in some PEER files): a sign that follows a digit or a point starts a new value.
+    std::vector<std::string> at2_values(const std::string &text)
+    {
+      std::string spaced;
+      for (std::size_t k = 0; k < text.size(); ++k) {
+        const char c = text[k];
+        const bool sign_inside_a_word =
+            (c == '-' || c == '+') && k > 0 && (std::isdigit(text[k - 1]) || text[k - 1] == '.');
+        if (sign_inside_a_word) spaced += ' ';
+        spaced += c;
+      }
+      return Tokenizer(spaced).as_vector();
+    }
+
     Accelerogram read_at2(std::istream &in, const std::string &path)
     {
       std::string text;
@@ -139,7 +156,7 @@ namespace EDEM {
       rec.accel.resize(1);
       while (std::getline(in, text)) {
         ++line;
-        for (const auto &word : Tokenizer(strip_comment(text)).as_vector()) {
+        for (const auto &word : at2_values(strip_comment(text))) {
           if (rec.nsamples() == npts)
             fail(path, line, fmt::format("more values than NPTS = {}", npts));
           rec.time.push_back(dt * rec.nsamples());

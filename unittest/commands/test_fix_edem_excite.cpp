@@ -178,6 +178,19 @@ TEST(Accelerogram, ReadsBothAt2HeaderLayouts)
     }
 }
 
+TEST(Accelerogram, At2ValuesThatRunTogetherAreSeparated)
+{
+    // a negative value that fills its E-format field runs into the one before
+    write_file("joined.AT2", "PEER\nrecord\nUNITS OF G\nNPTS=     4, DT=   .0050 SEC\n"
+                             "  1.234E-03-5.678E-03  2.000E-03+1.000E-03\n");
+    const Accelerogram rec = read_accelerogram("joined.AT2", AccelerogramFormat::AUTO);
+    ASSERT_EQ(rec.nsamples(), 4);
+    EXPECT_DOUBLE_EQ(rec.accel[0][0], 1.234e-3);
+    EXPECT_DOUBLE_EQ(rec.accel[0][1], -5.678e-3);
+    EXPECT_DOUBLE_EQ(rec.accel[0][2], 2.0e-3);
+    EXPECT_DOUBLE_EQ(rec.accel[0][3], 1.0e-3);
+}
+
 TEST(Accelerogram, ShippedSyntheticRecordsAgree)
 {
     const std::string dir = EDEM_SOURCE_DIR "/examples/edem/excite/";
