@@ -722,17 +722,17 @@ void BondEDEM::settings(int narg, char **arg)
       parse_failure_log(narg, arg, iarg);
       continue;
     }
+    if (key != "two-stage" && key != "remove" && key != "overlay/pair" && key != "break")
+      error->all(FLERR, "{}: unknown keyword {}", STYLE, key);
     if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, fmt::format("{} {}", STYLE, key), error);
     if (key == "two-stage") {
       two_stage = utils::logical(FLERR, arg[iarg + 1], false, lmp);
     } else if (key == "remove") {
       remove_ratio = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       remove_set = true;
-    } else if (key == "overlay/pair" || key == "break") {
+    } else {    // overlay/pair, break: BPM's
       bpm_args.push_back(arg[iarg]);
       bpm_args.push_back(arg[iarg + 1]);
-    } else {
-      error->all(FLERR, "{}: unknown keyword {}", STYLE, key);
     }
     iarg += 2;
   }
