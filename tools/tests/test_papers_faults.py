@@ -98,3 +98,26 @@ def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():
              (0.8, "0"): case(False, 1.0), (0.8, "10"): case(False, 0.8), (0.8, "20"): case(True, None),
              (0.8, "30"): case(True, None)}
     assert faults.behaves_as_the_paper(sweep, 0.9) and not faults.behaves_as_the_paper(sweep, 0.8)
+
+
+def weakening_cases(speeds, stops):
+    """Slip-weakening cases at the report's radii: standard speeds, 10 % and 20 % barriers
+    passed slower, the 30 % front stopping at `stops` (m)."""
+    def case(speed, barrier, reach):
+        return {"speed": {"left": speed, "barrier": barrier}, "stopped": reach < cases.STOPPED, "reach": reach,
+                "y": np.array([14.0, 15.0, 16.0])}
+    runs = {}
+    for radius, speed, stop in zip(faults.RADII, speeds, stops):
+        runs.update({(radius, "0"): case(speed, speed, 1490), (radius, "10"): case(speed, 0.8 * speed, 1490),
+                     (radius, "20"): case(speed, 0.5 * speed, 1490), (radius, "30"): case(speed, 0.3 * speed, stop)})
+    return runs
+
+
+def test_the_slip_weakening_verdict_names_the_resolutions_that_behave_as_the_paper():
+    """A 30 % front that stops 631 m into the barrier has penetrated it; speeds within 10 % and
+    every barrier held: resolution-independent."""
+    text = faults.weakening_text(weakening_cases((1.0, 0.91, 0.78), (901, 1381, 1490)))
+    assert "outside 10 %), falling as the elements shrink" in text
+    assert "30 % stopped within 200 m) at r = 2.5 m." in text and "does not make them" in text
+    text = faults.weakening_text(weakening_cases((1.0, 0.97, 0.95), (880, 900, 910)))
+    assert "at r = 2.5, 1.25, 0.625 m." in text and text.endswith("resolution-independent here.")

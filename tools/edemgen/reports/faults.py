@@ -28,6 +28,7 @@ STRENGTH_RATIOS = (0.75, 0.8, 0.85, 0.875, 0.9)
 BARRIER_LEVELS = ("0", "10", "20", "30")
 RADII = (2.5, 1.25, 0.625)
 PAPER_SPEED = 0.9    # the fault paper's rupture speed over its assumed Vp
+BARRIER_PENETRATION = 200.0    # m: a front that stops farther into the barrier has penetrated it
 # the strength ratio that gives the standard case, at each finer resolution, the speed it has at
 # r = 2.5 m (found by trial here, as the paper found its strengths; the report prints the speed)
 SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
@@ -116,6 +117,11 @@ def slows_more_and_more(barriers):
     return passed and None not in speeds and speeds[0] > speeds[1] > speeds[2]
 
 
+def held_by_the_barrier(case):
+    """The barrier stops the front within BARRIER_PENETRATION of where it starts (x = 750 m)."""
+    return case["stopped"] and case["reach"] < 0.5 * fault_b.LENGTH + BARRIER_PENETRATION
+
+
 def model_b_claims(run, fields):
     barriers, speeds = run["barriers"], run["speeds"]
     standard, thirty, random_case = barriers["0"], barriers["30"], barriers["random"]
@@ -142,7 +148,7 @@ def model_b_claims(run, fields):
             f"over the right half: standard {speed_text(standard['speed']['barrier'])}, 10 % {outcome(barriers['10'])}, "
             f"20 % {outcome(barriers['20'])}", "yes" if slows_more_and_more(barriers) else "no"),
         row("Model B: the 30 % barrier is not penetrated", f"30 %: {outcome(thirty)}",
-            "yes" if thirty["stopped"] and thirty["reach"] < 0.5 * fault_b.LENGTH + 200 else "no"),
+            "yes" if held_by_the_barrier(thirty) else "no"),
         row("Model B: with the 30 % barrier the force is still transmitted to the right (Fig. 10)",
             f"front at {thirty['reach']:.0f} m; the springs 10-200 m beyond it carry "
             + (f"{ahead['mean']:.2f} MN per m" if ahead["mean"] is not None else "-")
@@ -292,17 +298,22 @@ def weakening_text(weakening):
     spread = (max(speeds) - min(speeds)) / min(speeds)
     paper_like = [radius for radius in RADII
                   if slows_more_and_more({b: weakening[(radius, b)] for b in BARRIER_LEVELS})
-                  and weakening[(radius, "30")]["stopped"]]
+                  and held_by_the_barrier(weakening[(radius, "30")])]
     zones = [cases.failed_zone(weakening[(radius, "0")]) for radius in RADII]
-    return (f"With slip weakening the standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to "
-            f"r = {RADII[-1]:g} m ({'within' if spread <= 0.1 else 'outside'} 10 %), falling as the elements shrink; "
-            "the barriers behave as the paper's (10 % and 20 % passed, each slower, 30 % stopped) at r = "
-            + (", ".join(f"{r:g}" for r in paper_like) or "none") + " m. A fixed D_c does not make the rupture "
-            "resolution-independent here, because the fault is not a fixed plane: every class of springs is "
-            "calibrated equally close to failure, and the failed zone, the rows that slip, is "
+    trend = ("falling as the elements shrink" if all(a > b for a, b in zip(speeds, speeds[1:])) else
+             "rising as the elements shrink" if all(a < b for a, b in zip(speeds, speeds[1:])) else "not monotonic")
+    text = (f"With slip weakening the standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to "
+            f"r = {RADII[-1]:g} m ({'within' if spread <= 0.1 else 'outside'} 10 %), {trend}; the barriers behave as "
+            f"the paper's (10 % and 20 % passed, each slower, 30 % stopped within {BARRIER_PENETRATION:g} m) at r = "
+            + (", ".join(f"{r:g}" for r in paper_like) or "none") + " m.")
+    if spread <= 0.1 and len(paper_like) == len(RADII):
+        return text + " Slip weakening makes the rupture and its barriers resolution-independent here."
+    return (text + " A fixed D_c does not make them resolution-independent here. Two things change with the "
+            "element size that it does not fix: the failed zone, the rows that slip ("
             + ", ".join(f"{z:.1f} m" for z in zones) + " thick at r = " + ", ".join(f"{r:g}" for r in RADII)
-            + " m, so the fracture energy per unit length of the strip (C D_c / 2 over every row that slips) and "
-            "the number of elements across its cohesive zone change with the element size.")
+            + " m; every class of springs is calibrated equally close to failure, so the fault is no fixed plane), "
+            "and with it the fracture energy per unit length of the strip (C D_c / 2 over every row that slips); and "
+            "the number of elements across the cohesive zone, where the cohesion falls.")
 
 
 def resolution_text(resolution):
