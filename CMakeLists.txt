@@ -63,13 +63,23 @@ RegisterStyles(${EDEM_SOURCE_DIR})
 add_subdirectory(${LAMMPS_TREE}/cmake lammps)
 
 file(GLOB EDEM_SOURCES CONFIGURE_DEPENDS ${EDEM_SOURCE_DIR}/[^.]*.cpp)
-set(EDEM_WARNINGS -Wall -Wextra)
+set(EDEM_COMPILE_OPTIONS -Wall -Wextra)
+# EDEM_SANITIZE (scripts/test.sh --sanitize, in a build folder of its own): EDEM's sources with
+# AddressSanitizer and UndefinedBehaviorSanitizer, every program linked with their run-time
+# libraries; LAMMPS's own objects are compiled as always (ccache gives them back from the
+# normal build)
+option(EDEM_SANITIZE "Build the EDEM sources with AddressSanitizer and UBSan" OFF)
+if(EDEM_SANITIZE)
+  list(APPEND EDEM_COMPILE_OPTIONS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                                   -fno-omit-frame-pointer)
+  target_link_options(lammps PUBLIC -fsanitize=address,undefined)
+endif()
 target_sources(lammps PRIVATE ${EDEM_SOURCES})
 target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR})
-# the warnings for EDEM's own files only (LAMMPS's are not ours to fix); the property must be
-# set in the directory of the lammps target, LAMMPS's cmake/ folder
+# the warnings (and sanitizers) for EDEM's own files only (LAMMPS's are not ours to fix); the
+# property must be set in the directory of the lammps target, LAMMPS's cmake/ folder
 set_source_files_properties(${EDEM_SOURCES} TARGET_DIRECTORY lammps
-                            PROPERTIES COMPILE_OPTIONS "${EDEM_WARNINGS}")
+                            PROPERTIES COMPILE_OPTIONS "${EDEM_COMPILE_OPTIONS}")
 
 # The same sources as a plugin (edemplugin.so) for LAMMPS's PLUGIN package, to load into a
 # LAMMPS built from the same source and settings without EDEM: "plugin load edemplugin.so".
@@ -80,7 +90,7 @@ target_include_directories(edemplugin PRIVATE ${EDEM_SOURCE_DIR} ${LAMMPS_TREE}/
                                               ${LAMMPS_TREE}/src/BPM ${LAMMPS_TREE}/src/GRANULAR)
 target_compile_definitions(edemplugin PRIVATE
                            $<TARGET_PROPERTY:lammps,INTERFACE_COMPILE_DEFINITIONS>)
-target_compile_options(edemplugin PRIVATE ${EDEM_WARNINGS})
+target_compile_options(edemplugin PRIVATE ${EDEM_COMPILE_OPTIONS})
 target_link_libraries(edemplugin PRIVATE MPI::MPI_CXX)
 set_target_properties(edemplugin PROPERTIES PREFIX "" SUFFIX ".so")
 

@@ -22,6 +22,11 @@ set(EDEM_TEST_ENVIRONMENT
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     "OMPI_MCA_rmaps_base_oversubscribe=1"
     "PYTHONDONTWRITEBYTECODE=1")
+if(EDEM_SANITIZE)
+  # a sanitizer's report stops the program; MPI's own allocations are not ours to check for leaks
+  list(APPEND EDEM_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+                                    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+endif()
 
 # ---- GoogleTest programs on the LAMMPS C++ API --------------------------------------------
 add_library(edem_test_main STATIC commands/edem_test_main.cpp)
