@@ -28,6 +28,7 @@
 #include "error.h"
 #include "fix_edem_excite.h"
 #include "fix_edem_history_sync.h"
+#include "fix_edem_neigh_history.h"
 #include "lammps.h"
 #include "pair_edem.h"
 #include "version.h"
@@ -66,6 +67,8 @@ const EDEMStyle STYLES[] = {
      (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMExcite, Fix>},
     {"fix", "EDEM_HISTORY_SYNC", "EDEM pore-spring history (internal)", nullptr,
      (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMHistorySync, Fix>},
+    {"fix", "EDEM_NEIGH_HISTORY", "EDEM contact history (internal)", nullptr,
+     (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMNeighHistory, Fix>},
     {"compute", "edem/springs", "EDEM spring counts", nullptr,
      (lammpsplugin_factory2 *) &make_with_arguments<ComputeEDEMSprings, Compute>},
 };

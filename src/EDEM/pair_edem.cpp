@@ -49,8 +49,10 @@ const char *const STYLE = "pair_style edem";
 constexpr int NTANGENTIAL = 3;      // tangential displacement, history[0..2]
 constexpr int NROLLING = 3;         // rolling displacement, history[3..5]
 constexpr int NCOEFFICIENTS = 8;    // kn ks mu gamma_n gamma_s k_r gamma_r mu_r
-// restart settings begin with this marker (files without it hold five coefficients per pair)
-constexpr int RESTART_MARKER = -2026;
+// restart settings begin with this marker. Files without one hold five coefficients per pair;
+// files with -2026 (15 to 17 Dec 2026) keep the contacts' history under fix NEIGH_HISTORY,
+// which this version does not read (its fix EDEM_NEIGH_HISTORY holds it)
+constexpr int RESTART_MARKER = -2027, NEIGH_HISTORY_MARKER = -2026;
 
 // history value d of a contact seen from its other element, from the stored one (the pair in
 // the other atom's list: sign -1): the tangential displacement changes sign with the normal;
@@ -308,9 +310,9 @@ void PairEDEM::init_style()
         needed > restart_nhistory ? "switched on" : "switched off");
   if (!fix_history) {
     nhistory = needed;
-    fix_history = dynamic_cast<FixNeighHistory *>(
-        modify->replace_fix(fmt::format("{}_DUMMY", id_fix_history),
-                            fmt::format("{} all NEIGH_HISTORY {}", id_fix_history, nhistory), 1));
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        fmt::format("{}_DUMMY", id_fix_history),
+        fmt::format("{} all EDEM_NEIGH_HISTORY {}", id_fix_history, nhistory), 1));
     fix_history->pair = this;
     nondefault_history_transfer = (nhistory > NTANGENTIAL) ? 1 : 0;
   } else if (needed != nhistory)
@@ -386,6 +388,12 @@ void PairEDEM::read_restart_settings(FILE *fp)
   int settings[2] = {0, 0};
   if (comm->me == 0) utils::sfread(FLERR, settings, sizeof(int), 2, fp, nullptr, error);
   MPI_Bcast(settings, 2, MPI_INT, 0, world);
+  if (settings[0] == NEIGH_HISTORY_MARKER)
+    error->all(FLERR,
+               "{}: the restart file was written by an earlier version (its contacts' history "
+               "kept by fix NEIGH_HISTORY): it cannot be read; run the input script again with "
+               "this version",
+               STYLE);
   if (settings[0] != RESTART_MARKER)
     error->all(FLERR,
                "{}: the restart file was written by an earlier version (no rolling resistance "

@@ -297,6 +297,21 @@ TEST_F(PairEDEMTest, RollingSwitchedOnAfterARestartIsAnError)
     std::remove("pair-edem-rolling.restart");
 }
 
+TEST_F(PairEDEMTest, RestartSettingsOfAnEarlierVersionAreAnError)
+{
+    // files of 15 to 17 Dec 2026 began with -2026 and kept the contacts' history under fix
+    // NEIGH_HISTORY, which this version does not read
+    collision("1e6 5e5 0.5 0 0", 0.1);
+    FILE *fp = tmpfile();
+    const int settings[2] = {-2026, 3};
+    fwrite(settings, sizeof(int), 2, fp);
+    rewind(fp);
+    TEST_FAILURE(".*pair_style edem: the restart file was written by an earlier version \\(its "
+                 "contacts' history kept by fix NEIGH_HISTORY\\).*",
+                 lmp->force->pair->read_restart_settings(fp););
+    fclose(fp);
+}
+
 TEST_F(PairEDEMTest, RollingSwitchedOnAfterTheFirstRunIsAnError)
 {
     collision("1e6 5e5 0.5 0 0", 0.1);

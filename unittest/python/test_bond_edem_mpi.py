@@ -210,18 +210,22 @@ def test_element_springs_by_the_bond_style_equal_those_by_the_pair_style(tmp_pat
 
 UPSTREAM = pytest.mark.xfail(strict=True, reason="LAMMPS 4 Feb 2025: write_restart migrates atoms, then "
                              "fix NEIGH_HISTORY packs the contacts' history with the old neighbor list")
+GRANULAR = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
+            "damping velocity limit_damping")
 
 
-@pytest.mark.parametrize("before_writing", [pytest.param("", marks=UPSTREAM), "run 0 post no\n"])
-def test_contact_history_across_write_restart_on_four_ranks(tmp_path, before_writing):
-    """An upstream limitation, kept visible, and its workaround: the block with LAMMPS's own pair
-    granular and no bonds, 'run 1010' against 'run 1000', write_restart, read_restart, 'run 10' on
-    4 ranks. Straight after a run some contacts' history is garbled (on 1 to 3 ranks here it is
-    not); a 'run 0 post no' before write_restart (atoms already on their ranks, lists fresh)
-    makes it exact. Restart files written during a run (the restart command) are not affected."""
-    granular = ("pair_style granular\npair_coeff * * hooke 4e5 0 tangential linear_history 2e5 0 0.5 "
-                "damping velocity limit_damping")
-    script = SETUP.format(bond_style="edem", pair=granular, special=BONDED_SKIPPED, dashpots="0 0",
+@pytest.mark.parametrize("pair, before_writing", [pytest.param(GRANULAR, "", marks=UPSTREAM),
+                                                  (GRANULAR, "run 0 post no\n"), (PAIR_EDEM, "")],
+                         ids=["granular", "granular-run-0-first", "edem"])
+def test_contact_history_across_write_restart_on_four_ranks(tmp_path, pair, before_writing):
+    """The block with contacts only (no pore springs), 'run 1010' against 'run 1000',
+    write_restart, read_restart, 'run 10' on 4 ranks. With LAMMPS's pair granular, straight after
+    a run some contacts' history is garbled (an upstream limitation, kept visible; on 1 to 3
+    ranks here it is not); a 'run 0 post no' before write_restart (atoms already on their ranks,
+    lists fresh) makes it exact. pair_style edem's own history fix (EDEM_NEIGH_HISTORY) writes
+    the history the atoms carry: exact without the workaround. Restart files written during a
+    run (the restart command) are not affected."""
+    script = SETUP.format(bond_style="edem", pair=pair, special=BONDED_SKIPPED, dashpots="0 0",
                           newton="on off", keywords="")
     script = script.replace("create_pore_springs all all 1 1.05\n", "")
     whole, _ = run_block_script(tmp_path, "whole", script + RUN + "run 1010\n" + DUMP, 4)
