@@ -742,8 +742,6 @@ void BondEDEM::settings(int narg, char **arg)
                STYLE, remove_ratio);
 
   BondBPM::settings(static_cast<int>(bpm_args.size()), bpm_args.data());
-  if (!leftover_iarg.empty())
-    error->all(FLERR, "{}: unknown keyword {}", STYLE, bpm_args[leftover_iarg.front()]);
   setup_failure_log();
 }
 

@@ -134,8 +134,8 @@ namespace EDEM {
       std::string spaced;
       for (std::size_t k = 0; k < text.size(); ++k) {
         const char c = text[k];
-        const bool sign_inside_a_word =
-            (c == '-' || c == '+') && k > 0 && (std::isdigit(text[k - 1]) || text[k - 1] == '.');
+        const bool sign_inside_a_word = (c == '-' || c == '+') && k > 0 &&
+            (std::isdigit(static_cast<unsigned char>(text[k - 1])) || text[k - 1] == '.');
         if (sign_inside_a_word) spaced += ' ';
         spaced += c;
       }

@@ -116,6 +116,14 @@ namespace EDEM {
     return c.cohesion + c.mu * fn_elastic;
   }
 
+  // The sliding resistance of a cracked spring's faces under the compression fn: crack_mu fn,
+  // never more than the intact spring's C + mu fn (a crack is not stronger than the concrete it
+  // went through; with crack_mu > mu the cap binds under a large compression).
+  inline double cracked_shear_strength(const PoreSpringCoefficients &c, double fn)
+  {
+    return std::min(c.crack_mu * fn, shear_strength(c, fn));
+  }
+
   // The cohesion left to a spring that has slid `slip`: C (1 - slip / D_c), none past D_c; all
   // of it without slip weakening (D_c = 0).
   inline double cohesion_left(const PoreSpringCoefficients &c, double slip)
@@ -124,32 +132,41 @@ namespace EDEM {
     return c.cohesion * std::max(1.0 - slip / c.slip_weakening, 0.0);
   }
 
+  // The shear strength of a spring that has slid `slip`: C (1 - slip / D_c) + mu Fn.
+  inline double weakened_shear_strength(const PoreSpringCoefficients &c, double fn_elastic,
+                                        double slip)
+  {
+    return cohesion_left(c, slip) + c.mu * fn_elastic;
+  }
+
   // Linear slip weakening (Ida; Andrews, named above): an intact spring whose elastic tangential
-  // force ks |h| exceeds its strength C (1 - slip / D_c) + mu Fn slides instead of failing. h is
-  // brought back onto the strength, and the slip grows by what h lost; the spring fails in shear
-  // once the slip reaches D_c (fails_in_shear), or at once if no strength is left (tension).
-  // The cohesion's work over the slip is C D_c / 2 per spring, a fracture energy that does not
-  // depend on the element size when D_c is a length of the fault. Only with D_c > 0.
+  // force ks |h| exceeds its strength S(s) = C (1 - s / D_c) + mu Fn slides instead of failing:
+  // the slip grows by ds and h shrinks by as much, so that ks |h| = S(s + ds) (an implicit
+  // step: ds = (ks |h| - S(s)) / (ks - C / D_c)). The spring fails in shear once the slip reaches
+  // D_c (fails_in_shear), or at once where no strength is left (S < 0, in tension) or where the
+  // cohesion falls faster with the slip than the spring unloads, C / D_c >= ks: no slip then
+  // keeps the force on the strength (a snap-back; with D_c < C / ks the spring cannot be
+  // softened stably, its element is too large for D_c). The cohesion's work over the slip is
+  // C D_c / 2 per spring, a fracture energy that does not depend on the element size when D_c
+  // is a length of the fault. Only with D_c > 0.
   inline void weaken_in_shear(const PoreSpringCoefficients &c, double fn_elastic, double h[3],
                               double &slip)
   {
-    const double strength = cohesion_left(c, slip) + c.mu * fn_elastic;
-    if (strength <= 0.0) {
+    const double strength = weakened_shear_strength(c, fn_elastic, slip);
+    const double length = MathExtra::len3(h), excess = c.ks * length - strength;
+    if (strength < 0.0) {
       slip = c.slip_weakening;
       return;
     }
-    const double length = MathExtra::len3(h), held = strength / c.ks;
-    if (length <= held) return;
+    if (excess <= 0.0) return;
+    const double softening = (slip < c.slip_weakening) ? c.cohesion / c.slip_weakening : 0.0;
+    if (softening >= c.ks) {
+      slip = c.slip_weakening;
+      return;
+    }
+    slip += excess / (c.ks - softening);
+    const double held = std::max(weakened_shear_strength(c, fn_elastic, slip), 0.0) / c.ks;
     MathExtra::scale3(held / length, h);
-    slip += length - held;
-  }
-
-  // The sliding resistance of a cracked spring's faces under the compression fn: crack_mu fn,
-  // never more than the intact spring's C + mu fn (a crack is not stronger than the concrete it
-  // went through; with crack_mu > mu the cap binds under a large compression).
-  inline double cracked_shear_strength(const PoreSpringCoefficients &c, double fn)
-  {
-    return std::min(c.crack_mu * fn, shear_strength(c, fn));
   }
 
   // eq. 5: R > beta R0.
@@ -251,7 +268,7 @@ namespace EDEM {
     tangential_force(h, m.vtr, c.ks, c.gamma_s, fs);
     if (cracked_now == SHEAR)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s,
-                     std::max(cohesion_left(c, slip) + c.mu * fn_elastic, 0.0));
+                     std::max(weakened_shear_strength(c, fn_elastic, slip), 0.0));
     else if (state != INTACT)
       cap_tangential(fs, h, m.vtr, c.ks, c.gamma_s, cracked_shear_strength(c, fn));
     if (reinforced_crack(c, state)) fn -= reinforcement_tension(c, r - r0, plastic);

@@ -30,7 +30,15 @@ namespace LAMMPS_NS {
 class FixEDEMNeighHistory : public FixNeighHistory {
  public:
   FixEDEMNeighHistory(class LAMMPS *, int, char **);
+  void setup(int) override;
+  void post_neighbor() override;
+  void post_run() override;
   void write_restart(FILE *) override;
+
+ private:
+  // the atoms' copy of the history is the current one (post_run made it, or a restart file
+  // gave it) and the neighbor list's may no longer match the atoms
+  bool atoms_hold_history;
 };
 
 }    // namespace LAMMPS_NS

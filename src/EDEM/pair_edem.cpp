@@ -17,8 +17,8 @@
    moments of the tangential force on both elements; optionally a rolling resistance (a couple
    on the rolling displacement, capped by mu_r Fn). The kinematics are those of the pore
    spring (edem_kinematics.h). The per-contact tangential (and rolling) displacement lives in
-   LAMMPS's neighbor history (fix NEIGH_HISTORY), so it survives reneighboring, migration and
-   restarts.
+   LAMMPS's neighbor history (fix EDEM_NEIGH_HISTORY, see fix_edem_neigh_history.cpp), so it
+   survives reneighboring, migration and restarts.
 ------------------------------------------------------------------------- */
 
 #include "pair_edem.h"
@@ -565,7 +565,7 @@ double PairEDEM::contact_energy(double overlap, const double *h, const ContactCo
 /* ---------------------------------------------------------------------- */
 
 // the per-type-pair arrays (setflag, cutsq and the coefficients), the largest radii and the
-// packed coefficients; the contacts' history is counted by fix NEIGH_HISTORY
+// packed coefficients; the contacts' history is counted by fix EDEM_NEIGH_HISTORY
 double PairEDEM::memory_usage()
 {
   if (!allocated) return 0.0;

@@ -113,19 +113,25 @@ def test_rupture_speed_survives_finer_elements(barrier_runs, tmp_path):
 
 
 def test_slip_weakening_slows_the_rupture_and_only_the_fault_springs_weaken(barrier_runs, tmp_path):
-    """Springs that slide 1 cm before they fail (slip_weakening) take the cohesion's work C D_c / 2
-    from the front: it runs slower than with the paper's brittle springs, and still through the
-    strip. The incited and the boundary springs do not weaken."""
-    scene = fault_b.FaultB(slip_weakening=0.01)
-    summary = fault_b.generate(scene, tmp_path / "b")
-    coefficients = [line for line in (tmp_path / "b" / "in.rupture").read_text().splitlines()
-                    if line.startswith("bond_coeff")]
-    assert sum("slip_weakening 0.01" in line for line in coefficients) == summary["spring_classes"]
-    times, x, _, _ = fault_b.run_rupture(tmp_path / "b", nprocs=2)
+    """Springs that slide 2 cm before they fail (slip_weakening; C / k_s, their elastic slip at the
+    cohesion, is 1.9 cm at r = 2.5 m) take the cohesion's work C D_c / 2 from the front: it runs
+    slower than with the paper's brittle springs, and still through the strip. With 1 cm the
+    cohesion would fall faster than the springs unload: they fail as brittle ones, and the
+    front runs as the brittle one (only the classes without cohesion still slide 1 cm at mu Fn
+    before they fail). The incited and the boundary springs do not weaken."""
+    fronts = {}
+    for dc in (0.02, 0.01):
+        summary = fault_b.generate(fault_b.FaultB(slip_weakening=dc), tmp_path / f"b{dc}")
+        coefficients = [line for line in (tmp_path / f"b{dc}" / "in.rupture").read_text().splitlines()
+                        if line.startswith("bond_coeff")]
+        assert sum(f"slip_weakening {dc}" in line for line in coefficients) == summary["spring_classes"]
+        fronts[dc] = fault_b.run_rupture(tmp_path / f"b{dc}", nprocs=2)
     brittle = fault_b.front_speeds(*barrier_runs["0"][:2])["before_barrier"]
-    weakening = fault_b.front_speeds(times, x)["before_barrier"]
+    times, x, _, _ = fronts[0.02]
     assert x.max() > 1400
-    assert weakening < 0.95 * brittle
+    assert fault_b.front_speeds(times, x)["before_barrier"] < 0.9 * brittle
+    times, x, _, _ = fronts[0.01]
+    assert fault_b.front_speeds(times, x)["before_barrier"] == pytest.approx(brittle, rel=0.01)
 
 
 def test_nucleation_patch_has_a_physical_length():

@@ -1,5 +1,7 @@
 """The measures and verdicts of the fault paper's report (edemgen.reports) on synthetic cases
 whose answer is known, so that a verdict follows from the numbers."""
+import types
+
 import numpy as np
 import pytest
 
@@ -100,24 +102,31 @@ def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():
     assert faults.behaves_as_the_paper(sweep, 0.9) and not faults.behaves_as_the_paper(sweep, 0.8)
 
 
-def weakening_cases(speeds, stops):
-    """Slip-weakening cases at the report's radii: standard speeds, 10 % and 20 % barriers
-    passed slower, the 30 % front stopping at `stops` (m)."""
-    def case(speed, barrier, reach):
-        return {"speed": {"left": speed, "barrier": barrier}, "stopped": reach < cases.STOPPED, "reach": reach,
-                "y": np.array([14.0, 15.0, 16.0])}
+def weakening_cases(outcomes, cohesion=6e7, ks=3e9):
+    """Slip-weakening standard cases {(radius, D_c): case} from {(radius, D_c): speed, or None
+    where the front stops at 200 m}."""
     runs = {}
-    for radius, speed, stop in zip(faults.RADII, speeds, stops):
-        runs.update({(radius, "0"): case(speed, speed, 1490), (radius, "10"): case(speed, 0.8 * speed, 1490),
-                     (radius, "20"): case(speed, 0.5 * speed, 1490), (radius, "30"): case(speed, 0.3 * speed, stop)})
+    for (radius, dc), speed in outcomes.items():
+        reach = 200.0 if speed is None else 1490.0
+        runs[(radius, dc)] = {"speed": {"left": speed}, "stopped": reach < cases.STOPPED, "reach": reach,
+                              "summary": {"cohesion_range": [0.0, cohesion * radius / 2.5]},
+                              "springs": types.SimpleNamespace(ks_pore=ks), "scene": types.SimpleNamespace(slip_weakening=dc)}
     return runs
 
 
-def test_the_slip_weakening_verdict_names_the_resolutions_that_behave_as_the_paper():
-    """A 30 % front that stops 631 m into the barrier has penetrated it; speeds within 10 % and
-    every barrier held: resolution-independent."""
-    text = faults.weakening_text(weakening_cases((1.0, 0.91, 0.78), (901, 1381, 1490)))
-    assert "outside 10 %), falling as the elements shrink" in text
-    assert "30 % stopped within 200 m) at r = 2.5 m." in text and "does not make them" in text
-    text = faults.weakening_text(weakening_cases((1.0, 0.97, 0.95), (880, 900, 910)))
-    assert "at r = 2.5, 1.25, 0.625 m." in text and text.endswith("resolution-independent here.")
+def test_the_slip_weakening_verdict_needs_one_d_c_that_runs_softening_and_alike_everywhere():
+    """C / (k_s D_c) at 1 or more: the springs cannot soften (a snap-back); a stop at one
+    resolution or a 10 % spread of the speeds: not resolution-independent."""
+    d1, d2, d3 = faults.SLIP_WEAKENINGS
+    outcomes = {(r, dc): 1.0 for r in faults.RADII for dc in faults.SLIP_WEAKENINGS}
+    outcomes.update({(1.25, d3): None, (0.625, d3): None, (0.625, d2): 0.8})
+    case = weakening_cases(outcomes)
+    assert faults.softening_ratio(case[(2.5, d1)]) == pytest.approx(6e7 / (3e9 * d1))
+    text = faults.weakening_text(case)
+    assert f"D_c = {d3 * 100:g} cm: the rupture stops at r = 1.25, 0.625 m" in text
+    assert "the speed varies by 25% from r = 2.5 m to r = 0.625 m (outside 10 %)" in text
+    assert "(the springs at r = 2.5 m cannot soften)" in text
+    assert text.endswith("here slip weakening does not make the strip's rupture resolution-independent.")
+    alike = weakening_cases({(r, dc): 1.0 for r in faults.RADII for dc in faults.SLIP_WEAKENINGS}, cohesion=1e6)
+    assert faults.weakening_text(alike).endswith(f"With D_c = {d1 * 100:g} cm the standard rupture is the same at "
+                                                 "every resolution.")

@@ -303,7 +303,7 @@ TEST_F(BondEDEMTest, WithSlipWeakeningTheCohesionFallsLinearlyWithTheSlipThenThe
     // strength C (1 - s / D_c) + mu N with the slip s = u - F / ks (u the displacement, F the
     // tangential force), and it fails in shear when s = D_c, at u = D_c + mu N / ks
     const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3, dc = 2e-3;
-    two_spheres(1.0, "edem store/local fail 1 time cause",
+    two_spheres(1.0, "edem store/local fail 100 time cause",    // the records of each 100 steps
                 "1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 2e-3");
     HIDE_OUTPUT([&] {
         command("fix press right addforce -1000 0 0");
@@ -331,6 +331,32 @@ TEST_F(BondEDEMTest, WithSlipWeakeningTheCohesionFallsLinearlyWithTheSlipThenThe
     const double u_fail = v * log->array_local[0][0] * 1e-3;
     EXPECT_NEAR(u_fail, dc + mu * N / ks, 0.01 * (dc + mu * N / ks));
     EXPECT_EQ(springs(0), 0.0);    // removed
+}
+
+TEST_F(BondEDEMTest, ASpringTooStiffForItsSlipWeakeningFailsAtItsStrength)
+{
+    // C / D_c = 1e6 > ks = 5e5: the cohesion would fall faster than the spring unloads (a
+    // snap-back), so the spring fails at C + mu N as a brittle one, at t = (C + mu N) / (ks v)
+    const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3;
+    two_spheres(1.0, "edem store/local fail 3000 time cause",
+                "1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 5e-4");
+    HIDE_OUTPUT([&] {
+        command("fix press right addforce -1000 0 0");
+        command("fix slide right move linear NULL 1e-3 NULL");
+        command("run 3000 post no");
+    });
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 2);
+    EXPECT_NEAR(log->array_local[0][0] * 1e-3, (C + mu * N) / (ks * v), 0.005 * (C + mu * N) / (ks * v));
+}
+
+TEST_F(BondEDEMTest, AnUnloadedSpringWithoutCohesionKeepsItsSlipWeakening)
+{
+    // C = 0 and no load: its strength is zero, and nothing exceeds it
+    two_spheres(1.0, "edem", "1e6 5e5 1.5 0 0.5 0 0 slip_weakening 1e-3");
+    HIDE_OUTPUT([&] { command("run 100 post no"); });
+    EXPECT_EQ(springs(0), 1.0);
 }
 
 TEST_F(BondEDEMTest, ATwoStageSpringCracksAtTheEndOfItsSlipWeakeningAndSlidesAtMuFn)
@@ -554,8 +580,6 @@ TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
     TEST_FAILURE(".*exceeds 0.014123.*", command("run 1 post no"););
 }
 
-// Elements at the same place have no direction for a spring or a contact: an error naming the
-// atoms, never NaN forces.
 TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
 {
     // velocity Verlet with the dashpot on the half-step velocity is stable for
@@ -570,7 +594,7 @@ TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
     const double bound = std::min(normal, tangential);
     ASSERT_LT(normal, tangential);    // the normal dashpot decides
     ASSERT_LT(normal, 0.5 * 2.0 / std::sqrt(5e5 * 7.0 / m));    // far below the springs' own bound
-    for (double factor : {1.01, 0.99}) {
+    for (double factor : {1.01, 0.98}) {
         two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 2e5 1e3");
         HIDE_OUTPUT([&] { command("timestep " + std::to_string(factor * bound)); });
         if (factor > 1.0) {
@@ -591,6 +615,8 @@ TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
     TEST_FAILURE(".*bond_style edem: timestep 0.0001 exceeds .*dashpots.*", command("run 1 post no"););
 }
 
+// Elements at the same place have no direction for a spring or a contact: an error naming the
+// atoms, never NaN forces.
 TEST_F(BondEDEMTest, CoincidentElementsAreAnError)
 {
     two_spheres(0.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);

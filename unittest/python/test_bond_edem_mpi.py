@@ -165,11 +165,11 @@ def test_restart_in_the_middle_equals_uninterrupted_run(reference, tmp_path, das
     recomputes the forces from the full-step velocities of the restart file."""
     model = reference[0]
     positions, counts = uninterrupted(tmp_path, model, 1, dashpots)
-    # run 0 before write_restart: see test_contact_history_across_write_restart_on_four_ranks
+    # write_restart straight after the run on 4 ranks: the springs' and the contacts' history as
+    # the atoms carry them (fix EDEM_HISTORY_SYNC, fix EDEM_NEIGH_HISTORY)
     nprocs = 4
     workdir, _ = run_block(tmp_path, "restart", model, nprocs,
-                           RUN + "run 1000\nrun 0 post no\nwrite_restart half.restart\n",
-                           dashpots)
+                           RUN + "run 1000\nwrite_restart half.restart\n", dashpots)
     second = ("read_restart half.restart\n" + after_restart(model) + "neighbor 0.3 bin\n"
               "comm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP)
     screen = run_lmp(second, workdir, nprocs, name="in.second")

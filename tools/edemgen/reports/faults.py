@@ -32,13 +32,11 @@ BARRIER_PENETRATION = 200.0    # m: a front that stops farther into the barrier 
 # the strength ratio that gives the standard case, at each finer resolution, the speed it has at
 # r = 2.5 m (found by trial here, as the paper found its strengths; the report prints the speed)
 SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
-# slip weakening (bond_coeff slip_weakening): the fault's springs slide D_c = 1 cm, a length of the
-# fault and not of the lattice, while their cohesion falls to zero, a fracture energy of C D_c / 2
-# per spring whose share per unit area does not change with the element size. 1 cm: the largest
-# of 3 mm, 6 mm and 1 cm at which the rupture still runs through the strip (3 cm stops it within
-# 60 m: the strip's stored shear releases a few cm of slip); the strength ratio the lowest of
-# 0.875, 0.9 and 0.925 at which the 10 % and 20 % barriers are passed at r = 2.5 m with it
-SLIP_WEAKENING = {"slip_weakening": 0.01, "strength_ratio": 0.925}
+# slip weakening (bond_coeff slip_weakening): the fault's springs slide D_c, a length of the
+# fault and not of the lattice, while their cohesion falls to zero (a fracture energy C D_c / 2
+# per spring). From half the elastic slip of the paper's springs at their cohesion (C / k_s, 1.9 cm
+# at r = 2.5 m) to the slip the strip's stored shear can give (a few cm)
+SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
 # Model A variants: brittle rock (the springs' cohesion, 100 MPa on a 5 m disk, five times the
 # confinement), a weaker band across the middle (a fault zone of damaged rock), a looser packing
 # (grains settled with friction), half the cohesion; each sheared to 0.1 to give a band time to form
@@ -60,8 +58,8 @@ def run_cases(work, nprocs):
                   cases.model_b(work, nprocs, radius=radius, barrier=b) for radius in RADII for b in BARRIER_LEVELS}
     matched = {radius: {b: cases.model_b(work, nprocs, radius=radius, strength_ratio=ratio, barrier=b) for b in ("0", "30")}
                for radius, ratio in SPEED_MATCHED_RATIOS.items()}
-    weakening = {(radius, b): cases.model_b(work, nprocs, radius=radius, barrier=b, **SLIP_WEAKENING)
-                 for radius in RADII for b in BARRIER_LEVELS}
+    weakening = {(radius, dc): cases.model_b(work, nprocs, radius=radius, slip_weakening=dc)
+                 for radius in RADII for dc in SLIP_WEAKENINGS}
     absorbing = {b: cases.model_b(work, nprocs, barrier=b, ends="absorbing") for b in ("0", "30")}
     chain = {end: wave.reflected_energy(materials.springs_for(wave.CONCRETE, 0.5, 2), end, work / f"chain-{end}")
              for end in ("held", "absorbing")}
@@ -280,40 +278,60 @@ def resolution_section(run):
             "", matched_text(matched), "", *weakening_section(run["weakening"])]
 
 
+def softening_ratio(case):
+    """C / (k_s D_c) of the most cohesive class of a slip-weakening case: at 1 or more its springs
+    cannot soften (a snap-back) and fail as brittle ones."""
+    return case["summary"]["cohesion_range"][1] / (case["springs"].ks_pore * case["scene"].slip_weakening)
+
+
+def standard_outcome(case):
+    return f"stops at {case['reach']:.0f} m" if case["stopped"] else speed_text(case["speed"]["left"])
+
+
 def weakening_section(weakening):
-    dc, ratio = SLIP_WEAKENING["slip_weakening"], SLIP_WEAKENING["strength_ratio"]
     return ["### Slip weakening", "",
-            f"The fault's springs slide {dc * 100:g} cm while their cohesion falls linearly to zero before they fail "
-            "(`edemgen fault-b --slip-weakening`, bond_coeff *slip_weakening*: the linear slip-weakening law of \"Cohesive "
-            "force across the tip of a longitudinal-shear crack and Griffith's specific surface energy\" and \"Rupture "
-            "velocity of plane strain shear cracks\"), a fracture energy of C D_c / 2 per spring, the same per unit area "
-            f"at every element size; strength ratio {ratio:g}:", "",
-            *resolution_table(weakening), "", weakening_text(weakening), ""]
+            "The fault's springs slide D_c while their cohesion falls linearly to zero before they fail (`edemgen "
+            "fault-b --slip-weakening`, bond_coeff *slip_weakening*: the linear slip-weakening law of \"Cohesive force "
+            "across the tip of a longitudinal-shear crack and Griffith's specific surface energy\" and \"Rupture "
+            "velocity of plane strain shear cracks\"), a fracture energy of C D_c / 2 per spring, the same per unit "
+            "area at every element size. The standard case at the default strength ratio, with C / (k_s D_c) of the "
+            "most cohesive class in brackets (at 1 or more the cohesion would fall faster with the slip than the "
+            "spring unloads: it cannot soften, and fails as a brittle one):", "",
+            *header_row("radius (m)", *(f"D_c = {dc * 100:g} cm" for dc in SLIP_WEAKENINGS)),
+            *(row(f"{radius:g}", *(f"{standard_outcome(weakening[(radius, dc)])} "
+                                   f"({softening_ratio(weakening[(radius, dc)]):.2f})" for dc in SLIP_WEAKENINGS))
+              for radius in RADII),
+            "", weakening_text(weakening), ""]
 
 
 def weakening_text(weakening):
-    speeds = [weakening[(radius, "0")]["speed"]["left"] for radius in RADII]
-    if None in speeds:
-        return "At one resolution the standard rupture does not run through the strip."
-    spread = (max(speeds) - min(speeds)) / min(speeds)
-    paper_like = [radius for radius in RADII
-                  if slows_more_and_more({b: weakening[(radius, b)] for b in BARRIER_LEVELS})
-                  and held_by_the_barrier(weakening[(radius, "30")])]
-    zones = [cases.failed_zone(weakening[(radius, "0")]) for radius in RADII]
-    trend = ("falling as the elements shrink" if all(a > b for a, b in zip(speeds, speeds[1:])) else
-             "rising as the elements shrink" if all(a < b for a, b in zip(speeds, speeds[1:])) else "not monotonic")
-    text = (f"With slip weakening the standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to "
-            f"r = {RADII[-1]:g} m ({'within' if spread <= 0.1 else 'outside'} 10 %), {trend}; the barriers behave as "
-            f"the paper's (10 % and 20 % passed, each slower, 30 % stopped within {BARRIER_PENETRATION:g} m) at r = "
-            + (", ".join(f"{r:g}" for r in paper_like) or "none") + " m.")
-    if spread <= 0.1 and len(paper_like) == len(RADII):
-        return text + " Slip weakening makes the rupture and its barriers resolution-independent here."
-    return (text + " A fixed D_c does not make them resolution-independent here. Two things change with the "
-            "element size that it does not fix: the failed zone, the rows that slip ("
-            + ", ".join(f"{z:.1f} m" for z in zones) + " thick at r = " + ", ".join(f"{r:g}" for r in RADII)
-            + " m; every class of springs is calibrated equally close to failure, so the fault is no fixed plane), "
-            "and with it the fracture energy per unit length of the strip (C D_c / 2 over every row that slips); and "
-            "the number of elements across the cohesive zone, where the cohesion falls.")
+    """Whether one D_c gives the same standard rupture at every resolution, from the numbers."""
+    sentences = []
+    for dc in SLIP_WEAKENINGS:
+        column = [weakening[(radius, dc)] for radius in RADII]
+        stopped = [radius for radius, case in zip(RADII, column) if case["stopped"]]
+        brittle = [radius for radius, case in zip(RADII, column) if softening_ratio(case) >= 1]
+        words = f"D_c = {dc * 100:g} cm: "
+        if stopped:
+            words += "the rupture stops at r = " + ", ".join(f"{r:g}" for r in stopped) + " m"
+        else:
+            speeds = [case["speed"]["left"] for case in column]
+            spread = (max(speeds) - min(speeds)) / min(speeds)
+            words += (f"the speed varies by {spread:.0%} from r = {RADII[0]:g} m to r = {RADII[-1]:g} m "
+                      f"({'within' if spread <= 0.1 else 'outside'} 10 %)")
+        if brittle:
+            words += " (the springs at r = " + ", ".join(f"{r:g}" for r in brittle) + " m cannot soften)"
+        sentences.append(words)
+    independent = [dc for dc in SLIP_WEAKENINGS
+                   if not any(weakening[(radius, dc)]["stopped"] for radius in RADII)
+                   and all(softening_ratio(weakening[(radius, dc)]) < 1 for radius in RADII)
+                   and max(weakening[(radius, dc)]["speed"]["left"] for radius in RADII)
+                   <= 1.1 * min(weakening[(radius, dc)]["speed"]["left"] for radius in RADII)]
+    verdict = (f"With D_c = {independent[0] * 100:g} cm the standard rupture is the same at every resolution."
+               if independent else
+               "No D_c of these gives the same standard rupture, with springs that soften, at every resolution: "
+               "here slip weakening does not make the strip's rupture resolution-independent.")
+    return "; ".join(sentences) + ". " + verdict
 
 
 def resolution_text(resolution):
@@ -488,6 +506,6 @@ def numbers(run):
             "strength_ratio": {f"{r:g} {b}": model_b(c) for (r, b), c in run["sweep"].items()},
             "resolution": {f"{r:g} {b}": model_b(c) for (r, b), c in run["resolution"].items()},
             "speed_matched": {f"{r:g} {b}": model_b(c) for r, pair in run["matched"].items() for b, c in pair.items()},
-            "slip_weakening": {f"{r:g} {b}": model_b(c) for (r, b), c in run["weakening"].items()},
+            "slip_weakening": {f"{r:g} {dc:g}": model_b(c) for (r, dc), c in run["weakening"].items()},
             "absorbing": {b: model_b(c) for b, c in run["absorbing"].items()},
             "model_a": {label: model_a(a) for label, a in run["model_a"].items()}}
