@@ -109,7 +109,7 @@ def weakening_cases(outcomes, cohesion=6e7, ks=3e9):
     for (radius, dc), speed in outcomes.items():
         reach = 200.0 if speed is None else 1490.0
         runs[(radius, dc)] = {"speed": {"left": speed}, "stopped": reach < cases.STOPPED, "reach": reach,
-                              "summary": {"cohesion_range": [0.0, cohesion * radius / 2.5]},
+                              "summary": {"class_cohesion": [0.0, cohesion * radius / 2.5]},
                               "springs": types.SimpleNamespace(ks_pore=ks), "scene": types.SimpleNamespace(slip_weakening=dc)}
     return runs
 

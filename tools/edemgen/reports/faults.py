@@ -279,9 +279,11 @@ def resolution_section(run):
 
 
 def softening_ratio(case):
-    """C / (k_s D_c) of the most cohesive class of a slip-weakening case: at 1 or more its springs
-    cannot soften (a snap-back) and fail as brittle ones."""
-    return case["summary"]["cohesion_range"][1] / (case["springs"].ks_pore * case["scene"].slip_weakening)
+    """C / (k_s D_c) of the median spring class with cohesion (the end zones' classes, next to the
+    held ends, are the most cohesive) of a slip-weakening case: at 1 or more its springs cannot
+    soften (a snap-back) and fail as brittle ones."""
+    cohesive = [c for c in case["summary"]["class_cohesion"] if c > 0]
+    return float(np.median(cohesive)) / (case["springs"].ks_pore * case["scene"].slip_weakening)
 
 
 def standard_outcome(case):
@@ -295,7 +297,7 @@ def weakening_section(weakening):
             "across the tip of a longitudinal-shear crack and Griffith's specific surface energy\" and \"Rupture "
             "velocity of plane strain shear cracks\"), a fracture energy of C D_c / 2 per spring, the same per unit "
             "area at every element size. The standard case at the default strength ratio, with C / (k_s D_c) of the "
-            "most cohesive class in brackets (at 1 or more the cohesion would fall faster with the slip than the "
+            "median class in brackets (at 1 or more the cohesion would fall faster with the slip than the "
             "spring unloads: it cannot soften, and fails as a brittle one):", "",
             *header_row("radius (m)", *(f"D_c = {dc * 100:g} cm" for dc in SLIP_WEAKENINGS)),
             *(row(f"{radius:g}", *(f"{standard_outcome(weakening[(radius, dc)])} "

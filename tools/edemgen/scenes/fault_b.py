@@ -394,7 +394,8 @@ def generate(scene, outdir):
         summary = {"scene": asdict(scene), "elements": len(points),
                    "inner": int((types == INNER).sum()), "boundary": int((types != INNER).sum()),
                    "pore_springs": len(pairs), "vp": springs.vp, "dt": springs.dt,
-                   "spring_classes": nclasses, "cohesion_range": [float(cohesion.min()), float(cohesion.max())]}
+                   "spring_classes": nclasses, "cohesion_range": [float(cohesion.min()), float(cohesion.max())],
+                   "class_cohesion": [float(c) for c in cohesion]}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
         write_run_line(staging, "in.rupture", "the stressed state is in prestressed.restart")
     return summary
