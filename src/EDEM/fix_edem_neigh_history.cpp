@@ -17,10 +17,10 @@
    to their new ranks and only then lets the fixes write: the copy from the neighbor list then
    puts the history of one atom's contacts on another (LAMMPS 4 Feb 2025; pair granular is
    affected the same way). This fix copies at write_restart only while the list is the current
-   history, from a neighbor list build or a run's setup to the end of the run (restart files
-   written during a run); from the end of a run (also the commands of run every) or a restart file read, until
-   the next build, the atoms' copy is the current one, and the atoms carried it when they
-   moved: it is written as it is.
+   history: from a neighbor list build or a run's setup to the end of the run (restart files
+   written during a run). From the end of a run (also for the commands of run every) or a
+   restart file read, until the next build, the atoms' copy is the current one, and the atoms
+   carried it when they moved: it is written as it is.
 ------------------------------------------------------------------------- */
 
 #include "fix_edem_neigh_history.h"
