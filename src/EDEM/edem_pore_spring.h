@@ -147,8 +147,9 @@ namespace EDEM {
   // cohesion falls faster with the slip than the spring unloads, C / D_c >= ks: no slip then
   // keeps the force on the strength (a snap-back; with D_c < C / ks the spring cannot be
   // softened stably, its element is too large for D_c). The cohesion's work over the slip is
-  // C D_c / 2 per spring, a fracture energy that does not depend on the element size when D_c
-  // is a length of the fault. Only with D_c > 0.
+  // C D_c / 2 per spring: with C a strength times the spring's area and D_c a length of the
+  // fault, a fracture energy per unit area that does not depend on the element size. Only with
+  // D_c > 0.
   inline void weaken_in_shear(const PoreSpringCoefficients &c, double fn_elastic, double h[3],
                               double &slip)
   {

@@ -106,6 +106,31 @@ protected:
         ft = std::sqrt(ft);
     }
 
+    // atom 2 pressed onto atom 1 by 1000 and slid along y at 1e-3
+    void press_and_slide()
+    {
+        HIDE_OUTPUT([&] {
+            command("fix press right addforce -1000 0 0");
+            command("fix slide right move linear NULL 1e-3 NULL");
+        });
+    }
+
+    // Two spheres with one spring of these coefficients, pressed and slid for 3000 steps: the
+    // spring fails in shear once, at t = (C + mu N) / (ks v) (C 500, mu 0.5, N 1000, ks 5e5, v 1e-3)
+    void expect_shear_failure_at_the_strength(const std::string &coefficients)
+    {
+        const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3;
+        two_spheres(1.0, "edem store/local fail 3000 time cause", coefficients);
+        press_and_slide();
+        HIDE_OUTPUT([&] { command("run 3000 post no"); });
+        auto log = fix("fail");
+        ASSERT_EQ(log->size_local_rows, 1);
+        EXPECT_EQ(log->array_local[0][1], 2);    // cause: shear
+        const double t_fail = log->array_local[0][0] * 1e-3;
+        EXPECT_NEAR(t_fail, (C + mu * N) / (ks * v), 0.005 * (C + mu * N) / (ks * v));
+        EXPECT_EQ(springs(3), 1.0);
+    }
+
     // (tangential force at the crack, normal and tangential force while sliding)
     struct ShearCrack {
         double ft_at_crack, fn_sliding, ft_sliding;
@@ -117,10 +142,7 @@ protected:
     {
         ShearCrack result{};
         two_spheres(1.0, "edem two-stage yes store/local fail 1 time cause", coefficients);
-        HIDE_OUTPUT([&] {
-            command("fix press right addforce -1000 0 0");
-            command("fix slide right move linear NULL 1e-3 NULL");
-        });
+        press_and_slide();
         int crack_step = 0;    // advance to the crack one step at a time
         for (int step = 1; step <= 6000 && crack_step == 0; ++step) {
             HIDE_OUTPUT([&] { command("run 1 post no"); });
@@ -187,21 +209,8 @@ TEST_F(BondEDEMTest, TensionFailsAtTheFirstStepPastBetaR0)
 
 TEST_F(BondEDEMTest, ShearFailsWhenTheTangentialForceExceedsCPlusMuN)
 {
-    // atom 2 pressed onto the held atom 1 by N and slid along y at v; gamma_n damps the
-    // normal oscillation (the criterion uses the elastic forces)
-    const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3;
-    two_spheres(1.0, "edem store/local fail 3000 time cause", "1e6 5e5 1.5 500 0.5 4e4 0");
-    HIDE_OUTPUT([&] {
-        command("fix press right addforce -1000 0 0");
-        command("fix slide right move linear NULL 1e-3 NULL");
-        command("run 3000 post no");
-    });
-    auto log = fix("fail");
-    ASSERT_EQ(log->size_local_rows, 1);
-    EXPECT_EQ(log->array_local[0][1], 2);    // cause: shear
-    const double t_fail = log->array_local[0][0] * 1e-3;
-    EXPECT_NEAR(t_fail, (C + mu * N) / (ks * v), 0.005 * (C + mu * N) / (ks * v));
-    EXPECT_EQ(springs(3), 1.0);
+    // gamma_n damps the normal oscillation (the criterion uses the elastic forces)
+    expect_shear_failure_at_the_strength("1e6 5e5 1.5 500 0.5 4e4 0");
 }
 
 TEST_F(BondEDEMTest, CrushingFailsAtTheFirstStepPastTheCompressiveStrength)
@@ -305,10 +314,7 @@ TEST_F(BondEDEMTest, WithSlipWeakeningTheCohesionFallsLinearlyWithTheSlipThenThe
     const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3, dc = 2e-3;
     two_spheres(1.0, "edem store/local fail 100 time cause",    // the records of each 100 steps
                 "1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 2e-3");
-    HIDE_OUTPUT([&] {
-        command("fix press right addforce -1000 0 0");
-        command("fix slide right move linear NULL 1e-3 NULL");
-    });
+    press_and_slide();
     const double applied[3] = {-1000.0, 0.0, 0.0};
     int sliding_samples = 0, fail_step = 0;
     for (int step = 100; step <= 4000 && fail_step == 0; step += 100) {
@@ -336,19 +342,8 @@ TEST_F(BondEDEMTest, WithSlipWeakeningTheCohesionFallsLinearlyWithTheSlipThenThe
 TEST_F(BondEDEMTest, ASpringTooStiffForItsSlipWeakeningFailsAtItsStrength)
 {
     // C / D_c = 1e6 > ks = 5e5: the cohesion would fall faster than the spring unloads (a
-    // snap-back), so the spring fails at C + mu N as a brittle one, at t = (C + mu N) / (ks v)
-    const double ks = 5e5, C = 500.0, mu = 0.5, N = 1000.0, v = 1e-3;
-    two_spheres(1.0, "edem store/local fail 3000 time cause",
-                "1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 5e-4");
-    HIDE_OUTPUT([&] {
-        command("fix press right addforce -1000 0 0");
-        command("fix slide right move linear NULL 1e-3 NULL");
-        command("run 3000 post no");
-    });
-    auto log = fix("fail");
-    ASSERT_EQ(log->size_local_rows, 1);
-    EXPECT_EQ(log->array_local[0][1], 2);
-    EXPECT_NEAR(log->array_local[0][0] * 1e-3, (C + mu * N) / (ks * v), 0.005 * (C + mu * N) / (ks * v));
+    // snap-back), so the spring fails at C + mu N as a brittle one
+    expect_shear_failure_at_the_strength("1e6 5e5 1.5 500 0.5 4e4 0 slip_weakening 5e-4");
 }
 
 TEST_F(BondEDEMTest, AnUnloadedSpringWithoutCohesionKeepsItsSlipWeakening)
