@@ -23,6 +23,11 @@ releases too little to start a rupture). Springs between two boundary elements n
 The ends are held (the paper's boundary elements) or absorbing (`ends`).
 Barriers (the right half, x > 750 m): C and mu raised by 10, 20 or 30 %, or by a uniformly
 random 0-50 % per spring.
+With `slip_weakening` D_c > 0 (not in the paper, whose springs are brittle) the fault's springs
+slide D_c while their cohesion falls to zero before they fail (bond_coeff slip_weakening): a
+fracture energy C D_c / 2 per spring, which the brittle lattice lacks. A spring softens only if
+D_c exceeds its elastic slip at the cohesion, C / k_s (1.85 cm for the median class at r = 2.5 m);
+doc/faults.md measures it at three element sizes.
 """
 import json
 import math
