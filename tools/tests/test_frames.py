@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from edemgen import lammps_run
-from edemgen.analysis import modes, pictures, viewer
+from edemgen.analysis import modes, pictures, rocking, viewer
 from edemgen.errors import ParameterError
 from edemgen.scenes import beam, frames
 
@@ -96,13 +96,14 @@ def test_member_strengths_follow_the_kind():
 
 
 def test_a_short_frame_run_keeps_every_element(tmp_path):
-    summary = frames.generate(frames.Frame(kind="pancake", duration=0.02, settle_time=0.01), tmp_path / "f")
-    assert 0.5 < summary["first_sway_hz"] < 5.0
+    frame = frames.Frame(kind="pancake", duration=0.02, settle_time=0.01)
+    summary = frames.generate(frame, tmp_path / "f")
+    assert 0.5 < summary["first_sway_hz"] < 5.0 and summary["sine_hz"] == summary["first_sway_hz"]
     assert summary["dt"] < summary["dt_limit_2_over_omega_max"]
     screen = lammps_run.run("in.frame", tmp_path / "f", nprocs=2, log="log.frame")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
-    text = frames.report(tmp_path / "f", summary["dt"], 0.02, "pancake", frames.Frame().layout())
+    text = frames.report(tmp_path / "f", summary, frame.layout())
     assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
     assert "stories crushed: none" in text
     footing = (frames.FrameGeometry(frames.Frame()).types == frames.GROUND).sum()
@@ -127,6 +128,23 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     assert len(vtk) == len(elements)
     text = vtk[-1].read_text()
     assert f"POINTS {summary['elements']} double" in text and f"LINES {len(springs[step]['atom1'])} " in text
+
+
+def test_the_slender_frame_rocks_and_overturns_as_a_body(tmp_path):
+    """The slender frame's sine is at its rocking frequency, far below its elastic sway (the
+    scene's module says why); under it the frame overturns with its stories intact, as the rigid
+    block of its masses does, while that block stands under the same sine at the sway frequency."""
+    frame = frames.Frame(kind="slender")
+    summary = frames.generate(frame, tmp_path / "f")
+    block = rocking.RockingBlock(**summary["rigid_block"])
+    assert math.degrees(block.alpha) == pytest.approx(math.degrees(math.atan(2.0 / 21.6)), abs=0.5)
+    assert summary["sine_hz"] == pytest.approx(block.frequency_at(frames.ROCKING_AMPLITUDE))
+    assert summary["sine_hz"] < summary["first_sway_hz"] / 3
+    lammps_run.run("in.frame", tmp_path / "f", nprocs=2, log="log.frame")
+    text = frames.report(tmp_path / "f", summary, frame.layout())
+    assert "collapse mode of the collapse paper (slender): matches" in text
+    rigid = text[text.index("the rigid block"):]
+    assert f"at {summary['sine_hz']:.3f} Hz it overturns" in rigid and "frequency 0.834 Hz it stands" in rigid
 
 
 def test_beam_specimens(tmp_path):

@@ -51,7 +51,7 @@ def run_frame(work, kind, nprocs):
     start = time.perf_counter()
     lammps_run.run("in.frame", folder, nprocs, log="log.frame")
     wall = time.perf_counter() - start
-    text = frames.report(folder, summary["dt"], frame.duration, kind, frame.layout())
+    text = frames.report(folder, summary, frame.layout())
     result = json.loads((folder / "collapse.json").read_text())
     return {"frame": frame, "folder": folder, "summary": summary, "text": text, "wall_s": wall, **result}
 
@@ -213,8 +213,10 @@ def frames_section(cases, figures, names):
              "friction), with the reinforcement of reinforced concrete across its cracks (bond_style edem's steel "
              "keywords: 1 % of steel per face, yielding at 400 MPa, rupturing at 10 % strain; none in the pancake "
              "frame, whose columns the collapse paper calls masonry), loose elements touching as concrete debris, and "
-             "the horizontal sine at the frame's first sway frequency. The criterion of each mode is printed with "
-             "its measure.", "",
+             "the horizontal sine at the frame's first sway frequency, 0.4 g for 6 s; the slender frame's at its "
+             "rocking frequency, 0.25 g for 12 s (once its anchors crack it rocks on its footing as a block, "
+             "Housner's inverted pendulum, whose resonance is far below the elastic sway: the scene's module "
+             "gives the numbers). The criterion of each mode is printed with its measure.", "",
              *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
     for kind, case in cases.items():
         tables = case["fragments"]
@@ -223,10 +225,17 @@ def frames_section(cases, figures, names):
         lines.append(row(kind, case["summary"]["elements"], yes_no(case["mode"]["matches"]), case["mode"]["criterion"],
                          case["mode"]["measured"], pieces, f"{case['wall_s']:.0f}"))
     lines += ["", "Pieces: elements joined by intact pore springs (a loose element is a piece of one); in the "
-              "reinforced frames also by the springs still in place, whose cracks the bars hold together.", ""]
+              "reinforced frames also by the springs still in place, whose cracks the bars hold together.", "",
+              *rigid_block_lines(cases)]
     for kind, name in names.items():
         lines += [f"![{kind} frame](structures/{name})", ""]
     return lines
+
+
+def rigid_block_lines(cases):
+    """What the rigid block of each rocking frame's masses does (frames.rigid_block_text)."""
+    return [f"The {kind} frame against Housner's rigid block of its masses (analysis/rocking.py): "
+            f"{case['rigid_block']}.\n" for kind, case in cases.items() if case.get("rigid_block")]
 
 
 def debris_section(heaps):

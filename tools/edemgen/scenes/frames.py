@@ -13,8 +13,8 @@ concrete strengths times a factor, which is how the kinds differ:
   pancake      5 stories, 3 bays, columns weaker upwards (frame paper Fig. 3, collapse paper Fig. 9)
   soft-story   5 stories, 3 bays, a taller and weaker first story (collapse paper Fig. 7)
   weak-floor   7 stories, 3 bays, a weak fourth story (collapse paper Fig. 6)
-  slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that pull out
-               (collapse paper Fig. 5; at the default 0.4 g it rocks and stands: not reproduced)
+  slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that crack, so that
+               the frame rocks on its footing (collapse paper Fig. 5)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line (Hyatt Terrace
                type, collapse paper Fig. 8)
   cypress      double deck, 1 bay of 10 m, hinges (joints at 0.15 of the concrete strength) at
@@ -23,7 +23,18 @@ concrete strengths times a factor, which is how the kinds differ:
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model").
+the model"), of 0.4 g for 6 s.
+
+The slender frame's resonance is another one. Once its anchors crack it stands on its footing
+as a block and rocks (analysis/rocking.py, Housner's inverted pendulum), and a rocking block's
+period grows with its amplitude: the frame rocks at 0.2 Hz and slower, while its elastic sway
+is at 0.83 Hz. A sine at the sway frequency cannot overturn it: the rigid block of the frame's
+masses rotates 1.2 deg at most under 0.4 g there, 0.8 deg under 0.8 g, against an overturning
+angle alpha of 5.1 deg, and the EDEM frame tilts as little (1 deg at 0.4 g, 0.8 deg at 0.8 g).
+Its sine is therefore at the block's free rocking frequency at a fifth of alpha
+(ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
+bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
+for 12 s. The report gives the rigid block's response beside the frame's.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
@@ -43,7 +54,7 @@ from scipy.spatial import cKDTree
 
 from .. import lammps_input as w
 from .. import lammps_run, materials
-from ..analysis import collapse_modes, fragments, members, modes
+from ..analysis import collapse_modes, fragments, members, modes, rocking
 from ..edem_outputs import spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_elements
@@ -53,12 +64,16 @@ from ..papers import COLLAPSE, FRAME, cited
 from ..scene import Scene, SpringNetwork, parameter
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
+ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation and hinges, the weak column line (story from 1,
-# column line from 0, factor), floor mass factor
+# column line from 0, factor), floor
+# mass factor, the shaking: the sine's amplitude (g), the simulated time after settling (s) and
+# the resonance it excites ("sway": the first sway mode; "rocking": see the module's doc)
 DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None,
-                  "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01}
+                  "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01, "amplitude_g": 0.4, "duration": 6.0,
+                  "resonance": "sway"}
 # kind: stories, bays, the column strength factor of each story (from the ground), and what
 # differs from DEFAULT_LAYOUT
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
@@ -69,7 +84,8 @@ KINDS = {
     "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3), steel_ratio=0.0),
     "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
     "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
-    "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3),
+    "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, duration=12.0,
+                    resonance="rocking"),
     "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 12, weak_line=(4, 0, 0.2)),
     "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15),
 }
@@ -100,8 +116,9 @@ class Frame:
     floor_mass: float = None         # floor elements' mass factor (None: the kind's)
     damping: float = 0.05
     safety: float = 0.2
-    amplitude_g: float = parameter(0.4, "g", "horizontal sine amplitude", flag="--amplitude")
-    duration: float = parameter(6.0, "s", "simulated time after settling")
+    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, slender 0.25)",
+                                   flag="--amplitude", type=float)
+    duration: float = parameter(None, "s", "simulated time after settling (the kinds: 6, slender 12)", type=float)
     shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the frame "
                                "moves on freely after it", type=float)
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction (the frame paper's "
@@ -130,9 +147,10 @@ class Frame:
         return materials.Debris(rolling_mu=self.rolling_mu)
 
     def layout(self):
-        """The kind's layout with this frame's story height, bay and floor mass where given."""
+        """The kind's layout with this frame's story height, bay, floor mass, reinforcement and
+        shaking where given."""
         given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass,
-                 "steel_ratio": self.steel_ratio}
+                 "steel_ratio": self.steel_ratio, "amplitude_g": self.amplitude_g, "duration": self.duration}
         return {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
 
 
@@ -274,6 +292,32 @@ def first_frequency(frame, geometry, springs, pairs):
     return structure.first_sway_frequency(), structure.highest_frequency()
 
 
+def rocking_block(frame, geometry, springs):
+    """The frame standing free on its footing as a rigid block (rocking.RockingBlock): its
+    elements' masses and disks' inertia, rocking on the outer edges of its bottom row, on the
+    ground wall's plane (y = d / 2)."""
+    standing = geometry.types != GROUND
+    points = geometry.points[standing, :2] - [0.0, 0.5 * frame.element]
+    mass = frame_mass(geometry, springs)[standing]
+    r = 0.5 * frame.element
+    corners = (points[:, 0].min() - r, points[:, 0].max() + r)
+    return rocking.RockingBlock.of_body(points, mass, 0.5 * mass * r ** 2, corners)
+
+
+def sine_frequency(layout, sway, block):
+    """The input sine's frequency (Hz): the first sway mode's, or a rocking frame's free
+    rocking frequency at ROCKING_AMPLITUDE of its overturning angle (the module's doc)."""
+    return block.frequency_at(ROCKING_AMPLITUDE) if layout["resonance"] == "rocking" else sway
+
+
+def rigid_block_response(block, layout, sway, frequency):
+    """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine and under the
+    same sine at the elastic sway frequency: what Housner's model predicts for the frame."""
+    duration, amplitude = layout["duration"], layout["amplitude_g"] * G
+    return {label: block.response(rocking.ramped_sine(f, amplitude, 1.0 / f), duration)
+            for label, f in (("scene", frequency), ("sway", sway))}
+
+
 def frame_script(frame, geometry, springs, table, frequency, nsteps):
     d = frame.element
     settle = round(frame.settle_time / springs.dt)
@@ -295,7 +339,7 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
               w.run(settle), w.command("unfix", "settle"), w.command("velocity", "free set 0 0 0"),
               w.command("reset_timestep", 0),
               # 2. the horizontal sine at the first sway frequency: resonance
-              w.excite_sine("free", f"{frequency:.6g}", (f"{frame.amplitude_g * G:.6g}", 0, "NULL"),
+              w.excite_sine("free", f"{frequency:.6g}", (f"{geometry.layout['amplitude_g'] * G:.6g}", 0, "NULL"),
                             f"{1.0 / frequency:.6g}"),
               w.run(0, "post no"),
               *w.failure_log_dump("failures", nsteps),
@@ -312,8 +356,10 @@ def generate(frame, outdir):
     springs = frame_springs(frame)
     pairs, spring_members = geometry.springs()
     types, table = member_table(frame, geometry, springs, pairs, spring_members)
-    frequency, highest = first_frequency(frame, geometry, springs, pairs)
-    nsteps = round(frame.duration / springs.dt)
+    sway, highest = first_frequency(frame, geometry, springs, pairs)
+    block = rocking_block(frame, geometry, springs)
+    frequency = sine_frequency(geometry.layout, sway, block)
+    nsteps = round(geometry.layout["duration"] / springs.dt)
     with staged_folder(outdir) as staging:
         d = frame.element
         write_elements(staging / "frame.data", f"{frame.kind} frame ({cited(FRAME)}; {cited(COLLAPSE)})",
@@ -323,7 +369,8 @@ def generate(frame, outdir):
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
                    "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(geometry.member_names())},
-                   "rows_per_story": geometry.rows, "first_sway_hz": frequency,
+                   "rows_per_story": geometry.rows, "first_sway_hz": sway, "sine_hz": frequency,
+                   "rigid_block": asdict(block),
                    "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
                    "steps": nsteps, "bond_types": [row[0] for row in table]}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -392,23 +439,43 @@ def paper_mode(outdir, dt, kind, layout, sequence):
     return collapse_modes.MODES[kind](history)
 
 
-def report(outdir, dt, duration, kind, layout, two_stage=True):
+def report(outdir, summary, layout, two_stage=True):
+    """The frame run's failure sequence, collapse mode and pieces (collapse.json), and what the
+    rigid block predicts where the frame rocks; returns the text."""
     outdir = pathlib.Path(outdir)
+    dt, kind = summary["dt"], summary["frame"]["kind"]
     sequence = members.failure_sequence(outdir, dt)
-    grid = np.linspace(0.0, duration, 301)
+    grid = np.linspace(0.0, layout["duration"], 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         f"{kind} frame: pore springs intact per member")
     mode = paper_mode(outdir, dt, kind, layout, sequence)
     pieces = final_pieces(outdir, layout["steel_ratio"] > 0 and two_stage)
     settling = settling_failures(outdir, sum(entry["springs"] for entry in sequence.values()))
+    rigid = rigid_block_text(summary, layout) if layout["resonance"] == "rocking" else None
     (outdir / "collapse.json").write_text(json.dumps({"members": sequence, "failed_while_settling": settling,
-                                                      "mode": mode, "fragments": pieces}, indent=2) + "\n")
+                                                      "mode": mode, "fragments": pieces, "rigid_block": rigid},
+                                                     indent=2) + "\n")
     verdict = "matches" if mode["matches"] else "does not match"
     pieces_text = [fragments.summary_text(table, held_by) for held_by, table in pieces.items()]
     return (members.summary_text(sequence) + "\n" + "\n".join(pieces_text) + "\n" +
             f"collapse mode of the collapse paper ({kind}): {verdict}\n  criterion: {mode['criterion']}\n"
-            f"  measured: {mode['measured']}" +
+            f"  measured: {mode['measured']}" + (f"\n  {rigid}" if rigid else "") +
             (f"\nwarning: {settling} springs failed while settling under gravity" if settling else ""))
+
+
+def rigid_block_text(summary, layout):
+    """What Housner's rigid block of the frame's masses does under the scene's sine and under
+    the same sine at the frame's first sway frequency."""
+    block = rocking.RockingBlock(**summary["rigid_block"])
+    responses = rigid_block_response(block, layout, summary["first_sway_hz"], summary["sine_hz"])
+
+    def said(rocked):
+        return (f"overturns at {rocked.overturned_at:.1f} s" if rocked.overturned_at is not None else
+                f"stands (largest rotation {math.degrees(rocked.largest):.1f} deg)")
+    return (f"the rigid block (alpha = {math.degrees(block.alpha):.1f} deg, lifts off at "
+            f"{block.uplift_acceleration() / G:.3f} g): at {summary['sine_hz']:.3f} Hz it "
+            f"{said(responses['scene'])}; at the first sway frequency "
+            f"{summary['first_sway_hz']:.3f} Hz it {said(responses['sway'])}")
 
 
 def final_pieces(outdir, reinforced):
@@ -449,12 +516,12 @@ class FrameScene(Scene):
 
     def describe(self, params, summary, outdir):
         return (f"wrote {outdir}: {params.kind} frame, {summary['elements']} elements of d = {params.element:g} m, "
-                f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz "
-                f"(the input sine's frequency); dt = {summary['dt']:.3g} s "
+                f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz, "
+                f"the input sine at {summary['sine_hz']:.3f} Hz ({params.layout()['resonance']}); dt = {summary['dt']:.3g} s "
                 f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
 
     def report(self, outdir, params, summary):
-        return report(outdir, summary["dt"], params.duration, params.kind, params.layout(), params.two_stage)
+        return report(outdir, summary, params.layout(), params.two_stage)
 
     def checked(self):
         return {"frame (pancake)": Frame()}
