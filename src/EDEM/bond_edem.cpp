@@ -122,6 +122,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // setup it would use a stale bond list after write_restart has migrated atoms. Fix
   // EDEM_HISTORY_SYNC copies instead (see fix_edem_history_sync.cpp).
   update_flag = 0;
+  comm_reverse = 2;    // the time-step check's per-element sums
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
   single_extra = 7;
   svector = new double[single_extra];
@@ -361,8 +362,9 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
    element spring of pair edem, which acts between touching bonded elements) has two modes:
    normal, with omega_n^2 = K_N w_n and damping rate c_n = G_N w_n, w_n = 1/m_i + 1/m_j,
    K_N = kn + kn_element, G_N = gamma_n + gamma_n_element; and tangential, with
-   omega_s^2 = K_S w_s and c_s = G_S w_s, w_s = w_n + r_i^2/I_i + r_j^2/I_j (the contact point
-   turns with the elements; I = 2/5 m r^2, or 1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
+   omega_s^2 = K_S w_s and c_s = G_S w_s, w_s = w_n + l_i^2/I_i + l_j^2/I_j (the contact point
+   turns with the elements, at the lever arms l = r - overlap/2 the forces use; I = 2/5 m r^2,
+   or 1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
    computes the dashpots with the half-step velocity u: x' = x + dt u, u' = u - dt (omega^2 x' +
    c u), whose eigenvalues lie in the unit circle iff omega^2 dt^2 + 2 c dt < 4, i.e.
      dt < 4 / (c + sqrt(c^2 + 4 omega^2))                                   (stable_step)
@@ -399,11 +401,13 @@ void BondEDEM::check_time_step()
     return values ? values[ti][tj] : 0.0;
   };
   const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
-  const double *rmass = atom->rmass;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  double **x = atom->x;
   const int *atype = atom->type;
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
   int **bondlist = neighbor->bondlist;
-  std::vector<double> omega2_sum(nlocal, 0.0), rate_sum(nlocal, 0.0);
+  omega2_sum.assign(nlocal + atom->nghost, 0.0);
+  rate_sum.assign(nlocal + atom->nghost, 0.0);
   double local[2] = {std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity()};    // one spring's, the lattice's
   for (int n = 0; n < neighbor->nbondlist; n++) {
@@ -412,8 +416,12 @@ void BondEDEM::check_time_step()
     const PoreSpringCoefficients &c = coefficients[type];
     const int ti = atype[i], tj = atype[j];
     const double w_n = 1.0 / rmass[i] + 1.0 / rmass[j];
-    const double w_s =
-        w_n + 1.0 / (inertia * rmass[i]) + 1.0 / (inertia * rmass[j]);    // + r^2 / I
+    // the bond list holds the closest images, so the distance needs no minimum image
+    const double half_overlap =
+        0.5 * (radius[i] + radius[j] - sqrt(MathExtra::distsq3(x[i], x[j])));
+    const double lever_i = radius[i] - half_overlap, lever_j = radius[j] - half_overlap;
+    const double w_s = w_n + lever_i * lever_i / (inertia * rmass[i] * radius[i] * radius[i]) +
+        lever_j * lever_j / (inertia * rmass[j] * radius[j] * radius[j]);    // + l^2 / I
     // a cracked spring's reinforcement adds to it in compression (a bound, not the exact sum)
     const double k_normal = c.kn + c.steel_k + element_value(kn_element, ti, tj);
     const double k_shear = c.ks + element_value(ks_element, ti, tj);
@@ -425,11 +433,12 @@ void BondEDEM::check_time_step()
     const double omega2 = MAX(k_normal * w_n, k_shear * w_s),
                  rate = MAX(g_normal * w_n, g_shear * w_s);
     for (int atom_index : {i, j}) {
-      if (atom_index >= nlocal) continue;
+      if (atom_index >= nlocal && !newton_bond) continue;    // its owner has the spring too
       omega2_sum[atom_index] += omega2;
       rate_sum[atom_index] += rate;
     }
   }
+  if (newton_bond) comm->reverse_comm(this);
   for (int i = 0; i < nlocal; i++)
     local[1] = MIN(local[1], stable_step(omega2_sum[i], rate_sum[i]));
   double global[2];
@@ -448,6 +457,25 @@ void BondEDEM::check_time_step()
                    "pore springs are certainly stable (unstable above {})",
                    STYLE, dt, stable, unstable);
     warned_time_step = true;
+  }
+}
+
+int BondEDEM::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = omega2_sum[i];
+    buf[m++] = rate_sum[i];
+  }
+  return m;
+}
+
+void BondEDEM::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    omega2_sum[list[k]] += buf[m++];
+    rate_sum[list[k]] += buf[m++];
   }
 }
 

@@ -144,6 +144,11 @@ class BondEDEM : public BondBPM {
   void write_string(FILE *fp, const std::string &text);
   std::string read_string(FILE *fp);
   void check_time_step();
+  // each element's sums of its springs' squared frequencies and damping rates (check_time_step),
+  // ghosts' included: with newton_bond on, reverse communication adds them to their owners
+  std::vector<double> omega2_sum, rate_sum;
+  int pack_reverse_comm(int n, int first, double *buf) override;
+  void unpack_reverse_comm(int n, int *list, double *buf) override;
   void check_special_weights();
   void find_element_springs();
   double **element_spring_coefficient(const char *name);

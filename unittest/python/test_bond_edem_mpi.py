@@ -5,6 +5,9 @@ and with the element springs of pair_style edem (between bonded elements compute
 style, which hands a contact over to the pair style when its spring goes). The element springs
 give the same run whether the bond style or the pair style computes them.
 """
+import math
+import re
+
 import numpy as np
 import pytest
 
@@ -267,3 +270,110 @@ def test_fix_balance_before_bond_style_is_an_error(tmp_path):
     script = block_setup("removal").replace("bond_style", "fix rebalance all balance 200 1.0 shift x 10 1.0\nbond_style", 1)
     with pytest.raises(RuntimeError, match="bond_style edem must be defined before fix rebalance balance"):
         run_block_script(tmp_path, "balance-first", script + RUN + "run 10\n", 2)
+
+
+CHAIN = """
+units si
+atom_style bpm/sphere
+atom_modify map array
+boundary f f f
+newton on on
+comm_modify vel yes cutoff 3.0
+processors * 1 1
+special_bonds lj 0 1 1 coul 1 1 1
+region box block -0.6 2.4 -1 1 -1 1
+create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 10
+create_atoms 1 single 0 0 0
+create_atoms 1 single 1 0 0
+create_atoms 1 single 2 0 0
+set type 1 diameter 1.0 density 1000
+pair_style zero 1.2
+pair_coeff * *
+bond_style edem break no
+bond_coeff 1 1e6 5e5 1.003 1400 0.4 0 0
+create_pore_springs all all 1 1.05
+fix integrate all nve/sphere
+timestep 0.02
+run 0
+"""
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_time_step_bound_sums_the_springs_stored_on_other_ranks(tmp_path, nprocs):
+    """With newton bond on (break no) a spring is stored once, by its lower-ID sphere. In the
+    chain 1-2-3 on 2 ranks, sphere 2's owner stores only spring 2-3; spring 1-2 is on the
+    other rank, where sphere 2 is a ghost, and reverse communication adds it. So the middle
+    sphere's bound 2 / sqrt(2 omega^2), omega^2 = ks (2 / m) (1 + 5/2) of one spring (its
+    stiffer, tangential mode), is warned of on every rank count at a time step between it and
+    one spring's 2 / omega."""
+    mass = 1000.0 * math.pi / 6.0
+    omega2 = 5e5 * (2.0 / mass) * 3.5
+    assert 2.0 / math.sqrt(2.0 * omega2) < 0.02 < 2.0 / math.sqrt(omega2)
+    workdir = tmp_path / f"chain-{nprocs}"
+    workdir.mkdir()
+    screen = run_lmp(CHAIN, workdir, nprocs)
+    stable = float(re.search(r"may be unstable: it is above (\S+),", screen).group(1))
+    assert stable == pytest.approx(2.0 / math.sqrt(2.0 * omega2), rel=1e-9)
+
+
+CONTINUED = "neighbor 0.3 bin\ncomm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP
+
+
+@pytest.mark.parametrize("model", ["removal-contacts", "two-stage-contacts"])
+def test_restarts_written_between_the_pieces_of_a_run_on_four_ranks(tmp_path, model):
+    """'run 2000 every 500 "write_restart ..."' on 4 ranks: the file of step 1000, continued for
+    1000 steps, ends where the uninterrupted 2000 steps do (no dashpots: to round-off)."""
+    positions, counts = uninterrupted(tmp_path, model, 4, "0 0")
+    workdir, _ = run_block(tmp_path, "every", model, 4, RUN + 'run 2000 every 500 "write_restart every.*.restart"\n',
+                           "0 0")
+    screen = run_lmp("read_restart every.1000.restart\n" + after_restart(model) + CONTINUED, workdir, 4,
+                     name="in.second")
+    assert spring_counts(screen)[-1][1:] == counts[-1][1:]
+    assert np.abs(np.array(read_sorted_dump(workdir / "final.dump")) - positions).max() < 1e-10
+
+
+@pytest.mark.parametrize("model", ["removal-contacts", "two-stage-contacts"])
+def test_write_restart_straight_after_read_restart_keeps_every_history(tmp_path, model):
+    """read_restart, write_restart with no run between: the springs' and the contacts' history
+    the atoms carry go into the second file as they came from the first, so the run from it
+    equals the run from the first (2 ranks, no dashpots; the ranks' atom order differs, so to
+    round-off)."""
+    workdir, _ = run_block(tmp_path, "first", model, 2, RUN + "run 1000\nwrite_restart half.restart\n", "0 0")
+    run_lmp("read_restart half.restart\nwrite_restart again.restart\n", workdir, 2, name="in.rewrite")
+    ends = []
+    for name in ("half", "again"):
+        screen = run_lmp(f"read_restart {name}.restart\n" + after_restart(model) + CONTINUED, workdir, 2,
+                         name=f"in.{name}")
+        ends.append((np.array(read_sorted_dump(workdir / "final.dump")), spring_counts(screen)[-1][1:]))
+    (direct, direct_counts), (rewritten, rewritten_counts) = ends
+    assert rewritten_counts == direct_counts
+    assert np.abs(rewritten - direct).max() < 1e-12
+
+
+@pytest.mark.xfail(strict=True, reason="open: after read_restart and clear, a second read_restart in the same "
+                   "process gives another run where springs were removed and their elements touch")
+def test_a_second_read_restart_after_clear_runs_as_the_first(tmp_path):
+    """read_restart, clear, read_restart of the same file in one LAMMPS process, then the run:
+    it should equal the run straight from the file (it does with two-stage springs, and with
+    LAMMPS's bpm/rotational and pair granular; with removed springs whose elements touch,
+    pair_style edem's contacts, it does not: found 2026-12-17, not yet explained)."""
+    model = "removal-contacts"
+    workdir, _ = run_block(tmp_path, "first", model, 1, RUN + "run 1000\nwrite_restart half.restart\n", "0 0")
+    ends = []
+    for name, start in (("direct", ""), ("cleared", "read_restart half.restart\nclear\n")):
+        run_lmp(start + "read_restart half.restart\n" + CONTINUED, workdir, 1, name=f"in.{name}")
+        ends.append(np.array(read_sorted_dump(workdir / "final.dump")))
+    assert np.abs(ends[0] - ends[1]).max() < 1e-12
+
+
+@pytest.mark.parametrize("model", ["removal-contacts", "two-stage-contacts"])
+def test_a_restart_written_after_a_minimization_continues_it(tmp_path, model):
+    """minimize (the springs' history is read and written back by fix EDEM_HISTORY_SYNC, as no
+    LAMMPS history fix follows a minimization), then write_restart: a run from that file equals
+    the run straight after the minimization (2 ranks, no dashpots)."""
+    minimize = "min_style fire\nminimize 0 1e-12 200 2000\n"
+    whole, _ = run_block(tmp_path, "whole", model, 2, minimize + RUN + "run 1000\n" + DUMP, "0 0")
+    halves, _ = run_block(tmp_path, "halves", model, 2, minimize + "write_restart minimized.restart\n", "0 0")
+    run_lmp("read_restart minimized.restart\n" + after_restart(model) + CONTINUED, halves, 2, name="in.second")
+    ends = [np.array(read_sorted_dump(folder / "final.dump")) for folder in (whole, halves)]
+    assert np.abs(ends[0] - ends[1]).max() < 1e-10
