@@ -3,12 +3,13 @@ registry (edemgen.scene), its options from the scene's declared parameters; the 
 table, calibration, the verification report, the papers' results reports and the rupture
 report of fault-b runs."""
 import argparse
+import dataclasses
 import json
 import pathlib
 import sys
 import tempfile
 
-from . import materials, scene
+from . import checkpoints, materials, scene
 from .analysis import pictures, viewer
 from .checks import calibration, validation
 from .errors import ParameterError
@@ -98,7 +99,7 @@ def option_help(field):
     elif isinstance(default, float):
         default = f"{default:g}"
     elif default is None:
-        default = "the kind's own"
+        default = field.metadata["none_means"]
     return f"{field.metadata['help']} ({unit + '; ' if unit else ''}default {default})"
 
 
@@ -126,6 +127,11 @@ def parameters_from(args, parameters):
     return parameters(**values)
 
 
+def saved_parameters(saved, parameters):
+    """The scene's parameters dataclass from its fields as JSON saved them (lists for tuples)."""
+    return parameters(**{name: tuple(value) if isinstance(value, list) else value for name, value in saved.items()})
+
+
 def add_scene(sub, a_scene):
     p = sub.add_parser(a_scene.name, help=a_scene.help, description=a_scene.help)
     add_parameters(p, a_scene.parameters)
@@ -142,11 +148,29 @@ def run_scene(a_scene, args):
     """Generate the scene and, with --run, run it and report what it shows."""
     params = parameters_from(args, a_scene.parameters)
     summary = a_scene.generate(params, args.out)
+    (pathlib.Path(args.out) / checkpoints.RUN_RECORD).write_text(json.dumps(
+        {"scene": a_scene.name, "parameters": dataclasses.asdict(params), "input": a_scene.input_name,
+         "log": a_scene.log_name}, indent=2) + "\n")
     print(a_scene.describe(params, summary, args.out))
     print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in {a_scene.input_name}")
-    if not args.run:
-        return
-    a_scene.run(args.out, args.np)
+    if args.run:
+        a_scene.run(args.out, args.np)
+        report_run(a_scene, params, summary, args)
+
+
+def resume_scene(args):
+    """Continue a killed scene run from its newest checkpoint, then report it as --run does."""
+    record = checkpoints.run_record(args.out)
+    a_scene = scene.registry()[record["scene"]]
+    params = saved_parameters(record["parameters"], a_scene.parameters)
+    step = checkpoints.resume(args.out, args.np)
+    print(f"resumed {args.out} from its checkpoint at step {step}")
+    args.movie = False
+    report_run(a_scene, params, json.loads((pathlib.Path(args.out) / "scene.json").read_text()), args)
+
+
+def report_run(a_scene, params, summary, args):
+    """What a finished scene run shows: the report's text, the VTK files, the pictures."""
     print(a_scene.report(args.out, params, summary))
     print(f"wrote {len(viewer.write_vtk(args.out))} VTK files in {args.out}/view for ParaView "
           f"(OVITO opens {viewer.ELEMENTS_DUMP} and {viewer.SPRINGS_DUMP} directly)")
@@ -206,6 +230,13 @@ def parser():
     p.add_argument("--out", required=True, help="folder for the report (the project keeps it in doc/)")
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the runs")
     p.set_defaults(handler=run_papers)
+
+    p = sub.add_parser("resume", help="continue a scene run that was killed, from its newest checkpoint "
+                       "(a scene generated with --restart-every), and report it as --run does")
+    p.add_argument("out", help="the scene's folder")
+    p.add_argument("--np", type=int, default=2, help="MPI ranks for the run, default 2 (those it was started "
+                   "on give the same run bit for bit)")
+    p.set_defaults(handler=resume_scene)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")
     p.add_argument("scenes", nargs="+", help="folders of fault-b scenes that have been run")

@@ -308,6 +308,10 @@ def timestep(dt):
     return command("timestep", dt)
 
 
+# the line that starts a scene's production runs, the runs checkpoints cover (checkpoints.py)
+PRODUCTION = "# -- production: the runs that checkpoints cover and edemgen resume continues"
+
+
 def run(steps, *options):
     return command("run", steps, *options)
 

@@ -15,13 +15,19 @@ from . import lammps_run
 _SCENES = {}
 
 
-def parameter(default, unit, help, flag=None, also=(), **argparse_options):
+def parameter(default, unit, help, flag=None, also=(), none_means="the kind's own", **argparse_options):
     """A dataclass field that is a command-line option of its scene: `unit` ("" for a pure
     number), `help`, the option's name (default --the-field-name), other fields the option
-    sets too (`also`), argparse's type, nargs, choices or metavar where the default does not
-    say them."""
+    sets too (`also`), what a default of None means in the help, argparse's type, nargs,
+    choices or metavar where the default does not say them."""
     return dataclasses.field(default=default, metadata={"unit": unit, "help": help, "flag": flag, "also": also,
-                                                        "argparse": argparse_options})
+                                                        "none_means": none_means, "argparse": argparse_options})
+
+
+def restart_every_option():
+    """The --restart-every option every scene with a long run has (checkpoints.py)."""
+    return parameter(None, "s", "write restart files every this much simulated time of the production run, "
+                     "so that edemgen resume DIR continues the run if it is killed", none_means="none", type=float)
 
 
 def options(parameters):

@@ -123,8 +123,8 @@ def module_name(path):
 
 
 # layers, highest first: a module imports only lower layers, or its own package in its layer
-LAYERS = (("edemgen.__main__",), ("edemgen.reports",), ("edemgen.checks", "edemgen.scenes"), ("edemgen.scene",),
-          ("edemgen.lammps_input",), ("edemgen.analysis",))
+LAYERS = (("edemgen.__main__",), ("edemgen.reports",), ("edemgen.checks", "edemgen.scenes"),
+          ("edemgen.scene", "edemgen.checkpoints"), ("edemgen.lammps_input",), ("edemgen.analysis",))
 
 
 def layer(module):

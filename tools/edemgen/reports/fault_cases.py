@@ -168,7 +168,7 @@ def model_a(work, nprocs, **changes):
             "cracks": len(log["y"]), "tension": int(history["tension"][-1]),
             "in_middle": float(middle.mean()) if len(middle) else 0.0,
             "orientation": cracks.orientation(log["x"], log["y"], link=1.1 * 2 * scene.radius),
-            "elements": summary["elements"], "steps": fault_a.shear_steps(scene, summary["dt"])}
+            "elements": summary["elements"], "steps": fault_a.shear_production(scene, summary["dt"]).steps}
 
 
 def sticks_and_slips(a):

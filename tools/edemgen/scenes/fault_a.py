@@ -14,23 +14,25 @@ control) and, servo-controlled, along y so that it keeps the normal pressure. Re
 import json
 import math
 import pathlib
+import re
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from .. import lammps_input as w
-from .. import lammps_run, materials
+from .. import checkpoints, lammps_run, materials
 from ..analysis import pictures
 from ..edem_outputs import FAILURE_VALUES_IN_PLANE, spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_data
 from ..output import staged_folder, write_run_line
 from ..papers import FAULT, cited
-from ..scene import Scene, parameter
+from ..scene import Scene, parameter, restart_every_option
 
 NDISKS = 1800
 SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the top and bottom
 BAND_TYPE = 2    # bond type of the weaker band's springs
+PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its height
 THERMO = ("step", "time", "v_shear_displacement", "c_side_at[2]", "c_side_x", spring_count("intact"),
           spring_count("tension"), spring_count("shear"), "cpuremain")
 
@@ -58,9 +60,11 @@ class FaultA:
     shear_strain: float = parameter(0.04, "", "final top-side displacement / model height")
     seed: int = parameter(1800, "", "seed of the radii")
     safety: float = 0.1
+    restart_every: float = restart_every_option()
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
+        checkpoints.check_every(self.restart_every)
         for name in ("radius", "pressure", "shear_rate", "shear_strain", "aspect"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
@@ -129,13 +133,14 @@ def packing_script(scene, springs, dt):
         w.command("velocity", "all set 0 0 0"), w.command("set", "group all omega 0 0 0"),
         # the packed state: open the box in y and set the pore springs between touching disks
         w.command("change_box", "all boundary p s p"),
-        w.bond_style(w.failure_log(shear_steps(scene, dt), FAILURE_VALUES_IN_PLANE)),
+        w.bond_style(w.failure_log(shear_production(scene, dt).log_every, FAILURE_VALUES_IN_PLANE)),
         *(w.bond_coeff(k, w.PoreCoefficients(springs.kn_pore, springs.ks_pore, repr(scene.beta), repr(cohesion),
                                              repr(scene.mu), 0, 0))
           for k, cohesion in ((1, scene.cohesion), (BAND_TYPE, scene.cohesion * scene.band_cohesion))),
         w.create_pore_springs("all", "all", 1, repr(scene.alpha)),
         *weak_band(scene),
         w.run(0),
+        w.command("print", f'"{PACKED_HEIGHT} $(yhi-ylo)"'),
         w.command("write_restart", "packed.restart")]
     return "\n".join(lines) + "\n"
 
@@ -159,13 +164,23 @@ def servo_gain(scene, springs, dt):
     return 1.0 / (stiffness * 200 * dt)
 
 
-def shear_steps(scene, dt):
-    return round(scene.shear_strain / scene.shear_rate / dt)
+def shear_production(scene, dt):
+    """The shear run (checkpoints.Production): the failure log it dumps is defined with the
+    packed state's bond_style."""
+    return checkpoints.Production.of(round(scene.shear_strain / scene.shear_rate / dt), dt, scene.restart_every)
 
 
-def shear_script(scene, springs, dt, band):
-    """The sides of the packed model and the displacement-controlled shear."""
-    nsteps = shear_steps(scene, dt)
+def packed_height(log):
+    """The packed model's height (m), as the packing printed it."""
+    return float(re.search(rf"^{PACKED_HEIGHT} (\S+)", log, re.M).group(1))
+
+
+def shear_script(scene, springs, dt, band, height):
+    """The sides of the packed model and the displacement-controlled shear; `height` the packed
+    model's (a number, not the box's height when the input is read: a resumed run reads it
+    later)."""
+    production = shear_production(scene, dt)
+    nsteps = production.steps
     lines = header(scene) + [
         w.command("read_restart", "packed.restart"),
         w.command("reset_timestep", 0),
@@ -176,7 +191,7 @@ def shear_script(scene, springs, dt, band):
         w.command("region", f"top_band block INF INF $(yhi-{band:.6g}) INF INF INF"),
         w.command("group", "bottom region bottom_band"), w.command("group", "top region top_band"),
         w.command("group", "inside subtract all bottom top"),
-        w.command("variable", "height equal $(yhi-ylo)"),
+        w.command("variable", f"height equal {height!r}"),
         w.command("variable", f"speed equal {scene.shear_rate!r}*v_height"),
         w.command("fix", "hold bottom move linear 0 0 0"),
         # the top side moves as one along x at the shear speed and, servo-controlled, along y
@@ -190,9 +205,10 @@ def shear_script(scene, springs, dt, band):
         w.command("variable", "shear_displacement equal v_speed*time"),
         *w.thermo(max(1, nsteps // 200), *THERMO),
         w.run(0, "post no    # defines the failure log again from the restart file"),
-        *w.failure_log_dump("cracks", nsteps, FAILURE_VALUES_IN_PLANE),
+        *production.lines(),
+        *w.failure_log_dump("cracks", production.log_every, FAILURE_VALUES_IN_PLANE),
         *w.viewer_dumps(max(1, nsteps // 24)),
-        w.run(nsteps)]
+        *production.chunked([w.run(nsteps)])]
     return "\n".join(lines) + "\n"
 
 
@@ -208,7 +224,8 @@ def generate(scene, outdir):
                    ((0.0, lx), (0.0, ly), (-r.max(), r.max())), "bpm/sphere", 1, atoms, nbondtypes=BAND_TYPE)
         (staging / "in.packing").write_text(packing_script(scene, springs, dt))
         lammps_run.run_in_library("in.packing", staging, log="log.packing")
-        (staging / "in.shear").write_text(shear_script(scene, springs, dt, SIDE_LAYER * 2 * scene.radius))
+        height = packed_height((staging / "log.packing").read_text())
+        (staging / "in.shear").write_text(shear_script(scene, springs, dt, SIDE_LAYER * 2 * scene.radius, height))
         summary = {"scene": asdict(scene), "elements": NDISKS, "dt": dt, "vp": springs.vp,
                    "radius_min": float(r.min()), "radius_max": float(r.max())}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
@@ -228,7 +245,7 @@ def shear_history(outdir):
     top side above its start), friction force (x force the top side needs), intact springs,
     failed by tension, by shear."""
     text = (pathlib.Path(outdir) / "log.shear").read_text()
-    thermo = lammps_run.thermo_table(text, THERMO, last=True)
+    thermo = checkpoints.production_thermo(text, THERMO)
     height = thermo["c_side_at[2]"]
     return {"shear_displacement": thermo["v_shear_displacement"], "dilatancy": height - height[0],
             "friction_force": -thermo["c_side_x"], "intact": thermo[spring_count("intact")],

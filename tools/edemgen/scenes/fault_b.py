@@ -37,14 +37,14 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from .. import lammps_input as w
-from .. import lammps_run, lattices, materials
+from .. import checkpoints, lammps_run, lattices, materials
 from ..analysis import rupture
 from ..edem_outputs import FAILURE_VALUES_IN_PLANE, spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_elements
 from ..output import staged_folder, write_run_line
 from ..papers import FAULT, cited
-from ..scene import Scene, SpringNetwork, parameter
+from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 # the fault paper's strip: 1500 m long, 5 offset rows of 300 disks of r = 2.5 m (17.3 m between the
 # bottom and top rows); a finer resolution keeps the strip and its end zones
@@ -89,6 +89,7 @@ class FaultB:
     radius: float = parameter(2.5, "m", "disk radius: 2.5 is the paper's 5 rows of 300; smaller keeps the 1500 m strip")
     slip_weakening: float = parameter(0.0, "m", "slip over which a fault spring that reached its strength loses its "
                                       "cohesion (bond_coeff slip_weakening D_c; 0: brittle, the paper's springs)")
+    restart_every: float = restart_every_option()
 
     @property
     def rows(self):
@@ -100,6 +101,7 @@ class FaultB:
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
+        checkpoints.check_every(self.restart_every)
         if self.barrier not in BARRIERS:
             raise ParameterError(f"barrier {self.barrier!r} must be one of {', '.join(BARRIERS)}")
         if not 0 < self.strength_ratio < 1:
@@ -268,7 +270,7 @@ def prestress_script(scene, springs, data_name):
               w.neighbor(f"{0.4 * scene.radius:g}"),
               # the failure log of the rupture run is defined here: it goes with the restart file
               # (issuing bond_style again would start new springs)
-              w.bond_style(w.failure_log(rupture_steps(scene, springs), FAILURE_VALUES_IN_PLANE)),
+              w.bond_style(w.failure_log(rupture_production(scene, springs).log_every, FAILURE_VALUES_IN_PLANE)),
               # stages 1-2 with a cohesion no load reaches (the rupture input sets the calibrated
               # ones); a spring stretched past beta while stressing breaks then (a few next to the
               # held ends at the finest resolution), not at the rupture's first step
@@ -307,14 +309,17 @@ def fault_slip_weakening(scene):
     return repr(scene.slip_weakening) if scene.slip_weakening > 0 else None
 
 
-def rupture_steps(scene, springs):
-    return round(scene.rupture_time / springs.dt)
+def rupture_production(scene, springs):
+    """The rupture run (checkpoints.Production): the failure log it dumps is defined with the
+    stressed state's bond_style."""
+    return checkpoints.Production.of(round(scene.rupture_time / springs.dt), springs.dt, scene.restart_every)
 
 
 def rupture_script(scene, springs, cohesion):
     """cohesion[c]: the calibrated cohesion of spring class c."""
     lines, _ = header(scene, springs)
-    nsteps = rupture_steps(scene, springs)
+    production = rupture_production(scene, springs)
+    nsteps = production.steps
     levels = scene.levels()
     lines += [w.command("read_restart", "prestressed.restart"),
               w.command("reset_timestep", "0    # the rupture starts at time zero"),
@@ -339,11 +344,12 @@ def rupture_script(scene, springs, cohesion):
               *w.thermo(200, *THERMO),
               w.run(0, "post no    # defines the failure log again from the restart file"),
               *(absorbing_ends(springs) if scene.ends == "absorbing" else []),
-              # one log of every failure of the run, dumped at its end
-              *w.failure_log_dump("cracks", nsteps, FAILURE_VALUES_IN_PLANE),
+              *production.lines(),
+              # one log of every failure of the run, dumped at its end (and at its checkpoints)
+              *w.failure_log_dump("cracks", production.log_every, FAILURE_VALUES_IN_PLANE),
               *w.viewer_dumps(max(1, nsteps // 24)),
               *spring_forces_dump(max(1, nsteps // 24)),
-              w.run(nsteps)]
+              *production.chunked([w.run(nsteps)])]
     return "\n".join(lines) + "\n"
 
 

@@ -53,7 +53,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from .. import lammps_input as w
-from .. import lammps_run, materials
+from .. import checkpoints, lammps_run, materials
 from ..analysis import collapse_modes, fragments, members, modes, rocking
 from ..edem_outputs import spring_count
 from ..errors import ParameterError
@@ -61,7 +61,7 @@ from ..lammps_data import write_elements
 from ..materials import G
 from ..output import staged_folder, write_run_line
 from ..papers import COLLAPSE, FRAME, cited
-from ..scene import Scene, SpringNetwork, parameter
+from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
@@ -124,12 +124,14 @@ class Frame:
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction (the frame paper's "
                                 "two stages); --no-two-stage: a failed spring is removed")
     settle_time: float = 0.5         # s of damped settling under gravity first
+    restart_every: float = restart_every_option()
 
     def validate(self):
         if self.kind not in KINDS:
             raise ParameterError(f"unknown frame {self.kind!r} (choose from {', '.join(KINDS)})")
         materials.Material(self.E, self.nu, self.rho)
         self.debris()
+        checkpoints.check_every(self.restart_every)
         if self.steel_ratio is not None and not self.steel_ratio >= 0:
             raise ParameterError(f"steel_ratio = {self.steel_ratio} must be >= 0")
         for name in ("element", "story_height", "bay", "duration", "shaking", "amplitude_g", "floor_mass"):
@@ -318,7 +320,8 @@ def rigid_block_response(block, layout, sway, frequency):
             for label, f in (("scene", frequency), ("sway", sway))}
 
 
-def frame_script(frame, geometry, springs, table, frequency, nsteps):
+def frame_script(frame, geometry, springs, table, frequency, production):
+    nsteps = production.steps
     d = frame.element
     settle = round(frame.settle_time / springs.dt)
     contact = w.debris_contact(springs, frame.debris())
@@ -327,7 +330,7 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
              w.density(repr(frame.rho), 2, f"type {FREE}"), w.density(repr(frame.rho), 2, f"type {GROUND}"),
              w.density(repr(frame.rho * geometry.layout["floor_mass"]), 2, f"type {FLOOR}"),
              *w.pair_edem(contact), w.neighbor(f"{0.2 * d:.6g}"),
-             w.bond_style(("two-stage yes " if frame.two_stage else "") + w.failure_log(nsteps))]
+             w.bond_style(("two-stage yes " if frame.two_stage else "") + w.failure_log(production.log_every))]
     lines += [w.bond_coeff(t, pore, name) for t, (name, pore) in enumerate(table, start=1)]
     lines += [w.command("group", f"ground type {GROUND}"), w.command("group", f"free type {FREE} {FLOOR}"),
               *w.integrate("free", 2), w.gravity("free", 2),
@@ -342,11 +345,12 @@ def frame_script(frame, geometry, springs, table, frequency, nsteps):
               w.excite_sine("free", f"{frequency:.6g}", (f"{geometry.layout['amplitude_g'] * G:.6g}", 0, "NULL"),
                             f"{1.0 / frequency:.6g}"),
               w.run(0, "post no"),
-              *w.failure_log_dump("failures", nsteps),
+              *production.lines(),
+              *w.failure_log_dump("failures", production.log_every),
               *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
-    lines += w.shaken_run(nsteps, springs.dt, frame.shaking)
+    lines += production.chunked(w.shaken_run(nsteps, springs.dt, frame.shaking))
     return "\n".join(lines) + "\n"
 
 
@@ -359,12 +363,13 @@ def generate(frame, outdir):
     sway, highest = first_frequency(frame, geometry, springs, pairs)
     block = rocking_block(frame, geometry, springs)
     frequency = sine_frequency(geometry.layout, sway, block)
-    nsteps = round(geometry.layout["duration"] / springs.dt)
+    production = checkpoints.Production.of(round(geometry.layout["duration"] / springs.dt), springs.dt,
+                                           frame.restart_every)
     with staged_folder(outdir) as staging:
         d = frame.element
         write_elements(staging / "frame.data", f"{frame.kind} frame ({cited(FRAME)}; {cited(COLLAPSE)})",
                        geometry.points, geometry.types, d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
-        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, nsteps))
+        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, production))
         members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
@@ -372,7 +377,7 @@ def generate(frame, outdir):
                    "rows_per_story": geometry.rows, "first_sway_hz": sway, "sine_hz": frequency,
                    "rigid_block": asdict(block),
                    "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
-                   "steps": nsteps, "bond_types": [row[0] for row in table]}
+                   "steps": production.steps, "bond_types": [row[0] for row in table]}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
         write_run_line(staging, "in.frame", f"the {frame.kind} frame under gravity and resonant shaking")
     return summary
