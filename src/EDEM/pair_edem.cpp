@@ -40,6 +40,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace EDEM;
@@ -60,6 +61,19 @@ constexpr int RESTART_MARKER = -2027, NEIGH_HISTORY_MARKER = -2026;
 double seen_from(int d, double sign, double value)
 {
   return (d < NTANGENTIAL) ? sign * value : value;
+}
+
+// The ID of a new pair edem's history fix: a restart file finds the contacts' history by it,
+// so it must be the same in every run of an input. LAMMPS's granular styles number it by
+// Pair's count of every pair style made in the process, which clear does not reset (a second
+// read_restart after clear then loses the contacts); here it is the first number no existing
+// pair edem uses: 0 as before, 1 for a second sub-style of pair hybrid.
+std::string unused_history_fix_id(Modify *modify)
+{
+  for (int n = 0;; n++) {
+    const std::string id = "NEIGH_HISTORY_EDEM" + std::to_string(n);
+    if (!modify->get_fix_by_id(id) && !modify->get_fix_by_id(id + "_DUMMY")) return id;
+  }
 }
 }    // namespace
 
@@ -84,7 +98,7 @@ PairEDEM::PairEDEM(LAMMPS *lmp) :
 
   // placeholder, replaced by the history fix in init_style, so that the fix order
   // follows the input script (as LAMMPS's granular pair styles do)
-  id_fix_history = utils::strdup("NEIGH_HISTORY_EDEM" + std::to_string(instance_me));
+  id_fix_history = utils::strdup(unused_history_fix_id(modify));
   modify->add_fix(fmt::format("{}_DUMMY all DUMMY", id_fix_history));
 }
 

@@ -350,13 +350,11 @@ def test_write_restart_straight_after_read_restart_keeps_every_history(tmp_path,
     assert np.abs(rewritten - direct).max() < 1e-12
 
 
-@pytest.mark.xfail(strict=True, reason="open: after read_restart and clear, a second read_restart in the same "
-                   "process gives another run where springs were removed and their elements touch")
 def test_a_second_read_restart_after_clear_runs_as_the_first(tmp_path):
     """read_restart, clear, read_restart of the same file in one LAMMPS process, then the run:
-    it should equal the run straight from the file (it does with two-stage springs, and with
-    LAMMPS's bpm/rotational and pair granular; with removed springs whose elements touch,
-    pair_style edem's contacts, it does not: found 2026-12-17, not yet explained)."""
+    it equals the run straight from the file. pair_style edem's history fix has the same ID in
+    both (numbered among the pair edem styles that exist, not by LAMMPS's count of the pair
+    styles ever made, which clear does not reset), so the restart file's contacts find it."""
     model = "removal-contacts"
     workdir, _ = run_block(tmp_path, "first", model, 1, RUN + "run 1000\nwrite_restart half.restart\n", "0 0")
     ends = []
