@@ -362,9 +362,11 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
    element spring of pair edem, which acts between touching bonded elements) has two modes:
    normal, with omega_n^2 = K_N w_n and damping rate c_n = G_N w_n, w_n = 1/m_i + 1/m_j,
    K_N = kn + kn_element, G_N = gamma_n + gamma_n_element; and tangential, with
-   omega_s^2 = K_S w_s and c_s = G_S w_s, w_s = w_n + l_i^2/I_i + l_j^2/I_j (the contact point
-   turns with the elements, at the lever arms l = r - overlap/2 the forces use; I = 2/5 m r^2,
-   or 1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
+   omega_s^2 = ks w_s + ks_element w_e and c_s = gamma_s w_s + gamma_s_element w_e: the contact
+   point turns with the elements, w_s = w_n + l_i^2/I_i + l_j^2/I_j for the pore spring, whose
+   velocity and torques both take the lever arms l = r - overlap/2, and w_e = w_n + r_i l_i/I_i
+   + r_j l_j/I_j for the element spring, whose velocity takes the radii (I = 2/5 m r^2, or
+   1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
    computes the dashpots with the half-step velocity u: x' = x + dt u, u' = u - dt (omega^2 x' +
    c u), whose eigenvalues lie in the unit circle iff omega^2 dt^2 + 2 c dt < 4, i.e.
      dt < 4 / (c + sqrt(c^2 + 4 omega^2))                                   (stable_step)
@@ -420,18 +422,22 @@ void BondEDEM::check_time_step()
     const double half_overlap =
         0.5 * (radius[i] + radius[j] - sqrt(MathExtra::distsq3(x[i], x[j])));
     const double lever_i = radius[i] - half_overlap, lever_j = radius[j] - half_overlap;
-    const double w_s = w_n + lever_i * lever_i / (inertia * rmass[i] * radius[i] * radius[i]) +
-        lever_j * lever_j / (inertia * rmass[j] * radius[j] * radius[j]);    // + l^2 / I
+    const double inertia_i = inertia * rmass[i] * radius[i] * radius[i],
+                 inertia_j = inertia * rmass[j] * radius[j] * radius[j];
+    // the pore spring: velocity and torque at the lever arms; the element spring: velocity at
+    // the radii, torque at the lever arms (see bonded_element_spring)
+    const double w_s = w_n + lever_i * lever_i / inertia_i + lever_j * lever_j / inertia_j;
+    const double w_s_element =
+        w_n + radius[i] * lever_i / inertia_i + radius[j] * lever_j / inertia_j;
     // a cracked spring's reinforcement adds to it in compression (a bound, not the exact sum)
     const double k_normal = c.kn + c.steel_k + element_value(kn_element, ti, tj);
-    const double k_shear = c.ks + element_value(ks_element, ti, tj);
     const double g_normal = c.gamma_n + element_value(gn_element, ti, tj);
-    const double g_shear = c.gamma_s + element_value(gs_element, ti, tj);
-    local[0] = MIN(local[0],
-                   MIN(stable_step(k_normal * w_n, g_normal * w_n),
-                       stable_step(k_shear * w_s, g_shear * w_s)));
-    const double omega2 = MAX(k_normal * w_n, k_shear * w_s),
-                 rate = MAX(g_normal * w_n, g_shear * w_s);
+    const double omega2_shear = c.ks * w_s + element_value(ks_element, ti, tj) * w_s_element;
+    const double rate_shear = c.gamma_s * w_s + element_value(gs_element, ti, tj) * w_s_element;
+    local[0] = MIN(
+        local[0],
+        MIN(stable_step(k_normal * w_n, g_normal * w_n), stable_step(omega2_shear, rate_shear)));
+    const double omega2 = MAX(k_normal * w_n, omega2_shear), rate = MAX(g_normal * w_n, rate_shear);
     for (int atom_index : {i, j}) {
       if (atom_index >= nlocal && !newton_bond) continue;    // its owner has the spring too
       omega2_sum[atom_index] += omega2;

@@ -128,8 +128,16 @@ def parameters_from(args, parameters):
 
 
 def saved_parameters(saved, parameters):
-    """The scene's parameters dataclass from its fields as JSON saved them (lists for tuples)."""
-    return parameters(**{name: tuple(value) if isinstance(value, list) else value for name, value in saved.items()})
+    """The scene's parameters dataclass from its fields as JSON saved them (dataclasses as
+    dicts, tuples as lists)."""
+    defaults = parameters()
+    values = {}
+    for name, value in saved.items():
+        default = getattr(defaults, name)
+        if dataclasses.is_dataclass(default) and isinstance(value, dict):
+            value = type(default)(**value)
+        values[name] = tuple(value) if isinstance(value, list) else value
+    return parameters(**values)
 
 
 def add_scene(sub, a_scene):
@@ -149,8 +157,8 @@ def run_scene(a_scene, args):
     params = parameters_from(args, a_scene.parameters)
     summary = a_scene.generate(params, args.out)
     (pathlib.Path(args.out) / checkpoints.RUN_RECORD).write_text(json.dumps(
-        {"scene": a_scene.name, "parameters": dataclasses.asdict(params), "input": a_scene.input_name,
-         "log": a_scene.log_name}, indent=2) + "\n")
+        {"scene": a_scene.name, "parameters": dataclasses.asdict(params), "summary": summary,
+         "input": a_scene.input_name, "log": a_scene.log_name}, indent=2) + "\n")
     print(a_scene.describe(params, summary, args.out))
     print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in {a_scene.input_name}")
     if args.run:
@@ -166,7 +174,7 @@ def resume_scene(args):
     step = checkpoints.resume(args.out, args.np)
     print(f"resumed {args.out} from its checkpoint at step {step}")
     args.movie = False
-    report_run(a_scene, params, json.loads((pathlib.Path(args.out) / "scene.json").read_text()), args)
+    report_run(a_scene, params, record["summary"], args)
 
 
 def report_run(a_scene, params, summary, args):

@@ -69,9 +69,9 @@ class Production:
         Without checkpoints the failure log is dumped every log_every steps (None: at the end);
         with them, at every checkpoint, each a whole k-th of the production (none more than
         `every` apart), which grows by fewer than k steps."""
-        if every is None:
+        if every is None or nsteps == 0:
             return cls(nsteps, log_every or max(1, nsteps))
-        count = max(1, math.ceil(nsteps * dt / every))
+        count = min(nsteps, max(1, math.ceil(nsteps * dt / every)))
         interval = math.ceil(nsteps / count)
         return cls(count * interval, interval, interval)
 
@@ -94,9 +94,11 @@ class Production:
         result, step = [], 0
         for line in lines:
             words = _words(line)
-            if not words or words[0] != "run":
+            if not words or words[0] != "run" or int(words[1]) == 0:
                 result.append(line)
                 continue
+            if len(words) > 2:
+                raise ParameterError(f"a production run with options cannot be cut at checkpoints: {line!r}")
             end = step + int(words[1])
             while step < end:
                 if step > 0 and step % self.checkpoint_every == 0:
@@ -145,7 +147,9 @@ def _prologue(lines, checkpoint):
                 kept.append(w.command("read_restart", checkpoint))
             restarted, step = True, 0 if name == "read_data" else None
         elif name == "run":
-            step = None if step is None else step + int(words[1])
+            step = None if step is None or "upto" in words else step + int(words[1])
+        elif name == "minimize":
+            step = None
         elif name == "reset_timestep":
             step = int(words[1])
         elif name in RESTART_HOLDS or name in UNDONE_BY.values() or number in undone:
@@ -185,9 +189,15 @@ def _production(lines, started_at, step):
                 kept.append(w.run(end, "upto"))
             continue
         kept.append(line)
-        if words and words[0] == "dump" and "*" not in words[5]:
+        if _single_file_dump(words):
             kept.append(w.command("dump_modify", words[1], "append yes"))
     return kept
+
+
+def _single_file_dump(words):
+    """Whether a command's words define a dump to one file (text, which a resumed run appends
+    to), not a file per snapshot."""
+    return bool(words) and words[0] == "dump" and "*" not in words[5]
 
 
 # -- the files of a killed run -----------------------------------------------------------------
@@ -274,7 +284,8 @@ def production_thermo(text, keywords):
 
 
 def run_record(folder):
-    """What edemgen wrote of the scene in folder: {"scene", "parameters", "input", "log"}."""
+    """What edemgen wrote of the scene in folder: {"scene", "parameters", "summary", "input",
+    "log"}."""
     path = pathlib.Path(folder) / RUN_RECORD
     if not path.exists():
         raise ParameterError(f"{folder} has no {RUN_RECORD}: resume continues the run of a scene edemgen wrote there")
@@ -286,24 +297,46 @@ def resume(folder, nprocs):
     module); returns the step it resumed at."""
     folder = pathlib.Path(folder)
     run = run_record(folder)
+    log, resumed_log = folder / run["log"], folder / (run["log"] + ".resumed")
+    if resumed_log.exists():        # an earlier resume was killed too: its rows join the log first
+        _splice_into(log, resumed_log)
     name, step = newest_checkpoint(folder)
+    if step not in _production_steps(log.read_text().splitlines()):
+        raise ParameterError(f"{log} has no thermo row at the checkpoint's step {step}: it is not the log of the run "
+                             "that wrote the checkpoint")
     text = (folder / run["input"]).read_text()
     resumed_input = RESUME_INPUT.format(input=run["input"])
     (folder / resumed_input).write_text(resume_input(text, name, step))
     dumps = _text_dumps(text)
     for dump in dumps:
         cut_dump(folder / dump, step)
-    killed = (folder / run["log"]).read_text().splitlines(keepends=True)
-    lammps_run.run_streaming(resumed_input, folder, nprocs, log=run["log"] + ".resumed")
+    lammps_run.run_streaming(resumed_input, folder, nprocs, log=resumed_log.name)
     for dump in dumps:
         drop_repeated_snapshots(folder / dump)
-    resumed = (folder / (run["log"] + ".resumed")).read_text().splitlines(keepends=True)
-    (folder / run["log"]).write_text("".join(spliced_log(killed, resumed, step)))
+    _splice_into(log, resumed_log)
     return step
+
+
+def _splice_into(log, resumed_log):
+    """The resumed run's log spliced into the log at the step it started from (its first
+    production row; none: killed before, nothing to add), the resumed log then removed."""
+    resumed = resumed_log.read_text().splitlines(keepends=True)
+    steps = _production_steps(resumed)
+    if steps:
+        killed = log.read_text().splitlines(keepends=True)
+        log.write_text("".join(spliced_log(killed, resumed, steps[0])))
+    resumed_log.unlink()
+
+
+def _production_steps(lines):
+    """The steps of a log's thermo rows after the production marker (none without it)."""
+    if not any(line.strip() == w.PRODUCTION for line in lines):
+        return []
+    rows = (line.split() for line in lines[_production_start(lines):])
+    return [int(float(words[0])) for words in rows if words and lammps_run.is_thermo_row(words, words)]
 
 
 def _text_dumps(text):
     """The files of the single-file dumps of the production."""
     lines = text.splitlines()
-    return [words[5] for words in map(_words, lines[lines.index(w.PRODUCTION) + 1:])
-            if words and words[0] == "dump" and "*" not in words[5]]
+    return [words[5] for words in map(_words, lines[lines.index(w.PRODUCTION) + 1:]) if _single_file_dump(words)]

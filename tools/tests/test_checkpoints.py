@@ -239,3 +239,38 @@ def test_a_killed_frame_run_resumes_to_the_uninterrupted_end(tmp_path, capsys):
     tables = [checkpoints.production_thermo((folder / "log.frame").read_text(), kept) for folder in (whole, killed)]
     for name in kept:
         assert np.array_equal(tables[0][name], tables[1][name]), name
+
+
+def test_a_resume_that_was_killed_joins_the_log_before_the_next(tmp_path):
+    """The log of a resumed run killed in its turn is spliced in first: the next resume finds
+    the rows up to its own checkpoint, and the log reads as one run."""
+    log, resumed = tmp_path / "log.x", tmp_path / "log.x.resumed"
+    log.write_text("".join([w.PRODUCTION + "\n", "   Step Time\n", "0 0\n", "500 0.5\n", "1000 1.0\n", "1200 1.2\n"]))
+    resumed.write_text("".join(["   Step Time\n", "1000 1.0\n", "Loop time\n", w.PRODUCTION + "\n", "run 3000 upto\n",
+                                "   Step Time\n", "1000 1.0\n", "1500 1.5\n", "2000 2.0\n", "2100 2.1\n"]))
+    checkpoints._splice_into(log, resumed)
+    assert not resumed.exists()
+    assert checkpoints._production_steps(log.read_text().splitlines()) == [0, 500, 1000, 1000, 1500, 2000, 2100]
+
+
+def test_a_block_resumed_from_its_last_but_one_checkpoint_ends_as_it(tmp_path, capsys):
+    """A shaken block, run to the end, then resumed from the checkpoint before the last as if
+    killed there: the same failures (in its first checkpoint: the cut dump keeps them), the
+    same elements in every snapshot, and the report of edemgen resume (a block writes no
+    scene.json: the summary comes from edemgen.json)."""
+    whole, cut = tmp_path / "whole", tmp_path / "cut"
+    cli.main(["block", "--n", "8", "4", "--lattice", "square", "--base", "--excite", "200", "40", "0", "0",
+              "--cohesion", "2e4", "--steps", "2000", "--restart-every", "0.02", "--out", str(whole)])
+    shutil.copytree(whole, cut)
+    for folder in (whole, cut):
+        lammps_run.run("in.block", folder, 2, log="log.block")
+    newest, step = checkpoints.newest_checkpoint(cut)
+    (cut / newest).unlink()
+    capsys.readouterr()
+    cli.main(["resume", str(cut)])
+    assert re.search(r"resumed .* from its checkpoint at step (\d+)", capsys.readouterr().out)
+    failures = [lammps_run.read_local_dump(folder / "failures.dump") for folder in (whole, cut)]
+    assert len(failures[0]["time"]) > 0 and (failures[0]["time"] > 0).all()
+    for name in ("id1", "id2", "time"):
+        assert np.array_equal(failures[0][name], failures[1][name]), name
+    assert snapshots(whole / "view.dump") == snapshots(cut / "view.dump")

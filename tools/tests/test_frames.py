@@ -144,7 +144,8 @@ def test_the_slender_frame_rocks_and_overturns_as_a_body(tmp_path):
     text = frames.report(tmp_path / "f", summary, frame.layout())
     assert "collapse mode of the collapse paper (slender): matches" in text
     rigid = text[text.index("the rigid block"):]
-    assert f"at {summary['sine_hz']:.3f} Hz it overturns" in rigid and "frequency 0.834 Hz it stands" in rigid
+    assert f"at {summary['sine_hz']:.3f} Hz it tilts past 60 deg" in rigid
+    assert f"frequency {summary['first_sway_hz']:.3f} Hz it stands" in rigid
 
 
 def test_beam_specimens(tmp_path):

@@ -32,7 +32,8 @@ def test_a_uniform_rectangle_has_housners_parameters():
 def test_free_rocking_lands_at_the_closed_form_period():
     """Released at rest from theta_0 = alpha / 2 with no ground motion, a slender block (the
     linearised closed form holds to O(alpha^2)) lands at T / 4 and then every T / 2, T =
-    (4 / p) arccosh(1 / (1 - theta_0 / alpha)); without losses it comes back to theta_0."""
+    (4 / p) arccosh(1 / (1 - theta_0 / alpha)): without losses every swing is as high as the
+    first, and it never overturns."""
     block = rocking.RockingBlock(p=1.5, alpha=0.01, restitution=1.0)
     period = 1.0 / block.frequency_at(0.5)
     assert period == pytest.approx(4.0 / 1.5 * math.acosh(2.0))
@@ -58,6 +59,20 @@ def test_impacts_take_the_restitution_out_of_each_swing():
     assert rocked.impacts[1] - rocked.impacts[0] == pytest.approx(half, rel=1e-4)
 
 
+def test_overturning_is_the_tilt_asked_for():
+    """Pushed steadily above the uplift acceleration, the block tilts past 60 deg before it
+    reaches 90 deg."""
+    block, _ = uniform_rectangle(2.0, 10.0)
+    push = lambda t: 1.2 * block.uplift_acceleration()      # noqa: E731
+    past_60 = block.response(push, 30.0, overturn=math.radians(60.0)).overturned_at
+    assert 0.0 < past_60 < block.response(push, 30.0).overturned_at
+
+
+def test_a_body_off_its_centre_line_is_refused():
+    with pytest.raises(ValueError, match="not symmetric"):
+        rocking.RockingBlock.of_body([[0.2, 1.0]], [1.0], [0.0], (-0.5, 0.5))
+
+
 def test_below_the_uplift_acceleration_the_block_does_not_move():
     block, _ = uniform_rectangle(2.0, 10.0)
     still = block.response(lambda t: 0.99 * block.uplift_acceleration(), 5.0)
@@ -77,9 +92,9 @@ def test_slender_blocks_overturn_under_slow_motion_not_fast():
 
 
 def test_the_ramped_sine_is_fix_edem_excites():
-    """The ground's acceleration is the second derivative of e u_s: zero at the start, the
-    plain sine after the ramp, and continuous (checked against finite differences of the
-    velocity it integrates to)."""
+    """The ground's acceleration is the second derivative of e u_s, as fix_edem_excite.rst
+    defines it: zero at the start, the plain sine after the ramp, and in between the central
+    second difference of the ground displacement e u_s."""
     f, amplitude, ramp = 0.5, 3.0, 2.0
     a = rocking.ramped_sine(f, amplitude, ramp)
     w = 2 * math.pi * f

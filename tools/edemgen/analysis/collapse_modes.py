@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 CRUSHED = 0.5          # a story below half its height is crushed
+OVERTURNED = 60.0      # degrees: a frame tilted past it has overturned
 MOSTLY_INTACT = 0.5    # "largely intact": at least half of the part's springs
 
 
@@ -100,13 +101,13 @@ def weak_floor(h):
 
 
 def slender(h):
-    t60 = h.tilted_past(0, 60.0)
+    t60 = h.tilted_past(0, OVERTURNED)
     share = h.intact_share(above(1, h.stories), t60) if t60 is not None else None
     measured = (f"largest tilt {h.tilts[0].max():.0f} deg" if t60 is None else
-                f"past 60 deg at {t60:.2f} s with {100 * share:.0f} % of the springs above story 1 intact")
+                f"past {OVERTURNED:g} deg at {t60:.2f} s with {100 * share:.0f} % of the springs above story 1 intact")
     return _result(t60 is not None and share >= MOSTLY_INTACT,
-                   f"the frame tilts past 60 deg as a body: at that moment at least {MOSTLY_INTACT:.0%} of the "
-                   "springs above the first story intact", measured)
+                   f"the frame tilts past {OVERTURNED:g} deg as a body: at that moment at least {MOSTLY_INTACT:.0%} "
+                   "of the springs above the first story intact", measured)
 
 
 def tumbling(h):

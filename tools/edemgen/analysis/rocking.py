@@ -31,7 +31,7 @@ from ..materials import G
 
 @dataclass(frozen=True)
 class Rocking:
-    overturned_at: float   # s, or None where the block stays up
+    overturned_at: float   # s: when it rotated past the overturning angle asked for; None: it stayed up
     largest: float         # rad: the largest |theta|
     impacts: list          # s: the times the block landed back on its base
 
@@ -45,10 +45,15 @@ class RockingBlock:
     @classmethod
     def of_body(cls, points, masses, inertias, corners):
         """The block of point masses (x, y) with their own moments of inertia, rocking on the
-        corners (x_left, x_right) of its base at height 0 (points' y measured from it)."""
+        corners (x_left, x_right) of its base at height 0 (points' y measured from it). The
+        parameters are taken about the right corner: the body must be symmetric about the
+        vertical through its centre of mass, as the frames are."""
         points, masses = np.asarray(points, dtype=float), np.asarray(masses, dtype=float)
         m = masses.sum()
         centre = masses @ points / m
+        if not math.isclose(centre[0] - corners[0], corners[1] - centre[0], rel_tol=1e-6):
+            raise ValueError(f"the body is not symmetric: its centre of mass is at x = {centre[0]:g} between the "
+                             f"corners {corners}")
         right = np.array([corners[1], 0.0])
         arm = centre - right
         radius = math.hypot(*arm)
@@ -65,9 +70,10 @@ class RockingBlock:
         """Hz: the free rocking frequency at the amplitude theta_0 = amplitude_ratio alpha."""
         return self.p / (4.0 * math.acosh(1.0 / (1.0 - amplitude_ratio)))
 
-    def response(self, acceleration, duration, theta0=0.0):
+    def response(self, acceleration, duration, theta0=0.0, overturn=0.5 * math.pi):
         """How the block moves under the ground acceleration a_g(t) (m/s^2) for `duration`
-        seconds, from rest at the tilt theta0 (rad): a Rocking."""
+        seconds, from rest at the tilt theta0 (rad), overturned once it rotates past
+        `overturn` (rad): a Rocking."""
         t, theta, omega = 0.0, theta0, 0.0
         largest, impacts = abs(theta0), []
         while t < duration:
@@ -78,7 +84,7 @@ class RockingBlock:
                 corner, theta = -np.sign(acceleration(t)), 0.0
             else:
                 corner = np.sign(theta) if theta != 0.0 else np.sign(omega)
-            t, theta, omega, peak, overturned = self._rock(acceleration, t, theta, omega, corner, duration)
+            t, theta, omega, peak, overturned = self._rock(acceleration, t, theta, omega, corner, duration, overturn)
             largest = max(largest, peak)
             if overturned:
                 return Rocking(t, largest, impacts)
@@ -95,9 +101,9 @@ class RockingBlock:
         above = np.flatnonzero(np.abs([acceleration(t) for t in grid]) > self.uplift_acceleration())
         return float(grid[above[0]]) if len(above) else None
 
-    def _rock(self, acceleration, t0, theta0, omega0, corner, duration):
+    def _rock(self, acceleration, t0, theta0, omega0, corner, duration, overturn):
         """Rock about one corner from (theta0, omega0) until the block lands (theta = 0),
-        overturns (|theta| = pi / 2) or the time is up: (t, theta, omega, peak |theta|,
+        overturns (|theta| = overturn) or the time is up: (t, theta, omega, peak |theta|,
         overturned)."""
         p2, alpha = self.p ** 2, self.alpha
 
@@ -111,7 +117,7 @@ class RockingBlock:
         lands.terminal, lands.direction = True, -corner
 
         def overturns(t, y):
-            return abs(y[0]) - 0.5 * math.pi
+            return abs(y[0]) - overturn
         overturns.terminal = True
 
         # from the base, start just off it so that the landing event does not fire at once
@@ -120,7 +126,7 @@ class RockingBlock:
                              rtol=1e-9, atol=1e-12)
         peak = float(np.abs(solution.y[0]).max())
         if solution.t_events[1].size:
-            return float(solution.t_events[1][0]), 0.5 * math.pi, 0.0, 0.5 * math.pi, True
+            return float(solution.t_events[1][0]), corner * overturn, 0.0, overturn, True
         if solution.t_events[0].size:
             return float(solution.t_events[0][0]), 0.0, float(solution.y_events[0][0][1]), peak, False
         return duration, float(solution.y[0][-1]), float(solution.y[1][-1]), peak, False

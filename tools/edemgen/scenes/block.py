@@ -41,7 +41,7 @@ class Block:
     gravity: bool = parameter(False, "", "gravity on the free elements (needs --base)")
     excite: tuple = parameter((), "Hz, m/s^2", "sine base acceleration (inertial): frequency and x, y, z amplitudes",
                               type=float, nargs=4, metavar=("F", "AX", "AY", "AZ"))
-    steps: int = parameter(1000, "", "steps to run (with --restart-every, fewer more so that the checkpoints "
+    steps: int = parameter(1000, "", "steps to run (with --restart-every, a few more so that the checkpoints "
                            "divide them)")
     restart_every: float = restart_every_option()
 

@@ -68,9 +68,9 @@ ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking fr
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation and hinges, the weak column line (story from 1,
-# column line from 0, factor), floor
-# mass factor, the shaking: the sine's amplitude (g), the simulated time after settling (s) and
-# the resonance it excites ("sway": the first sway mode; "rocking": see the module's doc)
+# column line from 0, factor), floor mass factor, the shaking: the sine's amplitude (g), the
+# simulated time after settling (s) and the resonance it excites ("sway": the first sway mode;
+# "rocking": see the module's doc)
 DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None,
                   "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01, "amplitude_g": 0.4, "duration": 6.0,
                   "resonance": "sway"}
@@ -312,15 +312,24 @@ def sine_frequency(layout, sway, block):
     return block.frequency_at(ROCKING_AMPLITUDE) if layout["resonance"] == "rocking" else sway
 
 
-def rigid_block_response(block, layout, sway, frequency):
-    """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine and under the
-    same sine at the elastic sway frequency: what Housner's model predicts for the frame."""
+def rigid_block_response(block, layout, shaking, sway, frequency):
+    """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine (for
+    `shaking` seconds, None: all the run) and under the same sine at the elastic sway
+    frequency: what Housner's model predicts for the frame, overturned past the tilt the
+    slender mode's criterion takes (collapse_modes.OVERTURNED)."""
     duration, amplitude = layout["duration"], layout["amplitude_g"] * G
-    return {label: block.response(rocking.ramped_sine(f, amplitude, 1.0 / f), duration)
+    until = duration if shaking is None else shaking
+
+    def sine(f):
+        ramped = rocking.ramped_sine(f, amplitude, 1.0 / f)
+        return lambda t: ramped(t) if t < until else 0.0
+    return {label: block.response(sine(f), duration, overturn=math.radians(collapse_modes.OVERTURNED))
             for label, f in (("scene", frequency), ("sway", sway))}
 
 
-def frame_script(frame, geometry, springs, table, frequency, production):
+def frame_script(frame, geometry, springs, table, frequencies, production):
+    """The frame's input; frequencies: (its first sway mode's, the sine's), in Hz."""
+    sway, frequency = frequencies
     nsteps = production.steps
     d = frame.element
     settle = round(frame.settle_time / springs.dt)
@@ -338,10 +347,10 @@ def frame_script(frame, geometry, springs, table, frequency, production):
               w.ground_wall("floor", "free", contact, "yplane", f"{0.5 * d:.6g}"),
               w.spring_counts(), *w.thermo(max(1, nsteps // 30), *THERMO), w.timestep(springs.dt),
               # 1. damped settling under the frame's own weight, critical for its first mode
-              w.command("fix", "settle free viscous", f"{2.0 * springs.mass * 2.0 * math.pi * frequency:.6g}"),
+              w.command("fix", "settle free viscous", f"{2.0 * springs.mass * 2.0 * math.pi * sway:.6g}"),
               w.run(settle), w.command("unfix", "settle"), w.command("velocity", "free set 0 0 0"),
               w.command("reset_timestep", 0),
-              # 2. the horizontal sine at the first sway frequency: resonance
+              # 2. the horizontal sine at the resonance (the first sway mode's, or the rocking one's)
               w.excite_sine("free", f"{frequency:.6g}", (f"{geometry.layout['amplitude_g'] * G:.6g}", 0, "NULL"),
                             f"{1.0 / frequency:.6g}"),
               w.run(0, "post no"),
@@ -369,7 +378,7 @@ def generate(frame, outdir):
         d = frame.element
         write_elements(staging / "frame.data", f"{frame.kind} frame ({cited(FRAME)}; {cited(COLLAPSE)})",
                        geometry.points, geometry.types, d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
-        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, frequency, production))
+        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, (sway, frequency), production))
         members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
@@ -472,10 +481,12 @@ def rigid_block_text(summary, layout):
     """What Housner's rigid block of the frame's masses does under the scene's sine and under
     the same sine at the frame's first sway frequency."""
     block = rocking.RockingBlock(**summary["rigid_block"])
-    responses = rigid_block_response(block, layout, summary["first_sway_hz"], summary["sine_hz"])
+    responses = rigid_block_response(block, layout, summary["frame"]["shaking"], summary["first_sway_hz"],
+                                     summary["sine_hz"])
 
     def said(rocked):
-        return (f"overturns at {rocked.overturned_at:.1f} s" if rocked.overturned_at is not None else
+        return (f"tilts past {collapse_modes.OVERTURNED:g} deg at {rocked.overturned_at:.1f} s"
+                if rocked.overturned_at is not None else
                 f"stands (largest rotation {math.degrees(rocked.largest):.1f} deg)")
     return (f"the rigid block (alpha = {math.degrees(block.alpha):.1f} deg, lifts off at "
             f"{block.uplift_acceleration() / G:.3f} g): at {summary['sine_hz']:.3f} Hz it "
