@@ -225,10 +225,12 @@ def newest_checkpoint(folder):
 
 
 def _snapshots(path):
-    """[(step, lines)] of a text dump."""
+    """[(step, lines)] of a text dump, less a last snapshot the kill cut before its step."""
     lines, snapshots = pathlib.Path(path).read_text().splitlines(keepends=True), []
     for number, line in enumerate(lines):
         if line.startswith("ITEM: TIMESTEP"):
+            if number + 1 == len(lines) or not lines[number + 1].strip().isdigit():
+                break
             snapshots.append((int(lines[number + 1]), []))
         snapshots[-1][1].append(line)
     return snapshots

@@ -114,6 +114,9 @@ def test_dumps_are_cut_back_to_the_checkpoint_and_keep_its_first_snapshot(tmp_pa
     dump.write_text(dump.read_text() + dump_text([1000]).replace("\n1\n", "\n0\n") + dump_text([1500]))
     checkpoints.drop_repeated_snapshots(dump)
     assert dump.read_text() == dump_text([0, 500, 1000, 1500])
+    dump.write_text(dump_text([0, 500]) + "ITEM: TIMESTEP\n")         # killed as it wrote a step
+    checkpoints.cut_dump(dump, 1000)
+    assert dump.read_text() == dump_text([0, 500])
 
 
 def test_the_spliced_log_reads_as_one_run():
