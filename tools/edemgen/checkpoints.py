@@ -110,6 +110,7 @@ class Production:
 
 
 def check_every(value):
+    """A scene's --restart-every: none, or a time > 0."""
     if value is not None and not value > 0:
         raise ParameterError(f"restart_every = {value} must be > 0")
 
@@ -261,7 +262,7 @@ def spliced_log(killed, resumed, step):
     `step` (its last thermo row), then the resumed run's from its production's first thermo
     table on: the log the uninterrupted run writes (both logs echo the marker)."""
     start = _production_start(killed)
-    end = next(index for index in range(start, len(killed)) if _is_row_at(killed[index], step)) + 1
+    end = next(index for index in range(start, len(killed)) if _row_step(killed[index]) == step) + 1
     first = _production_start(resumed)
     table = next(index for index in range(first, len(resumed)) if resumed[index].split()[:1] == ["Step"])
     return killed[:end] + resumed[table:]
@@ -271,9 +272,10 @@ def _production_start(lines):
     return max(index for index, line in enumerate(lines) if line.strip() == w.PRODUCTION)
 
 
-def _is_row_at(line, step):
+def _row_step(line):
+    """The step of a thermo row (its first column), None for any other line."""
     words = line.split()
-    return bool(words) and lammps_run.is_thermo_row(words, words) and float(words[0]) == step
+    return int(float(words[0])) if words and lammps_run.is_thermo_row(words, words) else None
 
 
 def production_thermo(text, keywords):
@@ -334,8 +336,8 @@ def _production_steps(lines):
     """The steps of a log's thermo rows after the production marker (none without it)."""
     if not any(line.strip() == w.PRODUCTION for line in lines):
         return []
-    rows = (line.split() for line in lines[_production_start(lines):])
-    return [int(float(words[0])) for words in rows if words and lammps_run.is_thermo_row(words, words)]
+    steps = (_row_step(line) for line in lines[_production_start(lines):])
+    return [step for step in steps if step is not None]
 
 
 def _text_dumps(text):

@@ -207,12 +207,6 @@ def snapshots(dump):
     return [(step, sorted(lines)) for step, lines in result]
 
 
-def final_positions(folder):
-    step, columns = lammps_run.read_dump_by_step(pathlib.Path(folder) / "frames.dump")[-1]
-    order = np.argsort(columns["id"])
-    return step, np.c_[columns["x"], columns["y"]][order]
-
-
 def test_a_killed_frame_run_resumes_to_the_uninterrupted_end(tmp_path, capsys):
     """The pancake frame shaken hard (springs fail within the first 0.6 s), checkpointed every
     0.1 s: killed with SIGKILL after its fourth checkpoint and resumed, it writes the same
@@ -236,7 +230,7 @@ def test_a_killed_frame_run_resumes_to_the_uninterrupted_end(tmp_path, capsys):
         assert np.array_equal(failures[0][name], failures[1][name]), name
     for dump in ("failures.dump", "frames.dump", "view.dump", "view-springs.dump"):     # every snapshot
         assert snapshots(whole / dump) == snapshots(killed / dump), dump
-    (step, expected), (resumed_step, positions) = final_positions(whole), final_positions(killed)
+    (step, expected), (resumed_step, positions) = (frames.positions_by_step(folder)[-1] for folder in (whole, killed))
     assert resumed_step == step and np.array_equal(positions, expected)
     kept = [keyword for keyword in frames.THERMO if keyword != "cpuremain"]
     tables = [checkpoints.production_thermo((folder / "log.frame").read_text(), kept) for folder in (whole, killed)]

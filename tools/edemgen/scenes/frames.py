@@ -306,10 +306,14 @@ def rocking_block(frame, geometry, springs):
     return rocking.RockingBlock.of_body(points, mass, 0.5 * mass * r ** 2, corners)
 
 
-def sine_frequency(layout, sway, block):
-    """The input sine's frequency (Hz): the first sway mode's, or a rocking frame's free
-    rocking frequency at ROCKING_AMPLITUDE of its overturning angle (the module's doc)."""
-    return block.frequency_at(ROCKING_AMPLITUDE) if layout["resonance"] == "rocking" else sway
+def sine_frequency(frame, geometry, springs, sway):
+    """(the input sine's frequency in Hz, the rigid block or None): the first sway mode's, or a
+    rocking frame's free rocking frequency at ROCKING_AMPLITUDE of its overturning angle (the
+    module's doc) with the block it comes from."""
+    if geometry.layout["resonance"] != "rocking":
+        return sway, None
+    block = rocking_block(frame, geometry, springs)
+    return block.frequency_at(ROCKING_AMPLITUDE), block
 
 
 def rigid_block_response(block, layout, shaking, sway, frequency):
@@ -370,8 +374,7 @@ def generate(frame, outdir):
     pairs, spring_members = geometry.springs()
     types, table = member_table(frame, geometry, springs, pairs, spring_members)
     sway, highest = first_frequency(frame, geometry, springs, pairs)
-    block = rocking_block(frame, geometry, springs)
-    frequency = sine_frequency(geometry.layout, sway, block)
+    frequency, block = sine_frequency(frame, geometry, springs, sway)
     production = checkpoints.Production.of(round(geometry.layout["duration"] / springs.dt), springs.dt,
                                            frame.restart_every)
     with staged_folder(outdir) as staging:
@@ -384,7 +387,7 @@ def generate(frame, outdir):
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
                    "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(geometry.member_names())},
                    "rows_per_story": geometry.rows, "first_sway_hz": sway, "sine_hz": frequency,
-                   "rigid_block": asdict(block),
+                   "rigid_block": asdict(block) if block else None,
                    "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
                    "steps": production.steps, "bond_types": [row[0] for row in table]}
         (staging / "scene.json").write_text(json.dumps(summary, indent=2) + "\n")
