@@ -76,6 +76,8 @@ if(EDEM_SANITIZE)
 endif()
 target_sources(lammps PRIVATE ${EDEM_SOURCES})
 target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR})
+# the checks and dependencies of the package, as a LAMMPS tree with EDEM installed has them
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/Packages/EDEM.cmake)
 # the warnings (and sanitizers) for EDEM's own files only (LAMMPS's are not ours to fix); the
 # property must be set in the directory of the lammps target, LAMMPS's cmake/ folder
 set_source_files_properties(${EDEM_SOURCES} TARGET_DIRECTORY lammps
@@ -91,7 +93,7 @@ target_include_directories(edemplugin PRIVATE ${EDEM_SOURCE_DIR} ${LAMMPS_TREE}/
 target_compile_definitions(edemplugin PRIVATE
                            $<TARGET_PROPERTY:lammps,INTERFACE_COMPILE_DEFINITIONS>)
 target_compile_options(edemplugin PRIVATE ${EDEM_COMPILE_OPTIONS})
-target_link_libraries(edemplugin PRIVATE MPI::MPI_CXX)
+target_link_libraries(edemplugin PRIVATE MPI::MPI_CXX Eigen3::Eigen)
 set_target_properties(edemplugin PROPERTIES PREFIX "" SUFFIX ".so")
 
 # Add EDEM to the sorted package list LAMMPS generated (shown by `lmp -h` and `info`).

@@ -24,6 +24,7 @@
 
 #include "bond_edem.h"
 #include "compute_edem_springs.h"
+#include "compute_edem_stability.h"
 #include "create_pore_springs.h"
 #include "error.h"
 #include "fix_edem_excite.h"
@@ -71,6 +72,8 @@ const EDEMStyle STYLES[] = {
      (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMNeighHistory, Fix>},
     {"compute", "edem/springs", "EDEM spring counts", nullptr,
      (lammpsplugin_factory2 *) &make_with_arguments<ComputeEDEMSprings, Compute>},
+    {"compute", "edem/stability", "EDEM time-step stability limit", nullptr,
+     (lammpsplugin_factory2 *) &make_with_arguments<ComputeEDEMStability, Compute>},
 };
 
 }    // namespace

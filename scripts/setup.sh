@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 # Debian packages (no PyPI: Python modules come from Debian's python3-* packages).
 #   compiler, cmake, ccache          build
 #   libopenmpi-dev, openmpi-bin      MPI build and mpirun for the 1/2/4-rank tests
-#   libeigen3-dev                    the stability-limit eigenvalue estimate
+#   libeigen3-dev                    Eigen 3 (headers): the eigen-solver of compute edem/stability
 #   googletest, libgtest-dev,
 #   libgmock-dev                     GoogleTest programs and LAMMPS's force-style harness
 #   libyaml-dev                      LAMMPS's force-style harness reads YAML with libyaml

@@ -1,6 +1,9 @@
 # Install (mode 1), update (2) or remove (0) the EDEM package's files in LAMMPS's src/ for the
 # legacy make build:  make yes-bpm yes-edem  /  make no-edem
 # EDEM's styles derive from the BPM package's classes, so BPM must be installed first.
+# compute edem/stability uses Eigen 3 (header only): its include flags come from pkg-config
+# (Debian's libeigen3-dev) or from EIGEN3_CFLAGS (-I/path/to/eigen3), and go into
+# Makefile.package as the variable edem_eigen, named in PKG_SYSINC; no-edem removes both.
 
 mode=$1
 LC_ALL=C
@@ -9,6 +12,15 @@ export LC_ALL
 if (test $mode = 1 || test $mode = 2) && (test ! -e ../bond_bpm.h); then
   echo "Must install the BPM package before EDEM (make yes-bpm)"
   exit 1
+fi
+
+eigen_flags=${EIGEN3_CFLAGS:-}
+if (test $mode = 1 || test $mode = 2) && (test -z "$eigen_flags"); then
+  if ! eigen_flags=$(pkg-config --cflags eigen3 2> /dev/null); then
+    echo "EDEM needs Eigen 3 (compute edem/stability): install libeigen3-dev, or set"
+    echo "EIGEN3_CFLAGS=-I/path/to/eigen3"
+    exit 1
+  fi
 fi
 
 for file in *.cpp *.h; do
@@ -22,3 +34,12 @@ for file in *.cpp *.h; do
     fi
   fi
 done
+
+# Makefile.package: "edem_eigen = <flags>" before PKG_SYSINC's line, $(edem_eigen) in it
+if (test -e ../Makefile.package); then
+  sed -i -e 's/ *$(edem_eigen)//' -e '/^edem_eigen =/d' ../Makefile.package
+  if (test $mode = 1 || test $mode = 2); then
+    sed -i -e "s|^PKG_SYSINC =.*|& \$(edem_eigen)|" ../Makefile.package
+    sed -i -e "/^PKG_SYSINC =/i edem_eigen = $eigen_flags" ../Makefile.package
+  fi
+fi

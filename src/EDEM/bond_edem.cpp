@@ -25,6 +25,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute_edem_stability.h"
 #include "domain.h"
 #include "edem_citation.h"
 #include "edem_coefficients.h"
@@ -53,6 +54,11 @@ namespace {
 const char *const STYLE = "bond_style edem";
 const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
 const char *const HISTORY_SYNC_FIX = "EDEM_HISTORY_SYNC";
+// the time-step check's stability analysis: its compute and the Lanczos residual it asks for
+// (on bench/stability.py's 100,000-sphere lattice omega_max then comes out 1.4e-4 below the
+// converged value, far inside the warning's margin, in about 40 steps' time)
+const char *const STABILITY_COMPUTE = "EDEM_STABILITY";
+constexpr double STABILITY_TOLERANCE = 1.0e-3;
 
 // store/local values, in the order of BondEDEM::LogValue: the BPM ones (id1 id2 time x y z)
 // and the cause of the failure
@@ -105,7 +111,7 @@ std::size_t BondEDEM::TagPairHash::operator()(const std::pair<tagint, tagint> &t
 BondEDEM::BondEDEM(LAMMPS *_lmp) :
     BondBPM(_lmp), coefficient_values(nullptr), two_stage(0), remove_ratio(1.5), log_every(0),
     failure_log(nullptr), index_history(-1), index_built_at(-1), index_stale(true),
-    element_springs(nullptr), warned_time_step(false)
+    element_springs(nullptr), stability(nullptr), warned_time_step(false)
 {
   for (int &index : index_failure_count) index = -1;
   cite_method(lmp);
@@ -122,7 +128,6 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // setup it would use a stale bond list after write_restart has migrated atoms. Fix
   // EDEM_HISTORY_SYNC copies instead (see fix_edem_history_sync.cpp).
   update_flag = 0;
-  comm_reverse = 2;    // the time-step check's per-element sums
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
   single_extra = 7;
   svector = new double[single_extra];
@@ -136,6 +141,7 @@ BondEDEM::~BondEDEM()
 {
   delete[] svector;
   if (modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->delete_fix(HISTORY_SYNC_FIX);
+  if (modify->get_compute_by_id(STABILITY_COMPUTE)) modify->delete_compute(STABILITY_COMPUTE);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(coefficient_values);
@@ -173,7 +179,7 @@ void BondEDEM::compute(int eflag, int vflag)
   // no history update and no failure while setup computes the forces of the current state, nor
   // in a minimization, whose line search visits trial states that are no history of the springs
   const bool evolving = !update->setupflag && update->whichflag == 1;
-  if (update->setupflag) check_time_step();
+  if (update->setupflag && update->whichflag == 1) check_time_step();
 
   const bool element = element_springs != nullptr;
   if (evolving) {
@@ -358,138 +364,103 @@ inline bool BondEDEM::bonded_element_spring(SpringGeometry &g, SpringForce &out,
 }
 
 /* ----------------------------------------------------------------------
-   time-step check at every run's setup. In mass-weighted coordinates a pore spring (with the
-   element spring of pair edem, which acts between touching bonded elements) has two modes:
-   normal, with omega_n^2 = K_N w_n and damping rate c_n = G_N w_n, w_n = 1/m_i + 1/m_j,
-   K_N = kn + kn_element, G_N = gamma_n + gamma_n_element; and tangential, with
-   omega_s^2 = ks w_s + ks_element w_e and c_s = gamma_s w_s + gamma_s_element w_e: the contact
-   point turns with the elements, w_s = w_n + l_i^2/I_i + l_j^2/I_j for the pore spring, whose
-   velocity and torques both take the lever arms l = r - overlap/2, and w_e = w_n + r_i l_i/I_i
-   + r_j l_j/I_j for the element spring, whose velocity takes the radii (I = 2/5 m r^2, or
-   1/2 m r^2 for 2d disks). LAMMPS's velocity Verlet
-   computes the dashpots with the half-step velocity u: x' = x + dt u, u' = u - dt (omega^2 x' +
-   c u), whose eigenvalues lie in the unit circle iff omega^2 dt^2 + 2 c dt < 4, i.e.
-     dt < 4 / (c + sqrt(c^2 + 4 omega^2))                                   (stable_step)
-   (2 / omega without dashpots). For the lattice, with stiffness and damping matrices K and G,
-   each eigenvalue solves that scalar condition with omega^2 = x.Kx and c = x.Gx of its own
-   (unit) eigenvector x, and the condition is monotonic in both, so the lattice is stable when
-   it holds for the largest eigenvalues of K and G, which are at most
-     max over elements i of the sums of omega_b^2 and of c_b over i's springs
-   (x.Kx = sum_b x.K_b x <= sum_b omega_b^2 |x_b|^2, omega_b^2 and c_b the larger of spring b's
-   two modes). A dt above the bound of one spring's own modes (its two elements alone) is
-   unstable: an error. Between that and the lattice bound it may be: a warning. Element springs
-   between elements that are not bonded (granular contacts) are not counted.
+   The springs linearised about the current state (edem_stiffness.h), for compute
+   edem/stability: one link per pore spring, another for the element spring of touching bonded
+   elements when this style computes it. A pore spring's contact point is at the lever arms
+   l = r - overlap/2 from the centres, for its velocity and its moments alike. A cracked spring
+   resists compression only, with its reinforcement's elastic stiffness steel_k both ways; the
+   Coulomb caps are left out (the elastic stiffness bounds the sliding one). The element spring
+   takes its velocity at the radii and its moments at the lever arms, which makes its own
+   stiffness unsymmetric; the arms sqrt(r l) give it the symmetric one with the same nonzero
+   eigenvalue, ks (w_n + r_i l_i / I_i + r_j l_j / I_j), for a pair alone.
 ------------------------------------------------------------------------- */
 
-namespace {
-
-// The largest time step at which velocity Verlet integrates a mode of squared frequency
-// omega2 and damping rate `rate` (damping coefficient over mass) stably (see check_time_step).
-double stable_step(double omega2, double rate)
+void BondEDEM::add_stiffness_links(std::vector<StiffnessLink> &links)
 {
-  if (omega2 <= 0.0 && rate <= 0.0) return std::numeric_limits<double>::infinity();
-  return 4.0 / (rate + sqrt(rate * rate + 4.0 * omega2));
-}
-
-}    // namespace
-
-void BondEDEM::check_time_step()
-{
-  double **kn_element = element_spring_coefficient("kn"),
-         **ks_element = element_spring_coefficient("ks"),
-         **gn_element = element_spring_coefficient("gamma_n"),
-         **gs_element = element_spring_coefficient("gamma_s");
-  auto element_value = [](double **values, int ti, int tj) {
-    return values ? values[ti][tj] : 0.0;
-  };
-  const double inertia = (domain->dimension == 2) ? 0.5 : 0.4;
-  const double *rmass = atom->rmass, *radius = atom->radius;
   double **x = atom->x;
+  const double *radius = atom->radius;
   const int *atype = atom->type;
   const int nlocal = atom->nlocal, newton_bond = force->newton_bond;
   int **bondlist = neighbor->bondlist;
-  omega2_sum.assign(nlocal + atom->nghost, 0.0);
-  rate_sum.assign(nlocal + atom->nghost, 0.0);
-  double local[2] = {std::numeric_limits<double>::infinity(),
-                     std::numeric_limits<double>::infinity()};    // one spring's, the lattice's
+  double **bondstore = fix_bond_history->bondstore;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int type = bondlist[n][2], i = bondlist[n][0], j = bondlist[n][1];
-    if (type <= 0) continue;
+    if (type <= 0 || !setflag[type]) continue;    // removed, or another style's (bond hybrid)
     const PoreSpringCoefficients &c = coefficients[type];
-    const int ti = atype[i], tj = atype[j];
-    const double w_n = 1.0 / rmass[i] + 1.0 / rmass[j];
-    // the bond list holds the closest images, so the distance needs no minimum image
-    const double half_overlap =
-        0.5 * (radius[i] + radius[j] - sqrt(MathExtra::distsq3(x[i], x[j])));
-    const double lever_i = radius[i] - half_overlap, lever_j = radius[j] - half_overlap;
-    const double inertia_i = inertia * rmass[i] * radius[i] * radius[i],
-                 inertia_j = inertia * rmass[j] * radius[j] * radius[j];
-    // the pore spring: velocity and torque at the lever arms; the element spring: velocity at
-    // the radii, torque at the lever arms (see bonded_element_spring)
-    const double w_s = w_n + lever_i * lever_i / inertia_i + lever_j * lever_j / inertia_j;
-    const double w_s_element =
-        w_n + radius[i] * lever_i / inertia_i + radius[j] * lever_j / inertia_j;
-    // a cracked spring's reinforcement adds to it in compression (a bound, not the exact sum)
-    const double k_normal = c.kn + c.steel_k + element_value(kn_element, ti, tj);
-    const double g_normal = c.gamma_n + element_value(gn_element, ti, tj);
-    const double omega2_shear = c.ks * w_s + element_value(ks_element, ti, tj) * w_s_element;
-    const double rate_shear = c.gamma_s * w_s + element_value(gs_element, ti, tj) * w_s_element;
-    local[0] = MIN(
-        local[0],
-        MIN(stable_step(k_normal * w_n, g_normal * w_n), stable_step(omega2_shear, rate_shear)));
-    const double omega2 = MAX(k_normal * w_n, omega2_shear), rate = MAX(g_normal * w_n, rate_shear);
-    for (int atom_index : {i, j}) {
-      if (atom_index >= nlocal && !newton_bond) continue;    // its owner has the spring too
-      omega2_sum[atom_index] += omega2;
-      rate_sum[atom_index] += rate;
+    const double *history = bondstore[n];
+    StiffnessLink link;
+    link.i = i;
+    link.j = j;
+    link.to_i = newton_bond || i < nlocal;
+    link.to_j = newton_bond || j < nlocal;
+    double del[3];
+    MathExtra::sub3(x[i], x[j], del);
+    const double r = MathExtra::len3(del);
+    if (r == 0.0) continue;    // no direction: the force computation stops on it with its error
+    MathExtra::scale3(1.0 / r, del, link.n);
+    const double half_overlap = 0.5 * (radius[i] + radius[j] - r);
+    link.arm_i = radius[i] - half_overlap;
+    link.arm_j = radius[j] - half_overlap;
+    link.rolling_arm = link.k_rolling = link.g_rolling = 0.0;
+
+    // the natural length is stored when the spring first computes its force
+    const double r0 = (history[R0] > 0.0) ? history[R0] : r;
+    const int state = static_cast<int>(history[STATE]);
+    const bool resists = state == INTACT || r < r0;
+    link.k_normal = (resists ? c.kn : 0.0) + (reinforced_crack(c, state) ? c.steel_k : 0.0);
+    link.g_normal = resists ? c.gamma_n : 0.0;
+    link.k_tangential = c.ks;
+    link.g_tangential = c.gamma_s;
+    links.push_back(link);
+
+    if (element_springs && r < radius[i] + radius[j]) {
+      const ContactCoefficients &e = element_springs->coefficients(atype[i], atype[j]);
+      link.arm_i = sqrt(radius[i] * link.arm_i);
+      link.arm_j = sqrt(radius[j] * link.arm_j);
+      link.k_normal = e.kn;
+      link.g_normal = e.gamma_n;
+      link.k_tangential = e.ks;
+      link.g_tangential = e.gamma_s;
+      links.push_back(link);
     }
   }
-  if (newton_bond) comm->reverse_comm(this);
-  for (int i = 0; i < nlocal; i++)
-    local[1] = MIN(local[1], stable_step(omega2_sum[i], rate_sum[i]));
-  double global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
-  const double unstable = global[0], stable = global[1], dt = update->dt;
-  if (std::isinf(unstable)) return;
-  if (dt > unstable)
+}
+
+/* ----------------------------------------------------------------------
+   time-step check at every run's setup: the stability analysis of the springs and contacts
+   (compute edem/stability, every element free to move) gives the largest stable time step with
+   the dashpots and the mode that sets it. Above it that mode grows: an error. Within
+   WARNING_MARGIN of it, contacts that form or springs that stiffen can cross it: a warning. The
+   limit and where its mode is largest go to the log.
+------------------------------------------------------------------------- */
+
+void BondEDEM::check_time_step()
+{
+  const ComputeEDEMStability::Result mode = stability->analyse(false);
+  if (mode.mode_omega <= 0.0) return;
+  const double dt = update->dt, limit = mode.limit;
+  const std::string where = fmt::format("atom {} at ({:.6g}, {:.6g}, {:.6g})", mode.atom,
+                                        mode.position[0], mode.position[1], mode.position[2]);
+  const std::string which = fmt::format("omega {:.6g} rad/s, damping rate {:.6g} 1/s",
+                                        mode.mode_omega, mode.damping_rate);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "{}: stability limit of the time step {:.6g} ({}, the mode largest at {}); "
+                   "timestep {:.6g} is {:.3g} of it\n",
+                   STYLE, limit, which, where, dt, dt / limit);
+  if (dt > limit)
     error->all(FLERR,
-               "{}: timestep {} exceeds {}, above which a pore spring and the two elements it "
-               "joins are unstable on their own (its stiffness and dashpots): reduce the "
-               "timestep (below {} is certainly stable)",
-               STYLE, dt, unstable, stable);
-  if (dt > stable && !warned_time_step && comm->me == 0) {
+               "{}: timestep {} exceeds the stability limit {} of the springs and contacts "
+               "(their stiffness and dashpots: {}): the mode, largest at {}, would grow "
+               "without bound; reduce the timestep",
+               STYLE, dt, limit, which, where);
+  if (dt > WARNING_MARGIN * limit && !warned_time_step && comm->me == 0) {
     error->warning(FLERR,
-                   "{}: timestep {} may be unstable: it is above {}, below which the "
-                   "pore springs are certainly stable (unstable above {})",
-                   STYLE, dt, stable, unstable);
+                   "{}: timestep {} is within {:.0f} % of the stability limit {} (the mode is "
+                   "largest at {}): contacts that form may cross it",
+                   STYLE, dt, 100.0 * (1.0 - WARNING_MARGIN), limit, where);
     warned_time_step = true;
   }
-}
-
-int BondEDEM::pack_reverse_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = omega2_sum[i];
-    buf[m++] = rate_sum[i];
-  }
-  return m;
-}
-
-void BondEDEM::unpack_reverse_comm(int n, int *list, double *buf)
-{
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    omega2_sum[list[k]] += buf[m++];
-    rate_sum[list[k]] += buf[m++];
-  }
-}
-
-double **BondEDEM::element_spring_coefficient(const char *name)
-{
-  int dim = 0;
-  auto values = force->pair ? static_cast<double **>(force->pair->extract(name, dim)) : nullptr;
-  return (dim == 2) ? values : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -850,6 +821,7 @@ void BondEDEM::init_style()
   pack_coefficients();
   check_bars_need_cracks();
   find_element_springs();
+  find_stability_analysis();
 
   setup_failure_log();
   setup_failure_counts();
@@ -859,6 +831,19 @@ void BondEDEM::init_style()
   if (index_history < 0)
     error->all(FLERR, "{}: bond history array {} missing", STYLE, id_fix_bond_history);
   index_stale = true;
+}
+
+// the stability analysis of the time-step check; created here, with the styles it reads in place
+void BondEDEM::find_stability_analysis()
+{
+  auto *compute = modify->get_compute_by_id(STABILITY_COMPUTE);
+  if (!compute)
+    compute = modify->add_compute(
+        fmt::format("{} all edem/stability tol {}", STABILITY_COMPUTE, STABILITY_TOLERANCE));
+  stability = dynamic_cast<ComputeEDEMStability *>(compute);
+  if (!stability)
+    error->all(FLERR, "{}: compute {} is not the stability analysis of this style", STYLE,
+               STABILITY_COMPUTE);
 }
 
 // the special_bonds weights each overlay/pair choice needs, with EDEM's reasons

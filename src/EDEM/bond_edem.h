@@ -25,6 +25,7 @@ BondStyle(edem,BondEDEM);
 
 #include "bond_bpm.h"
 #include "edem_pore_spring.h"
+#include "edem_stiffness.h"
 
 #include <string>
 #include <unordered_map>
@@ -65,6 +66,8 @@ class BondEDEM : public BondBPM {
   // the other way, after a neighbor list build of a minimization (fix EDEM_HISTORY_SYNC calls
   // it; in runs FixBondHistory does it itself)
   void read_history_from_atoms();
+  // for compute edem/stability: the springs of this rank's bond list, linearised
+  void add_stiffness_links(std::vector<EDEM::StiffnessLink> &links);
 
  protected:
   // bond_coeff's values, coefficient k of EDEM::PORE_SPRING_COEFFICIENTS for type t at
@@ -143,16 +146,15 @@ class BondEDEM : public BondBPM {
   std::string restart_layout() const;
   void write_string(FILE *fp, const std::string &text);
   std::string read_string(FILE *fp);
+  // the time-step check of every run's setup, with the stability analysis of the springs and
+  // contacts (a compute edem/stability of this style's, on all atoms)
   void check_time_step();
-  // each element's sums of its springs' squared frequencies and damping rates (check_time_step),
-  // ghosts' included: with newton_bond on, reverse communication adds them to their owners
-  std::vector<double> omega2_sum, rate_sum;
-  int pack_reverse_comm(int n, int first, double *buf) override;
-  void unpack_reverse_comm(int n, int *list, double *buf) override;
+  void find_stability_analysis();
+  class ComputeEDEMStability *stability;
+  static constexpr double WARNING_MARGIN = 0.9;
+  bool warned_time_step;
   void check_special_weights();
   void find_element_springs();
-  double **element_spring_coefficient(const char *name);
-  bool warned_time_step;
   int find_bond(int i, int j);
 };
 

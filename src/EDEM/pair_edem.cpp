@@ -220,6 +220,54 @@ template <bool EVOLVING, bool EVFLAG, bool ROLLING> void PairEDEM::compute_conta
   }
 }
 
+/* ----------------------------------------------------------------------
+   The touching pairs linearised about the current state (edem_stiffness.h), for compute
+   edem/stability: the element spring's elastic stiffness (the Coulomb caps left out: it bounds
+   the sliding one) and the rolling resistance. The velocity is taken at the radii and the moments
+   at r - overlap/2; the arms sqrt(r (r - overlap/2)) make the stiffness symmetric with the same
+   nonzero eigenvalues for a pair alone (see BondEDEM::add_stiffness_links).
+------------------------------------------------------------------------- */
+
+void PairEDEM::add_stiffness_links(std::vector<StiffnessLink> &links)
+{
+  if (!list) return;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const double *special_lj = force->special_lj;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (special_lj[sbmask(jlist[jj])] == 0.0) continue;    // as compute() skips them
+      const int j = jlist[jj] & NEIGHMASK;
+      double del[3];
+      MathExtra::sub3(x[i], x[j], del);
+      const double rsq = MathExtra::lensq3(del), radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum || rsq == 0.0) continue;
+      const double r = sqrt(rsq), half_overlap = 0.5 * (radsum - r);
+      const ContactCoefficients &c = coefficients(type[i], type[j]);
+      StiffnessLink link;
+      link.i = i;
+      link.j = j;
+      link.to_i = true;
+      link.to_j = newton_pair || j < nlocal;
+      MathExtra::scale3(1.0 / r, del, link.n);
+      link.arm_i = sqrt(radius[i] * (radius[i] - half_overlap));
+      link.arm_j = sqrt(radius[j] * (radius[j] - half_overlap));
+      link.rolling_arm = radius[i] * radius[j] / radsum;
+      link.k_normal = c.kn;
+      link.k_tangential = c.ks;
+      link.k_rolling = c.k_roll;
+      link.g_normal = c.gamma_n;
+      link.g_tangential = c.gamma_s;
+      link.g_rolling = c.gamma_roll;
+      links.push_back(link);
+    }
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairEDEM::allocate()

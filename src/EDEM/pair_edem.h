@@ -23,6 +23,7 @@ PairStyle(edem,PairEDEM);
 #define LMP_PAIR_EDEM_H
 
 #include "edem_kinematics.h"
+#include "edem_stiffness.h"
 #include "pair.h"
 
 #include <string>
@@ -60,6 +61,8 @@ class PairEDEM : public Pair {
   // for bond_style edem, which computes the element springs of bonded elements itself
   void contact_history(int i, int j, double h[3]);
   void adopt_contact(int i, int j, const double h[3], bool touching);
+  // for compute edem/stability: the touching pairs of the neighbor list, linearised
+  void add_stiffness_links(std::vector<EDEM::StiffnessLink> &links);
 
  protected:
   double **kn, **ks, **mu, **gamma_n, **gamma_s;

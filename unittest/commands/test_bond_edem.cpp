@@ -527,27 +527,32 @@ TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
     }
 }
 
-// Three spheres in a row, each of mass m = 1000 pi / 6, joined by kn = 1e6, ks = 5e5: the
-// tangential mode of a pair is the stiffest, omega_b^2 = ks (2 / m) (1 + 1 / 0.4), so a time
-// step above 2 / omega_b = 0.02446 s is certainly unstable (error); the middle sphere has two
-// springs, so below 2 / sqrt(2 omega_b^2) it is certainly stable, in between a warning. With
-// pair edem (kn 4e6, ks 1e6) acting between the touching spheres the springs add:
-// omega_b^2 = max((1e6 + 4e6) 2 / m, (5e5 + 1e6) (2 / m) 3.5), the tangential one again.
+// Three spheres in a row, 1 apart (diameter 1, mass m = 1000 pi / 6), joined by kn = 1e6,
+// ks = 5e5 with their contact points at l = 1/2, I = m / 10: the tangential-rotational modes of
+// the two springs b_a (u, theta) have the Gram matrix ks [b_a . M^-1 b_b] = (ks / m) [[7, 1.5],
+// [1.5, 7]] (u of the middle sphere enters the two with opposite signs, its rotation with the
+// same), so omega_max^2 = 8.5 ks / m, above the normal 3 kn / m. The check errs above 2 /
+// omega_max, warns within 10 % of it and is silent below. Between touching bonded spheres the
+// element springs count: with kn_e = 1e8 two spheres 0.98 apart have omega^2 = (kn + kn_e) 2 / m.
+// the first `decimals` decimals of a positive value as the log prints it (truncated, not
+// rounded: the printed value has more)
+std::string leading_decimals(double value, int decimals)
+{
+    const double unit = std::pow(10.0, decimals);
+    return fmt::format("{:.{}f}", std::floor(value * unit) / unit, decimals);
+}
+
 TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
 {
     const double m = 1000.0 * M_PI / 6.0;
-    const double omega2 = 5e5 * (2.0 / m) * (1.0 + 2.5);
-    const double unstable = 2.0 / std::sqrt(omega2), stable = 2.0 / std::sqrt(2.0 * omega2);
-    auto three_spheres = [&](const std::string &pair) {
+    const double limit = 2.0 / std::sqrt(8.5 * 5e5 / m);
+    ASSERT_GT(8.5 * 5e5, 3.0 * 1e6);
+    auto three_spheres = [&]() {
         two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 0 0", "off", false);
         HIDE_OUTPUT([&] {
             command("create_atoms 1 single 2.0 0 0");
             command("set group all diameter 1.0");
             command("set group all density 1000");
-            if (!pair.empty()) {
-                command("pair_style edem");
-                command("pair_coeff * * " + pair);
-            }
             command("create_pore_springs all all 1 1.05");
         });
     };
@@ -558,56 +563,69 @@ TEST_F(BondEDEMTest, TimeStepAboveTheStabilityLimitIsCaught)
         return ::testing::internal::GetCapturedStdout();
     };
 
-    three_spheres("");
-    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * unstable)); });
-    TEST_FAILURE(".*bond_style edem: timestep 0.0247.* exceeds 0.0244.*, above which a pore spring "
-                 ".* unstable.*below 0.0172.* is certainly stable.*",
+    three_spheres();
+    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * limit)); });
+    TEST_FAILURE(fmt::format(".*bond_style edem: timestep {}.* exceeds the stability limit "
+                             "{}.* of the springs and contacts.*reduce the timestep.*",
+                             leading_decimals(1.01 * limit, 5), leading_decimals(limit, 7)),
                  command("run 1 post no"););
-    EXPECT_THAT(setup_output(0.5 * (stable + unstable)),
-                ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* may be unstable: it "
-                                         "is above 0.0172.*unstable above 0.0244"));
-    three_spheres("");
-    EXPECT_THAT(setup_output(0.95 * stable), ::testing::Not(::testing::HasSubstr("may be unstable")));
+    three_spheres();
+    EXPECT_THAT(setup_output(0.95 * limit),
+                ::testing::ContainsRegex("WARNING: bond_style edem: timestep .* is within 10 % of "
+                                         "the stability limit"));
+    three_spheres();
+    const std::string quiet = setup_output(0.85 * limit);
+    EXPECT_THAT(quiet, ::testing::Not(::testing::HasSubstr("is within")));
+    EXPECT_THAT(quiet, ::testing::ContainsRegex(fmt::format(
+                           "stability limit of the time step {}.*timestep .* is 0.85 of it",
+                           leading_decimals(limit, 5))));
 
-    // the element springs between the touching bonded spheres count too
-    three_spheres("4e6 1e6 0.5 0 0");
-    HIDE_OUTPUT([&] { command("timestep " + std::to_string(1.01 * 2.0 / std::sqrt(1.5e6 * 3.5 * 2.0 / m))); });
-    TEST_FAILURE(".*exceeds 0.014123.*", command("run 1 post no"););
+    two_spheres(0.98, "edem", "1e6 5e5 1.5 1e9 0.5 0 0");
+    HIDE_OUTPUT([&] {
+        command("pair_style edem");
+        command("pair_coeff * * 1e8 1e3 0.5 0 0");
+        command("timestep " + std::to_string(1.01 * 2.0 / std::sqrt((1e6 + 1e8) * 2.0 / m)));
+    });
+    TEST_FAILURE(fmt::format(".*exceeds the stability limit {}.*",
+                             leading_decimals(2.0 / std::sqrt((1e6 + 1e8) * 2.0 / m), 8)),
+                 command("run 1 post no"););
 }
 
 TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
 {
     // velocity Verlet with the dashpot on the half-step velocity is stable for
     // dt < 4 / (c + sqrt(c^2 + 4 omega^2)), c = gamma w, omega^2 = k w: normal w = 2/m, tangential
-    // w = 2/m + 2 r^2/I = 7/m
+    // w = 2/m + 2 l^2/I = 7/m (l = r)
     const double m = 1000.0 * M_PI / 6.0, gamma_n = 2e5, gamma_s = 1e3;
     auto limit = [](double omega2, double rate) {
         return 4.0 / (rate + std::sqrt(rate * rate + 4.0 * omega2));
     };
     const double normal = limit(1e6 * 2.0 / m, gamma_n * 2.0 / m),
                  tangential = limit(5e5 * 7.0 / m, gamma_s * 7.0 / m);
-    const double bound = std::min(normal, tangential);
     ASSERT_LT(normal, tangential);    // the normal dashpot decides
-    ASSERT_LT(normal, 0.5 * 2.0 / std::sqrt(5e5 * 7.0 / m));    // far below the springs' own bound
+    ASSERT_LT(normal, 0.5 * 2.0 / std::sqrt(5e5 * 7.0 / m));    // far below the springs' own limit
     for (double factor : {1.01, 0.98}) {
         two_spheres(1.0, "edem", "1e6 5e5 1.5 1e9 0.5 2e5 1e3");
-        HIDE_OUTPUT([&] { command("timestep " + std::to_string(factor * bound)); });
+        HIDE_OUTPUT([&] { command("timestep " + std::to_string(factor * normal)); });
         if (factor > 1.0) {
-            TEST_FAILURE(".*bond_style edem: timestep .* exceeds .*, above which a pore spring and the two "
-                         "elements it joins are unstable on their own \\(its stiffness and dashpots\\).*",
+            TEST_FAILURE(fmt::format(".*bond_style edem: timestep .* exceeds the stability limit "
+                                     "{}.*damping rate {:.5g}.*",
+                                     leading_decimals(normal, 8), gamma_n * 2.0 / m),
                          command("run 1 post no"););
         } else {
             ::testing::internal::CaptureStdout();
-            command("run 100 post no");    // two elements alone: stable up to the bound itself
+            command("run 100 post no");    // two elements alone: stable up to the limit itself
             const std::string output = ::testing::internal::GetCapturedStdout();
             EXPECT_THAT(output, ::testing::Not(::testing::HasSubstr("ERROR")));
-            EXPECT_THAT(output, ::testing::Not(::testing::HasSubstr("may be unstable")));
+            EXPECT_THAT(output, ::testing::HasSubstr("is within 10 % of the stability limit"));
+            EXPECT_LT(std::fabs(lmp->atom->v[0][0]), 1e-6);
         }
     }
     // dashpots of 1e9 at dt 1e-4: the damping rate times the step is 380, far beyond 2
     two_spheres(1.0, "edem", "1e6 5e5 1.01 1e3 0.4 1e9 1e9");
     HIDE_OUTPUT([&] { command("timestep 1e-4"); });
-    TEST_FAILURE(".*bond_style edem: timestep 0.0001 exceeds .*dashpots.*", command("run 1 post no"););
+    TEST_FAILURE(".*bond_style edem: timestep 0.0001 exceeds the stability limit.*dashpots.*",
+                 command("run 1 post no"););
 }
 
 // Elements at the same place have no direction for a spring or a contact: an error naming the

@@ -293,27 +293,25 @@ bond_style edem break no
 bond_coeff 1 1e6 5e5 1.003 1400 0.4 0 0
 create_pore_springs all all 1 1.05
 fix integrate all nve/sphere
-timestep 0.02
+timestep 0.01
 run 0
 """
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
-def test_the_time_step_bound_sums_the_springs_stored_on_other_ranks(tmp_path, nprocs):
+def test_the_stability_limit_sums_the_springs_stored_on_other_ranks(tmp_path, nprocs):
     """With newton bond on (break no) a spring is stored once, by its lower-ID sphere. In the
     chain 1-2-3 on 2 ranks, sphere 2's owner stores only spring 2-3; spring 1-2 is on the
-    other rank, where sphere 2 is a ghost, and reverse communication adds it. So the middle
-    sphere's bound 2 / sqrt(2 omega^2), omega^2 = ks (2 / m) (1 + 5/2) of one spring (its
-    stiffer, tangential mode), is warned of on every rank count at a time step between it and
-    one spring's 2 / omega."""
+    other rank, where sphere 2 is a ghost, and reverse communication adds its part of the
+    stiffness. The chain's stiffest mode, tangential with rotations, has omega^2 = 8.5 ks / m
+    (unittest/commands/test_bond_edem.cpp derives it): the limit 2 / omega on every rank count."""
     mass = 1000.0 * math.pi / 6.0
-    omega2 = 5e5 * (2.0 / mass) * 3.5
-    assert 2.0 / math.sqrt(2.0 * omega2) < 0.02 < 2.0 / math.sqrt(omega2)
+    limit = 2.0 / math.sqrt(8.5 * 5e5 / mass)
     workdir = tmp_path / f"chain-{nprocs}"
     workdir.mkdir()
     screen = run_lmp(CHAIN, workdir, nprocs)
-    stable = float(re.search(r"may be unstable: it is above (\S+),", screen).group(1))
-    assert stable == pytest.approx(2.0 / math.sqrt(2.0 * omega2), rel=1e-9)
+    said = float(re.search(r"stability limit of the time step (\S+) ", screen).group(1))
+    assert said == pytest.approx(limit, rel=1e-5)    # the log's six digits
 
 
 CONTINUED = "neighbor 0.3 bin\ncomm_modify vel yes cutoff 3.0\n" + RUN + "run 1000\n" + DUMP

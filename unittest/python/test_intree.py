@@ -7,6 +7,7 @@ is no LAMMPS tree and changes nothing when run twice.
 """
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 
@@ -73,8 +74,13 @@ def test_make_yes_edem_needs_bpm_then_copies_the_package_and_no_edem_removes_it(
     assert make(src, "yes-edem").returncode == 0
     for name in EDEM_FILES:
         assert (src / name).read_bytes() == (SOURCE_DIR / "src" / "EDEM" / name).read_bytes(), name
+    # Eigen's include flags (pkg-config's) reach the compiler through Makefile.package
+    package = (src / "Makefile.package").read_text()
+    assert re.search(r"^edem_eigen = -I\S*eigen3", package, re.M), package
+    assert re.search(r"^PKG_SYSINC =.*\$\(edem_eigen\)", package, re.M), package
     assert make(src, "no-edem").returncode == 0
     assert not any((src / name).exists() for name in EDEM_FILES)
+    assert "edem_eigen" not in (src / "Makefile.package").read_text()
 
 
 def test_the_installer_is_idempotent_and_refuses_a_folder_that_is_not_a_lammps_tree(tree_copy, tmp_path):

@@ -18,7 +18,7 @@ PLUGIN = pathlib.Path(os.environ.get("EDEM_PLUGIN", "build/edemplugin.so"))
 PLAIN_LMP = pathlib.Path(os.environ.get("EDEM_PLAIN_LMP", "build/plain-lammps/lmp"))
 EXAMPLES = SOURCE_DIR / "examples" / "edem"
 STYLES = ("bond edem", "pair edem", "fix edem/excite", "fix EDEM_HISTORY_SYNC",
-          "compute edem/springs", "command create_pore_springs")
+          "compute edem/springs", "compute edem/stability", "command create_pore_springs")
 
 
 @pytest.fixture(scope="module")

@@ -107,9 +107,10 @@ def without_source_location(message):
     return re.sub(r" \((?:src/)?[\w/.+-]+\.(?:cpp|h):\d+\)", "", message)
 
 
-def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps=4000):
+def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.95, 1.05, 2.0), steps=4000):
     """The square block at time steps of `factors` times its true limit 2 / omega_max: for each,
-    the energy's largest relative change, and what LAMMPS said (the style's check)."""
+    the energy's largest relative change, what LAMMPS said (the style's check) and the limit
+    its log gives."""
     springs = materials.springs_for(CONCRETE, 0.5, 2)
     limit = square_block_limit(counts, springs)
     results = []
@@ -123,11 +124,14 @@ def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps
             change = float(np.nanmax(np.abs(total / total[0] - 1.0))) if np.isfinite(total).all() else math.inf
             said = next((line for line in out.splitlines() if "WARNING: bond_style edem" in line), "")
         except RuntimeError as error:
-            lines = str(error).splitlines()
+            out = str(error)
             change = None
-            said = " / ".join(line for line in lines if line.startswith(("WARNING: bond_style edem", "ERROR")))
+            said = " / ".join(line for line in out.splitlines()
+                              if line.startswith(("WARNING: bond_style edem", "ERROR")))
+        checked = re.search(r"stability limit of the time step (\S+) ", out)
         results.append({"factor": factor, "dt": factor * limit, "energy_change": change,
-                        "lammps": without_source_location(said.strip())})
+                        "lammps": without_source_location(said.strip()),
+                        "package_limit": float(checked.group(1)) if checked else None})
     return limit, springs, results
 
 
@@ -135,6 +139,10 @@ def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.9, 1.1, 2.0), steps
 
 WAVE_CASES = ("chain", "square", "hex", "sc", "fcc")
 ENERGY_CASES = (("square", (12, 10)), ("hex", (12, 10)), ("sc", (8, 6, 6)), ("fcc", (5, 4, 4)))
+# time steps of the sweeps, in Dmin / Vp: the largest is near the stability limit, which the hex
+# lattice with the contacts of its touching elements has at 0.75 Dmin/Vp (the check stops 0.8)
+WAVE_STEPS = (0.7, 0.4, 0.2, 0.1, 0.05)
+BEAM_STEPS = (0.7, 0.4, 0.2)
 
 
 def write_report(doc, work, nprocs=2):
@@ -162,12 +170,12 @@ def write_report(doc, work, nprocs=2):
     decay, closed = damped_pair_decay(work / "damped")
     beams = [cantilever(rows, work / f"cantilever-{rows}", nprocs=nprocs) for rows in (2, 4, 8)]
     steps_sweep = [wave_speed("hex", work / f"wave-hex-{safety:g}", nprocs=nprocs, safety=safety)
-                   for safety in (0.8, 0.4, 0.2, 0.1, 0.05)]
+                   for safety in WAVE_STEPS]
     # the element size at a fixed length: the same 80 m of hexagonal lattice in 40 to 320 cells
     size_sweep = [wave_speed("hex", work / f"wave-hex-r{cells}", cells=cells, radius=40.0 / cells, nprocs=nprocs)
                   for cells in (40, 80, 160, 320)]
     beam_steps = [cantilever(4, work / f"cantilever-4-{safety:g}", nprocs=nprocs, safety=safety)
-                  for safety in (0.8, 0.4, 0.2)]
+                  for safety in BEAM_STEPS]
     pictures.plot(figures / "error-runtime.png",
           lambda ax: (ax.loglog([b["loop_s"] for b in beams], [abs(b["lattice"] / b["timoshenko"] - 1) for b in beams],
                                 "o-", label="cantilever deflection, 2 / 4 / 8 elements deep"),
@@ -175,13 +183,15 @@ def write_report(doc, work, nprocs=2):
                                 [abs(b["frequency"] / b["frequency_euler_bernoulli"] - 1) for b in beams],
                                 "s-", label="cantilever first frequency, 2 / 4 / 8 elements deep"),
                       ax.loglog([w["loop_s"] for w in steps_sweep], [abs(w["measured"] / w["expected"] - 1) for w in steps_sweep],
-                                "^-", label="hex wave speed, dt = 0.8 ... 0.05 Dmin/Vp"),
+                                "^-", label=f"hex wave speed, dt = {WAVE_STEPS[0]:g} ... {WAVE_STEPS[-1]:g} Dmin/Vp"),
                       ax.loglog([w["loop_s"] for w in size_sweep], [abs(w["measured"] / w["expected"] - 1) for w in size_sweep],
                                 "v-", label="hex wave speed over 80 m, 40 ... 320 cells"),
                       ax.loglog([b["loop_s"] for b in beam_steps], [abs(b["lammps"] / b["timoshenko"] - 1) for b in beam_steps],
-                                "d-", label="cantilever deflection, 4 deep, dt = 0.8 ... 0.2 Dmin/Vp")),
+                                "d-", label=f"cantilever deflection, 4 deep, "
+                                            f"dt = {BEAM_STEPS[0]:g} ... {BEAM_STEPS[-1]:g} Dmin/Vp")),
           "LAMMPS loop time (s)", "relative error", "Error against run time")
     limit, springs, stability = stability_cases(work / "stability")
+    package_limit = stability[0]["package_limit"]
     extremes = extreme_cases(work / "extreme")
     costs = feature_costs(work / "features")
     commands = scene_commands(work / "scenes")
@@ -253,19 +263,19 @@ def write_report(doc, work, nprocs=2):
     for b in beams:
         lines.append(f"| cantilever deflection | {b['rows']} elements deep | "
                      f"{abs(b['lattice'] / b['timoshenko'] - 1):.2e} | {b['loop_s']:.2f} |")
-    for safety, b in zip((0.8, 0.4, 0.2), beam_steps):
+    for safety, b in zip(BEAM_STEPS, beam_steps):
         lines.append(f"| cantilever deflection | 4 deep, dt = {safety:g} Dmin/Vp | "
                      f"{abs(b['lammps'] / b['timoshenko'] - 1):.2e} | {b['loop_s']:.2f} |")
-    for safety, front in zip((0.8, 0.4, 0.2, 0.1, 0.05), steps_sweep):
+    for safety, front in zip(WAVE_STEPS, steps_sweep):
         lines.append(f"| hex wave speed | dt = {safety:g} Dmin/Vp | {abs(front['measured'] / front['expected'] - 1):.2e} | "
                      f"{front['loop_s']:.2f} |")
     for cells, front in zip((40, 80, 160, 320), size_sweep):
         lines.append(f"| hex wave speed | 80 m in {cells} cells (r = {40.0 / cells:g} m) | "
                      f"{abs(front['measured'] / front['expected'] - 1):.2e} | {front['loop_s']:.2f} |")
     lines += ["", "The wave speed's error is set by the probes' distance (the dispersive lag), not by "
-              "the time step, from 0.4 Dmin/Vp down (0.8 Dmin/Vp is above the check's certainly-stable "
-              "bound in this lattice and warned about; its smaller error is the integrator's dispersion "
-              "cancelling the lattice's): a step near the check's bound costs nothing in accuracy. "
+              f"the time step, at every step up to {WAVE_STEPS[0]:g} Dmin/Vp (near this lattice's stability "
+              "limit with the contacts of its touching elements, 0.75 Dmin/Vp: 0.8 is above it, and the "
+              "check stops it): a step near the limit costs nothing in accuracy. "
               "The cantilever needs 4 elements across its depth for 7 %, 8 for 2 %; its time step does "
               "not matter (a static answer). Smaller elements over the same length shrink the wave "
               "front's dispersive lag.", "",
@@ -290,16 +300,20 @@ def write_report(doc, work, nprocs=2):
               "(largest eigenvalue of the mass-weighted stiffness with rotations, `edemgen.analysis.modes`, "
               f"ARPACK's Lanczos), the bridge paper's Dmin / Vp (eq. 11) = {2 * springs.radius / springs.vp:.4g} s "
               f"({2 * springs.radius / springs.vp / limit:.2f} of it). bond_style edem's check at each run's setup "
-              "(doc/src/bond_edem.rst): certainly stable below its per-element bound, an error above the "
-              "two-body limit, a warning between.", "",
+              "(doc/src/bond_edem.rst) computes the limit itself (compute edem/stability: Lanczos on the "
+              f"springs' current stiffness, in parallel): {package_limit:.6g} s in its log, "
+              f"{package_limit / limit - 1:+.1e} from the modes module's. It stops a run above the limit and "
+              "warns within 10 % below it.", "",
               "| dt / true limit | dt (s) | largest energy change | what LAMMPS said |", "|---|---|---|---|"]
     for case in stability:
         change = "stopped" if case["energy_change"] is None else f"{case['energy_change']:.3g}"
         lines.append(f"| {case['factor']:g} | {case['dt']:.4g} | {change} | {case['lammps'] or '(nothing)'} |")
-    lines += ["", "At 1.1 times the true limit the run is unstable and warned about, not stopped: the check "
-              "cannot tell from the springs alone (between its bounds) and the energy grows until the "
-              "elements fly apart (LAMMPS then stops on the neighbor bins). At 2 times it is stopped "
-              "before the first step.", "",
+    near, half = stability[1], stability[0]
+    lines += ["", "Above the limit the run is stopped before its first step, with the limit, the mode's "
+              "frequency and the element it moves most in the message. Just below it the run is warned "
+              f"about and runs: its largest energy change, {near['energy_change']:.2g} at "
+              f"{near['factor']:g} of the limit against {half['energy_change']:.2g} at {half['factor']:g}, "
+              "is velocity Verlet's error, of order (omega dt)^2, near omega dt = 2.", "",
               "Every scene at its defaults: the bridge paper's estimate Dmin / Vp (eq. 11), the time step the "
               "generator gives it, and the true limit 2 / omega_max of its lattice (pore springs plus "
               "the element springs on every bonded pair, the stiffest state; Lanczos on the "
