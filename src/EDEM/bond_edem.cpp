@@ -56,7 +56,7 @@ const char *const FAILURE_COUNTS_FIX = "EDEM_FAILURE_COUNTS";
 const char *const HISTORY_SYNC_FIX = "EDEM_HISTORY_SYNC";
 // the time-step check's stability analysis: its compute and the Lanczos residual it asks for
 // (on bench/stability.py's 100,000-sphere lattice omega_max then comes out 1.4e-4 below the
-// converged value, far inside the warning's margin, in about 40 steps' time)
+// converged value, far inside the warning's margin, in 40 to 64 steps' time)
 const char *const STABILITY_COMPUTE = "EDEM_STABILITY";
 constexpr double STABILITY_TOLERANCE = 1.0e-3;
 
@@ -141,7 +141,8 @@ BondEDEM::~BondEDEM()
 {
   delete[] svector;
   if (modify->get_fix_by_id(HISTORY_SYNC_FIX)) modify->delete_fix(HISTORY_SYNC_FIX);
-  if (modify->get_compute_by_id(STABILITY_COMPUTE)) modify->delete_compute(STABILITY_COMPUTE);
+  if (stability && modify->get_compute_by_id(STABILITY_COMPUTE) == stability)
+    modify->delete_compute(STABILITY_COMPUTE);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(coefficient_values);
@@ -428,17 +429,23 @@ void BondEDEM::add_stiffness_links(std::vector<StiffnessLink> &links)
 
 /* ----------------------------------------------------------------------
    time-step check at every run's setup: the stability analysis of the springs and contacts
-   (compute edem/stability, every element free to move) gives the largest stable time step with
-   the dashpots and the mode that sets it. Above it that mode grows: an error. Within
-   WARNING_MARGIN of it, contacts that form or springs that stiffen can cross it: a warning. The
-   limit and where its mode is largest go to the log.
+   (compute edem/stability, every element free to move). The step is unstable when
+   the growth dt^2 theta reaches 4: an error. When the step 1 / WARNING_MARGIN longer would be,
+   contacts that form or springs that stiffen during the run can cross the limit: a warning. The
+   mode closest to instability, its own limit and where it is largest go to the log.
 ------------------------------------------------------------------------- */
 
 void BondEDEM::check_time_step()
 {
-  const ComputeEDEMStability::Result mode = stability->analyse(false);
-  if (mode.mode_omega <= 0.0) return;
-  const double dt = update->dt, limit = mode.limit;
+  if (!stability || modify->get_compute_by_id(STABILITY_COMPUTE) != stability)
+    error->all(FLERR,
+               "{}: compute {} (the time-step check's) was deleted or replaced: the ID is "
+               "reserved for this style",
+               STYLE, STABILITY_COMPUTE);
+  const double dt = update->dt;
+  const ComputeEDEMStability::Result mode = stability->analyse(false, dt / WARNING_MARGIN);
+  if (std::isinf(mode.limit)) return;    // nothing is linked
+  const double limit = mode.limit;
   const std::string where = fmt::format("atom {} at ({:.6g}, {:.6g}, {:.6g})", mode.atom,
                                         mode.position[0], mode.position[1], mode.position[2]);
   const std::string which = fmt::format("omega {:.6g} rad/s, damping rate {:.6g} 1/s",
@@ -448,13 +455,13 @@ void BondEDEM::check_time_step()
                    "{}: stability limit of the time step {:.6g} ({}, the mode largest at {}); "
                    "timestep {:.6g} is {:.3g} of it\n",
                    STYLE, limit, which, where, dt, dt / limit);
-  if (dt > limit)
+  if (mode.growth >= ComputeEDEMStability::UNSTABLE_GROWTH)
     error->all(FLERR,
                "{}: timestep {} exceeds the stability limit {} of the springs and contacts "
                "(their stiffness and dashpots: {}): the mode, largest at {}, would grow "
                "without bound; reduce the timestep",
                STYLE, dt, limit, which, where);
-  if (dt > WARNING_MARGIN * limit && !warned_time_step && comm->me == 0) {
+  if (!mode.probe_stable && !warned_time_step && comm->me == 0) {
     error->warning(FLERR,
                    "{}: timestep {} is within {:.0f} % of the stability limit {} (the mode is "
                    "largest at {}): contacts that form may cross it",
@@ -833,17 +840,17 @@ void BondEDEM::init_style()
   index_stale = true;
 }
 
-// the stability analysis of the time-step check; created here, with the styles it reads in place
+// the stability analysis of the time-step check; created here, once, with the styles it reads
+// in place
 void BondEDEM::find_stability_analysis()
 {
   auto *compute = modify->get_compute_by_id(STABILITY_COMPUTE);
-  if (!compute)
-    compute = modify->add_compute(
-        fmt::format("{} all edem/stability tol {}", STABILITY_COMPUTE, STABILITY_TOLERANCE));
-  stability = dynamic_cast<ComputeEDEMStability *>(compute);
-  if (!stability)
-    error->all(FLERR, "{}: compute {} is not the stability analysis of this style", STYLE,
+  if (compute && compute != stability)
+    error->all(FLERR, "{}: compute ID {} is reserved for this style's time-step check", STYLE,
                STABILITY_COMPUTE);
+  if (!compute)
+    stability = dynamic_cast<ComputeEDEMStability *>(modify->add_compute(
+        fmt::format("{} all edem/stability tol {}", STABILITY_COMPUTE, STABILITY_TOLERANCE)));
 }
 
 // the special_bonds weights each overlay/pair choice needs, with EDEM's reasons

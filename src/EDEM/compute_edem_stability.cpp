@@ -14,17 +14,23 @@
    Velocity Verlet integrates a linear system stably while dt < 2 / omega_max, omega_max^2 the
    largest eigenvalue of A = M^-1/2 K M^-1/2, K the stiffness of the springs and contacts now
    (edem_stiffness.h: pore springs and the element springs of bonded elements from bond_style
-   edem, touching pairs from pair_style edem), M the masses and moments of inertia (2/5 m r^2;
-   1/2 m r^2 for disks in 2d, as fix nve/sphere disc), six degrees of freedom per sphere and
-   three (u_x, u_y, theta_z) per disk. The atoms outside the group are held: their degrees of
-   freedom are removed, which can only lower omega_max (Cauchy's interlacing theorem).
+   edem, touching pairs from pair_style edem), M the masses and moments of inertia (those of the
+   time integration: 2/5 m r^2, or 1/2 m r^2 for the disks of fix nve/sphere disc), six degrees
+   of freedom per sphere and three (u_x, u_y, theta_z) per disk. The atoms outside the group are
+   held: their degrees of freedom are removed, which can only lower omega_max (Cauchy's
+   interlacing theorem).
 
    With dashpots G (C = M^-1/2 G M^-1/2), which LAMMPS's velocity Verlet applies with the
-   half-step velocity, a mode of frequency omega and damping rate c is stable while
-   omega^2 dt^2 + 2 c dt < 4 (EDEM::stable_step), and the step as a whole while the largest
-   eigenvalue of dt^2 A + 2 dt C is below 4: exactly so where K and G share their modes, and the
-   condition on the Rayleigh quotients of the one that comes closest otherwise. So the limit is
-   that of the top eigenvector x of A + (2 / dt) C at the current dt: stable_step(x.A x, x.C x).
+   half-step velocity u: u' = u - dt (A x + C u), x' = x + dt u'. An eigenvalue lambda of that
+   map obeys (lambda - 1)^2 x + dt (lambda - 1) C x + dt^2 lambda A x = 0; on the unit circle
+   the imaginary part of x*.(...) leaves either C x = 0 (an undamped mode, neutral) or
+   lambda = -1, where (4 - 2 dt C - dt^2 A) x = 0. So the step loses stability exactly where the
+   largest eigenvalue of dt^2 A + 2 dt C, which grows with dt, reaches 4: the growth
+   dt^2 theta, theta the largest eigenvalue of A + (2 / dt) C, is below 4 exactly while the step
+   is stable. For one mode that is omega^2 dt^2 + 2 c dt < 4 (EDEM::stable_step); the top
+   eigenvector x at the current dt gives the mode's own limit stable_step(x.A x, x.C x), the
+   limit itself where the springs and dashpots share their modes and an upper estimate of it
+   otherwise.
 
    Lanczos builds the tridiagonal T_k of the operator on the Krylov space of a start vector (a
    hash of the atom IDs, so the same on any rank count) without storing its basis; Eigen's
@@ -35,8 +41,8 @@
    with LAMMPS's forward and reverse communication, so the analysis runs on the domain
    decomposition.
 
-   Global vector: omega_max (1/time), 2 / omega_max, the limit with the dashpots, the ID of the
-   element the limiting mode moves most, the Lanczos steps that mode took.
+   Global vector: omega_max (1/time), 2 / omega_max, the mode's limit with the dashpots, the ID
+   of the element that mode moves most, the Lanczos steps it took.
 ------------------------------------------------------------------------- */
 
 #include "compute_edem_stability.h"
@@ -46,7 +52,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_nve_bpm_sphere.h"
+#include "fix_nve_sphere.h"
 #include "force.h"
+#include "modify.h"
 #include "pair_edem.h"
 #include "update.h"
 
@@ -93,8 +102,8 @@ struct ComputeEDEMStability::Tridiagonal {
 /* ---------------------------------------------------------------------- */
 
 ComputeEDEMStability::ComputeEDEMStability(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), tolerance(1.0e-4), max_iterations(1000), bond(nullptr), pair(nullptr),
-    communicated(nullptr)
+    Compute(lmp, narg, arg), tolerance(1.0e-4), max_iterations(1000), inertia_factor(0.4),
+    bond(nullptr), communicated(nullptr)
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const std::string keyword = arg[iarg];
@@ -130,9 +139,49 @@ void ComputeEDEMStability::init()
   if (!atom->radius_flag || !atom->rmass_flag)
     error->all(FLERR, "{} requires atoms with radius and mass (atom style sphere or bpm/sphere)",
                STYLE);
+  find_styles();
+  if (!bond && pairs.empty())
+    error->all(FLERR, "{} requires bond_style edem or pair_style edem", STYLE);
+  inertia_factor = integrators_inertia_factor();
+}
+
+namespace {
+// fix nve/sphere and fix nve/bpm/sphere keep their moment-of-inertia factor protected; a class
+// derived from one may name it, and the member pointer it forms reads it from any instance
+template <class Integrator> struct InertiaFactor : Integrator {
+  static double of(const Integrator *fix) { return fix->*(&InertiaFactor::inertia); }
+};
+}    // namespace
+
+// I / (m r^2) of the time integrators that turn the elements: 2/5, or 1/2 for the disks of
+// fix nve/sphere disc; the smallest where they differ (the higher frequencies), 2/5 where none
+// is defined yet
+double ComputeEDEMStability::integrators_inertia_factor()
+{
+  double factor = std::numeric_limits<double>::infinity();
+  for (Fix *fix : modify->get_fix_list()) {
+    if (auto *sphere = dynamic_cast<FixNVESphere *>(fix))
+      factor = MIN(factor, InertiaFactor<FixNVESphere>::of(sphere));
+    else if (auto *bpm = dynamic_cast<FixNVEBPMSphere *>(fix))
+      factor = MIN(factor, InertiaFactor<FixNVEBPMSphere>::of(bpm));
+  }
+  return std::isinf(factor) ? 0.4 : factor;
+}
+
+// bond_style edem (alone or in bond hybrid) and every instance of pair_style edem
+void ComputeEDEMStability::find_styles()
+{
   bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
-  pair = dynamic_cast<PairEDEM *>(force->pair_match("edem", 0));
-  if (!bond && !pair) error->all(FLERR, "{} requires bond_style edem or pair_style edem", STYLE);
+  pairs.clear();
+  if (auto *single = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1))) {
+    pairs.push_back(single);
+    return;
+  }
+  for (int instance = 1;; instance++) {
+    auto *sub = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1, instance));
+    if (!sub) break;
+    pairs.push_back(sub);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -151,23 +200,31 @@ void ComputeEDEMStability::compute_vector()
 
 /* ---------------------------------------------------------------------- */
 
-ComputeEDEMStability::Result ComputeEDEMStability::analyse(bool with_omega_max)
+ComputeEDEMStability::Result ComputeEDEMStability::analyse(bool with_omega_max, double probe_step)
 {
+  if (!bond && pairs.empty())
+    error->all(FLERR, "{} used before a run set it up: invoke it during or after a run", STYLE);
   collect_links();
   build_scale();
-  Result result{0.0, std::numeric_limits<double>::infinity(), 0.0, 0.0, 0, {0.0, 0.0, 0.0}, 0};
+  const double infinity = std::numeric_limits<double>::infinity();
+  Result result{0.0, 0.0, infinity, 0.0, 0.0, 0, {0.0, 0.0, 0.0}, 0, true};
   const bool damped = any_dashpot();
-  const LinkWeights limiting = damped ? LinkWeights{1.0, 2.0 / update->dt} : STIFFNESS;
+  const double dt = update->dt;
+  auto closest_to_instability = [damped](double step) {
+    return damped ? LinkWeights{1.0, 2.0 / step} : STIFFNESS;
+  };
   Tridiagonal t;
   double theta = 0.0;
-  result.iterations = lanczos(limiting, t, theta);
+  result.iterations = lanczos(closest_to_instability(dt), t, theta);
   if (theta <= 0.0) return result;
+  result.growth = dt * dt * theta;
 
   std::vector<double> shape;
-  ritz_vector(limiting, t, result.iterations, shape);
-  const double omega2 = damped ? rayleigh_quotient(shape, STIFFNESS) : theta;
+  ritz_vector(closest_to_instability(dt), t, result.iterations, shape);
+  // a mode of dashpots alone has x.A x = 0 up to rounding
+  const double omega2 = damped ? MAX(rayleigh_quotient(shape, STIFFNESS), 0.0) : theta;
   result.mode_omega = sqrt(omega2);
-  result.damping_rate = damped ? rayleigh_quotient(shape, DAMPING) : 0.0;
+  result.damping_rate = damped ? MAX(rayleigh_quotient(shape, DAMPING), 0.0) : 0.0;
   result.limit = stable_step(omega2, result.damping_rate);
   result.omega_max = result.mode_omega;
   if (damped && with_omega_max) {
@@ -175,6 +232,14 @@ ComputeEDEMStability::Result ComputeEDEMStability::analyse(bool with_omega_max)
     double omega_max2 = 0.0;
     lanczos(STIFFNESS, undamped, omega_max2);
     result.omega_max = sqrt(omega_max2);
+  }
+  if (probe_step > 0.0) {
+    double probe_theta = theta;
+    if (damped) {
+      Tridiagonal probe;
+      lanczos(closest_to_instability(probe_step), probe, probe_theta);
+    }
+    result.probe_stable = probe_step * probe_step * probe_theta < UNSTABLE_GROWTH;
   }
   locate(shape, result);
   return result;
@@ -186,7 +251,7 @@ void ComputeEDEMStability::collect_links()
 {
   links.clear();
   if (bond) bond->add_stiffness_links(links);
-  if (pair) pair->add_stiffness_links(links);
+  for (PairEDEM *pair : pairs) pair->add_stiffness_links(links);
 }
 
 bool ComputeEDEMStability::any_dashpot()
@@ -206,7 +271,6 @@ void ComputeEDEMStability::build_scale()
 {
   const int nlocal = atom->nlocal;
   const bool disks = domain->dimension == 2;
-  const double inertia = disks ? 0.5 : 0.4;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const int *mask = atom->mask;
   scale.assign(NDOF * nlocal, 0.0);
@@ -214,7 +278,7 @@ void ComputeEDEMStability::build_scale()
     if (!(mask[i] & groupbit)) continue;
     double *s = &scale[NDOF * i];
     const double translation = 1.0 / sqrt(rmass[i]);
-    const double rotation = 1.0 / sqrt(inertia * rmass[i] * radius[i] * radius[i]);
+    const double rotation = 1.0 / sqrt(inertia_factor * rmass[i] * radius[i] * radius[i]);
     s[0] = s[1] = translation;
     s[5] = rotation;
     if (!disks) {
@@ -238,7 +302,7 @@ void ComputeEDEMStability::multiply(const std::vector<double> &x, std::vector<do
   for (const StiffnessLink &link : links)
     add_link_product(link, weights, spread.data(), gathered.data());
   communicated = gathered.data();
-  comm->reverse_comm(this);
+  if (force->newton) comm->reverse_comm(this);    // without newton no link adds to a ghost
 
   y.resize(owned);
   for (int k = 0; k < owned; k++) y[k] = scale[k] * gathered[k];
@@ -307,7 +371,7 @@ int ComputeEDEMStability::lanczos(const LinkWeights &weights, Tridiagonal &t, do
     error->warning(FLERR,
                    "{}: no convergence in {} Lanczos steps (residual {:.3g} of the largest "
                    "eigenvalue {:.6g}, which is a lower bound); raise maxiter or tol",
-                   STYLE, max_iterations, residual / theta, theta);
+                   STYLE, max_iterations, theta > 0.0 ? residual / theta : residual, theta);
   return max_iterations;
 }
 

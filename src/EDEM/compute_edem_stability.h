@@ -41,32 +41,41 @@ class ComputeEDEMStability : public Compute {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
-  // the springs and contacts now, linearised: the largest frequency, and the mode that limits
-  // the time step (the stiffest one when there are no dashpots)
+  // the springs and contacts now, linearised: the largest frequency, and the mode closest to
+  // instability at the current time step dt (the stiffest one when there are no dashpots)
   struct Result {
     double omega_max;       // the largest angular frequency (0: nothing is linked)
-    double limit;           // the largest stable time step, dashpots included
-    double mode_omega;      // the limiting mode's angular frequency, sqrt(x.A x)
+    double growth;          // dt^2 theta, theta the largest eigenvalue of A + (2 / dt) C: the
+                            // step is stable while it is below 4
+    double limit;           // that mode's own limit, stable_step(x.A x, x.C x): the limit of dt
+                            // where the springs and dashpots share their modes, else an upper one
+    double mode_omega;      // the mode's angular frequency, sqrt(x.A x)
     double damping_rate;    // and its damping rate x.C x (x: its mass-weighted unit shape)
-    tagint atom;            // the element the limiting mode moves most
+    tagint atom;            // the element the mode moves most
     double position[3];     // where that element is
-    int iterations;         // Lanczos steps taken for the limiting mode
+    int iterations;         // Lanczos steps taken for the mode
+    bool probe_stable;      // whether the probe step of analyse() is stable (true without one)
   };
   // the analysis at the current time step; omega_max as well (an extra Lanczos run where there
-  // are dashpots) if asked. Callable where the neighbor lists are current.
-  Result analyse(bool with_omega_max);
+  // are dashpots) if asked, and the stability of a time step `probe_step` if it is positive.
+  // Callable where the neighbor lists are current.
+  Result analyse(bool with_omega_max, double probe_step = 0.0);
+  static constexpr double UNSTABLE_GROWTH = 4.0;
 
  private:
   double tolerance;    // Lanczos stops once the residual is below tolerance * omega_max^2
   int max_iterations;
+  double inertia_factor;    // I / (m r^2) of the elements, as their time integration takes it
   class BondEDEM *bond;
-  class PairEDEM *pair;
+  std::vector<class PairEDEM *> pairs;    // pair_style edem, or its instances in pair hybrid
 
   std::vector<EDEM::StiffnessLink> links;
   std::vector<double> scale;    // 1 / sqrt(mass or moment of inertia) per owned dof, 0: held
   std::vector<double> spread, gathered;    // per owned and ghost dof: M^-1/2 x, K M^-1/2 x
   double *communicated;                    // the array forward or reverse communication moves
 
+  void find_styles();
+  double integrators_inertia_factor();
   void collect_links();
   bool any_dashpot();
   void build_scale();

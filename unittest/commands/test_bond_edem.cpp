@@ -613,12 +613,19 @@ TEST_F(BondEDEMTest, TimeStepAboveTheDashpotsStabilityLimitIsCaught)
                                      leading_decimals(normal, 8), gamma_n * 2.0 / m),
                          command("run 1 post no"););
         } else {
+            // two elements alone, set moving against each other and sideways: stable up to the
+            // limit itself, so the dashpots only take energy out
+            HIDE_OUTPUT([&] {
+                command("fix integrate all nve/sphere");
+                command("velocity right set 1e-3 5e-4 0");
+            });
             ::testing::internal::CaptureStdout();
-            command("run 100 post no");    // two elements alone: stable up to the limit itself
+            command("run 100 post no");
             const std::string output = ::testing::internal::GetCapturedStdout();
             EXPECT_THAT(output, ::testing::Not(::testing::HasSubstr("ERROR")));
             EXPECT_THAT(output, ::testing::HasSubstr("is within 10 % of the stability limit"));
-            EXPECT_LT(std::fabs(lmp->atom->v[0][0]), 1e-6);
+            const double *v1 = lmp->atom->v[lmp->atom->map(1)], *v2 = lmp->atom->v[lmp->atom->map(2)];
+            EXPECT_LT(std::hypot(v2[0] - v1[0], v2[1] - v1[1], v2[2] - v1[2]), std::hypot(1e-3, 5e-4));
         }
     }
     // dashpots of 1e9 at dt 1e-4: the damping rate times the step is 380, far beyond 2

@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -155,18 +156,25 @@ TEST_F(ComputeEDEMStabilityTest, NormalModesOfFreeAndHeldChains)
 
 // A periodic chain of 8 disks (3 degrees of freedom each), spacing 1, diameter 0.98, so l = 0.5:
 // u_x has the band (4 kn / m) sin^2(q / 2), (u_y, theta) the band 4 ks (sin^2(q / 2) / m +
-// l^2 cos^2(q / 2) / I) with I = m r^2 / 2. The highest mode is the larger of 4 kn / m (q = pi)
-// and 4 ks l^2 / I (q = 0: every disk turning the same way) here.
+// l^2 cos^2(q / 2) / I). The highest mode is the larger of 4 kn / m (q = pi)
+// and 4 ks l^2 / I (q = 0: every disk turning the same way) here, I = m r^2 / 2 where fix
+// nve/sphere disc integrates the disks and 2/5 m r^2 otherwise (as fix nve/sphere does).
 TEST_F(ComputeEDEMStabilityTest, HighestModeOfAPeriodicChainOfDisks)
 {
     const std::string chain = row_of_elements(8, 1.0, 0.98, true, true);
-    build(chain, pore_springs("1e6 5e5 1.5 1e9 0.5 0 0"));
-    const double l = 0.5, m = mass(), inertia_ = inertia(0.5);
-    const double rotation = 4.0 * 5e5 * l * l / inertia_;
-    ASSERT_GT(rotation, 4e6 / m);
-    ASSERT_GT(l * l / inertia_, 1.0 / m);
-    EXPECT_EQ(lmp->atom->nbonds, 8);
-    EXPECT_NEAR(stability(0), std::sqrt(rotation), 1e-9 * std::sqrt(rotation));
+    // as fix nve/sphere disc turns them, as fix nve/sphere does, and with no integrator yet
+    const std::pair<std::string, double> integrators[] = {
+        {"fix integrate all nve/sphere disc\n", 0.5}, {"fix integrate all nve/sphere\n", 0.4},
+        {"", 0.4}};
+    for (const auto &[integrator, factor] : integrators) {
+        build(chain, pore_springs("1e6 5e5 1.5 1e9 0.5 0 0") + integrator);
+        const double l = 0.5, m = mass(), inertia_ = inertia(factor);
+        const double rotation = 4.0 * 5e5 * l * l / inertia_;
+        ASSERT_GT(rotation, 4e6 / m);
+        ASSERT_GT(l * l / inertia_, 1.0 / m);
+        EXPECT_EQ(lmp->atom->nbonds, 8);
+        EXPECT_NEAR(stability(0), std::sqrt(rotation), 1e-9 * std::sqrt(rotation));
+    }
 }
 
 // A periodic simple cubic lattice (4 x 4 x 4, spacing 1, diameter 0.98): the checkerboard mode

@@ -26,7 +26,7 @@ def spring_types(network):
     return types.ravel() + 1, {k + 1: tuple(row) for k, row in enumerate(unique)}
 
 
-def lattice_input(network, folder, newton_bond="off", group="all"):
+def lattice_input(network, folder, newton="on off", group="all"):
     """The network's elements and pore springs (no contacts) in a LAMMPS input that runs the
     stability analysis at setup and prints its vector with 15 digits."""
     radius = network.springs.radius
@@ -37,16 +37,18 @@ def lattice_input(network, folder, newton_bond="off", group="all"):
                                1, 3 * radius, z_range=(-radius, radius) if network.dim == 2 else (None, None),
                                nbondtypes=len(coefficients), bonds=(types, network.pairs))
     lines = [f"dimension {network.dim}", "units si", "atom_style bpm/sphere", "atom_modify map array",
-             "boundary f f " + ("p" if network.dim == 2 else "f"), f"newton on {newton_bond}",
+             "boundary f f " + ("p" if network.dim == 2 else "f"), f"newton {newton}",
              f"comm_modify vel yes cutoff {6 * radius!r}", "special_bonds lj 0 1 1 coul 1 1 1",
              "read_data lattice.data extra/special/per/atom 60",
              f"pair_style zero {4 * radius!r}", "pair_coeff * *", "neighbor 0.1 bin",
-             "bond_style edem" + ("" if newton_bond == "off" else " break no")]
+             "bond_style edem" + ("" if newton.endswith("off") else " break no")]
     lines += [f"bond_coeff {t} {kn!r} {ks!r} 1.5 1e12 0.5 0 0" for t, (kn, ks) in coefficients.items()]
     if group != "all":
         held = np.flatnonzero(network.fixed) + 1
         lines += ["group held id " + " ".join(map(str, held)), "group free subtract all held"]
-    lines += [f"compute stability {group} edem/stability tol 1e-10 maxiter 3000",
+    # the modes module's disks turn as fix nve/sphere disc turns them: I = m r^2 / 2
+    lines += ["fix integrate all nve/sphere" + (" disc" if network.dim == 2 else ""),
+              f"compute stability {group} edem/stability tol 1e-10 maxiter 3000",
               "thermo_style custom step " + " ".join(f"c_stability[{k}]" for k in range(1, 6)),
               "thermo_modify format float %.15g", f"timestep {1e-3 * network.springs.dt!r}", "run 0 post no",
               "write_dump all custom masses.dump id mass modify sort id format float %.17g"]
@@ -90,15 +92,17 @@ def test_omega_max_equals_the_modes_module_on_a_scene_lattice(tmp_path, label, h
 
 
 @pytest.mark.parametrize("label", ["bridge", "frame (pancake)"])
-@pytest.mark.parametrize("newton_bond", ["off", "on"])
-def test_the_analysis_is_the_same_on_one_two_and_four_ranks(tmp_path, label, newton_bond):
+@pytest.mark.parametrize("newton", ["on off", "on on", "off off"])
+def test_the_analysis_is_the_same_on_one_two_and_four_ranks(tmp_path, label, newton):
+    """newton pair and bond: with newton bond on a spring is stored by one rank only, and the
+    ghosts' terms go back by reverse communication; with both off there is none."""
     a_scene, params = NETWORKS[label]
     network = a_scene.network(params)
     results = []
     for nprocs in (1, 2, 4):
         folder = tmp_path / str(nprocs)
         folder.mkdir()
-        screen = run_lmp(lattice_input(network, folder, newton_bond), folder, nprocs)
+        screen = run_lmp(lattice_input(network, folder, newton), folder, nprocs)
         results.append(analysis(screen))
         assert re.search(r"stability limit of the time step \S+ ", screen)
     for other in results[1:]:

@@ -128,10 +128,12 @@ def stability_cases(folder, counts=(12, 10), factors=(0.5, 0.95, 1.05, 2.0), ste
             change = None
             said = " / ".join(line for line in out.splitlines()
                               if line.startswith(("WARNING: bond_style edem", "ERROR")))
-        checked = re.search(r"stability limit of the time step (\S+) ", out)
+        # the last run's check (the first, a run 0 before the time step and integrator are set,
+        # has its own)
+        checked = re.findall(r"stability limit of the time step (\S+) ", out)
         results.append({"factor": factor, "dt": factor * limit, "energy_change": change,
                         "lammps": without_source_location(said.strip()),
-                        "package_limit": float(checked.group(1)) if checked else None})
+                        "package_limit": float(checked[-1]) if checked else None})
     return limit, springs, results
 
 
