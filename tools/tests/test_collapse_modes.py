@@ -2,6 +2,7 @@
 fragments of analysis/fragments.py on small graphs: each test must tell the mode from its
 look-alike."""
 import numpy as np
+import pytest
 
 from edemgen.analysis import collapse_modes as cm
 from edemgen.analysis import fragments
@@ -79,3 +80,23 @@ def test_fragments_are_the_connected_pieces():
     table = fragments.size_distribution(sizes)
     assert table["classes"]["1"] == (1, 1 / 6) and table["classes"]["2-9"] == (2, 5 / 6)
     assert table["largest"] == 3 and table["fragments"] == 3 and table["elements"] == 6
+
+
+def test_a_rigid_motion_has_no_deviation_and_a_sheared_part_has():
+    rng = np.random.default_rng(3)
+    start = rng.uniform(0.0, 10.0, (50, 2))
+    angle = np.radians(25.0)
+    turn = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])
+    deviation, rotation = cm.rigid_deviation(start, start @ turn + [3.0, -1.0])
+    assert deviation < 1e-12 and abs(rotation) == pytest.approx(25.0)
+    sheared = start @ np.array([[1.0, 0.0], [0.5, 1.0]])
+    assert cm.rigid_deviation(start, sheared)[0] > 0.1
+
+
+def test_a_part_is_a_block_up_to_the_rotation_where_it_deforms():
+    deviation = np.where(TIMES < 2.0, 0.01, 0.3)
+    rotation = 10.0 * TIMES
+    h = cm.CollapseHistory(TIMES, np.ones((len(TIMES), 12)), {4: rotation}, lambda part: np.ones(len(TIMES)), 12, 4,
+                           lambda level: (deviation, rotation))
+    assert h.rigid_up_to(4) == pytest.approx(19.0)
+    assert "a rigid block (within 5% of its size) up to 19 deg" in cm.tumbling(h)["measured"]

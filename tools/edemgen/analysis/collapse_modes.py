@@ -8,7 +8,10 @@ The measures, from a frame's snapshots and failure log (frames.FrameRun gathers 
   tilt of the part above a level: the angle from vertical of the line from that floor's
     centroid (the ground's for the whole frame) to the roof's;
   intact share of a part: the fraction of its pore springs that have not failed (a cracked
-    two-stage spring has failed), from the failure log.
+    two-stage spring has failed), from the failure log;
+  rigidity of the part above a level: how far its elements are from the best rigid motion
+    (rotation and translation, least squares) of their initial places, RMS over the part's
+    radius of gyration; the part moves as a block while that stays below RIGID.
 Each mode is a test on them with its criterion written out; the report prints both.
 """
 from dataclasses import dataclass
@@ -18,6 +21,7 @@ import numpy as np
 CRUSHED = 0.5          # a story below half its height is crushed
 OVERTURNED = 60.0      # degrees: a frame tilted past it has overturned
 MOSTLY_INTACT = 0.5    # "largely intact": at least half of the part's springs
+RIGID = 0.05           # a part within 5 % of its size (RMS) of a rigid motion moves as a block
 
 
 @dataclass
@@ -31,6 +35,17 @@ class CollapseHistory:
     intact: object
     stories: int
     weak: int = None
+    rigid_motion: object = None    # level -> (deviation from a rigid motion, its rotation in deg) over time
+
+    def rigid_up_to(self, level):
+        """The largest rotation (deg) the part above level reaches while it moves as a block
+        (deviation below RIGID from the start), or None without the measure."""
+        if self.rigid_motion is None:
+            return None
+        deviation, rotation = self.rigid_motion(level)
+        broken = np.flatnonzero(deviation >= RIGID)
+        rigid = slice(0, broken[0] if len(broken) else len(deviation))
+        return float(np.abs(rotation[rigid]).max())
 
     def crushed_at(self, story):
         """Time story (1-based) is first crushed, or None."""
@@ -50,6 +65,18 @@ class CollapseHistory:
         """The share of part's springs intact at time `when` (the end if None)."""
         share = self.intact(part)
         return float(share[-1] if when is None else np.interp(when, self.times, share))
+
+
+def rigid_deviation(initial, current):
+    """(deviation, rotation in deg) of points `current` (N, 2) from the best rigid motion of
+    their places `initial` (Kabsch's least squares rotation about the centroids): the RMS
+    distance over the RMS distance of `initial` from its centroid."""
+    start, now = initial - initial.mean(axis=0), current - current.mean(axis=0)
+    u, _, vt = np.linalg.svd(start.T @ now)
+    turn = u @ np.diag([1.0, np.sign(np.linalg.det(u @ vt))]) @ vt      # start @ turn ~ now
+    residual = now - start @ turn
+    spread = (start ** 2).sum(axis=1).mean()
+    return float(np.sqrt((residual ** 2).sum(axis=1).mean() / spread)), float(np.degrees(np.arctan2(turn[0, 1], turn[0, 0])))
 
 
 def above(story, stories):
@@ -100,11 +127,18 @@ def weak_floor(h):
     return _weak_story_alone(h, h.weak, "the weak middle floor")
 
 
+def _as_a_block(h, level):
+    """The rigid-motion measure of the part above level, as the report prints it."""
+    angle = h.rigid_up_to(level)
+    return "" if angle is None else f"; a rigid block (within {RIGID:.0%} of its size) up to {angle:.0f} deg"
+
+
 def slender(h):
     t60 = h.tilted_past(0, OVERTURNED)
     share = h.intact_share(above(1, h.stories), t60) if t60 is not None else None
     measured = (f"largest tilt {h.tilts[0].max():.0f} deg" if t60 is None else
-                f"past {OVERTURNED:g} deg at {t60:.2f} s with {100 * share:.0f} % of the springs above story 1 intact")
+                f"past {OVERTURNED:g} deg at {t60:.2f} s with {100 * share:.0f} % of the springs above story 1 "
+                "intact") + _as_a_block(h, 0)
     return _result(t60 is not None and share >= MOSTLY_INTACT,
                    f"the frame tilts past {OVERTURNED:g} deg as a body: at that moment at least {MOSTLY_INTACT:.0%} "
                    "of the springs above the first story intact", measured)
@@ -117,7 +151,7 @@ def tumbling(h):
     share = h.intact_share(part, t30) if t30 is not None else None
     measured = (f"largest tilt of the part above story {level}: {h.tilts[level].max():.0f} deg" if t30 is None else
                 f"the part above story {level} past 30 deg at {t30:.2f} s with {100 * share:.0f} % of its "
-                "springs intact")
+                "springs intact") + _as_a_block(h, level)
     return _result(t30 is not None and share >= MOSTLY_INTACT,
                    f"the part above the weak story {level} rotates as a block past 30 deg: at that moment at least "
                    f"{MOSTLY_INTACT:.0%} of its springs intact", measured)

@@ -15,8 +15,8 @@ concrete strengths times a factor, which is how the kinds differ:
   weak-floor   7 stories, 3 bays, a weak fourth story (collapse paper Fig. 6)
   slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that crack, so that
                the frame rocks on its footing (collapse paper Fig. 5)
-  tumbling     12 stories, 2 bays, the fourth story weak along one column line (Hyatt Terrace
-               type, collapse paper Fig. 8)
+  tumbling     12 stories, 2 bays, the fourth story weak along one column line, the columns
+               and floors above it 3 times as strong (Hyatt Terrace type, collapse paper Fig. 8)
   cypress      double deck, 1 bay of 10 m, hinges (joints at 0.15 of the concrete strength) at
                the bottom ends of the upper-deck columns (collapse paper Fig. 4)
 
@@ -35,6 +35,14 @@ Its sine is therefore at the block's free rocking frequency at a fifth of alpha
 (ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
 bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
 for 12 s. The report gives the rigid block's response beside the frame's.
+
+The tumbling frame's upper part tips as a block only where it is stronger than the stories
+below it. With every story's members alike it racks and cracks first: it passed 30 deg with 22 %
+of its springs intact, and was a rigid block (collapse_modes.RIGID) up to 1 deg only. Its
+members 3 times as strong (UPPER_PART_BRACING) stand for what braces a building's upper floors
+(infill walls, partitions): our choice, as the collapse paper gives no strengths. Then the
+stories below give way and the part above tips as a block, rigid up to 20 deg, then deforming
+as it lands on their rubble; it passes 30 deg with 87 % of its springs intact.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
@@ -65,13 +73,14 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
+UPPER_PART_BRACING = 3.0           # the tumbling frame's members above its weak story: strength factor
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
-# factor, strength factors of the foundation and hinges, the weak column line (story from 1,
+# factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
 # column line from 0, factor), floor mass factor, the shaking: the sine's amplitude (g), the
 # simulated time after settling (s) and the resonance it excites ("sway": the first sway mode;
 # "rocking": see the module's doc)
-DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None,
+DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None, "floors": None,
                   "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01, "amplitude_g": 0.4, "duration": 6.0,
                   "resonance": "sway"}
 # kind: stories, bays, the column strength factor of each story (from the ground), and what
@@ -86,7 +95,9 @@ KINDS = {
     "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
     "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, duration=12.0,
                     resonance="rocking"),
-    "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 12, weak_line=(4, 0, 0.2)),
+    # the part above the weak story braced (UPPER_PART_BRACING): it tips as a block
+    "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 4 + (UPPER_PART_BRACING,) * 8,
+                     floors=(1.0,) * 3 + (UPPER_PART_BRACING,) * 9, weak_line=(4, 0, 0.2)),
     "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15),
 }
 
@@ -230,7 +241,7 @@ class FrameGeometry:
         factors = {"foundation": layout["foundation"]}
         for s, factor in enumerate(layout["columns"]):
             factors[f"story {s + 1} columns"] = factor
-            factors[f"floor {s + 1}"] = 1.0
+            factors[f"floor {s + 1}"] = layout["floors"][s] if layout["floors"] else 1.0
         if layout["hinges"] is not None:
             factors["hinges"] = layout["hinges"]
         return factors
@@ -417,8 +428,9 @@ def collapse_history(outdir, dt, layout):
         return np.array([points[f].mean(axis=0) for f in floors])
 
     initial = np.linalg.norm(np.diff(levels(saved["points"][:, :2]), axis=0), axis=1)
-    times, ratios, tilts = [], [], []
+    times, ratios, tilts, snapshots = [], [], [], []
     for step, points in positions_by_step(outdir):
+        snapshots.append(points)
         centres = levels(points)
         times.append(step * dt)
         ratios.append(np.linalg.norm(np.diff(centres, axis=0), axis=1) / initial)
@@ -432,9 +444,17 @@ def collapse_history(outdir, dt, layout):
         lost = sum(np.searchsorted(failures[name][1], times, side="right") for name in part)
         return 1.0 - lost / total
 
+    def rigid_motion(level):
+        """The part above level (its floor, counted from the ground, and everything higher)
+        against a rigid motion of its places, over time."""
+        part = ((kind == "floor") & (story >= level - 1)) | ((kind == "column") & (story >= level))
+        start = saved["points"][part, :2]
+        measures = np.array([collapse_modes.rigid_deviation(start, points[part]) for points in snapshots])
+        return measures[:, 0], measures[:, 1]
+
     tilt_by_level = {level: tilts[:, level] for level in range(tilts.shape[1])}
     return collapse_modes.CollapseHistory(times, np.array(ratios), tilt_by_level, intact, layout["stories"],
-                                          weak_story(layout))
+                                          weak_story(layout), rigid_motion)
 
 
 def weak_story(layout):
