@@ -11,7 +11,8 @@ each floor, and the kinds' special members (the Cypress viaduct's hinges). Membe
 concrete strengths times a factor, which is how the kinds differ:
 
   pancake      5 stories, 3 bays, columns weaker upwards (frame paper Fig. 3, collapse paper Fig. 9)
-  soft-story   5 stories, 3 bays, a taller and weaker first story (collapse paper Fig. 7)
+  soft-story   5 stories, 3 bays, a taller and weaker first story under braced stories (the
+               columns and floors above 3 times as strong) (collapse paper Fig. 7)
   weak-floor   7 stories, 3 bays, a weak fourth story (collapse paper Fig. 6)
   slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that crack, so that
                the frame rocks on its footing (collapse paper Fig. 5)
@@ -35,6 +36,14 @@ Its sine is therefore at the block's free rocking frequency at a fifth of alpha
 (ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
 bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
 for 12 s. The report gives the rigid block's response beside the frame's.
+
+A soft first story is an open one (shops, parking) under stories that infill walls brace: the
+soft-story frame's columns and floors above the first story are UPPER_PART_BRACING times as
+strong. Without that, the upper stories, as strong as a bare frame's, broke up in their fall
+onto the crushed first story (26 % of their springs intact); braced, they come down on it
+largely intact, as in the collapse paper's Fig. 7 and Photo 3. The weak-floor frame is not
+braced: with every other story braced its weak story (at 0.3 or 0.15) held and nothing was
+crushed in 6 s.
 
 The tumbling frame's upper part tips as a block only where it is stronger than the stories
 below it. With every story's members alike it racks and cracks first: it passed 30 deg with 22 %
@@ -73,7 +82,7 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
-UPPER_PART_BRACING = 3.0           # the tumbling frame's members above its weak story: strength factor
+UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story: see below)
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
@@ -91,7 +100,9 @@ KINDS = {
     # the collapse paper: pancakes happen "when pillars and walls are weak; for instance, when
     # they are composed of brick masonry": unreinforced
     "pancake": dict(stories=5, bays=3, columns=(1.0, 0.75, 0.55, 0.4, 0.3), steel_ratio=0.0),
-    "soft-story": dict(stories=5, bays=3, columns=(0.35, 1.0, 1.0, 1.0, 1.0), first_story=1.6),
+    # an open ground floor under stories that walls brace (UPPER_PART_BRACING)
+    "soft-story": dict(stories=5, bays=3, columns=(0.35,) + (UPPER_PART_BRACING,) * 4,
+                       floors=(UPPER_PART_BRACING,) * 5, first_story=1.6),
     "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
     "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, duration=12.0,
                     resonance="rocking"),
