@@ -217,7 +217,8 @@ def frames_section(cases, figures, names):
              "rocking frequency, 0.25 g for 12 s (once its anchors crack it rocks on its footing as a block, "
              "Housner's inverted pendulum, whose resonance is far below the elastic sway: the scene's module "
              "gives the numbers). The stories above the tumbling frame's weak story and above the soft-story "
-             "frame's first story are braced: their columns and floors 3 times as strong, for the walls that brace "
+             f"frame's first story are braced: their columns and floors {frames.UPPER_PART_BRACING:g} times as strong, "
+             "for the walls that brace "
              "such stories (our choice: the collapse paper gives no strengths; without it their upper parts broke "
              "up as they fell). The criterion of each mode is printed with its measure.", "",
              *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
