@@ -87,16 +87,26 @@ def test_a_rigid_motion_has_no_deviation_and_a_sheared_part_has():
     start = rng.uniform(0.0, 10.0, (50, 2))
     angle = np.radians(25.0)
     turn = np.array([[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]])
-    deviation, rotation = cm.rigid_deviation(start, start @ turn + [3.0, -1.0])
-    assert deviation < 1e-12 and abs(rotation) == pytest.approx(25.0)
+    deviation, rotation = cm.rigid_deviation(start, start @ turn + [3.0, -1.0])    # 25 deg anticlockwise
+    assert deviation < 1e-12 and rotation == pytest.approx(25.0)
+    assert cm.rigid_deviation(start, start @ turn.T)[1] == pytest.approx(-25.0)
     sheared = start @ np.array([[1.0, 0.0], [0.5, 1.0]])
     assert cm.rigid_deviation(start, sheared)[0] > 0.1
+    mirrored = start * [-1.0, 1.0]                   # no rotation makes a mirror image
+    assert cm.rigid_deviation(start, mirrored)[0] > 0.5
 
 
-def test_a_part_is_a_block_up_to_the_rotation_where_it_deforms():
-    deviation = np.where(TIMES < 2.0, 0.01, 0.3)
+def test_a_part_is_a_block_up_to_the_rotation_where_it_first_deforms():
     rotation = 10.0 * TIMES
-    h = cm.CollapseHistory(TIMES, np.ones((len(TIMES), 12)), {4: rotation}, lambda part: np.ones(len(TIMES)), 12, 4,
-                           lambda level: (deviation, rotation))
-    assert h.rigid_up_to(4) == pytest.approx(19.0)
-    assert "a rigid block (within 5% of its size) up to 19 deg" in cm.tumbling(h)["measured"]
+
+    def block(deviation):
+        return cm.CollapseHistory(TIMES, np.ones((len(TIMES), 12)), {4: rotation}, lambda part: np.ones(len(TIMES)),
+                                  12, 4, lambda level: (deviation, rotation))
+
+    deforms_at_2 = np.where(TIMES < 2.0, 0.01, 0.3)
+    assert block(deforms_at_2).rigid_up_to(4) == pytest.approx(19.0)
+    assert "a rigid block (within 5% of its size) up to 19 deg" in cm.tumbling(block(deforms_at_2))["measured"]
+    back_in_shape_later = np.where((TIMES >= 2.0) & (TIMES < 3.0), 0.3, 0.01)
+    assert block(back_in_shape_later).rigid_up_to(4) == pytest.approx(19.0)
+    assert block(np.full(len(TIMES), 0.3)).rigid_up_to(4) == 0.0
+    assert block(np.full(len(TIMES), np.nan)).rigid_up_to(4) == 0.0

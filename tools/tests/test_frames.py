@@ -91,8 +91,14 @@ def test_member_strengths_follow_the_kind():
     pairs, member = geometry.springs()
     types, table = frames.member_table(tumbling, geometry, frames.frame_springs(tumbling), pairs, member)
     assert table[-1][0] == "weak column line" and (types == len(table)).sum() > 0
+    cohesion = {name: pore.cohesion for name, pore in table}
+    braced = frames.UPPER_PART_BRACING
+    # the part above the weak story 4 braced: its floor (floor 4) and everything higher
+    assert cohesion["floor 4"] == pytest.approx(braced * cohesion["floor 3"])
+    assert cohesion["story 5 columns"] == pytest.approx(braced * cohesion["story 4 columns"])
     soft = frames.FrameGeometry(frames.Frame(kind="soft-story"))
     assert soft.rows[0] > soft.rows[1]
+    assert soft.strength_factors()["floor 1"] == braced and soft.strength_factors()["story 2 columns"] == braced
 
 
 def test_a_short_frame_run_keeps_every_element(tmp_path):

@@ -43,9 +43,9 @@ class CollapseHistory:
         if self.rigid_motion is None:
             return None
         deviation, rotation = self.rigid_motion(level)
-        broken = np.flatnonzero(deviation >= RIGID)
-        rigid = slice(0, broken[0] if len(broken) else len(deviation))
-        return float(np.abs(rotation[rigid]).max())
+        broken = np.flatnonzero(~(deviation < RIGID))      # a NaN deviation is no block either
+        rigid = broken[0] if len(broken) else len(deviation)
+        return float(np.abs(rotation[:rigid]).max()) if rigid else 0.0
 
     def crushed_at(self, story):
         """Time story (1-based) is first crushed, or None."""

@@ -218,9 +218,9 @@ def frames_section(cases, figures, names):
              "Housner's inverted pendulum, whose resonance is far below the elastic sway: the scene's module "
              "gives the numbers). The stories above the tumbling frame's weak story and above the soft-story "
              f"frame's first story are braced: their columns and floors {frames.UPPER_PART_BRACING:g} times as strong, "
-             "for the walls that brace "
-             "such stories (our choice: the collapse paper gives no strengths; without it their upper parts broke "
-             "up as they fell). The criterion of each mode is printed with its measure.", "",
+             "for the walls that brace such stories (our choice: the collapse paper gives no strengths; the "
+             "scene's module gives what the frames did without it). The criterion of each mode is printed with "
+             "its measure.", "",
              *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
     for kind, case in cases.items():
         tables = case["fragments"]

@@ -51,7 +51,7 @@ of its springs intact, and was a rigid block (collapse_modes.RIGID) up to 1 deg 
 members 3 times as strong (UPPER_PART_BRACING) stand for what braces a building's upper floors
 (infill walls, partitions): our choice, as the collapse paper gives no strengths. Then the
 stories below give way and the part above tips as a block, rigid up to 20 deg, then deforming
-as it lands on their rubble; it passes 30 deg with 87 % of its springs intact.
+as it comes down; it passes 30 deg with 87 % of its springs intact.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
@@ -82,7 +82,7 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
-UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story: see below)
+UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story: the module doc)
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
