@@ -224,6 +224,23 @@ template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void BondEDEM::compute_sprin
   }
 }
 
+// The geometry of the pair g.i, g.j now: del = x_i - x_j, the normal, whether the elements touch,
+// their overlap and the lever arms r - overlap/2; false where they are at the same place (no
+// normal).
+inline bool BondEDEM::pair_geometry(double **x, const double *radius, SpringGeometry &g)
+{
+  MathExtra::sub3(x[g.i], x[g.j], g.del);
+  const double rsq = MathExtra::lensq3(g.del);
+  if (rsq == 0.0) return false;
+  contact_normal(g.del, sqrt(rsq), g.motion);
+  const double radsum = radius[g.i] + radius[g.j];
+  g.touching = rsq < radsum * radsum;    // the test of pair_style edem
+  g.overlap = radsum - g.motion.r;
+  g.lever_i = radius[g.i] - 0.5 * g.overlap;
+  g.lever_j = radius[g.j] - 0.5 * g.overlap;
+  return true;
+}
+
 // Geometry of the intact or cracked springs among bond-list entries [first, last); returns how
 // many. The natural length is stored when a spring is first seen, and (EVOLVING) the tangential
 // displacement is turned into the tangent plane of the current normal.
@@ -248,19 +265,11 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
     g.history = bondstore[n];
     if (g.history[R0] <= 0.0 || std::isnan(g.history[R0])) store_natural_length(n, g.i, g.j);
 
-    MathExtra::sub3(x[g.i], x[g.j], g.del);
-    const double rsq = MathExtra::lensq3(g.del), r = sqrt(rsq);
-    if (r == 0.0)
+    if (!pair_geometry(x, radius, g))
       error->one(FLERR,
                  "{}: the elements of the spring between atoms {} and {} are at the same "
                  "place: a pore spring needs a direction",
                  STYLE, tag[g.i], tag[g.j]);
-    contact_normal(g.del, r, g.motion);
-    const double radsum = radius[g.i] + radius[g.j];
-    g.touching = rsq < radsum * radsum;    // the test of pair_style edem
-    g.overlap = radsum - r;
-    g.lever_i = radius[g.i] - 0.5 * g.overlap;
-    g.lever_j = radius[g.j] - 0.5 * g.overlap;
     if (EVOLVING) keep_tangent(&g.history[HX], g.motion.n);
   }
   return count;
@@ -385,28 +394,31 @@ void BondEDEM::add_stiffness_links(std::vector<StiffnessLink> &links)
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
   for (int n = 0; n < neighbor->nbondlist; n++) {
-    const int type = bondlist[n][2], i = bondlist[n][0], j = bondlist[n][1];
+    const int type = bondlist[n][2];
     if (type <= 0 || !setflag[type]) continue;    // removed, or another style's (bond hybrid)
+    SpringGeometry g;
+    g.i = bondlist[n][0];
+    g.j = bondlist[n][1];
+    // no direction: the force computation stops on it with its error
+    if (!pair_geometry(x, radius, g)) continue;
+    const int i = g.i, j = g.j;
     const PoreSpringCoefficients &c = coefficients[type];
-    const double *history = bondstore[n];
     StiffnessLink link;
     link.i = i;
     link.j = j;
     link.to_i = newton_bond || i < nlocal;
     link.to_j = newton_bond || j < nlocal;
-    double del[3];
-    MathExtra::sub3(x[i], x[j], del);
-    const double r = MathExtra::len3(del);
-    if (r == 0.0) continue;    // no direction: the force computation stops on it with its error
-    MathExtra::scale3(1.0 / r, del, link.n);
-    const double half_overlap = 0.5 * (radius[i] + radius[j] - r);
-    link.arm_i = radius[i] - half_overlap;
-    link.arm_j = radius[j] - half_overlap;
+    MathExtra::copy3(g.motion.n, link.n);
+    link.arm_i = g.lever_i;
+    link.arm_j = g.lever_j;
     link.rolling_arm = link.k_rolling = link.g_rolling = 0.0;
 
-    // the natural length is stored when the spring first computes its force
-    const double r0 = (history[R0] > 0.0) ? history[R0] : r;
-    const int state = static_cast<int>(history[STATE]);
+    // a spring whose natural length is not stored yet (it is when the spring first computes its
+    // force) is intact at its current length
+    const double *history = bondstore[n];
+    const bool stored = history[R0] > 0.0;
+    const double r = g.motion.r, r0 = stored ? history[R0] : r;
+    const int state = stored ? static_cast<int>(history[STATE]) : INTACT;
     const bool resists = state == INTACT || r < r0;
     link.k_normal = (resists ? c.kn : 0.0) + (reinforced_crack(c, state) ? c.steel_k : 0.0);
     link.g_normal = resists ? c.gamma_n : 0.0;
@@ -414,7 +426,7 @@ void BondEDEM::add_stiffness_links(std::vector<StiffnessLink> &links)
     link.g_tangential = c.gamma_s;
     links.push_back(link);
 
-    if (element_springs && r < radius[i] + radius[j]) {
+    if (element_springs && g.touching) {
       const ContactCoefficients &e = element_springs->coefficients(atype[i], atype[j]);
       link.arm_i = sqrt(radius[i] * link.arm_i);
       link.arm_j = sqrt(radius[j] * link.arm_j);

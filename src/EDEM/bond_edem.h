@@ -120,6 +120,7 @@ class BondEDEM : public BondBPM {
   static constexpr int SPRING_BATCH = 64;
   template <bool EVOLVING, bool ELEMENT> void dispatch_springs(int eflag);
   template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void compute_springs(int eflag);
+  static bool pair_geometry(double **x, const double *radius, SpringGeometry &g);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
   template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
   void spring_forces(SpringGeometry &g, int eflag);
