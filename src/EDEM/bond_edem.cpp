@@ -42,6 +42,7 @@
 #include "pair_edem.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -129,7 +130,7 @@ BondEDEM::BondEDEM(LAMMPS *_lmp) :
   // EDEM_HISTORY_SYNC copies instead (see fix_edem_history_sync.cpp).
   update_flag = 0;
   id_fix_bond_history = utils::strdup("HISTORY_EDEM");
-  single_extra = 7;
+  single_extra = 10;
   svector = new double[single_extra];
   // created with the style, so that it stands where bond_style does among the fixes: before any
   // fix defined later that migrates atoms in pre_exchange (fix balance), as it must
@@ -1041,36 +1042,51 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   fforce = 0.0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   if (type <= 0) return 0.0;
-  // the history is kept for the lower ID first; the tangential force is reported on the
-  // caller's i either way
+  // the history is kept for the lower ID first; the forces are reported on the caller's i
+  // either way
   const bool swapped = atom->tag[j] < atom->tag[i];
   if (swapped) std::swap(i, j);
   const int n = find_bond(i, j);
   if (n < 0) return 0.0;
 
-  const double *history = fix_bond_history->bondstore[n];
-  const double r = sqrt(rsq), r0 = history[R0];
+  // a copy: the force laws cap a sliding spring's stored displacement, which only a step may do
+  double history[NHISTORY];
+  std::copy_n(fix_bond_history->bondstore[n], static_cast<int>(NHISTORY), history);
+  SpringGeometry g;
+  g.n = n;
+  g.type = type;
+  g.i = i;
+  g.j = j;
+  g.history = history;
+  const double r0 = history[R0];
+  if (r0 <= 0.0 || rsq == 0.0 || !pair_geometry(atom->x, atom->radius, g)) return 0.0;
+  relative_velocity(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], g.lever_i, g.lever_j,
+                    g.motion);
   const int state = static_cast<int>(history[STATE]);
-  if (r0 <= 0.0) return 0.0;
-
-  double del[3];
-  MathExtra::sub3(atom->x[i], atom->x[j], del);
-  const double overlap = atom->radius[i] + atom->radius[j] - r;
-  RelativeMotion m;
-  relative_motion(del, r, atom->v[i], atom->v[j], atom->omega[i], atom->omega[j],
-                  atom->radius[i] - 0.5 * overlap, atom->radius[j] - 0.5 * overlap, m);
   const PoreSpringCoefficients &c = coefficients[type];
-  double h[3] = {history[HX], history[HY], history[HZ]}, fs[3], plastic = history[PLASTIC];
-  const double fn =
-      pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, m, history[SLIP], h, fs, plastic);
+  const double r = g.motion.r;
+  double fs[3], plastic = history[PLASTIC];
+  const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, g.motion,
+                                      history[SLIP], &history[HX], fs, plastic);
 
+  const double sign = swapped ? -1.0 : 1.0;
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;
   svector[1] = fn;
   svector[2] = MathExtra::len3(fs);
   svector[3] = state;
-  for (int d = 0; d < 3; ++d) svector[4 + d] = swapped ? -fs[d] : fs[d];
-  return pore_spring_energy(c, state, r, r0, h, plastic);
+  for (int d = 0; d < 3; ++d) svector[4 + d] = sign * fs[d];
+  // the element spring of the two elements while they touch, where this style computes it
+  // (overlay/pair no): its whole force, so that fx fy fz + b5 b6 b7 + b8 b9 b10 is all the bond
+  // puts on the caller's i
+  SpringForce element;
+  if (element_springs && g.touching && bonded_element_spring<false, false>(g, element, 0)) {
+    double force_i[3], torque_i[3], torque_j[3];
+    contact_force_and_torques(g.motion.n, element.fn, element.fs, g.lever_i, g.lever_j, force_i,
+                              torque_i, torque_j);
+    for (int d = 0; d < 3; ++d) svector[7 + d] = sign * force_i[d];
+  }
+  return pore_spring_energy(c, state, r, r0, &history[HX], plastic);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -84,31 +84,68 @@ def test_pier_sections_are_the_two_layers_at_mid_height():
 
 def test_member_forces_sum_the_force_across_each_section(tmp_path):
     """Synthetic section records. Piers: two springs crossing the cut, one listed from below,
-    one from above, and a spring within a layer that must not count. Restrainers: one spring
-    across the hinge in tension, listed from each side, and one along the deck's end."""
+    one from above (its elements touching: an element spring's force too), and a spring within
+    a layer that must not count. Restrainers: one spring across the hinge in tension, listed
+    from each side, and one along the deck's end."""
     folder = tmp_path / "bridge"
     folder.mkdir()
     points = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 0], [1, 0, 1], [2.1, 0, 0], [2.1, 0, 1]], dtype=float)
     members.save(folder / "members.npz", [[1, 2], [3, 4], [1, 3]], [1, 1, 1], bridge.MEMBERS,
                  points=points, spacing=1.0)
     t = bridge.TONNE_FORCE
-    rows = {"pier2": [f"1 2 {t} 0 0 {t} {2 * t} 0",        # first atom below: the upper one feels the opposite
-                      f"4 3 {3 * t} 0 0 0 {t} 0",          # first atom above
-                      f"1 3 {50 * t} 0 0 0 0 0"],          # horizontal: no crossing
-            "restrainers": [f"3 5 {7 * t} 0 0 0 0 0",      # the deck's end pulled towards the hinge
-                            f"6 4 {-5 * t} 0 0 0 0 0",     # the hinge's face pulled towards the deck
-                            f"3 4 0 0 {9 * t} 0 0 0"]}     # within the deck's end: no crossing
+    rows = {"pier2": [f"1 2 {t} 0 {-4 * t} {t} {2 * t} 0 0 0 0",    # first atom below: the upper one feels the opposite
+                      f"4 3 {3 * t} 0 {5 * t} 0 {t} 0 0 0 {t}",      # first atom above, touching
+                      f"1 3 {50 * t} 0 0 0 0 0 {9 * t} 0 0"],        # horizontal: no crossing
+            "restrainers": [f"3 5 {7 * t} 0 0 0 0 0 0 0 0",          # the deck's end pulled towards the hinge
+                            f"6 4 {-5 * t} 0 0 0 0 0 0 0 0",         # the hinge's face pulled towards the deck
+                            f"3 4 0 0 {9 * t} 0 0 0 0 0 0"]}         # within the deck's end: no crossing
     rows["pier3"] = rows["pier2"]
     for name, lines in rows.items():
         (folder / f"section_{name}.dump").write_text(
             "ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n3\nITEM: ENTRIES "
             + " ".join(bridge.SECTION_IDS + bridge.SECTION_FORCES) + "\n" + "\n".join(lines) + "\n")
-    forces = bridge.member_forces(folder, 0.5)
+    forces = bridge.member_forces(bridge.section_records(folder, 0.5))
     times, shear = forces["pier2"]
     assert times.tolist() == [5.0]
-    # on the upper atoms: -(2, 2) + (3, 1) = (1, -1) tonnes
+    # on the upper atoms: -(2, 2, -4) + (3, 1, 6) = (1, -1, 10) tonnes
     assert shear[0] == pytest.approx(np.hypot(1.0, -1.0))
     assert forces["restrainers"][1][0] == pytest.approx(7.0 + 5.0)
+    # their moment about the section's centre (0.5, 0, 0.5): (-0.5, 0, 0) x (-2, -2, 4) +
+    # (0.5, 0, 0) x (3, 1, 6) = (0, 2, 1) + (0, -3, 0.5)
+    _, force, moment = bridge.section_force(folder, "pier2", 0.5)
+    assert force[0] == pytest.approx(np.array([1.0, -1.0, 10.0]) * t)
+    assert moment[0] == pytest.approx(np.array([0.0, -1.0, 1.5]) * t)
+
+
+def test_a_column_in_double_curvature_has_equal_and_opposite_end_moments():
+    """No moment at mid-height: the shear V's lever arm to each end section (4 m for pier 2's
+    nine layers: the base section 8 m below the deck) gives -+ V a about the y axis."""
+    geometry = bridge.Geometry(bridge.Bridge())
+    assert geometry.pier_end_arms("pier2") == (4.0, 4.0)
+    ends = bridge.end_section_loads(geometry, "pier2", np.array([2.0, 0.0, 7.0]), np.zeros(3))
+    assert ends["base"] == pytest.approx([0.0, 8.0, 0.0])
+    assert ends["top"] == pytest.approx([0.0, -8.0, 0.0])
+
+
+def test_section_strength_under_double_curvature_is_the_assigned_strength():
+    """The scene's cohesion puts the first failure of the section at the assigned shear when it
+    bends as flexure_shear_factor assumes (M = V h / 2, along the bridge, the deck's weight on
+    it); a shear across the bridge bends the deeper side (3 elements) and fails later, torsion
+    sooner."""
+    scene = bridge.Bridge()
+    geometry = bridge.Geometry(scene)
+    for pier, height in (("pier2", 9.0), ("pier3", 12.25)):
+        shear = bridge.assigned_strengths(scene)[pier] * bridge.TONNE_FORCE
+        axial = bridge.pier_axial_load(scene, pier)
+        along = bridge.section_strength(scene, geometry, pier, np.array([shear, 0.0, axial]),
+                                        np.array([0.0, shear * 0.5 * height, 0.0]))
+        assert along == pytest.approx(shear)
+        across = bridge.section_strength(scene, geometry, pier, np.array([0.0, shear, axial]),
+                                         np.array([-shear * 0.5 * height, 0.0, 0.0]))
+        assert across > 1.1 * shear
+        twisted = bridge.section_strength(scene, geometry, pier, np.array([shear, 0.0, axial]),
+                                          np.array([0.0, shear * 0.5 * height, 0.3 * shear]))
+        assert twisted < 0.95 * shear
 
 
 def test_forces_at_failure_read_the_record_at_the_members_failures():

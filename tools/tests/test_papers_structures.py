@@ -39,6 +39,16 @@ def test_the_papers_bridge_sequence():
     assert verdicts(structures.bridge_rows(bridge_case(0.5, 0.4, 0.3, 10, 800.0)))[:2] == ["no", "no"]
 
 
+def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
+    case = bridge_case(0.2, 0.4, None, 2, 800.0)
+    assert "criterion" not in structures.bridge_rows(case)[5]
+    case["pier_loads_at_first_failure"] = {"pier2": {"time_s": 0.47, "shear_t": 800.0, "axial_t": 1458.0,
+                                                     "end": "base", "shear_span_m": 4.5, "double_curvature_m": 4.0,
+                                                     "strength_t": 757.0}}
+    assert ("axial 1458 t, moment / shear 4.5 m at the base, double curvature 4.0 m) the springs' criterion "
+            "gives 757 t") in structures.bridge_rows(case)[5]
+
+
 def frame_case(first_story):
     names = frames.FrameGeometry(frames.Frame(kind="pancake")).member_names()
     members = {name: member(10, 0, None) for name in names}

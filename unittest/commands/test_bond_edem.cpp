@@ -527,6 +527,40 @@ TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
     }
 }
 
+// between touching bonded spheres the element spring (computed by the bond style, overlay/pair
+// no) is in b8 b9 b10: with the pore spring's fx fy fz and b5 b6 b7 they make the whole force on
+// the first atom; apart, b8 b9 b10 are zero
+TEST_F(BondEDEMTest, SingleAddsTheElementSpringOfTouchingElements)
+{
+    for (double distance : {0.98, 1.0}) {
+        two_spheres(distance, "edem break no", "1e6 5e5 1.5 1e9 0.5 0 0", "on");
+        HIDE_OUTPUT([&] {
+            command("pair_style edem");
+            command("pair_coeff * * 1e8 4e7 0.5 0 0");
+            command("fix pull right move linear 0 0.002 0");
+            command("compute bl all bond/local force fx fy fz b5 b6 b7 b8 b9 b10");
+            command("compute ids all property/local batom1");
+            command("run 100 post no");
+        });
+        auto bl = lmp->modify->get_compute_by_id("bl");
+        auto ids = lmp->modify->get_compute_by_id("ids");
+        bl->compute_local();
+        ids->compute_local();
+        ASSERT_EQ(bl->size_local_rows, 1);
+        const double *row = bl->array_local[0];
+        const int first = static_cast<int>(ids->vector_local[0]);
+        const double element = std::hypot(row[7], row[8], row[9]);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(row[1 + k] + row[4 + k] + row[7 + k], force_on(first)[k],
+                        1e-9 * std::hypot(row[0], element))
+                << "distance " << distance << ", component " << k;
+        if (distance < 1.0)
+            EXPECT_GT(element, 10.0 * std::fabs(row[0]));    // the stiffer element spring
+        else
+            EXPECT_EQ(element, 0.0);
+    }
+}
+
 // Three spheres in a row, 1 apart (diameter 1, mass m = 1000 pi / 6), joined by kn = 1e6,
 // ks = 5e5 with their contact points at l = 1/2, I = m / 10: the tangential-rotational modes of
 // the two springs b_a (u, theta) have the Gram matrix ks [b_a . M^-1 b_b] = (ks / m) [[7, 1.5],

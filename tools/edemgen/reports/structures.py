@@ -167,7 +167,7 @@ def bridge_rows(case):
                    key=lambda name: sequence[name]["lost_10pc_s"])
     pier3 = case["pier3"]
     pier2 = case["forces_at_failure"]["pier2"]
-    shear, capacity = pier2["largest_before_10pc_t"] or 0.0, pier2["assigned_t"]
+    shear, capacity = pier2["at_first_failure_t"] or 0.0, pier2["assigned_t"]
     restrainers_first = bool(order) and order[0] == "restrainers"
     pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
     connection_after_pier2 = ("pier2" in order and "pier3 joints" in order
@@ -188,8 +188,20 @@ def bridge_rows(case):
                 f"{pier3['top_moved_m']:.1f} m from its place (standing: at least "
                 f"{100 * bridge.STANDING_INTACT:.0f} % and one element diameter)", yes_no(pier3["standing"])),
             row(f"pier 2's shear strength is 830 t ({cited(BRIDGE)}; the scene assigns it): it fails near it",
-                f"largest mid-height shear of pier 2 before it lost 10 % of its springs: {shear:.0f} t "
-                f"({shear / capacity:.2f} of {capacity:.0f} t)", yes_no(abs(shear / capacity - 1.0) < 0.2))]
+                f"mid-height shear of pier 2 (its pore and element springs) when its first spring failed: "
+                f"{shear:.0f} t ({shear / capacity:.2f} of {capacity:.0f} t){pier_loads(case, 'pier2')}",
+                yes_no(abs(shear / capacity - 1.0) < 0.2))]
+
+
+def pier_loads(case, pier):
+    """The pier's loads at its first failure and its section's strength under them (the bridge's
+    pier_interaction), as a clause; empty where the run has none."""
+    entry = case.get("pier_loads_at_first_failure", {}).get(pier)
+    if entry is None or entry["shear_span_m"] is None:
+        return ""
+    return (f"; with the loads then (axial {entry['axial_t']:.0f} t, moment / shear {entry['shear_span_m']:.1f} m at "
+            f"the {entry['end']}, double curvature {entry['double_curvature_m']:.1f} m) the springs' criterion "
+            f"gives {entry['strength_t']:.0f} t")
 
 
 def _time(value):
@@ -287,7 +299,8 @@ def write_report(doc, work, nprocs=2):
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
                           for kind, case in cases.items()},
-               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure", "pier3",
+               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure",
+                                                      "pier_loads_at_first_failure", "pier3",
                                                       "span_on_ground", "wall_s")}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
     for case in (*cases.values(), bridge_case):

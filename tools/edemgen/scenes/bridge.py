@@ -241,6 +241,13 @@ class Geometry:
         middle = (self.layer[of_pier].max() + 1) // 2    # layers count down from the deck
         return self.ids(of_pier & (self.layer == middle)), self.ids(of_pier & (self.layer == middle - 1))
 
+    def pier_end_arms(self, pier):
+        """(distance from the pier's mid-height section down to its base section, up to its top
+        section, the joint with the deck) (m)."""
+        deepest = self.layer[self.kind == pier].max()    # the column's lowest layer above its base
+        middle = (deepest + 1) // 2
+        return (deepest + 1 - middle) * self.d, middle * self.d
+
     def hinge_sides(self):
         """(IDs of the deck's end column, IDs of the hinge block's face opposite it)."""
         x = self.points[:, 0]
@@ -408,7 +415,8 @@ def id_group(name, ids):
 
 
 SECTION_IDS = ("batom1", "batom2")
-SECTION_FORCES = ("fx", "fy", "fz", "b5", "b6", "b7")    # normal and tangential force on the first atom
+# on the first atom: the pore spring's normal and tangential force, the element spring's (touching)
+SECTION_FORCES = ("fx", "fy", "fz", "b5", "b6", "b7", "b8", "b9", "b10")
 # the sections whose forces are recorded: the piers' at mid-height (shear), the restrainers
 # across the hinge (tension); the axis the springs cross
 SECTIONS = {"pier2": 2, "pier3": 2, "restrainers": 0}
@@ -536,31 +544,44 @@ def section_every(nsteps):
 
 
 def section_force(outdir, name, dt):
-    """(times, force (N, one row of x y z per record)): the sum over the springs crossing the
-    section `name` of their force (normal plus tangential part, compute bond/local fx fy fz b5
-    b6 b7) on the element beyond it along its axis (SECTIONS: above a pier's section, on the
-    hinge's side of the restrainers)."""
+    """(times, force, moment): at each record, the sum over the springs crossing the section
+    `name` of their force (N; the pore spring's normal and tangential parts and the element
+    spring's where the elements touch, compute bond/local fx fy fz, b5 b6 b7, b8 b9 b10) on the
+    element beyond it along its axis (SECTIONS: above a pier's section, on the
+    hinge's side of the restrainers), and the moment of those forces (N m) about the section's
+    centre, the mean of the crossing springs' midpoints in their places at the start."""
     outdir = pathlib.Path(outdir)
     saved = np.load(outdir / "members.npz")
-    along = saved["points"][:, SECTIONS[name]]
+    points = saved["points"]
+    along = points[:, SECTIONS[name]]
     by_step = lammps_run.read_dump_by_step(outdir / f"section_{name}.dump")
-    totals = []
+    totals, moments, centre = [], [], None
     for _, columns in by_step:
         id1, id2 = (columns[key].astype(int) for key in SECTION_IDS)
         crossing = np.abs(along[id1 - 1] - along[id2 - 1]) > 0.5 * saved["spacing"]
+        midpoints = 0.5 * (points[id1 - 1] + points[id2 - 1])
+        if centre is None:
+            centre = midpoints[crossing].mean(axis=0) if crossing.any() else np.zeros(3)
         # the force on the first atom; on the element beyond it has the sign of (first atom beyond)
         sign = np.where(along[id1 - 1] > along[id2 - 1], 1.0, -1.0)
-        force = np.c_[columns["fx"], columns["fy"], columns["fz"]] + np.c_[columns["b5"], columns["b6"], columns["b7"]]
-        totals.append((force * (sign * crossing)[:, None]).sum(axis=0))
-    return np.array([step for step, _ in by_step]) * dt, np.reshape(totals, (-1, 3))
+        force = sum(np.c_[tuple(columns[key] for key in SECTION_FORCES[k:k + 3])] for k in (0, 3, 6))
+        force *= (sign * crossing)[:, None]
+        totals.append(force.sum(axis=0))
+        moments.append(np.cross(midpoints - centre, force).sum(axis=0))
+    return np.array([step for step, _ in by_step]) * dt, np.reshape(totals, (-1, 3)), np.reshape(moments, (-1, 3))
 
 
-def member_forces(outdir, dt):
-    """{member: (times, force in tonnes-force)}: the piers' horizontal shear at mid-height and
-    the restrainers' tension (they pull the hinge's side towards the deck, -x)."""
+def section_records(outdir, dt):
+    """{section name: section_force's (times, force, moment)} of every recorded section."""
+    return {name: section_force(outdir, name, dt) for name in SECTIONS}
+
+
+def member_forces(records):
+    """{member: (times, force in tonnes-force)} from section_records: the piers' horizontal
+    shear at mid-height and the restrainers' tension (they pull the hinge's side towards the
+    deck, -x)."""
     forces = {}
-    for name in SECTIONS:
-        times, force = section_force(outdir, name, dt)
+    for name, (times, force, _) in records.items():
         value = np.hypot(force[:, 0], force[:, 1]) if SECTIONS[name] == 2 else -force[:, 0]
         forces[name] = (times, value / TONNE_FORCE)
     return forces
@@ -578,6 +599,61 @@ def forces_at_failure(sequence, forces, scene):
         result[name] = {"assigned_t": assigned_strengths(scene)[name], "at_first_failure_t": at_first,
                         "largest_before_10pc_t": float(force[before].max()) if before.any() else None}
     return result
+
+
+def end_section_loads(geometry, pier, force, moment):
+    """{"base", "top": the moment (N m) on the part of the column above that section, about its
+    centre}, from the mid-height section's force and moment on the part above it: the column
+    between carries the same force (its own inertia, some 60 t of elements at 0.5 g, is a
+    twentieth of the shear the deck puts on it), so the moment changes by the force's lever
+    arm along the column."""
+    below, above = geometry.pier_end_arms(pier)
+    lever = np.array([-force[1], force[0], 0.0])    # (0, 0, 1) x force
+    return {"base": moment + below * lever, "top": moment - above * lever}
+
+
+def section_strength(scene, geometry, pier, force, moment):
+    """The shear (N) at which the first spring of a section of the pier's column reaches
+    C + mu Fn (eq. 6) when the section's shear and moment grow together from `force` and
+    `moment` (on the part above, about the section's centre), its axial load held: the
+    interaction of shear, bending in both directions and axial load that the scene's strength
+    assumes in flexure_shear_factor, with the measured loads instead of double curvature. The
+    springs share the shear evenly; the moment puts a normal force linear in each spring's
+    offset from the axis."""
+    n_along, n_across = column_section(scene, geometry.d)
+    x, y = np.meshgrid((np.arange(n_along) - 0.5 * (n_along - 1)) * geometry.d,
+                       (np.arange(n_across) - 0.5 * (n_across - 1)) * geometry.d)
+    _, _, _, cohesion, mu = member_coefficients(scene, geometry, bridge_springs(scene))[pier]
+    n = x.size
+    # the compression each spring gets from the moment (the moment is that of the springs'
+    # forces on the part above: M_x = sum y Fz, M_y = -sum x Fz)
+    bending = np.zeros_like(x)
+    if np.sum(x * x) > 0:
+        bending -= moment[1] * x / np.sum(x * x)
+    if np.sum(y * y) > 0:
+        bending += moment[0] * y / np.sum(y * y)
+    # the tangential force of each spring: the shear's even share and the torsion's, M_z r / sum r^2
+    torsion = moment[2] / np.sum(x * x + y * y)
+    tangential = np.hypot(force[0] / n - torsion * y, force[1] / n + torsion * x)
+    growth = np.max(tangential - mu * bending)    # the weakest spring: the loads' scale at failure is smallest
+    return math.hypot(force[0], force[1]) * (cohesion + mu * force[2] / n) / growth
+
+
+def pier_interaction(scene, geometry, pier, record, when):
+    """The pier's loads at the record before `when` (s) and what they mean for its strength: the
+    mid-height shear and axial load (t), and for the weaker end section (the base or the top)
+    its shear span, moment over shear (m; double curvature: half the column's height), and its
+    strength under those loads (section_strength, t)."""
+    times, force, moment = record
+    k = max(0, int(np.searchsorted(times, when, side="right")) - 1)
+    ends = end_section_loads(geometry, pier, force[k], moment[k])
+    strength = {end: section_strength(scene, geometry, pier, force[k], m) for end, m in ends.items()}
+    weaker = min(strength, key=strength.get)
+    shear = math.hypot(force[k][0], force[k][1])
+    return {"time_s": float(times[k]), "shear_t": shear / TONNE_FORCE, "axial_t": float(force[k][2]) / TONNE_FORCE,
+            "end": weaker, "shear_span_m": float(np.linalg.norm(ends[weaker][:2])) / shear if shear > 0 else None,
+            "double_curvature_m": 0.5 * sum(geometry.pier_end_arms(pier)),
+            "strength_t": strength[weaker] / TONNE_FORCE}
 
 
 def final_positions(outdir, indices):
@@ -626,9 +702,8 @@ def plot_member_forces(path, forces, scene):
                   "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears 3110 t and 1390 t)")
 
 
-def elevation(outdir, scene, dt, duration):
+def elevation(outdir, scene, geometry, dt, duration):
     """elevation.png: the whole frame and a close-up of pier 3, from the side, over the run."""
-    geometry = Geometry(scene)
     top = geometry.points[:, 2].max() + 2.0 * geometry.d
     lo, hi = geometry.points[:, 0].min() - 2.0 * geometry.d, geometry.points[:, 0].max() + 2.0 * geometry.d
     views = [View((lo, hi), (-4.0, top), "SR-14 / I-5, seen from the side"),
@@ -647,21 +722,27 @@ def report(outdir, scene, dt, duration):
     strengths, pier 3's state at the end and the peak pier shears."""
     outdir = pathlib.Path(outdir)
     sequence = members.failure_sequence(outdir, dt)
-    forces = member_forces(outdir, dt)
+    records = section_records(outdir, dt)
+    forces = member_forces(records)
+    geometry = Geometry(scene)
+    loads = {pier: pier_interaction(scene, geometry, pier, records[pier], sequence[pier]["first_failure_s"])
+             for pier in ("pier2", "pier3") if sequence[pier]["first_failure_s"] is not None}
     peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
     at_failure = forces_at_failure(sequence, forces, scene)
     pier3 = pier3_state(outdir, sequence, 2.0 * scene.radius)
     on_ground = span_on_the_ground(outdir)
     (outdir / "failure-sequence.json").write_text(json.dumps(
-        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure, "pier3": pier3,
+        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure,
+         "pier_loads_at_first_failure": loads, "pier3": pier3,
          "span_on_ground": on_ground}, indent=2) + "\n")
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         "SR-14 / I-5: pore springs intact per member")
     plot_member_forces(outdir / "member-forces.png", forces, scene)
-    elevation(outdir, scene, dt, duration)
+    elevation(outdir, scene, geometry, dt, duration)
     ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
-    return "\n".join([members.summary_text(sequence), forces_text(at_failure), pier3_text(pier3, scene),
+    return "\n".join([members.summary_text(sequence), forces_text(at_failure), loads_text(loads),
+                      pier3_text(pier3, scene),
                       f"the span from the abutment to pier 3 at the end: {100 * on_ground:.0f} % of its deck "
                       "elements on the ground",
                       f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
@@ -677,6 +758,19 @@ def forces_text(at_failure):
     for name, entry in at_failure.items():
         lines.append(f"{name:14s} {tonnes(entry['assigned_t']):>9s} {tonnes(entry['at_first_failure_t']):>15s} "
                      f"{tonnes(entry['largest_before_10pc_t']):>16s}")
+    return "\n".join(lines)
+
+
+def loads_text(loads):
+    """What the piers carried when their first spring failed, and the strength of their weaker
+    end section under those loads (pier_interaction)."""
+    lines = []
+    for pier, entry in loads.items():
+        span = f"{entry['shear_span_m']:.1f} m" if entry["shear_span_m"] is not None else "-"
+        lines.append(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
+                     f"axial load {entry['axial_t']:.0f} t; at the {entry['end']} moment / shear {span} (double "
+                     f"curvature: {entry['double_curvature_m']:.1f} m); the springs' criterion (eq. 6) under these "
+                     f"loads: {entry['strength_t']:.0f} t")
     return "\n".join(lines)
 
 
