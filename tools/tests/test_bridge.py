@@ -3,6 +3,8 @@ to bridge collapse analysis", the bridge paper): element and spring counts, the 
 strengths derived from the paper's capacities, a short run that keeps every element, and the
 failure summary."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -66,6 +68,36 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
         # cracks slide as the debris do, the cables' excepted; bars only in the columns and joints
         assert ("crack_mu 0.6" in line) == (member != "restrainers")
         assert ("steel_k" in line) == (member.startswith("pier")), line
+
+
+def test_a_perturbed_copy_is_the_same_on_one_and_two_ranks(tmp_path):
+    """--perturb moves the free elements before they settle, by an amount LAMMPS seeds with each
+    atom's position: the copy's elements start at the same places on any rank count, and
+    elsewhere than the defaults'."""
+    def first_positions(scene, nprocs):
+        folder = tmp_path / f"{scene.seed}-{nprocs}"
+        bridge.generate(scene, folder)
+        lammps_run.run("in.bridge", folder, nprocs=nprocs, log="log.bridge")
+        _, frame = lammps_run.read_dump_by_step(folder / "frames.dump")[0]
+        order = np.argsort(frame["id"])
+        return np.c_[frame["x"], frame["y"], frame["z"]][order]
+
+    coarse = bridge.Bridge(radius=1.0, duration=0.01, shaking=None, settle_time=0.01)
+    copy = replace(coarse, perturb=1e-3, seed=7)
+    assert "displace_atoms  free random 0.001 0.001 0.001 7 units box" in bridge_script_of(copy, tmp_path)
+    assert "displace_atoms" not in bridge_script_of(coarse, tmp_path)
+    one, two = first_positions(copy, 1), first_positions(copy, 2)
+    assert np.abs(one - two).max() < 1e-9
+    moved = np.abs(one - first_positions(coarse, 2)).max()
+    assert moved > 1e-4
+    with pytest.raises(ParameterError, match="perturb = -1"):
+        replace(coarse, perturb=-1.0).validate()
+
+
+def bridge_script_of(scene, tmp_path):
+    folder = tmp_path / f"script-{scene.perturb:g}"
+    bridge.generate(scene, folder)
+    return (folder / "in.bridge").read_text()
 
 
 def test_pier_sections_are_the_two_layers_at_mid_height():

@@ -1,5 +1,7 @@
 """The verdicts of `edemgen papers structures` (reports/structures.py) on synthetic runs: each
 claim's test must say no to the look-alike."""
+import re
+
 from edemgen.reports import structures
 from edemgen.scenes import bridge, frames
 
@@ -47,6 +49,21 @@ def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
                                                      "strength_t": 757.0}}
     assert ("axial 1458 t, moment / shear 4.5 m at the base, double curvature 4.0 m) the springs' criterion "
             "gives 757 t") in structures.bridge_rows(case)[5]
+
+
+def test_perturbed_copies_turn_a_verdict_into_a_count_where_they_disagree():
+    defaults = bridge_case(0.2, 0.4, None, 2, 800.0, on_ground=0.3)        # pier 3 stands, the slab is up
+    copies = [bridge_case(0.2, 0.4, 1.0 + k, 30, 800.0, on_ground=0.7) for k in range(3)]
+    for k, copy in enumerate(copies):
+        copy["scene"] = bridge.Bridge(perturb=1e-6, seed=k + 1)
+    agreeing = [bridge_case(0.2, 0.4, None, 2, 800.0, on_ground=0.3)]
+    assert verdicts(structures.bridge_rows(defaults, agreeing))[3:5] == ["no", "yes"]
+    rows = structures.bridge_rows(defaults, copies)
+    assert verdicts(rows)[3:5] == ["in 3 of 4 runs", "in 1 of 4 runs"]
+    assert "in 1 of 4 runs (the defaults and copies moved by up to 1 um)" in rows[4]
+    text = "\n".join(structures.copies_section(defaults, copies))
+    assert "| seed 3 |" in text and "Pier 3 stands in 1 of 4 runs" in text
+    assert not re.search(r"pier3 \d", text.split("Spread")[1])    # pier 3 lost 10 % in the copies only
 
 
 def frame_case(first_story):

@@ -70,9 +70,15 @@ def run_heaps(work):
     return heaps
 
 
-def run_bridge(work, nprocs):
-    scene = bridge.Bridge()
-    folder = pathlib.Path(work) / "bridge"
+# the bridge again with every element moved by up to a micrometre (bridge.perturbation): how much
+# of its collapse one run can say
+PERTURB = 1e-6
+COPY_SEEDS = (1, 2, 3, 4)
+
+
+def run_bridge(work, nprocs, **changes):
+    scene = replace(bridge.Bridge(), **changes)
+    folder = pathlib.Path(work) / ("bridge" + "".join(f"-{key}{value:g}" for key, value in changes.items()))
     summary = bridge.generate(scene, folder)
     start = time.perf_counter()
     lammps_run.run("in.bridge", folder, nprocs, log="log.bridge")
@@ -161,7 +167,28 @@ def debris_rows(heaps, cases):
 SLAB_ON_GROUND = 0.5    # the slab rests on the ground: at least this fraction of the span's deck on it
 
 
-def bridge_rows(case):
+def outcomes(runs):
+    """{"standing", "on_ground": in how many of the runs pier 3 stands and the slab rests on the
+    ground}, and the number of runs."""
+    return ({"standing": sum(run["pier3"]["standing"] for run in runs),
+             "on_ground": sum(run["span_on_ground"] >= SLAB_ON_GROUND for run in runs)}, len(runs))
+
+
+def ensemble_verdict(flag, count, total):
+    """The verdict of the defaults' run, or, where the perturbed copies disagree with it, in how
+    many of all the runs the claim holds."""
+    if total <= 1 or count in (0, total):
+        return yes_no(flag)
+    return f"in {count} of {total} runs"
+
+
+def bridge_rows(case, copies=()):
+    counts, total = outcomes([case, *copies])
+
+    def runs(claim):
+        return (f"; in {counts[claim]} of {total} runs (the defaults and copies moved by up to {PERTURB * 1e6:g} um)"
+                if copies else "")
+
     sequence = case["members"]
     order = sorted((name for name in sequence if sequence[name]["lost_10pc_s"] is not None),
                    key=lambda name: sequence[name]["lost_10pc_s"])
@@ -182,11 +209,13 @@ def bridge_rows(case):
                 yes_no(connection_after_pier2)),
             row(f"the slab comes down and rests on the ground ({cited(BRIDGE)})",
                 f"{100 * case['span_on_ground']:.0f} % of the span's deck elements on the ground at the end "
-                f"(criterion: at least {100 * SLAB_ON_GROUND:.0f} %)", yes_no(case["span_on_ground"] >= SLAB_ON_GROUND)),
+                f"(criterion: at least {100 * SLAB_ON_GROUND:.0f} %)" + runs("on_ground"),
+                ensemble_verdict(case["span_on_ground"] >= SLAB_ON_GROUND, counts["on_ground"], total)),
             row(f"pier 3 remains standing ({cited(BRIDGE)})",
                 f"pier 3 keeps {100 * pier3['intact']:.0f} % of its springs intact, its top "
                 f"{pier3['top_moved_m']:.1f} m from its place (standing: at least "
-                f"{100 * bridge.STANDING_INTACT:.0f} % and one element diameter)", yes_no(pier3["standing"])),
+                f"{100 * bridge.STANDING_INTACT:.0f} % and one element diameter)" + runs("standing"),
+                ensemble_verdict(pier3["standing"], counts["standing"], total)),
             row(f"pier 2's shear strength is 830 t ({cited(BRIDGE)}; the scene assigns it): it fails near it",
                 f"mid-height shear of pier 2 (its pore and element springs) when its first spring failed: "
                 f"{shear:.0f} t ({shear / capacity:.2f} of {capacity:.0f} t){pier_loads(case, 'pier2')}",
@@ -268,7 +297,7 @@ def debris_section(heaps):
             "![heaps](structures/heaps.png)", ""]
 
 
-def bridge_section(case):
+def bridge_section(case, copies):
     return ["## The bridge", "",
             f"`edemgen bridge` at its defaults ({case['summary']['elements']} elements of r = "
             f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks): two-stage pore springs, "
@@ -276,7 +305,43 @@ def bridge_section(case):
             "springs as strong as the section's assigned shear strength under the bending of double curvature "
             "(the scene's module gives the reasons); this report does not change the scene.", "",
             "```", case["text"], "```", "",
-            "![bridge](structures/bridge.png)", ""]
+            "![bridge](structures/bridge.png)", "", *copies_section(case, copies)]
+
+
+def copies_section(case, copies):
+    """The defaults' run beside copies of it whose elements were moved by up to PERTURB: which
+    of its results one run can say."""
+    def seconds(entry, key):
+        return f"{entry[key]:.2f}" if entry[key] is not None else "-"
+
+    lines = ["### One run is one draw", "",
+             f"The same bridge with every free element moved by up to {PERTURB * 1e6:g} um at random before it "
+             f"settles (`edemgen bridge --perturb {PERTURB:g} --seed N`; stress-free, as the springs take their "
+             "lengths at the first step). When each member lost 10 % of its springs (s), and the end:", "",
+             *header_row("run", *(f"{name} 10 %" for name in bridge.MEMBERS if name != "deck"), "deck springs failed",
+                         "pier 3 intact", "pier 3's top moved (m)", "span on the ground")]
+    for label, run in (("defaults", case), *((f"seed {run['scene'].seed}", run) for run in copies)):
+        sequence = run["members"]
+        lines.append(row(label, *(seconds(sequence[name], "lost_10pc_s") for name in bridge.MEMBERS if name != "deck"),
+                         sequence["deck"]["failed"], f"{100 * run['pier3']['intact']:.0f} %",
+                         f"{run['pier3']['top_moved_m']:.1f}", f"{100 * run['span_on_ground']:.0f} %"))
+    counts, total = outcomes([case, *copies])
+    lines += ["", f"Pier 3 stands in {counts['standing']} of {total} runs; the slab rests on the ground (at least "
+              f"{100 * SLAB_ON_GROUND:.0f} % of the span) in {counts['on_ground']} of {total}. {spread_text(case, copies)}",
+              ""]
+    return lines
+
+
+def spread_text(case, copies):
+    """How far the members' 10 % times of the copies are from the defaults' (largest difference,
+    s): the early, loaded sequence against the late collapse."""
+    parts = []
+    for name in bridge.MEMBERS:
+        times = [run["members"][name]["lost_10pc_s"] for run in (case, *copies)]
+        if all(t is not None for t in times):
+            parts.append(f"{name} {max(times) - min(times):.2f} s")
+    return ("Spread of the 10 % times over the runs (latest less earliest): " + ", ".join(parts) + "."
+            if parts else "")
 
 
 def write_report(doc, work, nprocs=2):
@@ -287,22 +352,25 @@ def write_report(doc, work, nprocs=2):
     cases = {kind: run_frame(work, kind, nprocs) for kind in PAPER_MODES}
     heaps = run_heaps(work)
     bridge_case = run_bridge(work, nprocs)
+    copies = [run_bridge(work, nprocs, perturb=PERTURB, seed=seed) for seed in COPY_SEEDS]
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
     shutil.copyfile(bridge_case["folder"] / "elevation.png", figures / "bridge.png")
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *bridge_rows(bridge_case), *frame_paper_rows(cases), *modes, *debris_rows(heaps, cases), "",
-             *frames_section(cases, figures, names), *debris_section(heaps), *bridge_section(bridge_case)]
+             *bridge_rows(bridge_case, copies), *frame_paper_rows(cases), *modes, *debris_rows(heaps, cases), "",
+             *frames_section(cases, figures, names), *debris_section(heaps), *bridge_section(bridge_case, copies)]
     report = doc / "structures.md"
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
                           for kind, case in cases.items()},
                "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure",
                                                       "pier_loads_at_first_failure", "pier3",
-                                                      "span_on_ground", "wall_s")}}
+                                                      "span_on_ground", "wall_s")},
+               "bridge_copies": [{"seed": run["scene"].seed, **{k: run[k] for k in ("members", "pier3", "span_on_ground")}}
+                                 for run in copies]}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
-    for case in (*cases.values(), bridge_case):
+    for case in (*cases.values(), bridge_case, *copies):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report

@@ -115,6 +115,10 @@ class Bridge:
     shaking: float = parameter(8.0, "s", "how long the sine lasts (at most the duration); the bridge moves on "
                                "freely after it", type=float)
     settle_time: float = 1.0         # s of damped settling under gravity first
+    perturb: float = parameter(0.0, "m", "move every free element by up to this much at random before the "
+                               "settling (displace_atoms random): a copy of the run that differs by as little as "
+                               "wanted, to see how much of the collapse is chaotic")
+    seed: int = parameter(1, "", "the perturbation's random seed")
     restart_every: float = restart_every_option()
 
     def validate(self):
@@ -124,6 +128,10 @@ class Bridge:
                      "duration", "frequency", "deck_area", "hoop_spacing"):
             if not getattr(self, name) > 0:
                 raise ParameterError(f"{name} = {getattr(self, name)} must be > 0")
+        if not self.perturb >= 0:
+            raise ParameterError(f"perturb = {self.perturb} must be >= 0")
+        if not self.seed > 0:
+            raise ParameterError(f"seed = {self.seed} must be a positive integer")
         if not self.column_bars >= 0:
             raise ParameterError(f"column_bars = {self.column_bars} must be >= 0")
         if self.shaking is not None:
@@ -469,6 +477,7 @@ def bridge_script(scene, geometry, springs, coefficients, production):
               *section_lines(geometry),
               *w.thermo(max(1, nsteps // 60), *THERMO),
               w.timestep(springs.dt),
+              *perturbation(scene),
               # 1. the bridge settles under its own weight, damped, before the shaking
               w.command("fix", "settle free viscous", f"{settle_damping(springs, scene, geometry.deck_density()):.6g}"),
               w.run(settle),
@@ -489,6 +498,16 @@ def bridge_script(scene, geometry, springs, coefficients, production):
               *w.snapshot_images(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),
               *production.chunked(w.shaken_run(nsteps, springs.dt, scene.shaking))]
     return "\n".join(lines) + "\n"
+
+
+def perturbation(scene):
+    """The elements moved at random by up to scene.perturb before the springs take their natural
+    lengths (which they do at the first step): the same bridge, stress-free, a little
+    different. LAMMPS seeds each atom's displacement by its position, so the copy is the same on
+    any number of ranks."""
+    if scene.perturb == 0.0:
+        return []
+    return [w.command("displace_atoms", "free random", *[f"{scene.perturb:.6g}"] * 3, scene.seed, "units box")]
 
 
 def settle_damping(springs, scene, deck_density):
