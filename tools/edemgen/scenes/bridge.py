@@ -359,7 +359,11 @@ def member_coefficients(scene, geometry, springs):
     pier_beta = 1.0 + scene.pier_tension * area / (springs.kn_pore * d)
     # the prestressed box carries its own weight over 55 m uncracked; two element layers of
     # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 6 MPa > 3 MPa), so
-    # the deck gets an effective tensile strength that stands for the prestress
+    # the deck gets an effective tensile strength that stands for the prestress. Measured: 7 MPa,
+    # which gives the two layers (17 sigma d^3) about the ultimate moment of such a box (some
+    # 115 MN m from a typical 5 MPa of prestress), breaks the deck at both mid-spans by 3.5 s of
+    # the 3 Hz vertical sine, pier 2 still standing; at 20 MPa the deck outlasts the shaking and,
+    # once pier 2 is crushed, hangs from pier 3 and drags its top down (doc/structures.md)
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
     n_section = np.prod(column_section(scene, d))
