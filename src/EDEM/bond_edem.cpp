@@ -1037,31 +1037,31 @@ std::string BondEDEM::read_string(FILE *fp)
    fforce * del + (svector[4..6]) is the whole spring force on i (section forces)
 ------------------------------------------------------------------------- */
 
-double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
+double BondEDEM::single(int type, double /*rsq*/, int i, int j, double &fforce)
 {
   fforce = 0.0;
   for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
   if (type <= 0) return 0.0;
-  // the history is kept for the lower ID first; the forces are reported on the caller's i
-  // either way
-  const bool swapped = atom->tag[j] < atom->tag[i];
-  if (swapped) std::swap(i, j);
   const int n = find_bond(i, j);
   if (n < 0) return 0.0;
 
-  // a copy: the force laws cap a sliding spring's stored displacement, which only a step may do
-  double history[NHISTORY];
-  std::copy_n(fix_bond_history->bondstore[n], static_cast<int>(NHISTORY), history);
+  // the bond list's atoms (the closest images, across periodic boundaries too), the lower ID
+  // first as the force loop takes them; the forces are reported on the caller's i
   SpringGeometry g;
   g.n = n;
   g.type = type;
-  g.i = i;
-  g.j = j;
+  g.i = neighbor->bondlist[n][0];
+  g.j = neighbor->bondlist[n][1];
+  if (atom->tag[g.j] < atom->tag[g.i]) std::swap(g.i, g.j);
+  const double sign = (atom->tag[g.i] == atom->tag[i]) ? 1.0 : -1.0;
+  // a copy: the force laws cap a sliding spring's stored displacement, which only a step may do
+  double history[NHISTORY];
+  std::copy_n(fix_bond_history->bondstore[n], static_cast<int>(NHISTORY), history);
   g.history = history;
   const double r0 = history[R0];
-  if (r0 <= 0.0 || rsq == 0.0 || !pair_geometry(atom->x, atom->radius, g)) return 0.0;
-  relative_velocity(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], g.lever_i, g.lever_j,
-                    g.motion);
+  if (!(r0 > 0.0) || !pair_geometry(atom->x, atom->radius, g)) return 0.0;
+  relative_velocity(atom->v[g.i], atom->v[g.j], atom->omega[g.i], atom->omega[g.j], g.lever_i,
+                    g.lever_j, g.motion);
   const int state = static_cast<int>(history[STATE]);
   const PoreSpringCoefficients &c = coefficients[type];
   const double r = g.motion.r;
@@ -1069,7 +1069,6 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   const double fn = pore_spring_force(c, state, INTACT, c.kn * (r0 - r), r, r0, g.motion,
                                       history[SLIP], &history[HX], fs, plastic);
 
-  const double sign = swapped ? -1.0 : 1.0;
   fforce = fn / r;
   svector[0] = r / r0 - 1.0;
   svector[1] = fn;
@@ -1080,7 +1079,7 @@ double BondEDEM::single(int type, double rsq, int i, int j, double &fforce)
   // (overlay/pair no): its whole force, so that fx fy fz + b5 b6 b7 + b8 b9 b10 is all the bond
   // puts on the caller's i
   SpringForce element;
-  if (element_springs && g.touching && bonded_element_spring<false, false>(g, element, 0)) {
+  if (element_springs && bonded_element_spring<false, false>(g, element, 0)) {
     double force_i[3], torque_i[3], torque_j[3];
     contact_force_and_torques(g.motion.n, element.fn, element.fs, g.lever_i, g.lever_j, force_i,
                               torque_i, torque_j);

@@ -144,9 +144,14 @@ def test_member_forces_sum_the_force_across_each_section(tmp_path):
     assert forces["restrainers"][1][0] == pytest.approx(7.0 + 5.0)
     # their moment about the section's centre (0.5, 0, 0.5): (-0.5, 0, 0) x (-2, -2, 4) +
     # (0.5, 0, 0) x (3, 1, 6) = (0, 2, 1) + (0, -3, 0.5)
-    _, force, moment = bridge.section_force(folder, "pier2", 0.5)
-    assert force[0] == pytest.approx(np.array([1.0, -1.0, 10.0]) * t)
-    assert moment[0] == pytest.approx(np.array([0.0, -1.0, 1.5]) * t)
+    record = bridge.section_force(folder, "pier2", 0.5)
+    assert record.force[0] == pytest.approx(np.array([1.0, -1.0, 10.0]) * t)
+    assert record.moment[0] == pytest.approx(np.array([0.0, -1.0, 1.5]) * t)
+    # the pore springs alone: the touching spring's element force (0, 0, 1) left out
+    assert record.pore_force[0] == pytest.approx(np.array([1.0, -1.0, 9.0]) * t)
+    assert record.pore_moment[0] == pytest.approx(np.array([0.0, -0.5, 1.5]) * t)
+    force, moment, pore, _ = record.at(5.0)
+    assert force == pytest.approx(record.force[0]) and pore == pytest.approx(record.pore_force[0])
 
 
 def test_a_column_in_double_curvature_has_equal_and_opposite_end_moments():
@@ -166,7 +171,9 @@ def test_section_strength_under_double_curvature_is_the_assigned_strength():
     sooner."""
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
-    for pier, height in (("pier2", 9.0), ("pier3", 12.25)):
+    for pier, height in (("pier2", 8.0), ("pier3", 11.0)):
+        assert bridge.double_curvature_span(scene, geometry.d, pier) == 0.5 * height == 0.5 * sum(
+            geometry.pier_end_arms(pier))
         shear = bridge.assigned_strengths(scene)[pier] * bridge.TONNE_FORCE
         axial = bridge.pier_axial_load(scene, pier)
         along = bridge.section_strength(scene, geometry, pier, np.array([shear, 0.0, axial]),
@@ -188,14 +195,47 @@ def test_forces_at_failure_read_the_record_at_the_members_failures():
     assert entry == {"assigned_t": 830.0, "at_first_failure_t": pytest.approx(700.0), "largest_before_10pc_t": 900.0}
 
 
+def test_section_strength_of_a_recorded_oblique_load_is_its_weakest_springs(tmp_path):
+    """Round trip: springs across pier 2's mid-height section loaded by an oblique shear,
+    bending about both axes and torsion, written as a section record; section_force's force and
+    moment, through section_strength, give the shear at which the first spring reaches C + mu Fn
+    when the loads grow together (the axial load held), found here spring by spring."""
+    scene = bridge.Bridge()
+    geometry = bridge.Geometry(scene)
+    below, above = geometry.pier_section("pier2")
+    folder = tmp_path / "bridge"
+    folder.mkdir()
+    members.save(folder / "members.npz", np.c_[below, above], [1] * len(below), bridge.MEMBERS,
+                 points=geometry.points, spacing=geometry.d)
+    middle = 0.5 * (geometry.points[below - 1] + geometry.points[above - 1])
+    x, y = (middle[:, :2] - middle[:, :2].mean(axis=0)).T
+    n = len(x)
+    shear, axial, tilt_x, tilt_y, twist = np.array([3.0e6, -2.0e6]), 8.0e6, 9.0e5, -4.0e5, 6.0e5
+    normal = axial / n + tilt_x * x + tilt_y * y                  # on the upper elements, compression up
+    tangential = shear / n + twist * np.c_[-y, x]
+    rows = [f"{i} {j} 0 0 {fz} {tx} {ty} 0 0 0 0" for i, j, fz, (tx, ty) in zip(above, below, normal, tangential)]
+    (folder / "section_pier2.dump").write_text(
+        "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n6\nITEM: ENTRIES "
+        + " ".join(bridge.SECTION_IDS + bridge.SECTION_FORCES) + "\n" + "\n".join(rows) + "\n")
+    record = bridge.section_force(folder, "pier2", 1.0)
+    assert record.pore_force[0] == pytest.approx([*shear, axial])
+    _, _, _, cohesion, mu = bridge.member_coefficients(scene, geometry, bridge.bridge_springs(scene))["pier2"]
+    bending = tilt_x * x + tilt_y * y
+    scale = (cohesion + mu * axial / n) / (np.hypot(*tangential.T) - mu * bending)
+    expected = np.hypot(*shear) * scale[scale > 0].min()
+    assert bridge.section_strength(scene, geometry, "pier2", record.pore_force[0], record.pore_moment[0]) == \
+        pytest.approx(expected)
+
+
 def test_pier_strength_carries_the_bending_of_double_curvature():
     """The section's tension-face spring reaches C + mu Fn (eq. 6) at the assigned shear: V / n =
-    C + mu (N / n - V a c / sum x^2), a = h / 2."""
+    C + mu (N / n - V a c / sum x^2), a half the column's free height (above its held base
+    layer: 8 m of pier 2's 9, 11 m of pier 3's 12 layers)."""
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
     springs = bridge.bridge_springs(scene)
     coefficients = bridge.member_coefficients(scene, geometry, springs)
-    for pier, height in (("pier2", 9.0), ("pier3", 12.25)):
+    for pier, height in (("pier2", 8.0), ("pier3", 11.0)):
         _, _, _, cohesion, mu = coefficients[pier]
         shear = bridge.assigned_strengths(scene)[pier] * bridge.TONNE_FORCE
         axial = bridge.pier_axial_load(scene, pier)

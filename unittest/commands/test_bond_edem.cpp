@@ -529,35 +529,73 @@ TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
 
 // between touching bonded spheres the element spring (computed by the bond style, overlay/pair
 // no) is in b8 b9 b10: with the pore spring's fx fy fz and b5 b6 b7 they make the whole force on
-// the first atom; apart, b8 b9 b10 are zero
-TEST_F(BondEDEMTest, SingleAddsTheElementSpringOfTouchingElements)
-{
-    for (double distance : {0.98, 1.0}) {
-        two_spheres(distance, "edem break no", "1e6 5e5 1.5 1e9 0.5 0 0", "on");
+// the first atom, whichever order the bond was created in; apart, b8 b9 b10 are zero
+class BondEDEMSingleTest : public BondEDEMTest {
+protected:
+    // two spheres `distance` apart, bonded in `order`, the element spring sliding (friction
+    // 0.001) as the right one is dragged sideways; `free_left`: the left one moves too, pressed
+    // against it, and the element spring's strong dashpots make the velocities at the end of a
+    // step, which single() sees, give another force than the step's
+    void run(double distance, const char *order, bool free_left, const std::string &extra = "")
+    {
+        two_spheres(distance, "edem break no", "1e6 5e5 1.5 1e9 0.5 0 0", "on", false);
         HIDE_OUTPUT([&] {
+            command(std::string("create_bonds single/bond 1 ") + order + " special yes");
             command("pair_style edem");
-            command("pair_coeff * * 1e8 4e7 0.5 0 0");
-            command("fix pull right move linear 0 0.002 0");
+            command("pair_coeff * * 1e8 4e7 0.001 1e5 1e5");
+            command(std::string("fix pull right move linear 0 ") + (free_left ? "1.0" : "0.002") + " 0");
+            if (free_left) {    // pressed against the right one, so that they keep touching
+                command("fix free left nve/sphere");
+                command("fix press left addforce 1e5 0 0");
+            }
             command("compute bl all bond/local force fx fy fz b5 b6 b7 b8 b9 b10");
             command("compute ids all property/local batom1");
+            if (!extra.empty()) command(extra);
             command("run 100 post no");
         });
-        auto bl = lmp->modify->get_compute_by_id("bl");
-        auto ids = lmp->modify->get_compute_by_id("ids");
-        bl->compute_local();
-        ids->compute_local();
-        ASSERT_EQ(bl->size_local_rows, 1);
-        const double *row = bl->array_local[0];
-        const int first = static_cast<int>(ids->vector_local[0]);
-        const double element = std::hypot(row[7], row[8], row[9]);
+    }
+};
+
+TEST_F(BondEDEMSingleTest, AddsTheElementSpringOfTouchingElements)
+{
+    for (const char *order : {"1 2", "2 1"}) {
+        for (double distance : {0.98, 1.0}) {
+            run(distance, order, false);
+            auto bl = lmp->modify->get_compute_by_id("bl");
+            auto ids = lmp->modify->get_compute_by_id("ids");
+            bl->compute_local();
+            ids->compute_local();
+            ASSERT_EQ(bl->size_local_rows, 1);
+            const double *row = bl->array_local[0];
+            const int first = static_cast<int>(ids->vector_local[0]);
+            EXPECT_EQ(first, order[0] - '0');
+            const double element = std::hypot(row[7], row[8], row[9]);
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(row[1 + k] + row[4 + k] + row[7 + k], force_on(first)[k],
+                            1e-9 * std::hypot(row[0], element))
+                    << "order " << order << ", distance " << distance << ", component " << k;
+            if (distance < 1.0)
+                EXPECT_GT(element, 10.0 * std::fabs(row[0]));    // the stiffer element spring
+            else
+                EXPECT_EQ(element, 0.0);
+        }
+    }
+}
+
+// the sliding element spring's force law caps its stored displacement; single() sees the
+// velocities at the end of the step, not those of the step's forces, and must leave the history
+// to the step: the same trajectory with and without the values computed at every step
+TEST_F(BondEDEMSingleTest, LeavesTheHistoryAlone)
+{
+    for (const char *order : {"1 2", "2 1"}) {
+        run(0.98, order, true);
+        const std::vector<double> unread(lmp->atom->x[lmp->atom->map(1)],
+                                         lmp->atom->x[lmp->atom->map(1)] + 3);
+        run(0.98, order, true, "dump every all local 1 /dev/null c_bl[*]");
         for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(row[1 + k] + row[4 + k] + row[7 + k], force_on(first)[k],
-                        1e-9 * std::hypot(row[0], element))
-                << "distance " << distance << ", component " << k;
-        if (distance < 1.0)
-            EXPECT_GT(element, 10.0 * std::fabs(row[0]));    // the stiffer element spring
-        else
-            EXPECT_EQ(element, 0.0);
+            EXPECT_EQ(lmp->atom->x[lmp->atom->map(1)][k], unread[k])
+                << "order " << order << ", component " << k;
+        EXPECT_GT(std::fabs(unread[1]), 0.0);    // dragged along by the sliding contact
     }
 }
 

@@ -226,11 +226,12 @@ def pier_loads(case, pier):
     """The pier's loads at its first failure and its section's strength under them (the bridge's
     pier_interaction), as a clause; empty where the run has none."""
     entry = case.get("pier_loads_at_first_failure", {}).get(pier)
-    if entry is None or entry["shear_span_m"] is None:
+    if entry is None or entry["shear_span_m"] is None or entry["strength_t"] is None:
         return ""
-    return (f"; with the loads then (axial {entry['axial_t']:.0f} t, moment / shear {entry['shear_span_m']:.1f} m at "
-            f"the {entry['end']}, double curvature {entry['double_curvature_m']:.1f} m) the springs' criterion "
-            f"gives {entry['strength_t']:.0f} t")
+    return (f"; its pore springs carried {entry['pore_shear_t']:.0f} t of it (the element springs of its touching "
+            f"elements the rest), axial {entry['pore_axial_t']:.0f} t, moment / shear {entry['shear_span_m']:.1f} m at "
+            f"the {entry['end']} (double curvature {entry['double_curvature_m']:.1f} m), where their criterion "
+            f"(eq. 6) gives {entry['strength_t']:.0f} t")
 
 
 def _time(value):

@@ -331,7 +331,8 @@ def flexure_shear_factor(scene, d, pier):
     The springs across a horizontal section share its shear V evenly, V / n each, and each
     fails at C + mu Fn (eq. 6). Fn is the axial load's share N / n less the bending's: the
     column, held by the deck at its top and its footing at its bottom, bends in double
-    curvature, M = V a at its ends with the shear span a = h / 2, and the spring at the
+    curvature, M = V a at its ends with the shear span a half the column's free height (from
+    its base section, on the held base elements, to the deck: double_curvature_span), and the spring at the
     section's tension face, c from its axis, takes M c / sum x^2 (x: each spring's distance
     from the axis along the bridge, the direction the bridge paper's field reports say the
     motion mainly had). That spring fails first, at V = (n C + mu N) / factor; the scene's C
@@ -343,8 +344,13 @@ def flexure_shear_factor(scene, d, pier):
     inertia = n_across * np.sum(x * x)
     if inertia == 0.0:
         return 1.0
+    return 1.0 + scene.pier_mu * n_along * n_across * double_curvature_span(scene, d, pier) * x.max() / inertia
+
+
+def double_curvature_span(scene, d, pier):
+    """Half the column's free height (m): its layers above the held base layer, up to the deck."""
     height = scene.pier2_height if pier == "pier2" else scene.pier3_height
-    return 1.0 + scene.pier_mu * n_along * n_across * (0.5 * height) * x.max() / inertia
+    return 0.5 * (round(height / d) - 1) * d
 
 
 def member_coefficients(scene, geometry, springs):
@@ -359,11 +365,12 @@ def member_coefficients(scene, geometry, springs):
     pier_beta = 1.0 + scene.pier_tension * area / (springs.kn_pore * d)
     # the prestressed box carries its own weight over 55 m uncracked; two element layers of
     # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 6 MPa > 3 MPa), so
-    # the deck gets an effective tensile strength that stands for the prestress. Measured: 7 MPa,
-    # which gives the two layers (17 sigma d^3) about the ultimate moment of such a box (some
-    # 115 MN m from a typical 5 MPa of prestress), breaks the deck at both mid-spans by 3.5 s of
-    # the 3 Hz vertical sine, pier 2 still standing; at 20 MPa the deck outlasts the shaking and,
-    # once pier 2 is crushed, hangs from pier 3 and drags its top down (doc/structures.md)
+    # the deck gets an effective tensile strength that stands for the prestress: deck_tension,
+    # 20 MPa. Tried and not kept: 7 MPa, which gives the two layers (17 sigma d^3) about the
+    # ultimate moment of such a box (some 115 MN m from a typical 5 MPa of prestress), breaks
+    # the deck at both mid-spans by 3.5 s of the 3 Hz vertical sine, pier 2 still standing; at
+    # 20 MPa the deck outlasts the shaking and, once pier 2 is crushed, hangs from pier 3 and
+    # drags its top down
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
     n_section = np.prod(column_section(scene, d))
@@ -505,10 +512,11 @@ def bridge_script(scene, geometry, springs, coefficients, production):
 
 
 def perturbation(scene):
-    """The elements moved at random by up to scene.perturb before the springs take their natural
-    lengths (which they do at the first step): the same bridge, stress-free, a little
-    different. LAMMPS seeds each atom's displacement by its position, so the copy is the same on
-    any number of ranks."""
+    """The elements moved at random by up to scene.perturb before the pore springs take their
+    natural lengths (which they do at the first step): the same bridge, a little different, its
+    pore springs stress-free (neighbours moved closer than their radii touch: their element
+    springs push them apart, which the settling damps). LAMMPS seeds each atom's displacement by
+    its position, so the copy is the same on any number of ranks."""
     if scene.perturb == 0.0:
         return []
     return [w.command("displace_atoms", "free random", *[f"{scene.perturb:.6g}"] * 3, scene.seed, "units box")]
@@ -566,36 +574,60 @@ def section_every(nsteps):
     return max(1, nsteps // 3000)
 
 
+@dataclass
+class SectionRecord:
+    """A section's record (section_force): at each time, the force (N) on the part beyond the
+    section along its axis and its moment (N m) about the section's centre, of all the springs
+    crossing it, and of their pore springs alone."""
+    times: np.ndarray
+    force: np.ndarray
+    moment: np.ndarray
+    pore_force: np.ndarray
+    pore_moment: np.ndarray
+
+    def at(self, when):
+        """(force, moment, pore force, pore moment) interpolated at `when` (s)."""
+        return tuple(np.array([np.interp(when, self.times, values[:, k]) for k in range(3)])
+                     for values in (self.force, self.moment, self.pore_force, self.pore_moment))
+
+
 def section_force(outdir, name, dt):
-    """(times, force, moment): at each record, the sum over the springs crossing the section
-    `name` of their force (N; the pore spring's normal and tangential parts and the element
-    spring's where the elements touch, compute bond/local fx fy fz, b5 b6 b7, b8 b9 b10) on the
-    element beyond it along its axis (SECTIONS: above a pier's section, on the
-    hinge's side of the restrainers), and the moment of those forces (N m) about the section's
-    centre, the mean of the crossing springs' midpoints in their places at the start."""
+    """The SectionRecord of the section `name`: at each record, the sum over the springs
+    crossing it of their force on the element beyond it along its axis (SECTIONS: above a pier's
+    section, on the hinge's side of the restrainers): the pore spring's normal and tangential
+    parts (compute bond/local fx fy fz, b5 b6 b7) and the element spring's where the elements
+    touch (b8 b9 b10); and the moment of those forces about the section's centre, the mean of
+    the crossing springs' midpoints in their places at the start, with their arms in the
+    section's plane. A spring removed leaves the
+    record: the contact of its elements, which pair_style edem then computes, is not in it."""
     outdir = pathlib.Path(outdir)
     saved = np.load(outdir / "members.npz")
     points = saved["points"]
     along = points[:, SECTIONS[name]]
     by_step = lammps_run.read_dump_by_step(outdir / f"section_{name}.dump")
-    totals, moments, centre = [], [], None
+    sums, centre = {"force": [], "moment": [], "pore_force": [], "pore_moment": []}, None
     for _, columns in by_step:
         id1, id2 = (columns[key].astype(int) for key in SECTION_IDS)
         crossing = np.abs(along[id1 - 1] - along[id2 - 1]) > 0.5 * saved["spacing"]
         midpoints = 0.5 * (points[id1 - 1] + points[id2 - 1])
-        if centre is None:
-            centre = midpoints[crossing].mean(axis=0) if crossing.any() else np.zeros(3)
+        if centre is None and crossing.any():
+            centre = midpoints[crossing].mean(axis=0)
         # the force on the first atom; on the element beyond it has the sign of (first atom beyond)
-        sign = np.where(along[id1 - 1] > along[id2 - 1], 1.0, -1.0)
-        force = sum(np.c_[tuple(columns[key] for key in SECTION_FORCES[k:k + 3])] for k in (0, 3, 6))
-        force *= (sign * crossing)[:, None]
-        totals.append(force.sum(axis=0))
-        moments.append(np.cross(midpoints - centre, force).sum(axis=0))
-    return np.array([step for step, _ in by_step]) * dt, np.reshape(totals, (-1, 3)), np.reshape(moments, (-1, 3))
+        sign = np.where(along[id1 - 1] > along[id2 - 1], 1.0, -1.0) * crossing
+        pore, element = (sum(np.c_[tuple(columns[key] for key in SECTION_FORCES[k:k + 3])] for k in first)
+                         * sign[:, None] for first in ((0, 3), (6,)))
+        # arms in the section's plane (a pier's column steps with the deck's grade, 6 cm across it)
+        arms = midpoints - (centre if centre is not None else 0.0)
+        arms[:, SECTIONS[name]] = 0.0
+        for label, force in (("force", pore + element), ("pore_force", pore)):
+            sums[label].append(force.sum(axis=0))
+            sums[label.replace("force", "moment")].append(np.cross(arms, force).sum(axis=0))
+    return SectionRecord(np.array([step for step, _ in by_step]) * dt,
+                         **{label: np.reshape(values, (-1, 3)) for label, values in sums.items()})
 
 
 def section_records(outdir, dt):
-    """{section name: section_force's (times, force, moment)} of every recorded section."""
+    """{section name: its SectionRecord (section_force)} of every recorded section."""
     return {name: section_force(outdir, name, dt) for name in SECTIONS}
 
 
@@ -604,7 +636,8 @@ def member_forces(records):
     shear at mid-height and the restrainers' tension (they pull the hinge's side towards the
     deck, -x)."""
     forces = {}
-    for name, (times, force, _) in records.items():
+    for name, record in records.items():
+        times, force = record.times, record.force
         value = np.hypot(force[:, 0], force[:, 1]) if SECTIONS[name] == 2 else -force[:, 0]
         forces[name] = (times, value / TONNE_FORCE)
     return forces
@@ -659,24 +692,30 @@ def section_strength(scene, geometry, pier, force, moment):
     torsion = moment[2] / np.sum(x * x + y * y)
     tangential = np.hypot(force[0] / n - torsion * y, force[1] / n + torsion * x)
     growth = np.max(tangential - mu * bending)    # the weakest spring: the loads' scale at failure is smallest
+    if not growth > 0.0:
+        return None    # no load, or one whose growth fails no spring by eq. 6
     return math.hypot(force[0], force[1]) * (cohesion + mu * force[2] / n) / growth
 
 
 def pier_interaction(scene, geometry, pier, record, when):
-    """The pier's loads at the record before `when` (s) and what they mean for its strength: the
-    mid-height shear and axial load (t), and for the weaker end section (the base or the top)
-    its shear span, moment over shear (m; double curvature: half the column's height), and its
-    strength under those loads (section_strength, t)."""
-    times, force, moment = record
-    k = max(0, int(np.searchsorted(times, when, side="right")) - 1)
-    ends = end_section_loads(geometry, pier, force[k], moment[k])
-    strength = {end: section_strength(scene, geometry, pier, force[k], m) for end, m in ends.items()}
-    weaker = min(strength, key=strength.get)
-    shear = math.hypot(force[k][0], force[k][1])
-    return {"time_s": float(times[k]), "shear_t": shear / TONNE_FORCE, "axial_t": float(force[k][2]) / TONNE_FORCE,
-            "end": weaker, "shear_span_m": float(np.linalg.norm(ends[weaker][:2])) / shear if shear > 0 else None,
-            "double_curvature_m": 0.5 * sum(geometry.pier_end_arms(pier)),
-            "strength_t": strength[weaker] / TONNE_FORCE}
+    """The pier's loads at `when` (s, its first failure; the record interpolated) and what they
+    mean for its strength. The springs that fail are the pore springs, by eq. 6 on their own
+    forces; where the column's elements touch, the element springs carry part of the section's
+    load beside them. So: the mid-height shear of all the springs and of the pore springs (t),
+    the pore springs' axial load (t), and for the weaker end section (the base or the top,
+    end_section_loads) the moment over shear of the pore springs' loads (m; double curvature:
+    half the column's free height) and the pore springs' shear at which the first of them fails
+    under those loads (section_strength, t; None if none would)."""
+    force, _, pore, pore_moment = record.at(when)
+    ends = end_section_loads(geometry, pier, pore, pore_moment)
+    strength = {end: section_strength(scene, geometry, pier, pore, m) for end, m in ends.items()}
+    weaker = min(strength, key=lambda end: math.inf if strength[end] is None else strength[end])
+    pore_shear = math.hypot(pore[0], pore[1])
+    return {"time_s": float(when), "shear_t": math.hypot(force[0], force[1]) / TONNE_FORCE,
+            "pore_shear_t": pore_shear / TONNE_FORCE, "pore_axial_t": float(pore[2]) / TONNE_FORCE, "end": weaker,
+            "shear_span_m": float(np.linalg.norm(ends[weaker][:2])) / pore_shear if pore_shear > 0 else None,
+            "double_curvature_m": double_curvature_span(scene, geometry.d, pier),
+            "strength_t": None if strength[weaker] is None else strength[weaker] / TONNE_FORCE}
 
 
 def final_positions(outdir, indices):
@@ -790,10 +829,12 @@ def loads_text(loads):
     lines = []
     for pier, entry in loads.items():
         span = f"{entry['shear_span_m']:.1f} m" if entry["shear_span_m"] is not None else "-"
+        strength = f"{entry['strength_t']:.0f} t" if entry["strength_t"] is not None else "-"
         lines.append(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
-                     f"axial load {entry['axial_t']:.0f} t; at the {entry['end']} moment / shear {span} (double "
-                     f"curvature: {entry['double_curvature_m']:.1f} m); the springs' criterion (eq. 6) under these "
-                     f"loads: {entry['strength_t']:.0f} t")
+                     f"{entry['pore_shear_t']:.0f} t of it in the pore springs (the rest in the element springs of "
+                     f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} their "
+                     f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); the pore "
+                     f"springs' criterion (eq. 6) under these loads: {strength} of their shear")
     return "\n".join(lines)
 
 
