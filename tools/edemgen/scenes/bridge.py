@@ -833,8 +833,8 @@ def loads_text(loads):
         lines.append(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
                      f"{entry['pore_shear_t']:.0f} t of it in the pore springs (the rest in the element springs of "
                      f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} their "
-                     f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); the pore "
-                     f"springs' criterion (eq. 6) under these loads: {strength} of their shear")
+                     f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); with their "
+                     f"shear shared evenly, the first of them would fail (eq. 6) at {strength} of it")
     return "\n".join(lines)
 
 
