@@ -2,7 +2,7 @@
 """Benchmark: EDEM's pore and element springs against LAMMPS's BPM package on a bonded lattice.
 
 The same 3D block of unit spheres on a simple cubic lattice (nearest-neighbour bonds, the end
-layers clamped, gravity, small random velocities, nothing breaks), run with
+layers clamped, gravity, nothing breaks), at rest or vibrating (STATES), run with
   edem      bond_style edem + pair_style edem (the element springs between bonded spheres
             computed by the bond style, the default)
   edem-pair the same with overlay/pair yes: pair_style edem computes them (before 2026-12-12)
@@ -14,16 +14,19 @@ particle-steps per second, nanoseconds per bond-step (the Bond section of LAMMPS
 breakdown over bonds x steps, wall time), the breakdown, the memory per element, and the
 ratios edem/bpm and bond edem/bond harmonic, as a table and a JSON file.
 
-    /usr/bin/python3 bench/lattice.py [--size small|large|both] [--nprocs 1 2] [--repeats 3]
-                                      [--json out.json]
+    /usr/bin/python3 bench/lattice.py [--size small|large|both] [--nprocs 1 2]
+                                      [--state quiet vibrating] [--repeats 3] [--json out.json]
 """
 import argparse
 import json
+import math
 import pathlib
 import re
 import statistics
 import sys
 import tempfile
+
+import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
@@ -55,12 +58,34 @@ group           clamped region ends
 group           free subtract all clamped
 {model}
 print           "bench-bonds $(bonds)"
-velocity        free create 1e-3 5151 dist gaussian mom yes rot yes
+velocity        free create {temperature:.6g} 5151 dist gaussian mom yes rot yes
 fix             weight free gravity 9.80665 vector 0 0 -1
 timestep        {dt}
 thermo          {steps}
+{record}
 run             {steps}
 """
+# the lattice's states: the spheres' initial random speed (m/s, root mean square of a component).
+# Quiet: at rest (velocity create at 1e-3 K, as before 2026-12-17: 5e-15 m/s), the bonded
+# spheres touching or apart as gravity leaves them. Vibrating: the vibration's amplitude,
+# about v / omega with omega = sqrt(KN / m) = 138 rad/s, is several times gravity's sag of a
+# spring (g / omega^2 = 0.5 mm), so that bonded spheres come into and out of contact. The
+# dashpots (GAMMA, the same in both states) damp a pair's relative motion at a rate of about
+# 4-8 1/s: over the small lattice's 1.45 s the vibration fades (the share of contacts
+# changing falls, the report gives it over the last tenth too), over the large one's 0.14 s
+# it lasts; in both the touching pairs, about half of them, lie at random along the bond list
+BOLTZMANN = 1.380649e-23    # J/K: velocity create takes a temperature
+STATES = {"quiet": None, "vibrating": 0.3}
+
+# the record of the bonds' lengths for the share of bonded pairs whose contact changes
+RECORD_EVERY = 5
+# (the bonds of a slab of the lattice, x < 10, to keep the record small)
+RECORD = """region          bench_slab block INF 9.5 INF INF INF INF
+group           bench_slab region bench_slab
+compute         bench_ends bench_slab property/local batom1 batom2
+compute         bench_length bench_slab bond/local dist
+dump            bench_bonds bench_slab local {every} bonds.dump c_bench_ends[1] c_bench_ends[2] c_bench_length
+dump_modify     bench_bonds format float %.9g"""
 
 EDEM = """special_bonds   {special}
 pair_style      edem
@@ -93,13 +118,39 @@ fix             integrate free nve/sphere""",
 }
 
 
-def input_text(model, counts, steps):
+def temperature(state):
+    """velocity create's temperature (K) for the state's speed: m v^2 = k_B T per component."""
+    speed = STATES[state]
+    return 1e-3 if speed is None else MASS_DENSITY * math.pi / 6.0 * speed ** 2 / BOLTZMANN
+
+
+def input_text(model, counts, steps, state="quiet", record=False):
     nx, ny, nz = counts
-    mass = MASS_DENSITY * 3.141592653589793 / 6.0
+    mass = MASS_DENSITY * math.pi / 6.0
     dt = 0.1 * (mass / KN) ** 0.5
     return COMMON.format(xb=nx + 1, yb=ny + 1, zb=nz + 1, xl=nx - 1 + 0.01, yl=ny - 1 + 0.01,
                          zl=nz - 1 + 0.01, density=MASS_DENSITY, xe0=0.5, xe1=nx - 1.5,
-                         model=MODELS[model], dt=dt, steps=steps, comm_cutoff=COMM_CUTOFF)
+                         model=MODELS[model], dt=dt, steps=steps, comm_cutoff=COMM_CUTOFF, temperature=temperature(state),
+                         record=RECORD.format(every=RECORD_EVERY) if record else "")
+
+
+def contact_changes(counts, steps, state, workdir):
+    """The share of the bonded pairs (of a slab of the lattice) whose contact (touching: closer
+    than the sum of the radii, 1) changes from one record to the next, RECORD_EVERY steps apart,
+    on average over the run and over its last tenth, and the share touching at the end: how
+    often the element springs of bonded spheres switch on and off (edem's run, one rank, not
+    timed)."""
+    (workdir / "in.lattice").write_text(input_text("edem", counts, steps, state, record=True))
+    lammps_run.run("in.lattice", workdir, 1, log="none")
+    touching = []
+    for _, columns in lammps_run.read_dump_by_step(workdir / "bonds.dump"):
+        ends = np.sort(np.c_[columns["c_bench_ends[1]"], columns["c_bench_ends[2]"]].astype(np.int64), axis=1)
+        order = np.lexsort((ends[:, 1], ends[:, 0]))
+        touching.append(columns["c_bench_length"][order] < 1.0)
+    changed = np.array([np.mean(a != b) for a, b in zip(touching, touching[1:])])
+    return {"every_steps": RECORD_EVERY, "mean": float(changed.mean()),
+            "last_tenth": float(changed[-max(1, len(changed) // 10):].mean()),
+            "touching": float(np.mean(touching[-1]))}
 
 
 def parse(out):
@@ -112,18 +163,19 @@ def parse(out):
             "breakdown_s": run["sections"], "memory_mb_per_rank": float(memory)}
 
 
-def run_once(model, counts, steps, nprocs, workdir):
-    (workdir / "in.lattice").write_text(input_text(model, counts, steps))
+def run_once(model, counts, steps, state, nprocs, workdir):
+    (workdir / "in.lattice").write_text(input_text(model, counts, steps, state))
     return parse(lammps_run.run("in.lattice", workdir, nprocs, log="none"))
 
 
-def bench(size, nprocs, repeats, workdir):
+def bench(size, state, nprocs, repeats, workdir, contacts):
     counts, steps = SIZES[size]
     samples = {model: [] for model in MODELS}
     for _ in range(repeats):    # alternating, so that every model sees the same machine load
         for model in MODELS:
-            samples[model].append(run_once(model, counts, steps, nprocs, workdir))
-    result = {"size": size, "lattice": counts, "steps": steps, "nprocs": nprocs, "repeats": repeats, "models": {}}
+            samples[model].append(run_once(model, counts, steps, state, nprocs, workdir))
+    result = {"size": size, "state": state, "lattice": counts, "steps": steps, "nprocs": nprocs, "repeats": repeats,
+              "contacts": contacts, "models": {}}
     for model, runs in samples.items():
         loop = statistics.median(r["loop_s"] for r in runs)
         bond = statistics.median(r["breakdown_s"]["Bond"] for r in runs)
@@ -146,8 +198,11 @@ def bench(size, nprocs, repeats, workdir):
 
 
 def print_table(result):
-    print(f"\n{result['size']} lattice {result['lattice']}, {result['steps']} steps, {result['nprocs']} rank(s), "
-          f"{result['repeats']} repeats (medians)")
+    contacts = result["contacts"]
+    print(f"\n{result['size']} lattice {result['lattice']}, {result['state']}, {result['steps']} steps, "
+          f"{result['nprocs']} rank(s), {result['repeats']} repeats (medians); edem's bonded pairs touching at the end "
+          f"{100 * contacts['touching']:.0f} %, changing contact every {contacts['every_steps']} steps "
+          f"{100 * contacts['mean']:.1f} % (last tenth of the run {100 * contacts['last_tenth']:.1f} %)")
     print(f"{'model':9s} {'atoms':>7s} {'bonds':>7s} {'loop (s)':>9s} {'atom-steps/s':>13s} {'ns/bond-step':>13s} "
           f"{'Pair':>7s} {'Bond':>7s} {'Neigh':>7s} {'Comm':>7s} {'Modify':>7s} {'B/elem':>7s}")
     for model, m in result["models"].items():
@@ -161,10 +216,22 @@ def print_table(result):
           f"bond edem costs {result['bond_edem_over_harmonic']:.2f}x bond harmonic per bond-step")
 
 
+def print_state_ratios(results):
+    """Per model, ns per bond-step vibrating over quiet (results of one size and rank count)."""
+    by_state = {r["state"]: r for r in results}
+    if "quiet" not in by_state or "vibrating" not in by_state:
+        return
+    quiet, vibrating = by_state["quiet"]["models"], by_state["vibrating"]["models"]
+    ratios = ", ".join(f"{model} {vibrating[model]['ns_per_bond_step'] / quiet[model]['ns_per_bond_step']:.2f}x"
+                       for model in MODELS)
+    print(f"{results[0]['size']}, {results[0]['nprocs']} rank(s): ns per bond-step vibrating / quiet: {ratios}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--size", choices=("small", "large", "both"), default="both")
     parser.add_argument("--nprocs", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--state", choices=tuple(STATES), nargs="+", default=list(STATES))
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--json", type=pathlib.Path)
     args = parser.parse_args(argv)
@@ -172,14 +239,21 @@ def main(argv=None):
     results = []
     with tempfile.TemporaryDirectory() as tmp:
         for size in sizes:
+            counts, steps = SIZES[size]
+            contacts = {state: contact_changes(counts, steps, state, pathlib.Path(tmp)) for state in args.state}
             for nprocs in args.nprocs:
-                results.append(bench(size, nprocs, args.repeats, pathlib.Path(tmp)))
-                print_table(results[-1])
+                for state in args.state:
+                    results.append(bench(size, state, nprocs, args.repeats, pathlib.Path(tmp), contacts[state]))
+                    print_table(results[-1])
     for size in sizes:
-        by_ranks = {r["nprocs"]: r for r in results if r["size"] == size}
-        if 1 in by_ranks and 2 in by_ranks:
-            efficiency = by_ranks[1]["models"]["edem"]["median_loop_s"] / (2 * by_ranks[2]["models"]["edem"]["median_loop_s"])
-            print(f"{size}: edem parallel efficiency 1 -> 2 ranks {100 * efficiency:.0f} %")
+        for state in args.state:
+            by_ranks = {r["nprocs"]: r for r in results if r["size"] == size and r["state"] == state}
+            if 1 in by_ranks and 2 in by_ranks:
+                efficiency = (by_ranks[1]["models"]["edem"]["median_loop_s"]
+                              / (2 * by_ranks[2]["models"]["edem"]["median_loop_s"]))
+                print(f"{size}, {state}: edem parallel efficiency 1 -> 2 ranks {100 * efficiency:.0f} %")
+        for nprocs in args.nprocs:
+            print_state_ratios([r for r in results if r["size"] == size and r["nprocs"] == nprocs])
     if args.json:
         args.json.write_text(json.dumps(results, indent=2) + "\n")
     return 0

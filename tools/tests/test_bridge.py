@@ -11,6 +11,7 @@ import pytest
 from edemgen import lammps_run
 from edemgen.analysis import members
 from edemgen.analysis.viewer import ELEMENT_COLUMNS
+from edemgen.edem_outputs import FAILURE_VALUES
 from edemgen.errors import ParameterError
 from edemgen.scenes import bridge
 
@@ -225,6 +226,26 @@ def test_section_strength_of_a_recorded_oblique_load_is_its_weakest_springs(tmp_
     expected = np.hypot(*shear) * scale[scale > 0].min()
     assert bridge.section_strength(scene, geometry, "pier2", record.pore_force[0], record.pore_moment[0]) == \
         pytest.approx(expected)
+
+
+def test_the_end_where_a_pier_first_failed(tmp_path):
+    """From the failure log: a spring into the held base elements, a joint with the deck, or
+    elsewhere in the column."""
+    kinds = np.array(["base", "pier2", "pier2", "deck", "pier3", "pier3"])
+    names = list(bridge.MEMBERS)
+    pairs = [[1, 2], [2, 3], [3, 4], [5, 6]]
+    springs = [names.index("pier2"), names.index("pier2"), names.index("pier2 joints"), names.index("pier3")]
+    for rows, pier2, pier3 in (([(1, 2, 5), (3, 4, 9)], "base", None), ([(3, 4, 5), (1, 2, 9)], "top", None),
+                               ([(2, 3, 5), (5, 6, 7)], None, None)):
+        folder = tmp_path / f"{pier2}"
+        folder.mkdir()
+        members.save(folder / "members.npz", pairs, springs, bridge.MEMBERS, kind=kinds)
+        lines = [f"{i} {j} {t} 0 0 0 2" for i, j, t in rows]
+        (folder / "failures.dump").write_text(
+            f"ITEM: TIMESTEP\n10\nITEM: NUMBER OF ENTRIES\n{len(lines)}\nITEM: ENTRIES "
+            + " ".join(FAILURE_VALUES) + "\n" + "\n".join(lines) + "\n")
+        assert bridge.first_failed_end(folder, "pier2") == pier2
+        assert bridge.first_failed_end(folder, "pier3") == pier3
 
 
 def test_pier_strength_carries_the_bending_of_double_curvature():

@@ -697,25 +697,43 @@ def section_strength(scene, geometry, pier, force, moment):
     return math.hypot(force[0], force[1]) * (cohesion + mu * force[2] / n) / growth
 
 
-def pier_interaction(scene, geometry, pier, record, when):
+def first_failed_end(outdir, pier):
+    """Where the pier's first spring failed: "base" (a spring into its held base elements),
+    "top" (one of its joints with the deck) or None (elsewhere in the column, or none)."""
+    saved = np.load(pathlib.Path(outdir) / "members.npz")
+    names = [str(name) for name in saved["names"]]
+    member_of = {(int(i), int(j)): names[m] for (i, j), m in zip(saved["pairs"], saved["members"])}
+    springs, first = members.first_failure_log(outdir)
+    failed = [(first["time"][k], key) for k, key in enumerate(springs) if member_of.get(key) in (pier, f"{pier} joints")]
+    if not failed:
+        return None
+    _, key = min(failed)
+    if member_of[key] == f"{pier} joints":
+        return "top"
+    return "base" if "base" in saved["kind"][np.array(key) - 1] else None
+
+
+def pier_interaction(scene, geometry, pier, record, when, end=None):
     """The pier's loads at `when` (s, its first failure; the record interpolated) and what they
     mean for its strength. The springs that fail are the pore springs, by eq. 6 on their own
     forces; where the column's elements touch, the element springs carry part of the section's
     load beside them. So: the mid-height shear of all the springs and of the pore springs (t),
     the pore springs' axial load (t), and for the weaker end section (the base or the top,
-    end_section_loads) the moment over shear of the pore springs' loads (m; double curvature:
-    half the column's free height) and the pore springs' shear at which the first of them fails
-    under those loads (section_strength, t; None if none would)."""
+    end_section_loads; `end`, where the first spring failed, if given) the moment over shear of
+    the pore springs' loads (m; double curvature: half the column's free height) and the pore
+    springs' shear at which the first of them fails under those loads (section_strength, t; None
+    if none would)."""
     force, _, pore, pore_moment = record.at(when)
     ends = end_section_loads(geometry, pier, pore, pore_moment)
-    strength = {end: section_strength(scene, geometry, pier, pore, m) for end, m in ends.items()}
-    weaker = min(strength, key=lambda end: math.inf if strength[end] is None else strength[end])
+    strength = {name: section_strength(scene, geometry, pier, pore, m) for name, m in ends.items()}
+    chosen = end or min(strength, key=lambda name: math.inf if strength[name] is None else strength[name])
     pore_shear = math.hypot(pore[0], pore[1])
     return {"time_s": float(when), "shear_t": math.hypot(force[0], force[1]) / TONNE_FORCE,
-            "pore_shear_t": pore_shear / TONNE_FORCE, "pore_axial_t": float(pore[2]) / TONNE_FORCE, "end": weaker,
-            "shear_span_m": float(np.linalg.norm(ends[weaker][:2])) / pore_shear if pore_shear > 0 else None,
+            "pore_shear_t": pore_shear / TONNE_FORCE, "pore_axial_t": float(pore[2]) / TONNE_FORCE, "end": chosen,
+            "end_failed_first": end is not None,
+            "shear_span_m": float(np.linalg.norm(ends[chosen][:2])) / pore_shear if pore_shear > 0 else None,
             "double_curvature_m": double_curvature_span(scene, geometry.d, pier),
-            "strength_t": None if strength[weaker] is None else strength[weaker] / TONNE_FORCE}
+            "strength_t": None if strength[chosen] is None else strength[chosen] / TONNE_FORCE}
 
 
 def final_positions(outdir, indices):
@@ -787,7 +805,8 @@ def report(outdir, scene, dt, duration):
     records = section_records(outdir, dt)
     forces = member_forces(records)
     geometry = Geometry(scene)
-    loads = {pier: pier_interaction(scene, geometry, pier, records[pier], sequence[pier]["first_failure_s"])
+    loads = {pier: pier_interaction(scene, geometry, pier, records[pier], sequence[pier]["first_failure_s"],
+                                    first_failed_end(outdir, pier))
              for pier in ("pier2", "pier3") if sequence[pier]["first_failure_s"] is not None}
     peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
     at_failure = forces_at_failure(sequence, forces, scene)
@@ -832,7 +851,8 @@ def loads_text(loads):
         strength = f"{entry['strength_t']:.0f} t" if entry["strength_t"] is not None else "-"
         lines.append(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
                      f"{entry['pore_shear_t']:.0f} t of it in the pore springs (the rest in the element springs of "
-                     f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} their "
+                     f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} "
+                     f"({'where its first spring failed' if entry['end_failed_first'] else 'its weaker end'}) their "
                      f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); with their "
                      f"shear shared evenly, the first of them would fail (eq. 6) at {strength} of it")
     return "\n".join(lines)
