@@ -151,6 +151,9 @@ def test_member_forces_sum_the_force_across_each_section(tmp_path):
     # the pore springs alone: the touching spring's element force (0, 0, 1) left out
     assert record.pore_force[0] == pytest.approx(np.array([1.0, -1.0, 9.0]) * t)
     assert record.pore_moment[0] == pytest.approx(np.array([0.0, -0.5, 1.5]) * t)
+    # the pore springs' in-plane forces on the upper atoms, (-2, -2) and (3, 1): the larger over the
+    # mean's magnitude, |(3, 1)| / (|(1, -1)| / 2)
+    assert record.pore_peak_share[0] == pytest.approx(np.hypot(3, 1) * 2 / np.hypot(1, -1))
     force, moment, pore, _ = record.at(5.0)
     assert force == pytest.approx(record.force[0]) and pore == pytest.approx(record.pore_force[0])
 

@@ -578,17 +578,22 @@ def section_every(nsteps):
 class SectionRecord:
     """A section's record (section_force): at each time, the force (N) on the part beyond the
     section along its axis and its moment (N m) about the section's centre, of all the springs
-    crossing it, and of their pore springs alone."""
+    crossing it, and of their pore springs alone; and the largest pore spring's share of the
+    pore springs' force across the section (in its plane) over an even share."""
     times: np.ndarray
     force: np.ndarray
     moment: np.ndarray
     pore_force: np.ndarray
     pore_moment: np.ndarray
+    pore_peak_share: np.ndarray
 
     def at(self, when):
         """(force, moment, pore force, pore moment) interpolated at `when` (s)."""
         return tuple(np.array([np.interp(when, self.times, values[:, k]) for k in range(3)])
                      for values in (self.force, self.moment, self.pore_force, self.pore_moment))
+
+    def peak_share_at(self, when):
+        return float(np.interp(when, self.times, self.pore_peak_share))
 
 
 def section_force(outdir, name, dt):
@@ -605,7 +610,7 @@ def section_force(outdir, name, dt):
     points = saved["points"]
     along = points[:, SECTIONS[name]]
     by_step = lammps_run.read_dump_by_step(outdir / f"section_{name}.dump")
-    sums, centre = {"force": [], "moment": [], "pore_force": [], "pore_moment": []}, None
+    sums, centre = {"force": [], "moment": [], "pore_force": [], "pore_moment": [], "pore_peak_share": []}, None
     for _, columns in by_step:
         id1, id2 = (columns[key].astype(int) for key in SECTION_IDS)
         crossing = np.abs(along[id1 - 1] - along[id2 - 1]) > 0.5 * saved["spacing"]
@@ -622,8 +627,18 @@ def section_force(outdir, name, dt):
         for label, force in (("force", pore + element), ("pore_force", pore)):
             sums[label].append(force.sum(axis=0))
             sums[label.replace("force", "moment")].append(np.cross(arms, force).sum(axis=0))
+        sums["pore_peak_share"].append(peak_share(pore[crossing], SECTIONS[name]))
     return SectionRecord(np.array([step for step, _ in by_step]) * dt,
-                         **{label: np.reshape(values, (-1, 3)) for label, values in sums.items()})
+                         **{label: np.reshape(values, (-1, 3)) if label != "pore_peak_share" else np.array(values)
+                            for label, values in sums.items()})
+
+
+def peak_share(forces, axis):
+    """The largest of these springs' forces in the plane normal to `axis` over their mean's
+    magnitude (1: shared evenly; 0 without springs or force)."""
+    in_plane = np.delete(forces, axis, axis=1)
+    total = np.linalg.norm(in_plane.sum(axis=0))
+    return float(np.linalg.norm(in_plane, axis=1).max() * len(in_plane) / total) if total > 0 else 0.0
 
 
 def section_records(outdir, dt):
@@ -730,7 +745,7 @@ def pier_interaction(scene, geometry, pier, record, when, end=None):
     pore_shear = math.hypot(pore[0], pore[1])
     return {"time_s": float(when), "shear_t": math.hypot(force[0], force[1]) / TONNE_FORCE,
             "pore_shear_t": pore_shear / TONNE_FORCE, "pore_axial_t": float(pore[2]) / TONNE_FORCE, "end": chosen,
-            "end_failed_first": end is not None,
+            "end_failed_first": end is not None, "mid_height_peak_share": record.peak_share_at(when),
             "shear_span_m": float(np.linalg.norm(ends[chosen][:2])) / pore_shear if pore_shear > 0 else None,
             "double_curvature_m": double_curvature_span(scene, geometry.d, pier),
             "strength_t": None if strength[chosen] is None else strength[chosen] / TONNE_FORCE}
@@ -854,7 +869,8 @@ def loads_text(loads):
                      f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} "
                      f"({'where its first spring failed' if entry['end_failed_first'] else 'its weaker end'}) their "
                      f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); with their "
-                     f"shear shared evenly, the first of them would fail (eq. 6) at {strength} of it")
+                     f"shear shared evenly, the first of them would fail (eq. 6) at {strength} of it; the most "
+                     f"loaded of them at mid-height carried {entry['mid_height_peak_share']:.1f} times an even share")
     return "\n".join(lines)
 
 
