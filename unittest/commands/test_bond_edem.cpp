@@ -498,38 +498,11 @@ TEST_F(BondEDEMTest, SingleReportsStrainForcesAndState)
     EXPECT_NEAR(row[1], 0.5 * 1e6 * (r - 1) * (r - 1) + 0.5 * row[5] * row[5] / 5e5, 1e-9);
 }
 
-// normal (fx fy fz) plus tangential (b5 b6 b7) force on compute bond/local's first atom is the
-// whole spring force on that atom, also when the bond is stored with the higher ID (newton
-// bond on, created as 2 1), where the history's order and the caller's differ
-TEST_F(BondEDEMTest, SingleGivesTheWholeForceOnTheFirstAtom)
-{
-    for (const char *order : {"1 2", "2 1"}) {
-        two_spheres(1.0, "edem break no", "1e6 5e5 1.5 1e9 0.5 0 0", "on", false);
-        HIDE_OUTPUT([&] {
-            command(std::string("create_bonds single/bond 1 ") + order + " special yes");
-            command("fix pull right move linear 0.01 0.002 0");
-            command("compute bl all bond/local force fx fy fz b5 b6 b7");
-            command("compute ids all property/local batom1");
-            command("run 100 post no");
-        });
-        auto bl = lmp->modify->get_compute_by_id("bl");
-        auto ids = lmp->modify->get_compute_by_id("ids");
-        bl->compute_local();
-        ids->compute_local();
-        ASSERT_EQ(bl->size_local_rows, 1);
-        const double *row = bl->array_local[0];
-        const int first = static_cast<int>(ids->vector_local[0]);
-        EXPECT_EQ(first, order[0] - '0');
-        for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(row[1 + k] + row[4 + k], force_on(first)[k], 1e-9 * std::fabs(row[0]))
-                << "order " << order << ", component " << k;
-        EXPECT_GT(std::hypot(row[4], row[5]), 1e-3 * std::fabs(row[0]));    // a real shear part
-    }
-}
-
-// between touching bonded spheres the element spring (computed by the bond style, overlay/pair
-// no) is in b8 b9 b10: with the pore spring's fx fy fz and b5 b6 b7 they make the whole force on
-// the first atom, whichever order the bond was created in; apart, b8 b9 b10 are zero
+// normal (fx fy fz) plus tangential (b5 b6 b7) force of the pore spring on compute bond/local's
+// first atom, plus (b8 b9 b10) the element spring's between touching bonded spheres (computed by
+// the bond style, overlay/pair no), is the whole force on that atom, also when the bond is
+// stored with the higher ID (newton bond on, created as 2 1), where the history's order and the
+// caller's differ; apart, b8 b9 b10 are zero
 class BondEDEMSingleTest : public BondEDEMTest {
 protected:
     // two spheres `distance` apart, bonded in `order`, the element spring sliding (friction
@@ -543,7 +516,7 @@ protected:
             command(std::string("create_bonds single/bond 1 ") + order + " special yes");
             command("pair_style edem");
             command("pair_coeff * * 1e8 4e7 0.001 1e5 1e5");
-            command(std::string("fix pull right move linear 0 ") + (free_left ? "1.0" : "0.002") + " 0");
+            command(std::string("fix pull right move linear ") + (free_left ? "0 1.0" : "0.01 0.002") + " 0");
             if (free_left) {    // pressed against the right one, so that they keep touching
                 command("fix free left nve/sphere");
                 command("fix press left addforce 1e5 0 0");
@@ -574,6 +547,7 @@ TEST_F(BondEDEMSingleTest, AddsTheElementSpringOfTouchingElements)
                 EXPECT_NEAR(row[1 + k] + row[4 + k] + row[7 + k], force_on(first)[k],
                             1e-9 * std::hypot(row[0], element))
                     << "order " << order << ", distance " << distance << ", component " << k;
+            EXPECT_GT(std::hypot(row[4], row[5]), 1e-3 * std::fabs(row[0]));    // a real shear part
             if (distance < 1.0)
                 EXPECT_GT(element, 10.0 * std::fabs(row[0]));    // the stiffer element spring
             else
