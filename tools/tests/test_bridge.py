@@ -170,14 +170,13 @@ def test_a_column_in_double_curvature_has_equal_and_opposite_end_moments():
 
 def test_section_strength_under_double_curvature_is_the_assigned_strength():
     """The scene's cohesion puts the first failure of the section at the assigned shear when it
-    bends as flexure_shear_factor assumes (M = V h / 2, along the bridge, the deck's weight on
+    bends as flexure_shear_factor assumes (M = V a, a half the free height, along the bridge, the deck's weight on
     it); a shear across the bridge bends the deeper side (3 elements) and fails later, torsion
     sooner."""
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
     for pier, height in (("pier2", 8.0), ("pier3", 11.0)):
-        assert bridge.double_curvature_span(scene, geometry.d, pier) == 0.5 * height == 0.5 * sum(
-            geometry.pier_end_arms(pier))
+        assert bridge.double_curvature_span(geometry, pier) == 0.5 * height
         shear = bridge.assigned_strengths(scene)[pier] * bridge.TONNE_FORCE
         axial = bridge.pier_axial_load(scene, pier)
         along = bridge.section_strength(scene, geometry, pier, np.array([shear, 0.0, axial]),

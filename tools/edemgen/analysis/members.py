@@ -32,10 +32,15 @@ def first_failure_log(outdir, log="failures.dump"):
     return list(first), lammps_run.Columns(columns.source, {name: values[chosen] for name, values in columns.items()})
 
 
+def spring_members(saved):
+    """{(atom ID, atom ID) as members.npz lists them: the member index} of a loaded members.npz."""
+    return {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+
+
 def first_failures(outdir, log="failures.dump"):
     """(member index, step) of each spring's first failure, each spring once."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
-    member_of = {(int(i), int(j)): int(m) for (i, j), m in zip(saved["pairs"], saved["members"])}
+    member_of = spring_members(saved)
     springs, first = first_failure_log(outdir, log)
     known = [k for k, key in enumerate(springs) if key in member_of]
     return (np.array([member_of[springs[k]] for k in known], dtype=int),

@@ -318,8 +318,8 @@ def copies_section(case, copies):
 
     lines = ["### One run is one draw", "",
              f"The same bridge with every free element moved by up to {PERTURB * 1e6:g} um at random before it "
-             f"settles (`edemgen bridge --perturb {PERTURB:g} --seed N`; stress-free, as the springs take their "
-             "lengths at the first step). When each member lost 10 % of its springs (s), and the end:", "",
+             f"settles (`edemgen bridge --perturb {PERTURB:g} --seed N`; its pore springs stress-free, as they take "
+             "their lengths at the first step). When each member lost 10 % of its springs (s), and the end:", "",
              *header_row("run", *(f"{name} 10 %" for name in bridge.MEMBERS if name != "deck"), "deck springs failed",
                          "pier 3 intact", "pier 3's top moved (m)", "span on the ground")]
     for label, run in (("defaults", case), *((f"seed {run['scene'].seed}", run) for run in copies)):

@@ -21,7 +21,7 @@ abutment, the hinge-pier 4 part and the pier bases are fixed elements; the restr
 created taut once the deck has settled. Member strengths come from the paper's capacities: a
 pier's springs across a horizontal section carry its shear strength under the bending of double
 curvature, C = (capacity x flexure_shear_factor - mu N) / n, with N the deck weight the pier
-carries (without the factor, 1.9 for pier 2, the section's tension-face spring would fail at
+carries (without the factor, 1.8 for pier 2, the section's tension-face spring would fail at
 half the assigned strength); the restrainers share 1382 t in tension; the rest get concrete
 strengths on the area of one element, with effective tensile strengths for the deck's prestress
 and the piers' reinforcement (member_coefficients gives the reasons). The joints of each pier
@@ -325,32 +325,37 @@ def pier_axial_load(scene, pier):
     return tributary[pier] * scene.rho * scene.deck_area * G
 
 
-def flexure_shear_factor(scene, d, pier):
+def flexure_shear_factor(scene, geometry, pier):
     """How much the pier's bending lowers the shear its section carries, 1 + mu n a c / sum x^2.
 
     The springs across a horizontal section share its shear V evenly, V / n each, and each
     fails at C + mu Fn (eq. 6). Fn is the axial load's share N / n less the bending's: the
     column, held by the deck at its top and its footing at its bottom, bends in double
     curvature, M = V a at its ends with the shear span a half the column's free height (from
-    its base section, on the held base elements, to the deck: double_curvature_span), and the spring at the
-    section's tension face, c from its axis, takes M c / sum x^2 (x: each spring's distance
-    from the axis along the bridge, the direction the bridge paper's field reports say the
-    motion mainly had). That spring fails first, at V = (n C + mu N) / factor; the scene's C
+    its base section, on the held base elements, to the deck: double_curvature_span), and the
+    spring at the section's tension face, c from its axis, takes M c / sum x^2 (x: each spring's
+    distance from the axis along the bridge, the direction the bridge paper's field reports say
+    the motion mainly had). That spring fails first, at V = (n C + mu N) / factor; the scene's C
     puts that at the assigned strength. The sine shakes across the bridge as much: bending
     about both axes at once, the corner spring fails sooner, at 0.90 of it for a shear at 45
-    degrees (1 + mu n a (c_x / sum x^2 + c_y / sum y^2) / sqrt 2 = 2.11 against 1.90 for pier 2)."""
-    n_along, n_across = column_section(scene, d)
-    x = (np.arange(n_along) - 0.5 * (n_along - 1)) * d
-    inertia = n_across * np.sum(x * x)
+    degrees (1 + mu n a (c_x / sum x^2 + c_y / sum y^2) / sqrt 2 = 1.99 against 1.80 for pier 2)."""
+    x, _ = column_offsets(scene, geometry.d)
+    inertia = np.sum(x * x)
     if inertia == 0.0:
         return 1.0
-    return 1.0 + scene.pier_mu * n_along * n_across * double_curvature_span(scene, d, pier) * x.max() / inertia
+    return 1.0 + scene.pier_mu * x.size * double_curvature_span(geometry, pier) * x.max() / inertia
 
 
-def double_curvature_span(scene, d, pier):
-    """Half the column's free height (m): its layers above the held base layer, up to the deck."""
-    height = scene.pier2_height if pier == "pier2" else scene.pier3_height
-    return 0.5 * (round(height / d) - 1) * d
+def column_offsets(scene, d):
+    """(x, y): each spring's offset (m) from the column's axis across a horizontal section, along
+    the bridge and across it, as two arrays of the section's shape."""
+    n_along, n_across = column_section(scene, d)
+    return np.meshgrid((np.arange(n_along) - 0.5 * (n_along - 1)) * d, (np.arange(n_across) - 0.5 * (n_across - 1)) * d)
+
+
+def double_curvature_span(geometry, pier):
+    """Half the column's free height (m), between its base section and the deck."""
+    return 0.5 * sum(geometry.pier_end_arms(pier))
 
 
 def member_coefficients(scene, geometry, springs):
@@ -377,7 +382,7 @@ def member_coefficients(scene, geometry, springs):
     coefficients = {"deck": deck}
     for pier in ("pier2", "pier3"):
         axial = pier_axial_load(scene, pier)
-        capacity = assigned_strengths(scene)[pier] * TONNE_FORCE * flexure_shear_factor(scene, d, pier)
+        capacity = assigned_strengths(scene)[pier] * TONNE_FORCE * flexure_shear_factor(scene, geometry, pier)
         cohesion = (capacity - scene.pier_mu * axial) / n_section
         if cohesion <= 0:
             raise ParameterError(f"{pier}: friction on the deck's weight ({scene.pier_mu * axial / TONNE_FORCE:.0f} t) "
@@ -610,7 +615,7 @@ def section_force(outdir, name, dt):
     points = saved["points"]
     along = points[:, SECTIONS[name]]
     by_step = lammps_run.read_dump_by_step(outdir / f"section_{name}.dump")
-    sums, centre = {"force": [], "moment": [], "pore_force": [], "pore_moment": [], "pore_peak_share": []}, None
+    sums, shares, centre = {"force": [], "moment": [], "pore_force": [], "pore_moment": []}, [], None
     for _, columns in by_step:
         id1, id2 = (columns[key].astype(int) for key in SECTION_IDS)
         crossing = np.abs(along[id1 - 1] - along[id2 - 1]) > 0.5 * saved["spacing"]
@@ -627,10 +632,10 @@ def section_force(outdir, name, dt):
         for label, force in (("force", pore + element), ("pore_force", pore)):
             sums[label].append(force.sum(axis=0))
             sums[label.replace("force", "moment")].append(np.cross(arms, force).sum(axis=0))
-        sums["pore_peak_share"].append(peak_share(pore[crossing], SECTIONS[name]))
+        shares.append(peak_share(pore[crossing], SECTIONS[name]))
     return SectionRecord(np.array([step for step, _ in by_step]) * dt,
-                         **{label: np.reshape(values, (-1, 3)) if label != "pore_peak_share" else np.array(values)
-                            for label, values in sums.items()})
+                         **{label: np.reshape(values, (-1, 3)) for label, values in sums.items()},
+                         pore_peak_share=np.array(shares))
 
 
 def peak_share(forces, axis):
@@ -691,9 +696,7 @@ def section_strength(scene, geometry, pier, force, moment):
     assumes in flexure_shear_factor, with the measured loads instead of double curvature. The
     springs share the shear evenly; the moment puts a normal force linear in each spring's
     offset from the axis."""
-    n_along, n_across = column_section(scene, geometry.d)
-    x, y = np.meshgrid((np.arange(n_along) - 0.5 * (n_along - 1)) * geometry.d,
-                       (np.arange(n_across) - 0.5 * (n_across - 1)) * geometry.d)
+    x, y = column_offsets(scene, geometry.d)
     _, _, _, cohesion, mu = member_coefficients(scene, geometry, bridge_springs(scene))[pier]
     n = x.size
     # the compression each spring gets from the moment (the moment is that of the springs'
@@ -717,13 +720,14 @@ def first_failed_end(outdir, pier):
     "top" (one of its joints with the deck) or None (elsewhere in the column, or none)."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     names = [str(name) for name in saved["names"]]
-    member_of = {(int(i), int(j)): names[m] for (i, j), m in zip(saved["pairs"], saved["members"])}
+    member_of = members.spring_members(saved)
     springs, first = members.first_failure_log(outdir)
-    failed = [(first["time"][k], key) for k, key in enumerate(springs) if member_of.get(key) in (pier, f"{pier} joints")]
+    failed = [(first["time"][k], key) for k, key in enumerate(springs)
+              if key in member_of and names[member_of[key]] in (pier, f"{pier} joints")]
     if not failed:
         return None
     _, key = min(failed)
-    if member_of[key] == f"{pier} joints":
+    if names[member_of[key]] == f"{pier} joints":
         return "top"
     return "base" if "base" in saved["kind"][np.array(key) - 1] else None
 
@@ -747,7 +751,7 @@ def pier_interaction(scene, geometry, pier, record, when, end=None):
             "pore_shear_t": pore_shear / TONNE_FORCE, "pore_axial_t": float(pore[2]) / TONNE_FORCE, "end": chosen,
             "end_failed_first": end is not None, "mid_height_peak_share": record.peak_share_at(when),
             "shear_span_m": float(np.linalg.norm(ends[chosen][:2])) / pore_shear if pore_shear > 0 else None,
-            "double_curvature_m": double_curvature_span(scene, geometry.d, pier),
+            "double_curvature_m": double_curvature_span(geometry, pier),
             "strength_t": None if strength[chosen] is None else strength[chosen] / TONNE_FORCE}
 
 
