@@ -8,6 +8,7 @@ a float to 10 significant digits; a caller that wants another spelling (a parame
 the user gave it, repr; a cutoff to 6 digits) passes the text.
 """
 import dataclasses
+import math
 import numbers
 
 from .analysis.viewer import ELEMENT_COLUMNS, ELEMENTS_DUMP, SPRING_COLUMNS, SPRINGS_DUMP
@@ -33,6 +34,22 @@ def command(name, *words):
 def ghosts(cutoff=None):
     """comm_modify's words: velocities of ghosts (the springs need them), the ghost cutoff."""
     return "vel yes" + ("" if cutoff is None else f" cutoff {word(cutoff)}")
+
+
+def spring_ghosts(longest_spring, pores, two_stage, skin):
+    """ghosts(...) with the smallest ghost cutoff the pore springs need. A spring's elements must
+    be each other's atoms or ghosts as long as it exists, and bond_style edem keeps it up to beta
+    R0 (intact: the tension limit of eq. 5 of "Three dimensional extended distinct element
+    method applied to bridge collapse analysis"), up to REMOVE_RATIO R0 when cracked (the
+    two-stage model; bars rupture sooner); between two builds of the neighbour lists an element
+    moves by up to half the skin. longest_spring: the longest natural length, of the data's
+    springs and of those create_pore_springs will make (alpha (r_i + r_j)); pores: the bond
+    types' PoreCoefficients. LAMMPS's own estimate of what BPM bonds need (the longest stretched
+    bond plus the skin, Comm::get_comm_cutoff) is the same and it warns below it; the pair
+    style's reach needs no word here (LAMMPS takes the larger of this and the neighbour cutoff)."""
+    stretch = max([float(pore.beta) for pore in pores] + ([REMOVE_RATIO] if two_stage else []))
+    # to the next micrometre above: LAMMPS's estimate, from the same lengths, may be some ulps longer
+    return ghosts(f"{(math.floor((longest_spring * stretch + skin) * 1e6) + 1) / 1e6:.10g}")
 
 
 def preamble(dim, boundary=None, comm=None):
@@ -174,6 +191,16 @@ def bond_coeff(bond_type, pore, comment=None):
 def failure_log(every, values=FAILURE_VALUES, fix_id="failures"):
     """bond_style edem's store/local option: the fix `fix_id` records `values` of each failure."""
     return f"store/local {fix_id} {every} " + " ".join(values)
+
+
+# a cracked spring of the two-stage model is removed once its elements are this many natural
+# lengths apart (bond_style edem's remove; two_stage() writes it)
+REMOVE_RATIO = 1.5
+
+
+def two_stage():
+    """bond_style edem's words for the frame paper's two-stage springs, the remove ratio spelled out."""
+    return f"two-stage yes remove {REMOVE_RATIO!r}"
 
 
 def bond_style(options):

@@ -56,6 +56,11 @@ def pore_spring_pairs(points, radii, alpha):
     return candidates[d < alpha * (radii[candidates[:, 0]] + radii[candidates[:, 1]])]
 
 
+def longest_spring(points, pairs):
+    """The longest distance between the elements of `pairs` (indices into points)."""
+    return float(np.linalg.norm(points[pairs[:, 1]] - points[pairs[:, 0]], axis=1).max())
+
+
 def nearest_neighbour_bond_count(kind, counts):
     """Closed-form number of nearest-neighbour pairs of a block of lattice_points()."""
     if kind == "square":

@@ -51,6 +51,7 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     screen = lammps_run.run("in.bridge", tmp_path / "bridge", nprocs=2, log="log.bridge")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
+    assert "Communication cutoff" not in screen    # the ghosts reach as far as LAMMPS asks for the springs
     report = members.failure_sequence(tmp_path / "bridge", summary["dt"])
     assert sum(entry["springs"] for entry in report.values()) == sum(summary["springs"].values())
     text = bridge.report(tmp_path / "bridge", bridge.Bridge(radius=1.0), summary["dt"], 0.01)

@@ -109,6 +109,7 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     screen = lammps_run.run("in.frame", tmp_path / "f", nprocs=2, log="log.frame")
     loop = [line for line in screen.splitlines() if line.startswith("Loop time")][-1]
     assert loop.endswith(f"with {summary['elements']} atoms")
+    assert "Communication cutoff" not in screen    # the ghosts reach as far as LAMMPS asks for the springs
     text = frames.report(tmp_path / "f", summary, frame.layout())
     assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
     assert "stories crushed: none" in text
