@@ -7,7 +7,7 @@ set to --against; both run whole on --nprocs ranks, alternating, --rounds rounds
 run's LAMMPS loop time (all runs of the input), the Comm section of its longest run, the ghosts
 per rank, and whether the failure logs are identical (the cutoff must not change the collapse).
 
-    /usr/bin/python3 bench/ghosts.py [--scene bridge|pancake|...] [--against 4.0] [--rounds 2]
+    /usr/bin/python3 bench/ghosts.py [--scene bridge|pancake|...] [--against CUTOFF] [--rounds 2]
                                      [--nprocs 2] [--json out.json]
 """
 import argparse
@@ -24,10 +24,10 @@ from edemgen import lammps_run    # noqa: E402
 from edemgen.scenes import bridge, frames    # noqa: E402
 
 CUTOFF_LINE = re.compile(r"^(comm_modify\s+vel yes cutoff )(\S+)$", re.MULTILINE)
-# each scene: how it is generated at its defaults, its input's name
-SCENES = {"bridge": (lambda folder: bridge.generate(bridge.Bridge(), folder), "in.bridge"),
-          **{kind: (lambda folder, kind=kind: frames.generate(frames.Frame(kind=kind), folder), "in.frame")
-             for kind in frames.KINDS}}
+# each scene: how it is generated at its defaults, its input's name, its element diameter
+SCENES = {"bridge": (lambda folder: bridge.generate(bridge.Bridge(), folder), "in.bridge", 2.0 * bridge.Bridge().radius),
+          **{kind: (lambda folder, kind=kind: frames.generate(frames.Frame(kind=kind), folder), "in.frame",
+                    frames.Frame(kind=kind).element) for kind in frames.KINDS}}
 
 
 def with_cutoff(folder, copy, script_name, cutoff):
@@ -54,8 +54,8 @@ def timed(folder, script_name, nprocs, run_folder):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scene", choices=sorted(SCENES), default="bridge")
-    parser.add_argument("--against", type=float, default=4.0,
-                        help="the other ghost cutoff (m; the scenes wrote 4 element diameters before 2026-12-17)")
+    parser.add_argument("--against", type=float,
+                        help="the other ghost cutoff (m; default 4 element diameters, what the scenes wrote before 2026-12-17)")
     parser.add_argument("--rounds", type=int, default=2)
     parser.add_argument("--nprocs", type=int, default=2)
     parser.add_argument("--json", type=pathlib.Path)
@@ -64,12 +64,14 @@ def main(argv=None):
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         work = pathlib.Path(tmp)
-        generate, script_name = SCENES[args.scene]
+        generate, script_name, element = SCENES[args.scene]
+        if args.against is None:
+            args.against = 4.0 * element
         generate(work / "written")
         written = with_cutoff(work / "written", work / "against", script_name, args.against)
         for k in range(args.rounds):
-            runs = {name: timed(work / name, script_name, args.nprocs, work / f"{name}-{k}")
-                    for name in ("against", "written")}
+            order = ("against", "written") if k % 2 == 0 else ("written", "against")    # each first in turn
+            runs = {name: timed(work / name, script_name, args.nprocs, work / f"{name}-{k}") for name in order}
             rows.append({"round": k + 1, "identical_failures": runs["against"]["failures"] == runs["written"]["failures"],
                          **{f"{name}_{key}": value for name, run in runs.items() for key, value in run.items()
                             if key != "failures"}})

@@ -36,17 +36,24 @@ def ghosts(cutoff=None):
     return "vel yes" + ("" if cutoff is None else f" cutoff {word(cutoff)}")
 
 
+# a cracked spring of the two-stage model is removed once its elements are this many natural
+# lengths apart (bond_style edem's remove; two_stage() writes it)
+REMOVE_RATIO = 1.5
+
+
 def spring_ghosts(longest_spring, pores, two_stage, skin):
     """ghosts(...) with the smallest ghost cutoff the pore springs need. A spring's elements must
-    be each other's atoms or ghosts as long as it exists, and bond_style edem keeps it up to beta
-    R0 (intact: the tension limit of eq. 5 of "Three dimensional extended distinct element
-    method applied to bridge collapse analysis"), up to REMOVE_RATIO R0 when cracked (the
-    two-stage model; bars rupture sooner); between two builds of the neighbour lists an element
-    moves by up to half the skin. longest_spring: the longest natural length, of the data's
-    springs and of those create_pore_springs will make (alpha (r_i + r_j)); pores: the bond
-    types' PoreCoefficients. LAMMPS's own estimate of what BPM bonds need (the longest stretched
-    bond plus the skin, Comm::get_comm_cutoff) is the same and it warns below it; the pair
-    style's reach needs no word here (LAMMPS takes the larger of this and the neighbour cutoff)."""
+    be each other's atoms or ghosts as long as it exists, and in a run bond_style edem keeps it
+    up to beta R0 (intact: the tension limit of eq. 5 of "Three dimensional extended distinct
+    element method applied to bridge collapse analysis"), up to REMOVE_RATIO R0 when cracked
+    (two_stage: the two-stage model written by two_stage(); or until its bars rupture, if
+    sooner). The skin is the margin for the step by which a spring may overshoot its limit when
+    the lists are built. longest_spring: the longest natural length, of the data's springs and of
+    those create_pore_springs will make (alpha (r_i + r_j)); pores: the bond types'
+    PoreCoefficients. LAMMPS estimates the same for BPM bonds (Comm::get_comm_cutoff: the longest
+    stretched bond plus the skin) and warns below it, but from the springs of its first run
+    only; the pair style's reach needs no word here (LAMMPS takes the larger of this and the
+    neighbour cutoff)."""
     stretch = max([float(pore.beta) for pore in pores] + ([REMOVE_RATIO] if two_stage else []))
     # to the next micrometre above: LAMMPS's estimate, from the same lengths, may be some ulps longer
     return ghosts(f"{(math.floor((longest_spring * stretch + skin) * 1e6) + 1) / 1e6:.10g}")
@@ -191,11 +198,6 @@ def bond_coeff(bond_type, pore, comment=None):
 def failure_log(every, values=FAILURE_VALUES, fix_id="failures"):
     """bond_style edem's store/local option: the fix `fix_id` records `values` of each failure."""
     return f"store/local {fix_id} {every} " + " ".join(values)
-
-
-# a cracked spring of the two-stage model is removed once its elements are this many natural
-# lengths apart (bond_style edem's remove; two_stage() writes it)
-REMOVE_RATIO = 1.5
 
 
 def two_stage():

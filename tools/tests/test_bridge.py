@@ -8,6 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from edemgen import lammps_input as w
 from edemgen import lammps_run
 from edemgen.analysis import members
 from edemgen.analysis.viewer import ELEMENT_COLUMNS
@@ -100,6 +101,24 @@ def bridge_script_of(scene, tmp_path):
     folder = tmp_path / f"script-{scene.perturb:g}"
     bridge.generate(scene, folder)
     return (folder / "in.bridge").read_text()
+
+
+def test_the_ghosts_reach_a_cracked_restrainer_and_a_perturbed_spring(tmp_path):
+    """The longest springs are the restrainers create_pore_springs makes (1.188 d at most); a
+    cracked one lasts to REMOVE_RATIO times that. A perturbation lengthens the data's springs."""
+    def cutoff(scene):
+        folder = tmp_path / f"{scene.perturb:g}-{scene.two_stage}"
+        bridge.generate(scene, folder)
+        script = (folder / "in.bridge").read_text()
+        return float(next(line.split()[-1] for line in script.splitlines() if line.startswith("comm_modify")))
+
+    coarse = bridge.Bridge(radius=1.0)
+    d = 2.0 * coarse.radius
+    restrainer = bridge.RESTRAINER_REACH * (1.0 + bridge.HINGE_GAP) * d
+    assert restrainer * w.REMOVE_RATIO + 0.2 * d < cutoff(coarse) <= restrainer * w.REMOVE_RATIO + 0.2 * d + 1e-6
+    shaken = replace(coarse, perturb=0.2)
+    assert cutoff(shaken) > (d + 2 * 3 ** 0.5 * 0.2) * w.REMOVE_RATIO + 0.2 * d
+    assert cutoff(replace(coarse, two_stage=False)) < 1.01 * restrainer + 0.2 * d
 
 
 def test_pier_sections_are_the_two_layers_at_mid_height():
