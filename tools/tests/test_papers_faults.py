@@ -7,6 +7,7 @@ import pytest
 
 from edemgen.reports import fault_cases as cases
 from edemgen.reports import faults
+from edemgen.scenes import fault_b
 
 
 def front_case(x, t):
@@ -55,6 +56,44 @@ def test_force_ahead_of_a_stopped_front():
     assert ahead["mean"] == pytest.approx(2.0 * 140 / 190, rel=0.05)
     nothing = cases.force_ahead(1495.0, [(0.8, x, x * 0, -np.ones_like(x), 0.0)])
     assert nothing == {"mean": None, "reach_ahead": 0.0}
+
+
+def test_total_force_reach_beyond_a_stopped_front():
+    x = np.linspace(0, 1500, 601)
+    fn0, fs0 = np.full_like(x, 3.0), np.full_like(x, 4.0)    # a total force of 5 everywhere
+    behind = np.where(x < 850, 10.0, 0.0)    # the largest growth (total 5 -> 13.6), behind the front
+    stopping = (0.3, x, x * 0, fn0 + behind, fs0, fn0, fs0)
+    # later the normal force grows by 2 up to 1100 m (total 5 -> 6.4, over a tenth of 8.6) and
+    # by 0.1 beyond: the growth reached 250 m beyond the front
+    late = (0.5, x, x * 0, fn0 + np.where((x > 850) & (x <= 1100), 2.0, 0.1), fs0, fn0, fs0)
+    assert cases.total_force_reach(850.0, 0.3, [stopping, late]) == pytest.approx(250.0, abs=3.0)
+    assert cases.total_force_reach(850.0, 0.3, [stopping]) == 0.0
+    # the moving front's own concentration, 100 m ahead of where it stops, before it stopped
+    moving = (0.2, x, x * 0, fn0 + np.where(x < 950, 10.0, 0.0), fs0, fn0, fs0)
+    assert cases.total_force_reach(850.0, 0.3, [moving, stopping]) == 0.0
+    quiet = (0.4, x, x * 0, fn0, fs0, fn0, fs0)
+    empty = (0.6, x[:0], x[:0], x[:0], x[:0], x[:0], x[:0])
+    assert cases.total_force_reach(850.0, 0.3, [quiet, empty]) == 0.0
+
+
+def test_spring_snapshots_pair_each_spring_with_its_stressed_state(tmp_path):
+    """Two springs between three elements, listed in another order at the second step: each is
+    compared with its own first-step forces, at its midpoint."""
+    def dump(name, item, columns, steps):
+        text = "".join(f"ITEM: TIMESTEP\n{step}\nITEM: {item} {columns}\n" + "".join(f"{row}\n" for row in rows)
+                       for step, rows in steps)
+        (tmp_path / name).write_text(text)
+
+    dump(fault_b.SPRING_FORCES_DUMP, "ENTRIES", "batom1 batom2 Fn Fs",
+         [(0, ["1 2 3.0 -4.0", "2 3 1.0 1.0"]), (10, ["2 3 1.0 -1.2", "1 2 6.0 8.0"])])
+    dump("view.dump", "ATOMS", "id x y", [(0, ["1 0 0", "2 10 0", "3 20 4"]), (10, ["3 20 4", "1 0 0", "2 10 0"])])
+    snapshots = cases.spring_snapshots({"folder": tmp_path, "summary": {"dt": 0.5}})
+    t, x, y, fn, fs, fn0, fs0 = snapshots[1]
+    assert t == 5.0
+    assert list(x) == [15.0, 5.0] and list(y) == [2.0, 0.0]
+    assert list(fn) == [1.0, 6.0] and list(fs) == [1.2, 8.0]
+    assert list(fn0) == [1.0, 3.0] and list(fs0) == [1.0, 4.0]
+    assert cases.total_force_reach(0.0, 5.0, snapshots) == pytest.approx(5.0)    # 5 -> 10 at x = 5 (the other: 1.41 -> 1.56)
 
 
 def test_the_reflection_overtakes_a_front_slower_than_the_wave():

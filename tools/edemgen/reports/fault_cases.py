@@ -108,25 +108,54 @@ def front_arrival(case):
     return float(centres[-1]), float(first[-1])
 
 
-def force_field(case, step_fraction=(0.25, 0.5, 1.0)):
-    """How much the shear force of each intact spring has grown over the stressed state (the
-    run's first step), at its midpoint, at fractions of the run: [(time, x, y, growth of |Fs|
-    in MN per m, position of the largest growth)]."""
+def spring_snapshots(case):
+    """Every snapshot of the intact springs' forces: [(time, x, y of each spring's midpoint, its
+    normal force and |shear force|, and those of the stressed state, the run's first step)],
+    forces in N per m."""
     forces = dict(lammps_run.read_dump_by_step(case["folder"] / fault_b.SPRING_FORCES_DUMP))
     atoms = dict(lammps_run.read_dump_by_step(case["folder"] / "view.dump"))
     steps = sorted(set(forces) & set(atoms))
-    stressed = dict(zip(spring_keys(forces[steps[0]]), np.abs(forces[steps[0]]["Fs"])))
-    fields = []
-    for fraction in step_fraction:
-        step = steps[min(len(steps) - 1, int(round(fraction * (len(steps) - 1))))]
+    first = forces[steps[0]]
+    stressed = dict(zip(spring_keys(first), zip(first["Fn"], np.abs(first["Fs"]))))
+    snapshots = []
+    for step in steps:
         springs, elements = forces[step], atoms[step]
         where = {int(i): k for k, i in enumerate(elements["id"])}
         ends = [np.array([where[int(i)] for i in springs[name]]) for name in ("batom1", "batom2")]
         x = 0.5 * (elements["x"][ends[0]] + elements["x"][ends[1]])
         y = 0.5 * (elements["y"][ends[0]] + elements["y"][ends[1]])
-        growth = (np.abs(springs["Fs"]) - np.array([stressed[key] for key in spring_keys(springs)])) / 1e6
-        fields.append((step * case["summary"]["dt"], x, y, growth, float(x[np.argmax(growth)])))
+        before = np.array([stressed[key] for key in spring_keys(springs)]).reshape(-1, 2)
+        snapshots.append((step * case["summary"]["dt"], x, y, springs["Fn"], np.abs(springs["Fs"]),
+                          before[:, 0], before[:, 1]))
+    return snapshots
+
+
+def force_field(case, step_fraction=(0.25, 0.5, 1.0)):
+    """How much the shear force of each intact spring has grown over the stressed state, at its
+    midpoint, at fractions of the run: [(time, x, y, growth of |Fs| in MN per m, position of the
+    largest growth)]."""
+    snapshots = spring_snapshots(case)
+    fields = []
+    for fraction in step_fraction:
+        t, x, y, _, fs, _, fs0 = snapshots[min(len(snapshots) - 1, int(round(fraction * (len(snapshots) - 1))))]
+        growth = (fs - fs0) / 1e6
+        fields.append((t, x, y, growth, float(x[np.argmax(growth)])))
     return fields
+
+
+def total_force_reach(front, arrival, snapshots):
+    """How far beyond a front that stopped at `front` (m) at time `arrival` (s) the total force of
+    a spring (its normal and shear force together: the fault paper's total force vectors,
+    Fig. 10) grew over the stressed state by a tenth of the largest growth of any spring, at any
+    snapshot from the arrival on (m; 0 if nowhere). Earlier snapshots would count the moving
+    front's own stress concentration, which runs ahead of it (Fig. 8)."""
+    growths = [(x, np.hypot(fn, fs) - np.hypot(fn0, fs0))
+               for t, x, _, fn, fs, fn0, fs0 in snapshots if t >= arrival and len(x)]
+    largest = max([float(growth.max()) for _, growth in growths], default=0.0)
+    if largest <= 0.0:
+        return 0.0
+    return max([float(x[grown].max() - front) for x, growth in growths
+                for grown in [(growth > 0.1 * largest) & (x > front)] if grown.any()], default=0.0)
 
 
 def spring_keys(springs):

@@ -127,6 +127,8 @@ def model_b_claims(run, fields):
     reached, arrival = cases.front_arrival(standard)
     concentration = [(t, cases.front_at(standard, t), peak) for t, _, _, _, peak in fields["0"][:2]]
     ahead = cases.force_ahead(thirty["reach"], fields["30"])
+    _, stopped_at = cases.front_arrival(thirty)
+    total_reach = cases.total_force_reach(thirty["reach"], stopped_at, cases.spring_snapshots(thirty))
     zigzag, late = cases.zigzag(random_case), cases.late_breaks(random_case)
     random_ok = [random_case["stopped"], zigzag is not None and zigzag > 0.2, late > 0]
     return [
@@ -151,8 +153,9 @@ def model_b_claims(run, fields):
             f"front at {thirty['reach']:.0f} m; the springs 10-200 m beyond it carry "
             + (f"{ahead['mean']:.2f} MN per m" if ahead["mean"] is not None else "-")
             + f" more shear force than in the stressed state at the end; the force grew by a tenth of its largest "
-            f"growth up to {ahead['reach_ahead']:.0f} m beyond the front",
-            "yes" if thirty["stopped"] and ahead["reach_ahead"] > 100 else "no"),
+            f"growth up to {ahead['reach_ahead']:.0f} m beyond the front; the total force (normal and shear, the "
+            f"paper's total force vectors) at any time after the front stopped, up to {total_reach:.0f} m beyond it",
+            "yes" if thirty["stopped"] and max(ahead["reach_ahead"], total_reach) > 100 else "no"),
         row("Model B: a random 0-50 % barrier gives a zigzag front that stops, unbroken patches breaking later "
             "(Fig. 11)",
             f"front {'stops at ' + format(random_case['reach'], '.0f') + ' m' if random_case['stopped'] else 'passes'}; "
