@@ -45,13 +45,15 @@ def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
     case = bridge_case(0.2, 0.4, None, 2, 800.0)
     assert "criterion" not in structures.bridge_rows(case)[5]
     case["pier_loads_at_first_failure"] = {"pier2": {"time_s": 0.47, "shear_t": 800.0, "pore_shear_t": 548.0,
-                                                     "pore_axial_t": 1000.0, "end": "base", "shear_span_m": 4.5,
+                                                     "pore_axial_t": 1000.0, "end": "base", "end_failed_first": True,
+                                                     "shear_span_m": 4.5,
                                                      "double_curvature_m": 4.0, "strength_t": 560.0,
                                                      "mid_height_peak_share": 1.7}}
-    assert ("its pore springs carried 548 t of it (the element springs of its touching elements the rest), axial "
-            "1000 t, moment / shear 4.5 m at the base (double curvature 4.0 m); with their shear shared evenly, the "
-            "first of them would fail (eq. 6) at 560 t of it, but the most loaded of them at mid-height carried 1.7 "
-            "times an even share") in structures.bridge_rows(case)[5]
+    assert ("(0.96 of 830 t); 548 t of it in the pore springs (the rest in the element springs of touching "
+            "elements), their axial load 1000 t; at the base (where its first spring failed) their moment / shear "
+            "4.5 m (double curvature: 4.0 m); with their shear shared evenly, the first of them would fail (eq. 6) at "
+            "560 t of it; the most loaded of them at mid-height carried 1.7 times an even share"
+            ) in structures.bridge_rows(case)[5]
 
 
 def test_perturbed_copies_turn_a_verdict_into_a_count_where_they_disagree():

@@ -228,11 +228,7 @@ def pier_loads(case, pier):
     entry = case.get("pier_loads_at_first_failure", {}).get(pier)
     if entry is None or entry["shear_span_m"] is None or entry["strength_t"] is None:
         return ""
-    return (f"; its pore springs carried {entry['pore_shear_t']:.0f} t of it (the element springs of its touching "
-            f"elements the rest), axial {entry['pore_axial_t']:.0f} t, moment / shear {entry['shear_span_m']:.1f} m at "
-            f"the {entry['end']} (double curvature {entry['double_curvature_m']:.1f} m); with their shear shared "
-            f"evenly, the first of them would fail (eq. 6) at {entry['strength_t']:.0f} t of it, but the most "
-            f"loaded of them at mid-height carried {entry['mid_height_peak_share']:.1f} times an even share")
+    return "; " + bridge.section_loads_clause(entry)
 
 
 def _time(value):

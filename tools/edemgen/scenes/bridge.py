@@ -889,18 +889,21 @@ def forces_text(at_failure):
 def loads_text(loads):
     """What the piers carried when their first spring failed, and the strength of their weaker
     end section under those loads (pier_interaction)."""
-    lines = []
-    for pier, entry in loads.items():
-        span = f"{entry['shear_span_m']:.1f} m" if entry["shear_span_m"] is not None else "-"
-        strength = f"{entry['strength_t']:.0f} t" if entry["strength_t"] is not None else "-"
-        lines.append(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
-                     f"{entry['pore_shear_t']:.0f} t of it in the pore springs (the rest in the element springs of "
-                     f"touching elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} "
-                     f"({'where its first spring failed' if entry['end_failed_first'] else 'its weaker end'}) their "
-                     f"moment / shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); with their "
-                     f"shear shared evenly, the first of them would fail (eq. 6) at {strength} of it; the most "
-                     f"loaded of them at mid-height carried {entry['mid_height_peak_share']:.1f} times an even share")
-    return "\n".join(lines)
+    return "\n".join(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
+                     + section_loads_clause(entry) for pier, entry in loads.items())
+
+
+def section_loads_clause(entry):
+    """The part of a pier's loads at its first failure (a pier_interaction entry) that its pore
+    springs carried, and their strength under those loads, as a clause."""
+    span = f"{entry['shear_span_m']:.1f} m" if entry["shear_span_m"] is not None else "-"
+    strength = f"{entry['strength_t']:.0f} t" if entry["strength_t"] is not None else "-"
+    return (f"{entry['pore_shear_t']:.0f} t of it in the pore springs (the rest in the element springs of touching "
+            f"elements), their axial load {entry['pore_axial_t']:.0f} t; at the {entry['end']} "
+            f"({'where its first spring failed' if entry['end_failed_first'] else 'its weaker end'}) their moment / "
+            f"shear {span} (double curvature: {entry['double_curvature_m']:.1f} m); with their shear shared evenly, "
+            f"the first of them would fail (eq. 6) at {strength} of it; the most loaded of them at mid-height carried "
+            f"{entry['mid_height_peak_share']:.1f} times an even share")
 
 
 def pier3_text(state, scene):
