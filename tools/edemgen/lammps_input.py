@@ -37,7 +37,7 @@ def ghosts(cutoff=None):
 
 
 # a cracked spring of the two-stage model is removed once its elements are this many natural
-# lengths apart (bond_style edem's remove; two_stage() writes it)
+# lengths apart (bond_style edem's remove; two_stage(True) writes it)
 REMOVE_RATIO = 1.5
 
 
@@ -46,7 +46,7 @@ def spring_ghosts(longest_spring, pores, two_stage, skin):
     be each other's atoms or ghosts as long as it exists, and in a run bond_style edem keeps it
     up to beta R0 (intact: the tension limit of eq. 5 of "Three dimensional extended distinct
     element method applied to bridge collapse analysis"), up to REMOVE_RATIO R0 when cracked
-    (two_stage: the two-stage model written by two_stage(); or until its bars rupture, if
+    (two_stage: the two-stage model written by two_stage(True); or until its bars rupture, if
     sooner). The skin is the margin for the step by which a spring may overshoot its limit when
     the lists are built. longest_spring: the longest natural length, of the data's springs and of
     those create_pore_springs will make (alpha (r_i + r_j)); pores: the bond types'
@@ -200,9 +200,10 @@ def failure_log(every, values=FAILURE_VALUES, fix_id="failures"):
     return f"store/local {fix_id} {every} " + " ".join(values)
 
 
-def two_stage():
-    """bond_style edem's words for the frame paper's two-stage springs, the remove ratio spelled out."""
-    return f"two-stage yes remove {REMOVE_RATIO!r}"
+def two_stage(enabled):
+    """bond_style edem's words that start the frame paper's two-stage springs, the remove ratio
+    spelled out ("" when not enabled: a failed spring is removed)."""
+    return f"two-stage yes remove {REMOVE_RATIO!r} " if enabled else ""
 
 
 def bond_style(options):

@@ -26,7 +26,7 @@ def pulled_apart(folder, comm):
                nbondtypes=1, bonds=[(1, 1, 2)])
     steps = round(0.6 / SPEED / DT)    # to 1.6 apart
     lines = [*w.preamble(3, "f f f", comm), w.command("processors", "2 1 1"), w.read_data("pair.data"),
-             *w.pair_zero(1.0), w.neighbor(SKIN), w.bond_style(w.two_stage() + " " + w.failure_log(steps)),
+             *w.pair_zero(1.0), w.neighbor(SKIN), w.bond_style(w.two_stage(True) + w.failure_log(steps)),
              w.bond_coeff(1, PORE), w.command("group", "moving type 2"), *w.integrate("moving", 3),
              w.command("velocity", "moving set", SPEED, 0, 0), w.timestep(DT),
              *w.failure_log_dump("failures", steps), w.run(steps)]

@@ -226,9 +226,7 @@ def pier_loads(case, pier):
     """The pier's loads at its first failure and its section's strength under them (the bridge's
     pier_interaction), as a clause; empty where the run has none."""
     entry = case.get("pier_loads_at_first_failure", {}).get(pier)
-    if entry is None or entry["shear_span_m"] is None or entry["strength_t"] is None:
-        return ""
-    return "; " + bridge.section_loads_clause(entry)
+    return "" if entry is None else "; " + bridge.section_loads_clause(entry)
 
 
 def _time(value):

@@ -368,7 +368,7 @@ def frame_script(frame, geometry, springs, table, frequencies, production, longe
              w.density(repr(frame.rho), 2, f"type {FREE}"), w.density(repr(frame.rho), 2, f"type {GROUND}"),
              w.density(repr(frame.rho * geometry.layout["floor_mass"]), 2, f"type {FLOOR}"),
              *w.pair_edem(contact), w.neighbor(f"{skin:.6g}"),
-             w.bond_style((w.two_stage() + " " if frame.two_stage else "") + w.failure_log(production.log_every))]
+             w.bond_style(w.two_stage(frame.two_stage) + w.failure_log(production.log_every))]
     lines += [w.bond_coeff(t, pore, name) for t, (name, pore) in enumerate(table, start=1)]
     lines += [w.command("group", f"ground type {GROUND}"), w.command("group", f"free type {FREE} {FLOOR}"),
               *w.integrate("free", 2), w.gravity("free", 2),
