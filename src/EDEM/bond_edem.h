@@ -66,6 +66,9 @@ class BondEDEM : public BondBPM {
   // the other way, after a neighbor list build of a minimization (fix EDEM_HISTORY_SYNC calls
   // it; in runs FixBondHistory does it itself)
   void read_history_from_atoms();
+  // create_pore_springs added springs up to `length` long: BondBPM's estimate of the longest
+  // bond, made once for LAMMPS's ghost cutoff check, must cover them
+  void springs_added(double length) { r0_max_estimate = MAX(r0_max_estimate, length); }
   // for compute edem/stability: the springs of this rank's bond list, linearised
   void add_stiffness_links(std::vector<EDEM::StiffnessLink> &links);
 

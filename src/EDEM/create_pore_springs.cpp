@@ -20,6 +20,7 @@
 #include "create_pore_springs.h"
 
 #include "atom.h"
+#include "bond_edem.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -38,7 +39,7 @@ constexpr double COINCIDENT = 1.0e-6;
 }    // namespace
 
 CreatePoreSprings::CreatePoreSprings(LAMMPS *lmp) :
-    Command(lmp), group1bit(0), group2bit(0), btype(0), alpha(0.0)
+    Command(lmp), group1bit(0), group2bit(0), btype(0), alpha(0.0), longest_added(0.0)
 {
 }
 
@@ -82,6 +83,7 @@ void CreatePoreSprings::command(int narg, char **arg)
   const bigint local_bonds = add_springs();
   MPI_Allreduce(&local_bonds, &atom->nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (!force->newton_bond) atom->nbonds /= 2;
+  extend_bond_length_estimate();
   neighbor->init();
 
   Special special(lmp);
@@ -166,6 +168,7 @@ bigint CreatePoreSprings::add_springs()
       if (atom->num_bond[i] == atom->bond_per_atom)
         error->one(FLERR, "{}: atom {} would exceed {} bonds per atom (raise extra/bond/per/atom)",
                    STYLE, tag[i], atom->bond_per_atom);
+      longest_added = MAX(longest_added, sqrt(rsq));
       atom->bond_type[i][atom->num_bond[i]] = btype;
       atom->bond_atom[i][atom->num_bond[i]] = tag[j];
       atom->num_bond[i]++;
@@ -175,4 +178,19 @@ bigint CreatePoreSprings::add_springs()
   bigint nbonds = 0;
   for (int i = 0; i < atom->nlocal; i++) nbonds += atom->num_bond[i];
   return nbonds;
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS checks the ghost cutoff against the bonds' reach (Comm::get_comm_cutoff warns where
+   it is shorter), and BondBPM estimates the longest bond for it once, from the bonds of the
+   first run: bond_style edem (or its hybrid sub-style) is told of the longest spring added
+   here, so that the check of the next run covers it
+------------------------------------------------------------------------- */
+
+void CreatePoreSprings::extend_bond_length_estimate()
+{
+  double longest = 0.0;
+  MPI_Allreduce(&longest_added, &longest, 1, MPI_DOUBLE, MPI_MAX, world);
+  auto *springs = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  if (springs) springs->springs_added(longest);
 }

@@ -34,10 +34,12 @@ class CreatePoreSprings : public Command {
  private:
   int group1bit, group2bit, btype;
   double alpha;
+  double longest_added;    // the longest spring this rank added
 
   void check_cutoff();
   bool bonded_already(int i, tagint jtag) const;
   bigint add_springs();
+  void extend_bond_length_estimate();
 };
 
 }    // namespace LAMMPS_NS
