@@ -47,10 +47,15 @@ endif()
 # LAMMPS's force-style test harness). MPI and the shared library are always on.
 set(BUILD_MPI ON CACHE BOOL "Build MPI version" FORCE)
 set(BUILD_SHARED_LIBS ON CACHE BOOL "Build shared library" FORCE)
-set(BUILD_OMP OFF CACHE BOOL "Build with OpenMP support")
 foreach(pkg BPM GRANULAR MOLECULE)
   set(PKG_${pkg} ON CACHE BOOL "Build ${pkg} Package" FORCE)
 endforeach()
+# Threads: LAMMPS's OPENMP package and EDEM's styles for it (bond_style edem/omp, pair_style
+# edem/omp, in src/OPENMP as LAMMPS keeps the OpenMP variants of other packages' styles), where
+# the compiler has OpenMP; -D PKG_OPENMP=off leaves them out
+find_package(OpenMP COMPONENTS CXX)
+set(BUILD_OMP ${OpenMP_CXX_FOUND} CACHE BOOL "Build with OpenMP support")
+set(PKG_OPENMP ${BUILD_OMP} CACHE BOOL "Build OPENMP Package")
 
 # Register the EDEM styles before LAMMPS generates its style headers. The package cannot be
 # added to LAMMPS's fixed package list without editing the tree, so it is compiled into the
@@ -59,10 +64,17 @@ set(EDEM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/EDEM)
 list(APPEND CMAKE_MODULE_PATH ${LAMMPS_TREE}/cmake/Modules)
 include(StyleHeaderUtils)
 RegisterStyles(${EDEM_SOURCE_DIR})
+# the OpenMP variants of the EDEM styles that have one (LAMMPS's own rule: <style>_omp.h beside
+# the style's header name), registered with the styles
+set(EDEM_OPENMP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/OPENMP)
+if(PKG_OPENMP)
+  RegisterStylesExt(${EDEM_OPENMP_DIR} omp EDEM_OMP_SOURCES)
+endif()
 
 add_subdirectory(${LAMMPS_TREE}/cmake lammps)
 
 file(GLOB EDEM_SOURCES CONFIGURE_DEPENDS ${EDEM_SOURCE_DIR}/[^.]*.cpp)
+get_property(EDEM_OMP_SOURCES GLOBAL PROPERTY EDEM_OMP_SOURCES)
 set(EDEM_COMPILE_OPTIONS -Wall -Wextra)
 # EDEM_SANITIZE (scripts/test.sh --sanitize, in a build folder of its own): EDEM's sources with
 # AddressSanitizer and UndefinedBehaviorSanitizer, every program linked with their run-time
@@ -74,13 +86,13 @@ if(EDEM_SANITIZE)
                                    -fno-omit-frame-pointer)
   target_link_options(lammps PUBLIC -fsanitize=address,undefined)
 endif()
-target_sources(lammps PRIVATE ${EDEM_SOURCES})
-target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR})
+target_sources(lammps PRIVATE ${EDEM_SOURCES} ${EDEM_OMP_SOURCES})
+target_include_directories(lammps PRIVATE ${EDEM_SOURCE_DIR} ${EDEM_OPENMP_DIR})
 # the checks and dependencies of the package, as a LAMMPS tree with EDEM installed has them
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/Packages/EDEM.cmake)
 # the warnings (and sanitizers) for EDEM's own files only (LAMMPS's are not ours to fix); the
 # property must be set in the directory of the lammps target, LAMMPS's cmake/ folder
-set_source_files_properties(${EDEM_SOURCES} TARGET_DIRECTORY lammps
+set_source_files_properties(${EDEM_SOURCES} ${EDEM_OMP_SOURCES} TARGET_DIRECTORY lammps
                             PROPERTIES COMPILE_OPTIONS "${EDEM_COMPILE_OPTIONS}")
 
 # The same sources as a plugin (edemplugin.so) for LAMMPS's PLUGIN package, to load into a

@@ -6,9 +6,12 @@
 #
 # then, with CMake:      cmake -S /path/to/lammps/cmake -B build -D PKG_BPM=on -D PKG_EDEM=on ...
 # or the legacy make:    cd /path/to/lammps/src && make yes-bpm yes-edem && make mpi
+# (the OpenMP variants of its styles, bond_style edem/omp and pair_style edem/omp: -D PKG_OPENMP=on,
+# or make yes-openmp after yes-edem)
 #
 # It copies src/EDEM (the sources, README, Install.sh) to <tree>/src/EDEM (and removes the
-# sources there that the package no longer has) and
+# sources there that the package no longer has), the OpenMP variants of its styles
+# (src/OPENMP) to <tree>/src/OPENMP, and
 # cmake/Packages/EDEM.cmake to <tree>/cmake/Modules/Packages/, and adds EDEM to the package
 # lists of <tree>/cmake/CMakeLists.txt. Running it again updates the files (only those that
 # differ). No file of the tree is changed in place: an edited file is written anew, so a tree
@@ -38,6 +41,14 @@ done
 # sources the package no longer has (LAMMPS builds every file of the folder)
 for file in "$tree"/src/EDEM/*.cpp "$tree"/src/EDEM/*.h; do
   [ -e "$file" ] && [ ! -e "$here/src/EDEM/$(basename "$file")" ] && rm -f "$file"
+done
+# the OpenMP variants of EDEM's styles go where LAMMPS keeps those of every package, src/OPENMP:
+# LAMMPS builds them with the OPENMP package when EDEM is installed too (CMake and make alike)
+for file in "$here"/src/OPENMP/*_omp.cpp "$here"/src/OPENMP/*_omp.h; do
+  copy_if_different "$file" "$tree/src/OPENMP/$(basename "$file")"
+done
+for file in "$tree"/src/OPENMP/*_edem_omp.cpp "$tree"/src/OPENMP/*_edem_omp.h; do
+  [ -e "$file" ] && [ ! -e "$here/src/OPENMP/$(basename "$file")" ] && rm -f "$file"
 done
 copy_if_different "$here/cmake/Packages/EDEM.cmake" "$tree/cmake/Modules/Packages/EDEM.cmake"
 

@@ -10,7 +10,8 @@
 # --sanitize: a second build folder (build-sanitize) with EDEM's sources under AddressSanitizer
 # and UBSan (cmake -DEDEM_SANITIZE=ON; LAMMPS's objects come from ccache), then the tests that
 # run EDEM's code in programs of that build: the GoogleTest programs, LAMMPS's force-style
-# harness, the 1/2/4-rank and restart comparisons and the bad-input corpus.
+# harness, the 1/2/4-rank and restart comparisons, the OpenMP styles against the serial ones
+# and the bad-input corpus.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ "${1:-}" = "--sanitize" ]; then
@@ -19,7 +20,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   scripts/setup.sh -DEDEM_SANITIZE=ON
   cd "$BUILD_DIR"
   exec ctest --output-on-failure --parallel "${JOBS:-$(nproc)}" \
-    -R '^(Commands:|FixTimestep:|BondStyle:|PairStyle:|Python:test_(bond_edem_mpi|pair_edem_mpi|excite_mpi|bad_inputs)$)' "$@"
+    -R '^(Commands:|FixTimestep:|BondStyle:|PairStyle:|Python:test_(bond_edem_mpi|pair_edem_mpi|excite_mpi|openmp|bad_inputs)$)' "$@"
 fi
 scripts/setup.sh
 build_dir=${BUILD_DIR:-build}

@@ -1,5 +1,6 @@
 # Install (mode 1), update (2) or remove (0) the EDEM package's files in LAMMPS's src/ for the
-# legacy make build:  make yes-bpm yes-edem  /  make no-edem
+# legacy make build:  make yes-bpm yes-edem  /  make no-edem  (and the OpenMP variants of its
+# styles with make yes-openmp)
 # EDEM's styles derive from the BPM package's classes, so BPM must be installed first.
 # compute edem/stability uses Eigen 3 (header only): its include flags come from pkg-config
 # (Debian's libeigen3-dev) or from EIGEN3_CFLAGS (-I/path/to/eigen3), and go into
@@ -32,6 +33,19 @@ for file in *.cpp *.h; do
     if (test $mode = 2); then
       echo "  updating src/${file}"
     fi
+  fi
+done
+
+# the OpenMP variants of EDEM's styles, which the installer put into ../OPENMP: with the OPENMP
+# package installed they come and go with EDEM (OPENMP's own Install.sh copies them only when
+# EDEM is in already, and does not remove them with it)
+for file in ../OPENMP/*_edem_omp.cpp ../OPENMP/*_edem_omp.h; do
+  test -f ${file} || continue
+  name=$(basename ${file})
+  if (test $mode = 0); then
+    rm -f ../${name}
+  elif (test -e ../thr_omp.h) && (! cmp -s ${file} ../${name}); then
+    cp ${file} ..
   fi
 done
 

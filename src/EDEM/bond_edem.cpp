@@ -30,6 +30,7 @@
 #include "edem_citation.h"
 #include "edem_coefficients.h"
 #include "edem_kinematics.h"
+#include "edem_styles.h"
 #include "error.h"
 #include "fix_bond_history.h"
 #include "fix_property_atom.h"
@@ -49,6 +50,15 @@
 
 using namespace LAMMPS_NS;
 using namespace EDEM;
+
+// bond_style edem/omp computes the springs in threads. A failing spring changes what they share
+// (the atoms' bond lists, the failure log and counts, the pair style's contacts): one thread at
+// a time does that.
+#if defined(_OPENMP)
+#define EDEM_ONE_THREAD_AT_A_TIME _Pragma("omp critical(edem_spring_failure)")
+#else
+#define EDEM_ONE_THREAD_AT_A_TIME
+#endif
 
 namespace {
 
@@ -174,37 +184,61 @@ void BondEDEM::store_natural_length(int n, int i, int j)
 
 void BondEDEM::compute(int eflag, int vflag)
 {
+  begin_springs(eflag, vflag);
+  compute_springs(eflag, 0, neighbor->nbondlist, atom->f, atom->torque);
+  end_springs();
+}
+
+// What a step does before and after the springs themselves (bond_style edem/omp computes them
+// in threads in between): the history's state, the tallies, and the time-step check at a run's
+// setup
+void BondEDEM::begin_springs(int eflag, int vflag)
+{
   if (!fix_bond_history->stored_flag) fix_bond_history->stored_flag = true;
   if (hybrid_flag) fix_bond_history->compress_history();
-
   ev_init(eflag, vflag);
-  // no history update and no failure while setup computes the forces of the current state, nor
-  // in a minimization, whose line search visits trial states that are no history of the springs
-  const bool evolving = !update->setupflag && update->whichflag == 1;
   if (update->setupflag && update->whichflag == 1) check_time_step();
+}
 
-  const bool element = element_springs != nullptr;
-  if (evolving) {
-    if (element)
-      dispatch_springs<true, true>(eflag);
-    else
-      dispatch_springs<true, false>(eflag);
-  } else {
-    if (element)
-      dispatch_springs<false, true>(eflag);
-    else
-      dispatch_springs<false, false>(eflag);
-  }
-
+void BondEDEM::end_springs()
+{
   if (hybrid_flag) fix_bond_history->uncompress_history();
 }
 
-template <bool EVOLVING, bool ELEMENT> void BondEDEM::dispatch_springs(int eflag)
+// The springs of bond-list entries [first, last), their forces and torques added to f and torque
+void BondEDEM::compute_springs(int eflag, int first, int last, double **f, double **torque)
+{
+  // no history update and no failure while setup computes the forces of the current state, nor
+  // in a minimization, whose line search visits trial states that are no history of the springs
+  const bool evolving = !update->setupflag && update->whichflag == 1;
+  const bool element = element_springs != nullptr;
+  if (evolving) {
+    if (element)
+      dispatch_springs<true, true>(eflag, first, last, f, torque);
+    else
+      dispatch_springs<true, false>(eflag, first, last, f, torque);
+  } else {
+    if (element)
+      dispatch_springs<false, true>(eflag, first, last, f, torque);
+    else
+      dispatch_springs<false, false>(eflag, first, last, f, torque);
+  }
+}
+
+template <bool EVOLVING, bool ELEMENT>
+void BondEDEM::dispatch_springs(int eflag, int first, int last, double **f, double **torque)
 {
   if (evflag)
-    compute_springs<EVOLVING, true, ELEMENT>(eflag);
+    spring_batches<EVOLVING, true, ELEMENT>(eflag, first, last, f, torque);
   else
-    compute_springs<EVOLVING, false, ELEMENT>(eflag);
+    spring_batches<EVOLVING, false, ELEMENT>(eflag, first, last, f, torque);
+}
+
+// the energy and virial of one spring (f_i: its force on atom i; del = x_i - x_j)
+void BondEDEM::tally_spring(int i, int j, double energy, const double *f_i, const double *del)
+{
+  ev_tally_xyz(i, j, atom->nlocal, force->newton_bond, energy, f_i[0], f_i[1], f_i[2], del[0],
+               del[1], del[2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -215,13 +249,14 @@ template <bool EVOLVING, bool ELEMENT> void BondEDEM::dispatch_springs(int eflag
    ELEMENT: this style computes the element springs between bonded elements (overlay/pair no).
 ------------------------------------------------------------------------- */
 
-template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void BondEDEM::compute_springs(int eflag)
+template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
+void BondEDEM::spring_batches(int eflag, int first, int last, double **f, double **torque)
 {
-  const int nbondlist = neighbor->nbondlist;
   SpringGeometry batch[SPRING_BATCH];
-  for (int first = 0; first < nbondlist; first += SPRING_BATCH) {
-    const int count = spring_geometry<EVOLVING>(first, MIN(first + SPRING_BATCH, nbondlist), batch);
-    for (int b = 0; b < count; b++) spring_forces<EVOLVING, EVFLAG, ELEMENT>(batch[b], eflag);
+  for (int start = first; start < last; start += SPRING_BATCH) {
+    const int count = spring_geometry<EVOLVING>(start, MIN(start + SPRING_BATCH, last), batch);
+    for (int b = 0; b < count; b++)
+      spring_forces<EVOLVING, EVFLAG, ELEMENT>(batch[b], eflag, f, torque);
   }
 }
 
@@ -279,7 +314,7 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
 // The pore spring and (ELEMENT) the element spring of one bonded pair, added to the atoms. Both
 // act at the same contact point along the same normal: their forces add before the moments.
 template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
-void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
+void BondEDEM::spring_forces(SpringGeometry &g, int eflag, double **f, double **torque)
 {
   double **v = atom->v, **omega = atom->omega;
   relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
@@ -299,11 +334,9 @@ void BondEDEM::spring_forces(SpringGeometry &g, int eflag)
   contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i, torque_i,
                             torque_j);
   const int nlocal = atom->nlocal, newton_bond = force->newton_bond, i = g.i, j = g.j;
-  apply_force_and_torques(atom->f, atom->torque, i, j, newton_bond || i < nlocal,
-                          newton_bond || j < nlocal, force_i, torque_i, torque_j);
-  if (EVFLAG)
-    ev_tally_xyz(i, j, nlocal, newton_bond, total.energy, force_i[0], force_i[1], force_i[2],
-                 g.del[0], g.del[1], g.del[2]);
+  apply_force_and_torques(f, torque, i, j, newton_bond || i < nlocal, newton_bond || j < nlocal,
+                          force_i, torque_i, torque_j);
+  if (EVFLAG) tally_spring(i, j, total.energy, force_i, g.del);
 }
 
 // The pore spring; false when it fails and is removed now (it then makes no force).
@@ -491,10 +524,13 @@ void BondEDEM::break_spring(const SpringGeometry &g, Cause cause)
 {
   if (cause == SEPARATION) record_failure(g.i, g.j, cause);
   neighbor->bondlist[g.n][2] = 0;
-  process_broken(g.i, g.j);
-  index_stale = true;
-  // the pair style takes the element spring over, with its history, from the next step
-  if (element_springs) element_springs->adopt_contact(g.i, g.j, &g.history[EX], g.touching);
+  EDEM_ONE_THREAD_AT_A_TIME
+  {
+    process_broken(g.i, g.j);
+    index_stale = true;
+    // the pair style takes the element spring over, with its history, from the next step
+    if (element_springs) element_springs->adopt_contact(g.i, g.j, &g.history[EX], g.touching);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -504,15 +540,21 @@ void BondEDEM::break_spring(const SpringGeometry &g, Cause cause)
 
 void BondEDEM::record_failure(int i, int j, Cause cause)
 {
-  const int nlocal = atom->nlocal;
-  const int criterion = criterion_index(cause);
-  if (criterion >= 0) {
-    int *count = atom->ivector[index_failure_count[criterion]];
-    if (i < nlocal) count[i]++;
-    if (j < nlocal) count[j]++;
+  EDEM_ONE_THREAD_AT_A_TIME
+  {
+    const int nlocal = atom->nlocal;
+    const int criterion = criterion_index(cause);
+    if (criterion >= 0) {
+      int *count = atom->ivector[index_failure_count[criterion]];
+      if (i < nlocal) count[i]++;
+      if (j < nlocal) count[j]++;
+    }
+    if (failure_log && i < nlocal) log_failure(i, j, cause);
   }
-  if (!failure_log || i >= nlocal) return;
+}
 
+void BondEDEM::log_failure(int i, int j, Cause cause)
+{
   double **x = atom->x;
   for (std::size_t k = 0; k < log_values.size(); ++k) {
     double &value = log_row[k];
@@ -894,7 +936,7 @@ void BondEDEM::find_element_springs()
 {
   element_springs = nullptr;
   if (overlay_flag || !force->pair) return;
-  auto edem = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1));
+  auto edem = pair_edem(force);
   if (edem && edem != force->pair)
     error->all(FLERR,
                "{}: pair_style edem inside pair_style {} needs overlay/pair yes (and "

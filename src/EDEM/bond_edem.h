@@ -121,12 +121,21 @@ class BondEDEM : public BondBPM {
     double fn, fs[3], energy;
   };
   static constexpr int SPRING_BATCH = 64;
-  template <bool EVOLVING, bool ELEMENT> void dispatch_springs(int eflag);
-  template <bool EVOLVING, bool EVFLAG, bool ELEMENT> void compute_springs(int eflag);
+  // a step: begin_springs, the springs of the bond list (in threads in bond_style edem/omp),
+  // end_springs; compute_springs: the springs of entries [first, last), their forces and torques
+  // added to f and torque, the tallies by tally_spring
+  void begin_springs(int eflag, int vflag);
+  void end_springs();
+  void compute_springs(int eflag, int first, int last, double **f, double **torque);
+  virtual void tally_spring(int i, int j, double energy, const double *f_i, const double *del);
+  template <bool EVOLVING, bool ELEMENT>
+  void dispatch_springs(int eflag, int first, int last, double **f, double **torque);
+  template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
+  void spring_batches(int eflag, int first, int last, double **f, double **torque);
   static bool pair_geometry(double **x, const double *radius, SpringGeometry &g);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
   template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
-  void spring_forces(SpringGeometry &g, int eflag);
+  void spring_forces(SpringGeometry &g, int eflag, double **f, double **torque);
   template <bool EVOLVING, bool EVFLAG>
   bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
   template <bool EVOLVING, bool EVFLAG>
@@ -145,6 +154,7 @@ class BondEDEM : public BondBPM {
   void setup_failure_counts();
   void store_natural_length(int n, int i, int j);
   void record_failure(int i, int j, EDEM::Cause cause);
+  void log_failure(int i, int j, EDEM::Cause cause);
   void break_spring(const SpringGeometry &g, EDEM::Cause cause);
   void copy_history_to_atom(int n, int atom_index, int partner);
   std::string restart_layout() const;

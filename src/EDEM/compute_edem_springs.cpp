@@ -22,6 +22,7 @@
 #include "atom.h"
 #include "bond_edem.h"
 #include "comm.h"
+#include "edem_styles.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -61,7 +62,7 @@ ComputeEDEMSprings::~ComputeEDEMSprings()
 
 void ComputeEDEMSprings::init()
 {
-  bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  bond = EDEM::bond_edem(force);
   if (!bond) error->all(FLERR, "compute edem/springs requires bond style edem");
 }
 

@@ -51,6 +51,7 @@
 #include "bond_edem.h"
 #include "comm.h"
 #include "domain.h"
+#include "edem_styles.h"
 #include "error.h"
 #include "fix_nve_bpm_sphere.h"
 #include "fix_nve_sphere.h"
@@ -171,14 +172,14 @@ double ComputeEDEMStability::integrators_inertia_factor()
 // bond_style edem (alone or in bond hybrid) and every instance of pair_style edem
 void ComputeEDEMStability::find_styles()
 {
-  bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  bond = bond_edem(force);
   pairs.clear();
-  if (auto *single = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1))) {
+  if (auto *single = pair_edem(force)) {
     pairs.push_back(single);
     return;
   }
   for (int instance = 1;; instance++) {
-    auto *sub = dynamic_cast<PairEDEM *>(force->pair_match("edem", 1, instance));
+    auto *sub = pair_edem(force, instance);
     if (!sub) break;
     pairs.push_back(sub);
   }

@@ -23,6 +23,7 @@
 #include "bond_edem.h"
 #include "comm.h"
 #include "domain.h"
+#include "edem_styles.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -191,6 +192,6 @@ void CreatePoreSprings::extend_bond_length_estimate()
 {
   double longest = 0.0;
   MPI_Allreduce(&longest_added, &longest, 1, MPI_DOUBLE, MPI_MAX, world);
-  auto *springs = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  auto *springs = EDEM::bond_edem(force);
   if (springs) springs->springs_added(longest);
 }

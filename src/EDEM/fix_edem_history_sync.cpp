@@ -28,6 +28,7 @@
 #include "fix_edem_history_sync.h"
 
 #include "bond_edem.h"
+#include "edem_styles.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
@@ -77,7 +78,7 @@ void FixEDEMHistorySync::min_pre_exchange()
 
 void FixEDEMHistorySync::min_post_neighbor()
 {
-  auto bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  auto bond = EDEM::bond_edem(force);
   if (bond) bond->read_history_from_atoms();
 }
 
@@ -98,6 +99,6 @@ void FixEDEMHistorySync::post_run()
 
 void FixEDEMHistorySync::sync()
 {
-  auto bond = dynamic_cast<BondEDEM *>(force->bond_match("edem"));
+  auto bond = EDEM::bond_edem(force);
   if (bond) bond->write_history_to_atoms();
 }

@@ -130,35 +130,50 @@ PairEDEM::~PairEDEM()
 void PairEDEM::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  compute_contacts(eflag, 0, list->inum, atom->f, atom->torque);
+}
+
+// The contacts of the neighbor list's atoms [first, last), their forces and torques added to f
+// and torque (pair_style edem/omp: a thread's part of the list, into its own arrays)
+void PairEDEM::compute_contacts(int eflag, int first, int last, double **f, double **torque)
+{
   if (nhistory > NTANGENTIAL)
-    dispatch_contacts<true>(eflag);
+    dispatch_contacts<true>(eflag, first, last, f, torque);
   else
-    dispatch_contacts<false>(eflag);
+    dispatch_contacts<false>(eflag, first, last, f, torque);
 }
 
 // ROLLING: the contacts keep the rolling displacement too (some pair of types rolls); without
 // it the kernel is the element spring's alone, with its three history values
-template <bool ROLLING> void PairEDEM::dispatch_contacts(int eflag)
+template <bool ROLLING>
+void PairEDEM::dispatch_contacts(int eflag, int first, int last, double **f, double **torque)
 {
   // no history update while setup computes the forces of the current state
   if (!update->setupflag) {
     if (evflag)
-      compute_contacts<true, true, ROLLING>(eflag);
+      contacts_of<true, true, ROLLING>(eflag, first, last, f, torque);
     else
-      compute_contacts<true, false, ROLLING>(eflag);
+      contacts_of<true, false, ROLLING>(eflag, first, last, f, torque);
   } else {
     if (evflag)
-      compute_contacts<false, true, ROLLING>(eflag);
+      contacts_of<false, true, ROLLING>(eflag, first, last, f, torque);
     else
-      compute_contacts<false, false, ROLLING>(eflag);
+      contacts_of<false, false, ROLLING>(eflag, first, last, f, torque);
   }
 }
 
-template <bool EVOLVING, bool EVFLAG, bool ROLLING> void PairEDEM::compute_contacts(int eflag)
+// the energy and virial of one contact (f_i: its force on atom i; del = x_i - x_j)
+void PairEDEM::tally_contact(int i, int j, double energy, const double *f_i, const double *del)
+{
+  ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, energy, 0.0, f_i[0], f_i[1], f_i[2], del[0],
+               del[1], del[2]);
+}
+
+template <bool EVOLVING, bool EVFLAG, bool ROLLING>
+void PairEDEM::contacts_of(int eflag, int first, int last, double **f, double **torque)
 {
   constexpr int STRIDE = ROLLING ? NTANGENTIAL + NROLLING : NTANGENTIAL;
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double **f = atom->f, **torque = atom->torque;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -169,7 +184,7 @@ template <bool EVOLVING, bool EVFLAG, bool ROLLING> void PairEDEM::compute_conta
   int **firsttouch = fix_history->firstflag;
   double **firsthistory = fix_history->firstvalue;
 
-  for (int ii = 0; ii < list->inum; ii++) {
+  for (int ii = first; ii < last; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     int *touch = firsttouch[i];
@@ -213,9 +228,7 @@ template <bool EVOLVING, bool EVFLAG, bool ROLLING> void PairEDEM::compute_conta
       apply_force_and_torques(f, torque, i, j, true, newton_pair || j < nlocal, force_i, torque_i,
                               torque_j);
 
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, eflag ? contact_energy(overlap, h, c) : 0.0, 0.0,
-                     force_i[0], force_i[1], force_i[2], del[0], del[1], del[2]);
+      if (EVFLAG) tally_contact(i, j, eflag ? contact_energy(overlap, h, c) : 0.0, force_i, del);
     }
   }
 }

@@ -81,8 +81,12 @@ class PairEDEM : public Pair {
   std::string coefficient_text(int i, int j) const;
   double contact_energy(double overlap, const double *h, const EDEM::ContactCoefficients &c) const;
   bool find_contact(int i, int j, double *&history, int *&touch, double &sign);
-  template <bool ROLLING> void dispatch_contacts(int eflag);
-  template <bool EVOLVING, bool EVFLAG, bool ROLLING> void compute_contacts(int eflag);
+  void compute_contacts(int eflag, int first, int last, double **f, double **torque);
+  virtual void tally_contact(int i, int j, double energy, const double *f_i, const double *del);
+  template <bool ROLLING>
+  void dispatch_contacts(int eflag, int first, int last, double **f, double **torque);
+  template <bool EVOLVING, bool EVFLAG, bool ROLLING>
+  void contacts_of(int eflag, int first, int last, double **f, double **torque);
 };
 
 }    // namespace LAMMPS_NS

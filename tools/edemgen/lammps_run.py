@@ -43,22 +43,25 @@ def lmp_path():
     return pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 
-def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None):
+def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None, threaded=False):
     """The command line that runs an input with build/lmp (or another lmp) on nprocs MPI ranks
-    (as root, oversubscribing where there are fewer cores)."""
+    (as root, oversubscribing where there are fewer cores). `threaded`: the input runs OpenMP
+    threads (package omp), so the ranks are not bound to one core each (Open MPI's default for
+    two ranks or fewer, which would put a rank's threads on one core)."""
     lmp = pathlib.Path(lmp) if lmp else lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
-    return [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(nprocs), str(lmp),
+    binding = ["--bind-to", "none"] if threaded else []
+    return [mpirun, "--allow-run-as-root", "--oversubscribe", *binding, "-np", str(nprocs), str(lmp),
             "-in", input_name, "-log", log, "-nocite"]
 
 
-def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None):
-    """Run an input of `folder` with build/lmp (or `lmp`) on nprocs ranks; returns its screen
-    output."""
-    done = subprocess.run(mpirun_command(input_name, nprocs, log, lmp), cwd=folder, capture_output=True,
-                          text=True, stdin=subprocess.DEVNULL, timeout=timeout)
+def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None, threaded=False):
+    """Run an input of `folder` with build/lmp (or `lmp`) on nprocs ranks (`threaded`: see
+    mpirun_command); returns its screen output."""
+    done = subprocess.run(mpirun_command(input_name, nprocs, log, lmp, threaded), cwd=folder,
+                          capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=timeout)
     if done.returncode != 0:
         raise RuntimeError(f"lmp failed on {input_name} in {folder} ({nprocs} ranks):\n"
                            f"{done.stdout[-4000:]}\n{done.stderr[-2000:]}")

@@ -1,5 +1,5 @@
 """The conventions of a LAMMPS package (LAMMPS's doc/src/Modify_style.rst): every C++ file of the
-package, the plugin and the tests carries the GPL header and is formatted with the LAMMPS tree's
+package, its OpenMP styles, the plugin and the tests carries the GPL header and is formatted with the LAMMPS tree's
 own .clang-format (100 columns); the package has its README.
 """
 import os
@@ -12,7 +12,8 @@ import pytest
 from conftest import SOURCE_DIR
 
 LAMMPS_TREE = pathlib.Path(os.environ.get("EDEM_LAMMPS_TREE", ""))
-CXX_FILES = sorted([*(SOURCE_DIR / "src" / "EDEM").glob("*.cpp"), *(SOURCE_DIR / "src" / "EDEM").glob("*.h"),
+SOURCE_FOLDERS = (SOURCE_DIR / "src" / "EDEM", SOURCE_DIR / "src" / "OPENMP")    # the package, its OpenMP styles
+CXX_FILES = sorted([*(path for folder in SOURCE_FOLDERS for ext in ("*.cpp", "*.h") for path in folder.glob(ext)),
                     *(SOURCE_DIR / "plugin").glob("*.cpp")])
 
 
@@ -77,7 +78,7 @@ run 0
 def test_the_warning_flags_reach_every_edem_source():
     from conftest import BUILD_DIR
     rules = (BUILD_DIR / "lammps" / "CMakeFiles" / "lammps.dir" / "build.make").read_text().splitlines()
-    for source in sorted((SOURCE_DIR / "src" / "EDEM").glob("*.cpp")):
+    for source in sorted(path for folder in SOURCE_FOLDERS for path in folder.glob("*.cpp")):
         compile_lines = [line for line in rules if f"-c {source.resolve()}" in line]
         assert compile_lines, f"no compile rule for {source.name} in the lammps target"
         assert all("-Wall -Wextra" in line for line in compile_lines), source.name

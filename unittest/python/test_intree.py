@@ -2,7 +2,8 @@
 the CMake build of a copy of the tree with -D PKG_EDEM=on (build/intree, made by
 `cmake --build build --target intree-lammps`) lists EDEM among its packages and runs the
 pore-spring example as build/lmp does; the legacy make build's `make yes-edem` copies the
-package's files (after BPM) and `make no-edem` removes them; the installer refuses a folder that
+package's files (after BPM) and `make no-edem` removes them, the OpenMP variants of its styles
+with them where the OPENMP package is installed; the installer refuses a folder that
 is no LAMMPS tree and changes nothing when run twice.
 """
 import os
@@ -81,6 +82,25 @@ def test_make_yes_edem_needs_bpm_then_copies_the_package_and_no_edem_removes_it(
     assert make(src, "no-edem").returncode == 0
     assert not any((src / name).exists() for name in EDEM_FILES)
     assert "edem_eigen" not in (src / "Makefile.package").read_text()
+
+
+def test_make_installs_the_openmp_variants_where_both_edem_and_openmp_are(tree_copy):
+    """OPENMP's Install.sh copies an OpenMP variant only when its style is in src/; EDEM's
+    Install.sh brings them when OPENMP was installed first and takes them away with EDEM."""
+    assert install(tree_copy).returncode == 0
+    src = tree_copy / "src"
+    variants = sorted(p.name for p in (SOURCE_DIR / "src" / "OPENMP").iterdir())
+    assert variants and all((src / "OPENMP" / name).exists() for name in variants)
+    assert make(src, "yes-bpm").returncode == 0
+    assert make(src, "yes-openmp").returncode == 0
+    assert not any((src / name).exists() for name in variants)      # no EDEM yet
+    assert make(src, "yes-edem").returncode == 0
+    for name in variants:
+        assert (src / name).read_bytes() == (SOURCE_DIR / "src" / "OPENMP" / name).read_bytes(), name
+    assert make(src, "no-edem").returncode == 0
+    assert not any((src / name).exists() for name in variants)
+    assert make(src, "yes-edem").returncode == 0 and make(src, "no-openmp").returncode == 0
+    assert not any((src / name).exists() for name in variants) and (src / "bond_edem.cpp").exists()
 
 
 def test_the_installer_is_idempotent_and_refuses_a_folder_that_is_not_a_lammps_tree(tree_copy, tmp_path):
