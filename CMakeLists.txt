@@ -52,7 +52,8 @@ foreach(pkg BPM GRANULAR MOLECULE)
 endforeach()
 # Threads: LAMMPS's OPENMP package and EDEM's styles for it (bond_style edem/omp, pair_style
 # edem/omp, in src/OPENMP as LAMMPS keeps the OpenMP variants of other packages' styles), where
-# the compiler has OpenMP; -D PKG_OPENMP=off leaves them out
+# the compiler has OpenMP; -D PKG_OPENMP=off leaves them out (a build folder keeps the setting it
+# was first configured with: -D BUILD_OMP=on -D PKG_OPENMP=on turns them on in an older one)
 find_package(OpenMP COMPONENTS CXX)
 set(BUILD_OMP ${OpenMP_CXX_FOUND} CACHE BOOL "Build with OpenMP support")
 set(PKG_OPENMP ${BUILD_OMP} CACHE BOOL "Build OPENMP Package")
@@ -68,6 +69,13 @@ RegisterStyles(${EDEM_SOURCE_DIR})
 # the style's header name), registered with the styles
 set(EDEM_OPENMP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/OPENMP)
 if(PKG_OPENMP)
+  # a tree EDEM was installed into has them in its src/OPENMP, which LAMMPS's OPENMP package
+  # would compile too (two definitions of each class)
+  if(EXISTS ${LAMMPS_TREE}/src/OPENMP/bond_edem_omp.h)
+    message(FATAL_ERROR "The LAMMPS tree ${LAMMPS_TREE} has EDEM installed (its src/OPENMP holds "
+                        "bond_edem_omp.h): build that tree itself with -D PKG_EDEM=on, or name "
+                        "a tree without EDEM, or configure with -D PKG_OPENMP=off")
+  endif()
   RegisterStylesExt(${EDEM_OPENMP_DIR} omp EDEM_OMP_SOURCES)
 endif()
 

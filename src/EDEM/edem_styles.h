@@ -16,6 +16,7 @@
 #define LMP_EDEM_STYLES_H
 
 #include "bond_edem.h"
+#include "bond_hybrid.h"
 #include "force.h"
 #include "pair_edem.h"
 
@@ -23,11 +24,14 @@ namespace LAMMPS_NS {
 namespace EDEM {
 
   // bond_style edem, alone or a sub-style of bond_style hybrid, as given or in an accelerated
-  // variant (edem/omp: -sf omp names the style so); null if the run has none
+  // variant (edem/omp, named so or by -sf omp); null if the run has none
   inline BondEDEM *bond_edem(Force *force)
   {
     if (auto *alone = dynamic_cast<BondEDEM *>(force->bond)) return alone;
-    return dynamic_cast<BondEDEM *>(force->bond_match("edem"));    // hybrid: its keyword
+    if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond))
+      for (int k = 0; k < hybrid->nstyles; k++)
+        if (auto *sub = dynamic_cast<BondEDEM *>(hybrid->styles[k])) return sub;
+    return nullptr;
   }
 
   // pair_style edem (or edem/omp), alone or in pair_style hybrid: the instance nsub of it as

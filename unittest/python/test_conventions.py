@@ -78,7 +78,9 @@ run 0
 def test_the_warning_flags_reach_every_edem_source():
     from conftest import BUILD_DIR
     rules = (BUILD_DIR / "lammps" / "CMakeFiles" / "lammps.dir" / "build.make").read_text().splitlines()
-    for source in sorted(path for folder in SOURCE_FOLDERS for path in folder.glob("*.cpp")):
+    cache = (BUILD_DIR / "CMakeCache.txt").read_text()
+    folders = SOURCE_FOLDERS if "PKG_OPENMP:BOOL=ON" in cache else SOURCE_FOLDERS[:1]    # the OpenMP styles if built
+    for source in sorted(path for folder in folders for path in folder.glob("*.cpp")):
         compile_lines = [line for line in rules if f"-c {source.resolve()}" in line]
         assert compile_lines, f"no compile rule for {source.name} in the lammps target"
         assert all("-Wall -Wextra" in line for line in compile_lines), source.name

@@ -101,6 +101,8 @@ def test_make_installs_the_openmp_variants_where_both_edem_and_openmp_are(tree_c
     assert not any((src / name).exists() for name in variants)
     assert make(src, "yes-edem").returncode == 0 and make(src, "no-openmp").returncode == 0
     assert not any((src / name).exists() for name in variants) and (src / "bond_edem.cpp").exists()
+    assert make(src, "yes-openmp").returncode == 0                    # after EDEM: OPENMP's own Install.sh
+    assert all((src / name).exists() for name in variants)
 
 
 def test_the_installer_is_idempotent_and_refuses_a_folder_that_is_not_a_lammps_tree(tree_copy, tmp_path):
