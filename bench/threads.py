@@ -14,7 +14,7 @@ relative; a scene: how many springs failed, which a collapse's chaos lets differ
 threaded runs are started with --bind-to none (lammps_run.mpirun_command), so that a rank's
 threads get the cores.
 
-    /usr/bin/python3 bench/threads.py [--size small|large] [--state quiet|vibrating]
+    /usr/bin/python3 bench/threads.py [--size small large] [--state quiet vibrating]
                                       [--scene bridge|pancake|...] [--repeats 3] [--json out.json]
 """
 import argparse
@@ -123,20 +123,23 @@ def print_table(result):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--size", choices=tuple(lattice.SIZES), default="small")
-    parser.add_argument("--state", choices=tuple(lattice.STATES), default="vibrating")
+    parser.add_argument("--size", choices=tuple(lattice.SIZES), nargs="+", default=["small"])
+    parser.add_argument("--state", choices=tuple(lattice.STATES), nargs="+", default=["vibrating"])
     parser.add_argument("--scene", choices=sorted(ghosts.SCENES),
                         help="a structure scene at its defaults, run whole, instead of the lattice")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--json", type=pathlib.Path)
     args = parser.parse_args(argv)
-    with tempfile.TemporaryDirectory() as tmp:
-        case = ("scene", args.scene) if args.scene else ("lattice", args.size, args.state)
-        result = bench(case, args.repeats, pathlib.Path(tmp))
-    print_table(result)
+    cases = [("scene", args.scene)] if args.scene else [("lattice", size, state) for size in args.size
+                                                         for state in args.state]
+    results = []
+    for case in cases:
+        with tempfile.TemporaryDirectory() as tmp:
+            results.append(bench(case, args.repeats, pathlib.Path(tmp)))
+        print_table(results[-1])
     if args.json:
-        args.json.write_text(json.dumps(result, indent=2) + "\n")
-    return 0 if result["same_end_state"] or args.scene else 1
+        args.json.write_text(json.dumps(results, indent=2) + "\n")
+    return 0 if args.scene or all(result["same_end_state"] for result in results) else 1
 
 
 if __name__ == "__main__":
