@@ -55,7 +55,11 @@ endforeach()
 # the compiler has OpenMP; -D PKG_OPENMP=off leaves them out (a build folder keeps the setting it
 # was first configured with: -D BUILD_OMP=on -D PKG_OPENMP=on turns them on in an older one)
 find_package(OpenMP COMPONENTS CXX)
-set(BUILD_OMP ${OpenMP_CXX_FOUND} CACHE BOOL "Build with OpenMP support")
+if(OpenMP_CXX_FOUND)
+  set(BUILD_OMP ON CACHE BOOL "Build with OpenMP support")
+else()
+  set(BUILD_OMP OFF CACHE BOOL "Build with OpenMP support")
+endif()
 set(PKG_OPENMP ${BUILD_OMP} CACHE BOOL "Build OPENMP Package")
 
 # Register the EDEM styles before LAMMPS generates its style headers. The package cannot be

@@ -11,6 +11,15 @@ BUILD_DIR = pathlib.Path(os.environ.get("EDEM_BUILD_DIR", SOURCE_DIR / "build"))
 LMP = pathlib.Path(os.environ.get("EDEM_LMP", BUILD_DIR / "lmp"))
 
 
+def cmake_option(name):
+    """Whether the build's CMake cache has the option `name` on (CMake's true words)."""
+    for line in (BUILD_DIR / "CMakeCache.txt").read_text().splitlines():
+        key, _, value = line.partition("=")
+        if key.split(":")[0] == name:
+            return value.strip().upper() in ("ON", "TRUE", "YES", "Y", "1")
+    return False
+
+
 def run_lmp(input_text, workdir, nprocs=1, name="in.test"):
     """Run build/lmp on nprocs MPI ranks with the given input; return its screen output."""
     workdir = pathlib.Path(workdir)

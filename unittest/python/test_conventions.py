@@ -76,10 +76,9 @@ run 0
 
 
 def test_the_warning_flags_reach_every_edem_source():
-    from conftest import BUILD_DIR
+    from conftest import BUILD_DIR, cmake_option
     rules = (BUILD_DIR / "lammps" / "CMakeFiles" / "lammps.dir" / "build.make").read_text().splitlines()
-    cache = (BUILD_DIR / "CMakeCache.txt").read_text()
-    folders = SOURCE_FOLDERS if "PKG_OPENMP:BOOL=ON" in cache else SOURCE_FOLDERS[:1]    # the OpenMP styles if built
+    folders = SOURCE_FOLDERS if cmake_option("PKG_OPENMP") else SOURCE_FOLDERS[:1]    # the OpenMP styles if built
     for source in sorted(path for folder in folders for path in folder.glob("*.cpp")):
         compile_lines = [line for line in rules if f"-c {source.resolve()}" in line]
         assert compile_lines, f"no compile rule for {source.name} in the lammps target"

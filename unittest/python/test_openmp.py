@@ -10,7 +10,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from conftest import BUILD_DIR, LMP, read_sorted_dump
+from conftest import LMP, cmake_option, read_sorted_dump
 from edemgen import lammps_run
 from test_bond_edem_mpi import DUMP, MODELS, PAIR_EDEM, RUN, block_setup, run_block_script, spring_counts
 
@@ -33,7 +33,7 @@ run 0
 def openmp_installed():
     """Whether this build has the OPENMP package: a build configured with it must have it in
     lmp (-D PKG_OPENMP=off, or a compiler without OpenMP, leaves it out)."""
-    configured = "PKG_OPENMP:BOOL=ON" in (BUILD_DIR / "CMakeCache.txt").read_text()
+    configured = cmake_option("PKG_OPENMP")
     help_text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
     packages = help_text.partition("Installed packages:")[2].partition("List of individual style options")[0]
     assert ("OPENMP" in packages.split()) == configured, "lmp -h and the build's PKG_OPENMP disagree"
