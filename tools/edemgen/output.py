@@ -28,6 +28,10 @@ def staged_folder(outdir):
 
 
 def write_run_line(folder, input_name, note):
-    """run.sh: the mpirun line of the scene (LMP: the EDEM build's lmp, NP: ranks)."""
+    """run.sh: the mpirun line of the scene (LMP: the EDEM build's lmp, NP: ranks, THREADS:
+    OpenMP threads per rank, bond_style edem/omp and pair_style edem/omp, where LAMMPS has the
+    OPENMP package; with Open MPI and NP of 1 or 2, MPIRUN="mpirun --bind-to none" gives the
+    threads their cores)."""
     (pathlib.Path(folder) / "run.sh").write_text(
-        f"#!/bin/sh\n# {note}\nmpirun -np ${{NP:-2}} ${{LMP:-lmp}} -in {input_name}\n")
+        f"#!/bin/sh\n# {note}\n"
+        f"${{MPIRUN:-mpirun}} -np ${{NP:-2}} ${{LMP:-lmp}} ${{THREADS:+-sf omp -pk omp $THREADS}} -in {input_name}\n")

@@ -3,6 +3,8 @@ paper) and "Simulation of collapse of structures due to earthquakes using the ex
 distinct element method", the concrete specimen of the frame paper's Case 1, and the linear
 modes the frames' input frequency comes from."""
 import math
+import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -99,6 +101,27 @@ def test_member_strengths_follow_the_kind():
     soft = frames.FrameGeometry(frames.Frame(kind="soft-story"))
     assert soft.rows[0] > soft.rows[1]
     assert soft.strength_factors()["floor 1"] == braced and soft.strength_factors()["story 2 columns"] == braced
+
+
+def openmp_in_lmp():
+    help_text = subprocess.run([str(lammps_run.lmp_path()), "-h"], capture_output=True, text=True,
+                               stdin=subprocess.DEVNULL).stdout
+    return "OPENMP" in help_text.partition("Installed packages:")[2].partition("List of individual")[0].split()
+
+
+@pytest.mark.skipif(not openmp_in_lmp(), reason="this LAMMPS is built without the OPENMP package")
+def test_run_sh_runs_a_scene_on_threads(tmp_path):
+    """A generated scene's run.sh with THREADS runs its input on bond_style edem/omp and
+    pair_style edem/omp (LAMMPS's -sf omp -pk omp)."""
+    frames.generate(frames.Frame(kind="cypress", duration=0.02, settle_time=0.01), tmp_path / "f")
+    env = {**os.environ, "LMP": str(lammps_run.lmp_path()), "NP": "1", "THREADS": "2",
+           "MPIRUN": "mpirun --allow-run-as-root --oversubscribe --bind-to none"}
+    done = subprocess.run(["sh", "run.sh"], cwd=tmp_path / "f", env=env, capture_output=True, text=True,
+                          stdin=subprocess.DEVNULL)
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert "set 2 OpenMP thread(s) per MPI task" in done.stdout
+    assert "Last active /omp style is bond_style edem/omp" in done.stdout
+    assert "(1) pair edem/omp, perpetual" in done.stdout
 
 
 def test_a_short_frame_run_keeps_every_element(tmp_path):
