@@ -5,7 +5,7 @@ pair_style edem/omp (LAMMPS's OPENMP package) against the serial styles.
 bench/lattice.py's block (bond_style edem + pair_style edem, quiet or vibrating), or with
 --scene a structure scene at its defaults run whole (the bridge is the main job's input), as
   1x1  one MPI rank, the serial styles (the baseline)
-  1x2  one MPI rank with 2 OpenMP threads (package omp 2, suffix omp)
+  1x2  one MPI rank with 2 OpenMP threads (-sf omp -pk omp 2)
   2x1  two MPI ranks, the serial styles
 alternately, several repetitions, in one invocation; reports the median loop times, the Bond
 and Pair sections, the speed-ups over 1x1 and 1x2 against 2x1, and checks that the threaded
@@ -33,26 +33,20 @@ from edemgen import lammps_run    # noqa: E402
 import ghosts    # noqa: E402
 import lattice    # noqa: E402
 
-LAYOUTS = {"1x1": (1, 0), "1x2": (1, 2), "2x1": (2, 0)}    # ranks, OpenMP threads (0: serial styles)
+LAYOUTS = {"1x1": (1, 1), "1x2": (1, 2), "2x1": (2, 1)}    # ranks, OpenMP threads (1: the serial styles)
 # where the run ends: the sum of the spheres' heights (thermo, full precision)
 END_STATE = "variable bench_z equal xcm(all,z)\nthermo_style custom step v_bench_z\nthermo_modify format float %.15g\n"
 
 
-def threaded(text, threads):
-    """An input with the OpenMP styles on `threads` threads (0: as it is)."""
-    return (f"package omp {threads}\nsuffix omp\n" + text) if threads else text
-
-
-def input_text(size, state, threads):
+def input_text(size, state):
     counts, steps = lattice.SIZES[size]
-    text = lattice.input_text("edem", counts, steps, state)
-    return threaded(text.replace("\nrun ", "\n" + END_STATE + "run ", 1), threads)
+    return lattice.input_text("edem", counts, steps, state).replace("\nrun ", "\n" + END_STATE + "run ", 1)
 
 
 def run_lattice(size, state, layout, workdir):
     nprocs, threads = LAYOUTS[layout]
-    (workdir / "in.threads").write_text(input_text(size, state, threads))
-    out = lammps_run.run("in.threads", workdir, nprocs, log="none", threaded=threads > 0)
+    (workdir / "in.threads").write_text(input_text(size, state))
+    out = lammps_run.run("in.threads", workdir, nprocs, log="none", threads=threads)
     run = lammps_run.runs(out)[-1]
     last = [line.split() for line in out.splitlines() if line.split()[:1] == [str(run["steps"])]]
     return {"loop_s": run["loop_s"], "sections": run["sections"], "end": float(last[-1][1])}
@@ -66,8 +60,7 @@ def run_scene(scene, layout, workdir):
     folder = workdir / f"run-{layout}"
     shutil.rmtree(folder, ignore_errors=True)
     shutil.copytree(workdir / "scene", folder)
-    (folder / script_name).write_text(threaded((folder / script_name).read_text(), threads))
-    runs = lammps_run.runs(lammps_run.run(script_name, folder, nprocs, log="none", threaded=threads > 0))
+    runs = lammps_run.runs(lammps_run.run(script_name, folder, nprocs, log="none", threads=threads))
     sections = {name: sum(run["sections"].get(name, 0.0) for run in runs) for name in ("Bond", "Pair")}
     failures = len(lammps_run.read_local_dump(folder / "failures.dump")["cause"])
     return {"loop_s": sum(run["loop_s"] for run in runs), "sections": sections, "end": failures}
@@ -87,7 +80,7 @@ def bench(case, repeats, workdir):
     result = {"case": list(case), "repeats": repeats, "layouts": {}}
     for layout, runs in samples.items():
         result["layouts"][layout] = {
-            "ranks": LAYOUTS[layout][0], "threads": max(1, LAYOUTS[layout][1]),
+            "ranks": LAYOUTS[layout][0], "threads": LAYOUTS[layout][1],
             "loop_s": [r["loop_s"] for r in runs], "median_loop_s": statistics.median(r["loop_s"] for r in runs),
             "bond_s": statistics.median(r["sections"]["Bond"] for r in runs),
             "pair_s": statistics.median(r["sections"]["Pair"] for r in runs),

@@ -43,24 +43,32 @@ def lmp_path():
     return pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
 
 
-def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None, threaded=False):
+def installed_packages(lmp=None):
+    """The LAMMPS packages `lmp -h` lists as installed (build/lmp or `lmp`)."""
+    help_text = subprocess.run([str(lmp or lmp_path()), "-h"], capture_output=True, text=True,
+                               stdin=subprocess.DEVNULL).stdout
+    return help_text.partition("Installed packages:")[2].partition("List of individual style options")[0].split()
+
+
+def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None, threads=1):
     """The command line that runs an input with build/lmp (or another lmp) on nprocs MPI ranks
-    (as root, oversubscribing where there are fewer cores). `threaded`: the input runs OpenMP
-    threads (package omp), so the ranks are not bound to one core each (Open MPI's default for
-    two ranks or fewer, which would put a rank's threads on one core)."""
+    (as root, oversubscribing where there are fewer cores). threads > 1: that many OpenMP
+    threads per rank, the styles' edem/omp variants (-sf omp -pk omp, as a scene's run.sh does),
+    the ranks not bound to one core each (Open MPI's default for two ranks or fewer, which would
+    put a rank's threads on one core)."""
     lmp = pathlib.Path(lmp) if lmp else lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
-    binding = ["--bind-to", "none"] if threaded else []
-    return [mpirun, "--allow-run-as-root", "--oversubscribe", *binding, "-np", str(nprocs), str(lmp),
+    binding, omp = (["--bind-to", "none"], ["-sf", "omp", "-pk", "omp", str(threads)]) if threads > 1 else ([], [])
+    return [mpirun, "--allow-run-as-root", "--oversubscribe", *binding, "-np", str(nprocs), str(lmp), *omp,
             "-in", input_name, "-log", log, "-nocite"]
 
 
-def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None, threaded=False):
-    """Run an input of `folder` with build/lmp (or `lmp`) on nprocs ranks (`threaded`: see
-    mpirun_command); returns its screen output."""
-    done = subprocess.run(mpirun_command(input_name, nprocs, log, lmp, threaded), cwd=folder,
+def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None, threads=1):
+    """Run an input of `folder` with build/lmp (or `lmp`) on nprocs ranks of `threads` OpenMP
+    threads (see mpirun_command); returns its screen output."""
+    done = subprocess.run(mpirun_command(input_name, nprocs, log, lmp, threads), cwd=folder,
                           capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=timeout)
     if done.returncode != 0:
         raise RuntimeError(f"lmp failed on {input_name} in {folder} ({nprocs} ranks):\n"

@@ -103,13 +103,7 @@ def test_member_strengths_follow_the_kind():
     assert soft.strength_factors()["floor 1"] == braced and soft.strength_factors()["story 2 columns"] == braced
 
 
-def openmp_in_lmp():
-    help_text = subprocess.run([str(lammps_run.lmp_path()), "-h"], capture_output=True, text=True,
-                               stdin=subprocess.DEVNULL).stdout
-    return "OPENMP" in help_text.partition("Installed packages:")[2].partition("List of individual")[0].split()
-
-
-@pytest.mark.skipif(not openmp_in_lmp(), reason="this LAMMPS is built without the OPENMP package")
+@pytest.mark.skipif("OPENMP" not in lammps_run.installed_packages(), reason="this LAMMPS is built without OPENMP")
 def test_run_sh_runs_a_scene_on_threads(tmp_path):
     """A generated scene's run.sh with THREADS runs its input on bond_style edem/omp and
     pair_style edem/omp (LAMMPS's -sf omp -pk omp)."""

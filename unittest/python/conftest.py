@@ -20,11 +20,12 @@ def cmake_option(name):
     return False
 
 
-def run_lmp(input_text, workdir, nprocs=1, name="in.test"):
-    """Run build/lmp on nprocs MPI ranks with the given input; return its screen output."""
+def run_lmp(input_text, workdir, nprocs=1, name="in.test", threads=1):
+    """Run build/lmp on nprocs MPI ranks (of `threads` OpenMP threads: the edem/omp styles) with
+    the given input; return its screen output."""
     workdir = pathlib.Path(workdir)
     (workdir / name).write_text(input_text)
-    return lammps_run.run(name, workdir, nprocs, timeout=600)
+    return lammps_run.run(name, workdir, nprocs, timeout=600, threads=threads)
 
 
 def read_sorted_dump(path):

@@ -100,11 +100,11 @@ def spring_counts(screen):
     return rows
 
 
-def run_block_script(tmp_path, name, script, nprocs):
+def run_block_script(tmp_path, name, script, nprocs, threads=1):
     workdir = tmp_path / name
     workdir.mkdir()
     write_block(workdir / "block.data")
-    return workdir, run_lmp(script, workdir, nprocs)
+    return workdir, run_lmp(script, workdir, nprocs, threads=threads)
 
 
 def block_setup(model, dashpots=DASHPOTS, newton="on off"):

@@ -3,12 +3,12 @@ import os
 import subprocess
 
 from conftest import BUILD_DIR
+from edemgen import lammps_run
 
 
 def test_lmp_help_lists_edem_package_and_styles(lmp_exe):
     out = subprocess.run([str(lmp_exe), "-h"], capture_output=True, text=True, check=True).stdout
-    installed = out.split("Installed packages:")[1].split("List of individual style options")[0]
-    assert "EDEM" in installed.split()
+    assert "EDEM" in lammps_run.installed_packages(lmp_exe)
     fix_styles = out.split("* Fix styles")[1].split("* Compute styles")[0]
     assert "edem/excite" in fix_styles.split()
 

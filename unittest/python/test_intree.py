@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from conftest import LMP, SOURCE_DIR, read_sorted_dump
+from edemgen import lammps_run
 from test_plugin import example_with_final_dump, run
 
 INTREE_LMP = pathlib.Path(os.environ.get("EDEM_INTREE_LMP", "build/intree/build/lmp"))
@@ -52,9 +53,7 @@ def tree_copy(tmp_path):
 
 
 def test_the_cmake_build_of_an_installed_tree_lists_edem_and_runs_the_example(intree_lmp, tmp_path):
-    help_text = subprocess.run([str(intree_lmp), "-h"], capture_output=True, text=True).stdout
-    packages = help_text.split("Installed packages:")[1].split("List of individual style options")[0]
-    assert "EDEM" in packages.split()
+    assert "EDEM" in lammps_run.installed_packages(intree_lmp)
     run(LMP, example_with_final_dump(), tmp_path / "built-in", 2)
     installed = run(intree_lmp, example_with_final_dump(), tmp_path / "installed", 2)
     assert "ERROR" not in installed

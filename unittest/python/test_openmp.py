@@ -1,11 +1,11 @@
-"""bond_style edem/omp and pair_style edem/omp (LAMMPS's OPENMP package, `package omp` and
-`suffix omp`) on test_bond_edem_mpi.py's block pulled apart: the same failures as the serial
-styles and positions equal to round-off, with 2 threads on 1 MPI rank and on 2 ranks, for the
-removal and the two-stage model, without and with the element springs, the reinforcement and
-slip weakening; the failure log holds the same failures (the threads write it in another order).
+"""bond_style edem/omp and pair_style edem/omp (LAMMPS's OPENMP package, -sf omp -pk omp) on
+test_bond_edem_mpi.py's block pulled apart: the same failures as the serial styles and
+positions equal to round-off, with 2 threads on 1 MPI rank and on 2 ranks, for the removal and
+the two-stage model, without and with the element springs, the reinforcement and slip
+weakening; the failure log holds the same failures (the threads write it in another order),
+and the energies and virials are the serial ones.
 """
 import re
-import subprocess
 
 import numpy as np
 import pytest
@@ -34,18 +34,11 @@ def openmp_installed():
     """Whether this build has the OPENMP package: a build configured with it must have it in
     lmp (-D PKG_OPENMP=off, or a compiler without OpenMP, leaves it out)."""
     configured = cmake_option("PKG_OPENMP")
-    help_text = subprocess.run([str(LMP), "-h"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
-    packages = help_text.partition("Installed packages:")[2].partition("List of individual style options")[0]
-    assert ("OPENMP" in packages.split()) == configured, "lmp -h and the build's PKG_OPENMP disagree"
+    assert ("OPENMP" in lammps_run.installed_packages(LMP)) == configured, "lmp -h and the build's PKG_OPENMP disagree"
     return configured
 
 
 pytestmark = pytest.mark.skipif(not openmp_installed(), reason="this build is configured without the OPENMP package")
-
-
-def threaded(script, threads):
-    """The script with the OpenMP styles on `threads` threads (0: as it is, serial)."""
-    return f"package omp {threads}\nsuffix omp\n" + script + "info system\n" if threads else script
 
 
 def failure_rows(path):
@@ -56,9 +49,11 @@ def failure_rows(path):
 
 
 def pulled_block(tmp_path, model, nprocs, threads):
+    """The block pulled apart on nprocs ranks of `threads` threads (1: the serial styles);
+    info system names the styles the run used."""
     name = f"{model}-np{nprocs}-threads{threads}"
-    script = threaded(block_setup(model) + RUN + FAILURE_LOG + "run 2000\n" + DUMP + TALLIES, threads)
-    workdir, screen = run_block_script(tmp_path, name, script, nprocs)
+    script = block_setup(model) + RUN + FAILURE_LOG + "run 2000\n" + DUMP + TALLIES + "info system\n"
+    workdir, screen = run_block_script(tmp_path, name, script, nprocs, threads)
     tallies = [list(map(float, line.split())) for line in screen.splitlines()
                if len(line.split()) == 10 and line.split()[0] == "2000"][-1]
     return (np.array(read_sorted_dump(workdir / "final.dump")), spring_counts(screen),
@@ -68,7 +63,7 @@ def pulled_block(tmp_path, model, nprocs, threads):
 @pytest.fixture(scope="module", params=MODELS_TESTED)
 def serial(request, tmp_path_factory):
     model = request.param
-    return model, pulled_block(tmp_path_factory.mktemp(model), model, 1, 0)
+    return model, pulled_block(tmp_path_factory.mktemp(model), model, 1, 1)
 
 
 @pytest.mark.parametrize("nprocs", [1, 2])
@@ -94,11 +89,11 @@ def test_edem_omp_named_in_bond_style_hybrid_gives_the_same_run(tmp_path):
     one. (Per-atom tallies of OpenMP bond styles inside hybrid are not summed over the threads
     by LAMMPS's OPENMP package: not compared here, said in doc/src/bond_edem.rst.)"""
     model = "two-stage-contacts"
-    positions, counts, failures, _, _ = pulled_block(tmp_path, model, 1, 0)
+    positions, counts, failures, _, _ = pulled_block(tmp_path, model, 1, 1)
     hybrid = (block_setup(model).replace("bond_style edem two-stage yes", "bond_style hybrid edem/omp two-stage yes")
               .replace("bond_coeff 1 ", "bond_coeff 1 edem/omp "))
-    script = f"package omp {THREADS}\n" + hybrid + RUN + FAILURE_LOG + "run 2000\n" + DUMP + "info system\n"
-    workdir, screen = run_block_script(tmp_path, "hybrid", script, 1)
+    script = hybrid + RUN + FAILURE_LOG + "run 2000\n" + DUMP + "info system\n"
+    workdir, screen = run_block_script(tmp_path, "hybrid", script, 1, THREADS)
     assert re.search(r"^Bonds .* style = hybrid$", screen, re.M)
     assert spring_counts(screen) == counts
     assert failure_rows(workdir / "failures.dump") == failures
