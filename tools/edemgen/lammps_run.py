@@ -54,13 +54,16 @@ def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None, threads=1):
     """The command line that runs an input with build/lmp (or another lmp) on nprocs MPI ranks
     (as root, oversubscribing where there are fewer cores). threads > 1: that many OpenMP
     threads per rank, the styles' edem/omp variants (-sf omp -pk omp, as a scene's run.sh does),
-    the ranks not bound to one core each (Open MPI's default for two ranks or fewer, which would
-    put a rank's threads on one core)."""
+    the ranks not bound to one core each where the cores hold all the threads (Open MPI binds
+    each of two ranks or fewer to a core, which would put a rank's threads on one core; with
+    more threads than cores that binding stays: unbound, the threads' spin-waits take turns on
+    the cores and a run is many times slower)."""
     lmp = pathlib.Path(lmp) if lmp else lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
-    binding, omp = (["--bind-to", "none"], ["-sf", "omp", "-pk", "omp", str(threads)]) if threads > 1 else ([], [])
+    omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads > 1 else []
+    binding = ["--bind-to", "none"] if threads > 1 and nprocs * threads <= (os.cpu_count() or 1) else []
     return [mpirun, "--allow-run-as-root", "--oversubscribe", *binding, "-np", str(nprocs), str(lmp), *omp,
             "-in", input_name, "-log", log, "-nocite"]
 
