@@ -62,15 +62,16 @@ def test_gravity_compression_engages_the_element_spring():
 
 
 @pytest.mark.parametrize("kind", sorted(frames.KINDS))
-def test_frame_layouts(kind):
-    frame = frames.Frame(kind=kind)
+@pytest.mark.parametrize("element, across", [(0.4, 2), (0.2, 4)])
+def test_frame_layouts(kind, element, across):
+    frame = frames.Frame(kind=kind, element=element, across=across)
     geometry = frames.FrameGeometry(frame)
     layout = frame.layout()
     n_stories, bays = layout["stories"], layout["bays"]
-    width = bays * geometry.bay_cells + 2
-    column_rows = sum(rows - 2 for rows in geometry.rows)
-    # footing row, two elements across every column line, two rows of floor per story
-    assert len(geometry.points) == (width + 2) + (bays + 1) * 2 * column_rows + n_stories * 2 * width
+    width = bays * geometry.bay_cells + across
+    column_rows = sum(rows - across for rows in geometry.rows)
+    # footing row, `across` elements across every column line, `across` rows of floor per story
+    assert len(geometry.points) == (width + 2) + (bays + 1) * across * column_rows + n_stories * across * width
     assert (geometry.types == frames.GROUND).sum() == width + 2
     pairs, member = geometry.springs()
     names = geometry.member_names()
@@ -78,6 +79,47 @@ def test_frame_layouts(kind):
     assert ("hinges" in names) == (kind == "cypress")
     for s in range(n_stories):
         assert (member == names.index(f"story {s + 1} columns")).sum() > 0
+
+
+def section_cut(frame, height):
+    """What crosses a horizontal cut through the frame's columns at `height` above the footing's
+    top: the springs' summed shear strength, steel yield force, and the bars' yield moment about
+    each column's axis, per column line."""
+    geometry = frames.FrameGeometry(frame)
+    pairs, member = geometry.springs()
+    types, table = frames.member_table(frame, geometry, frames.frame_springs(frame), pairs, member)
+    points = geometry.points - [0.0, 0.5 * frame.element, 0.0]
+    a, b = points[pairs[:, 0]], points[pairs[:, 1]]
+    cut = (np.minimum(a[:, 1], b[:, 1]) < height) & (np.maximum(a[:, 1], b[:, 1]) > height)
+    line = np.floor((a[cut, 0] + 0.5 * frame.element) / geometry.layout["bay"] + 1e-9).astype(int)
+    axis = line * geometry.layout["bay"] + 0.5 * (frame.section() - frame.element)
+    pores = [table[t - 1][1] for t in types[cut]]
+    shear = np.array([pore.cohesion for pore in pores], dtype=float)
+    steel = np.array([float(pore.steel_yield or 0.0) for pore in pores])
+    return ({n: shear[line == n].sum() for n in set(line)}, {n: steel[line == n].sum() for n in set(line)},
+            {n: (steel * np.abs(a[cut, 0] - axis))[line == n].sum() for n in set(line)})
+
+
+@pytest.mark.parametrize("kind", ["pancake", "cypress", "tumbling"])
+def test_a_finer_frame_has_the_same_sections_masses_and_strengths(kind):
+    """--element 0.2 --across 4 refines the default frame: the same outline and mass, and a cut
+    through a column meets the same shear strength, steel and steel yield moment."""
+    coarse, fine = frames.Frame(kind=kind), frames.Frame(kind=kind, element=0.2, across=4)
+    assert coarse.section() == pytest.approx(fine.section())
+    outlines = []
+    for frame in (coarse, fine):
+        geometry = frames.FrameGeometry(frame)
+        standing = geometry.types != frames.GROUND
+        r = 0.5 * frame.element
+        points = geometry.points[standing] - [-r, r, 0.0]         # the first column's face at x = 0
+        outlines.append((points[:, 0].min() - r, points[:, 0].max() + r, points[:, 1].min() - r,
+                         points[:, 1].max() + r, frames.frame_mass(geometry, frames.frame_springs(frame))[standing].sum()))
+    assert outlines[1] == pytest.approx(outlines[0], rel=1e-9, abs=1e-9)
+    height = 1.45       # in the first story, between the rows of both grids
+    for quantity_coarse, quantity_fine in zip(section_cut(coarse, height), section_cut(fine, height)):
+        assert sorted(quantity_coarse) == sorted(quantity_fine) == list(range(coarse.layout()["bays"] + 1))
+        for line in quantity_coarse:
+            assert quantity_fine[line] == pytest.approx(quantity_coarse[line], rel=1e-6)
 
 
 def test_member_strengths_follow_the_kind():
@@ -193,7 +235,12 @@ def test_beam_specimens(tmp_path):
 def test_bad_parameters():
     with pytest.raises(ParameterError, match="unknown frame"):
         frames.Frame(kind="igloo").validate()
-    with pytest.raises(ParameterError, match="too coarse"):
+    with pytest.raises(ParameterError, match="too deep for stories"):
         frames.Frame(element=1.5).validate()
+    with pytest.raises(ParameterError, match="too deep for stories"):
+        frames.Frame(element=0.4, across=5).validate()
+    for across in (0, 2.5, True):
+        with pytest.raises(ParameterError, match="across = .* whole number"):
+            frames.Frame(across=across).validate()
     with pytest.raises(ParameterError, match="span"):
         beam.Beam(span=0.5).validate()

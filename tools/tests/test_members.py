@@ -39,3 +39,18 @@ def test_intact_fraction_steps_down_at_the_failures(tmp_path):
     assert history["column"].tolist() == [1.0, 1.0, 1.0, 0.5, 0.5]
     members.plot_intact(tmp_path / "intact.png", np.linspace(0, 4, 5), history, "test")
     assert (tmp_path / "intact.png").stat().st_size > 1000
+
+
+def test_compare_sequences_of_two_resolutions():
+    def sequence(**times):
+        return {name: {"lost_10pc_s": t} for name, t in times.items()}
+
+    default = sequence(beam=1.0, column=2.0, footing=None, roof=None)
+    # the same order, the column 15 % later, the beam 10 % earlier: the same answer
+    same = members.compare_sequences(default, sequence(beam=0.9, column=2.3, footing=None, roof=None), 0.2)
+    assert same["sequences"] == (["beam", "column"], ["beam", "column"]) and same["same_sequence"]
+    assert same["times_s"] == {"beam": (1.0, 0.9), "column": (2.0, 2.3)} and same["all_within"]
+    # the column first and 30 % late, and the roof failing only in the finer run
+    other = members.compare_sequences(default, sequence(beam=1.1, column=0.7, footing=None, roof=3.0), 0.2)
+    assert other["sequences"] == (["beam", "column"], ["column", "beam", "roof"]) and not other["same_sequence"]
+    assert other["within"] == {"beam": True, "column": False, "roof": False} and not other["all_within"]

@@ -84,3 +84,33 @@ def test_fracture_begins_in_the_upper_columns():
     assert structures.first_failed_columns(frame_case(4)) == 4
     assert verdicts(structures.frame_paper_rows({"pancake": frame_case(4)}))[0] == "yes"
     assert verdicts(structures.frame_paper_rows({"pancake": frame_case(2)}))[0] == "no"
+
+
+def test_the_finer_resolution_says_where_the_answer_changes():
+    def finer(case, matches, **times):
+        changed = {**case, "members": {name: dict(entry) for name, entry in case["members"].items()},
+                   "mode": {**case["mode"], "matches": matches}, "summary": {"elements": 4000}, "wall_s": 80.0}
+        for name, t in times.items():
+            changed["members"][name]["lost_10pc_s"] = t
+        return changed
+
+    cases = {kind: {**frame_case(4), "summary": {"elements": 1000}, "wall_s": 10.0} for kind in ("pancake", "slender")}
+    fine = {"pancake": finer(cases["pancake"], True, **{"story 4 columns": 1.1, "story 1 columns": 2.3}),
+            "slender": finer(cases["slender"], False, **{"story 4 columns": 2.5})}
+    defaults = {**bridge_case(0.2, 0.4, None, 2, 800.0), "summary": {"elements": 5000}, "wall_s": 100.0}
+    pier3_down = {**bridge_case(0.2, 0.4, 0.6, 40, 800.0), "summary": {"elements": 16000}, "wall_s": 600.0}
+    comparisons = structures.resolution_comparisons(cases, fine, defaults, pier3_down)
+    row = structures.resolution_row(comparisons)
+    # the slender frame loses its mode and its order at the finer elements; the pancake keeps both
+    assert verdicts([row]) == ["in 1 of 2 frames"]
+    assert "the mode the same in 1 of 2 frames (not: slender); the failure sequence the same in 1 of 2" in row
+    assert "every member's 10 % time within 20 % in 1 of 2" in row
+    text = "\n".join(structures.resolution_section(comparisons))
+    assert ("| frame pancake | 1000 / 4000 | 10 / 80 | the paper's mode: yes / the paper's mode: yes | the same: "
+            "story 4 columns -> story 1 columns | story 1 columns 2.00 / 2.30 (+15 %), story 4 columns 1.00 / 1.10 "
+            "(+10 %) | yes |") in text
+    assert "story 1 columns -> story 4 columns" in text.split("| frame slender |")[1]
+    # pier 3 falls at the finer elements: a member failing in one run only is not the same answer
+    bridge_line = text.split("| bridge |")[1]
+    assert "pier 3 standing, the slab on the ground / pier 3 down, the slab on the ground" in bridge_line
+    assert "pier3 never / 0.60" in bridge_line and bridge_line.rstrip().endswith("| no |")

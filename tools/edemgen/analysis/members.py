@@ -77,18 +77,44 @@ def failure_sequence(outdir, dt):
     return report
 
 
+def sequence_order(report):
+    """The members of a failure_sequence in the order they lost 10 % of their springs (those
+    that never did last)."""
+    return sorted(report, key=lambda name: (report[name]["lost_10pc_s"] is None, report[name]["lost_10pc_s"] or 0.0))
+
+
+def failed_in_order(report):
+    """The members that lost 10 % of their springs, in that order: the failure sequence."""
+    return [name for name in sequence_order(report) if report[name]["lost_10pc_s"] is not None]
+
+
+def compare_sequences(first, second, tolerance):
+    """Two runs' failure_sequence of one scene (at two resolutions, say): each run's failure
+    sequence, whether they are the same, and for every member that lost 10 % of its springs in
+    either run the two times and whether the second is within `tolerance` (relative) of the
+    first (a member that failed in one run only is not)."""
+    def close(a, b):
+        return a is not None and b is not None and abs(b - a) <= tolerance * a
+
+    names = [name for name in first if first[name]["lost_10pc_s"] is not None or
+             second.get(name, {}).get("lost_10pc_s") is not None]
+    times = {name: (first[name]["lost_10pc_s"], second[name]["lost_10pc_s"]) for name in names}
+    within = {name: close(*pair) for name, pair in times.items()}
+    sequences = (failed_in_order(first), failed_in_order(second))
+    return {"sequences": sequences, "same_sequence": sequences[0] == sequences[1], "times_s": times,
+            "within": within, "all_within": all(within.values())}
+
+
 def summary_text(report):
     """One screen: the members in the order they lost 10 % of their springs."""
-    order = sorted(report, key=lambda name: (report[name]["lost_10pc_s"] is None,
-                                             report[name]["lost_10pc_s"] or 0.0))
+    order = sequence_order(report)
     lines = [f"{'member':14s} {'springs':>8s} {'failed':>8s} {'first (s)':>10s} {'10 % (s)':>9s} {'50 % (s)':>9s}"]
     for name in order:
         e = report[name]
         fmt = lambda v: f"{v:9.2f}" if v is not None else f"{'-':>9s}"    # noqa: E731
         lines.append(f"{name:14s} {e['springs']:8d} {e['failed']:8d} {fmt(e['first_failure_s']):>10s} "
                      f"{fmt(e['lost_10pc_s'])} {fmt(e['lost_50pc_s'])}")
-    sequence = [name for name in order if report[name]["lost_10pc_s"] is not None]
-    lines.append("failure sequence (10 % of springs lost): " + (" -> ".join(sequence) or "none"))
+    lines.append("failure sequence (10 % of springs lost): " + (" -> ".join(failed_in_order(report)) or "none"))
     return "\n".join(lines)
 
 

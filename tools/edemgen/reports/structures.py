@@ -15,7 +15,7 @@ import time
 from dataclasses import replace
 
 from .. import lammps_run, materials
-from ..analysis import pictures
+from ..analysis import members, pictures
 from ..checks import repose
 from ..papers import BRIDGE, COLLAPSE, FRAME, cited
 from ..scenes import bridge, frames
@@ -44,9 +44,14 @@ def yes_no(flag):
 
 # -- the runs ----------------------------------------------------------------------------------
 
-def run_frame(work, kind, nprocs):
-    frame = frames.Frame(kind=kind)
-    folder = pathlib.Path(work) / f"frame-{kind}"
+def case_folder(work, name, changes):
+    """The work folder of a case: the scene's name and what differs from its defaults."""
+    return pathlib.Path(work) / (name + "".join(f"-{key}{value:g}" for key, value in changes.items()))
+
+
+def run_frame(work, kind, nprocs, **changes):
+    frame = frames.Frame(kind=kind, **changes)
+    folder = case_folder(work, f"frame-{kind}", changes)
     summary = frames.generate(frame, folder)
     start = time.perf_counter()
     lammps_run.run("in.frame", folder, nprocs, log="log.frame")
@@ -78,7 +83,7 @@ COPY_SEEDS = (1, 2, 3, 4)
 
 def run_bridge(work, nprocs, **changes):
     scene = replace(bridge.Bridge(), **changes)
-    folder = pathlib.Path(work) / ("bridge" + "".join(f"-{key}{value:g}" for key, value in changes.items()))
+    folder = case_folder(work, "bridge", changes)
     summary = bridge.generate(scene, folder)
     start = time.perf_counter()
     lammps_run.run("in.bridge", folder, nprocs, log="log.bridge")
@@ -86,6 +91,14 @@ def run_bridge(work, nprocs, **changes):
     text = bridge.report(folder, scene, summary["dt"], scene.duration)
     result = json.loads((folder / "failure-sequence.json").read_text())
     return {"scene": scene, "folder": folder, "summary": summary, "text": text, "wall_s": wall, **result}
+
+
+# the frames with elements half as large and four across each section (the same sections,
+# masses and strengths per section), the bridge with elements of 0.7 of the radius: what of the
+# collapse the element size decides
+FINER_FRAME = {"element": 0.2, "across": 4}
+FINER_BRIDGE = {"radius": 0.35}
+SAME_TIME = 0.2       # a member's 10 % time at the finer resolution "the same": within this share
 
 
 # -- figures -----------------------------------------------------------------------------------
@@ -190,8 +203,7 @@ def bridge_rows(case, copies=()):
                 if copies else "")
 
     sequence = case["members"]
-    order = sorted((name for name in sequence if sequence[name]["lost_10pc_s"] is not None),
-                   key=lambda name: sequence[name]["lost_10pc_s"])
+    order = members.failed_in_order(sequence)
     pier3 = case["pier3"]
     pier2 = case["forces_at_failure"]["pier2"]
     shear, capacity = pier2["at_first_failure_t"] or 0.0, pier2["assigned_t"]
@@ -227,6 +239,40 @@ def pier_loads(case, pier):
     pier_interaction), as a clause; empty where the run has none."""
     entry = case.get("pier_loads_at_first_failure", {}).get(pier)
     return "" if entry is None else "; " + bridge.section_loads_clause(entry)
+
+
+def outcome(case):
+    """What a case's collapse came to: a frame's verdict on its paper mode, the bridge's pier 3
+    and slab."""
+    if "mode" in case:
+        return f"the paper's mode: {yes_no(case['mode']['matches'])}"
+    return (f"pier 3 {'standing' if case['pier3']['standing'] else 'down'}, the slab "
+            f"{'on the ground' if case['span_on_ground'] >= SLAB_ON_GROUND else 'up'}")
+
+
+def resolution_comparisons(cases, finer, bridge_case, finer_bridge):
+    """{scene: (the default case, the finer one, members.compare_sequences of the two)}."""
+    pairs = {**{f"frame {kind}": (cases[kind], finer[kind]) for kind in cases}, "bridge": (bridge_case, finer_bridge)}
+    return {name: (default, fine, members.compare_sequences(default["members"], fine["members"], SAME_TIME))
+            for name, (default, fine) in pairs.items()}
+
+
+def resolution_row(comparisons):
+    """The frame paper's two elements across a section, against four."""
+    frame_pairs = {name: entry for name, entry in comparisons.items() if name.startswith("frame ")}
+    total = len(frame_pairs)
+    same_outcome = [name for name, (default, fine, _) in frame_pairs.items() if outcome(default) == outcome(fine)]
+    differ = [name.split()[1] for name in frame_pairs if name not in same_outcome]
+    same_sequence = sum(compared["same_sequence"] for _, _, compared in frame_pairs.values())
+    within = sum(compared["all_within"] for _, _, compared in frame_pairs.values())
+    measured = (f"with {FINER_FRAME['across']} across (elements of {FINER_FRAME['element']:g} m): the verdict on the "
+                f"mode the same in {len(same_outcome)} of {total} frames" +
+                (f" (not: {', '.join(differ)})" if differ else "") +
+                f"; the failure sequence the same in {same_sequence} of {total}; every member's 10 % time within "
+                f"{100 * SAME_TIME:.0f} % in {within} of {total}")
+    verdict = yes_no(True) if len(same_outcome) == total else f"in {len(same_outcome)} of {total} frames"
+    return row(f"two elements across the sections of the columns and beams are enough for the global collapse mode "
+               f"({cited(FRAME)}, Case 2: the local fracture given up for the global mode)", measured, verdict)
 
 
 def _time(value):
@@ -307,9 +353,6 @@ def bridge_section(case, copies):
 def copies_section(case, copies):
     """The defaults' run beside copies of it whose elements were moved by up to PERTURB: which
     of its results one run can say."""
-    def seconds(entry, key):
-        return f"{entry[key]:.2f}" if entry[key] is not None else "-"
-
     lines = ["### One run is one draw", "",
              f"The same bridge with every free element moved by up to {PERTURB * 1e6:g} um at random before it "
              f"settles (`edemgen bridge --perturb {PERTURB:g} --seed N`; its pore springs stress-free, as they take "
@@ -318,7 +361,7 @@ def copies_section(case, copies):
                          "pier 3 intact", "pier 3's top moved (m)", "span on the ground")]
     for label, run in (("defaults", case), *((f"seed {run['scene'].seed}", run) for run in copies)):
         sequence = run["members"]
-        lines.append(row(label, *(seconds(sequence[name], "lost_10pc_s") for name in bridge.MEMBERS if name != "deck"),
+        lines.append(row(label, *(_seconds(sequence[name]["lost_10pc_s"]) for name in bridge.MEMBERS if name != "deck"),
                          sequence["deck"]["failed"], f"{100 * run['pier3']['intact']:.0f} %",
                          f"{run['pier3']['top_moved_m']:.1f}", f"{100 * run['span_on_ground']:.0f} %"))
     counts, total = outcomes([case, *copies])
@@ -340,6 +383,37 @@ def spread_text(case, copies):
             if parts else "")
 
 
+def resolution_section(comparisons):
+    def share(default, fine):
+        if default is None or fine is None:
+            return ""
+        return f" ({100 * (fine / default - 1.0):+.0f} %)"
+
+    lines = ["## The same answer at a finer resolution", "",
+             f"Each frame again with elements of {FINER_FRAME['element']:g} m, {FINER_FRAME['across']} across every "
+             f"section (`edemgen frame --kind K --element {FINER_FRAME['element']:g} --across "
+             f"{FINER_FRAME['across']}`): the same sections, masses and reinforcement, the springs' strengths per "
+             "area of section (the scene's module); and the bridge at r = "
+             f"{FINER_BRIDGE['radius']:g} m (`edemgen bridge --radius {FINER_BRIDGE['radius']:g}`; pier 3 standing: "
+             "its top within one element diameter). Each cell: the defaults, then the finer elements. A member's 10 % "
+             f"time is the same where the finer run's is within {100 * SAME_TIME:.0f} % of the defaults'.", "",
+             *header_row("scene", "elements", "wall (s)", "outcome", "failure sequence (members by their 10 % time)",
+                         "10 % times (s)", f"all within {100 * SAME_TIME:.0f} %")]
+    for name, (default, fine, compared) in comparisons.items():
+        first, second = (" -> ".join(sequence) or "none" for sequence in compared["sequences"])
+        sequence = f"the same: {first}" if compared["same_sequence"] else f"{first} / {second}"
+        times = ", ".join(f"{member} {_seconds(a)} / {_seconds(b)}{share(a, b)}"
+                          for member, (a, b) in compared["times_s"].items())
+        lines.append(row(name, f"{default['summary']['elements']} / {fine['summary']['elements']}",
+                         f"{default['wall_s']:.0f} / {fine['wall_s']:.0f}", f"{outcome(default)} / {outcome(fine)}",
+                         sequence, times or "none", yes_no(compared["all_within"])))
+    return lines + [""]
+
+
+def _seconds(value):
+    return f"{value:.2f}" if value is not None else "never"
+
+
 def write_report(doc, work, nprocs=2):
     """Runs every case and writes doc/structures.md with its figures in doc/structures/."""
     doc, work = pathlib.Path(doc), pathlib.Path(work)
@@ -349,14 +423,18 @@ def write_report(doc, work, nprocs=2):
     heaps = run_heaps(work)
     bridge_case = run_bridge(work, nprocs)
     copies = [run_bridge(work, nprocs, perturb=PERTURB, seed=seed) for seed in COPY_SEEDS]
+    finer = {kind: run_frame(work, kind, nprocs, **FINER_FRAME) for kind in PAPER_MODES}
+    finer_bridge = run_bridge(work, nprocs, **FINER_BRIDGE)
+    comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
     shutil.copyfile(bridge_case["folder"] / "elevation.png", figures / "bridge.png")
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *bridge_rows(bridge_case, copies), *frame_paper_rows(cases), *modes, *debris_rows(heaps, cases), "",
-             *frames_section(cases, figures, names), *debris_section(heaps), *bridge_section(bridge_case, copies)]
+             *bridge_rows(bridge_case, copies), *frame_paper_rows(cases), resolution_row(comparisons), *modes,
+             *debris_rows(heaps, cases), "", *frames_section(cases, figures, names), *debris_section(heaps),
+             *bridge_section(bridge_case, copies), *resolution_section(comparisons)]
     report = doc / "structures.md"
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
@@ -365,8 +443,12 @@ def write_report(doc, work, nprocs=2):
                                                       "pier_loads_at_first_failure", "pier3",
                                                       "span_on_ground", "wall_s")},
                "bridge_copies": [{"seed": run["scene"].seed, **{k: run[k] for k in ("members", "pier3", "span_on_ground")}}
-                                 for run in copies]}
+                                 for run in copies],
+               "resolution": {name: {**compared, "outcomes": [outcome(default), outcome(fine)],
+                                     "elements": [default["summary"]["elements"], fine["summary"]["elements"]],
+                                     "wall_s": [default["wall_s"], fine["wall_s"]]}
+                              for name, (default, fine, compared) in comparisons.items()}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
-    for case in (*cases.values(), bridge_case, *copies):
+    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report

@@ -3,9 +3,10 @@ frame paper) and "Simulation of collapse of structures due to earthquakes using 
 distinct element method" (the collapse paper) shaken into their collapse modes.
 
 A frame is a plane of disks on a square grid of spacing d (the element diameter), two elements
-across every column and beam section, as in the frame paper (Case 2). Per unit thickness out of plane, like
-every 2D EDEM model. Rows from the ground up: one fixed footing row, then per story the
-column rows and two rows of floor beam. Pore springs join nearest neighbours (a square
+across every column and beam section, as in the frame paper (Case 2); --across N with a finer
+element keeps the sections and refines them (the report's resolution check). Per unit thickness
+out of plane, like every 2D EDEM model. Rows from the ground up: one fixed footing row, then per
+story the column rows and `across` rows of floor beam. Pore springs join nearest neighbours (a square
 lattice); each belongs to a member (bond type): the foundation, the columns of each story,
 each floor, and the kinds' special members (the Cypress viaduct's hinges). Members get
 concrete strengths times a factor, which is how the kinds differ:
@@ -52,6 +53,16 @@ members 3 times as strong (UPPER_PART_BRACING) stand for what braces a building'
 (infill walls, partitions): our choice, as the collapse paper gives no strengths. Then the
 stories below give way and the part above tips as a block, rigid up to 20 deg, then deforming
 as it comes down; it passes 30 deg with 87 % of its springs intact.
+
+The strengths are per area of section (the tensile strength as the springs' critical strain,
+the shear strength and the bars per element face), and the masses per area, so a finer frame
+(--element 0.2 --across 4) has the same sections, masses and capacities in tension, shear and
+steel. What changes with the rows is bending: a section of n rows of springs bends as n lumped
+fibres, with (1 - 1/n^2) of the continuous section's bending stiffness (0.75 at two rows, 0.94
+at four) and, its outer rows failing at the tensile strength, a cracking moment (n + 1) / n
+times the continuous section's (1.5 at two rows, 1.25 at four). The finer frames sway 6-15 %
+faster (their sine follows), and their members crack at a lower moment: the report's
+resolution section gives what that does to each collapse.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
@@ -117,7 +128,9 @@ KINDS = {
 class Frame:
     kind: str = parameter("pancake", "", "pancake, soft-story, weak-floor, slender, tumbling or cypress "
                           "(see the module's doc)", choices=sorted(KINDS))
-    element: float = parameter(0.4, "m", "element diameter: half a section (columns and beams 2 elements deep)")
+    element: float = parameter(0.4, "m", "element diameter (a column or beam section is --across elements deep)")
+    across: int = parameter(2, "", "elements across a column or beam section (the frame paper: 2); its depth is "
+                            "across x element, so --element 0.2 --across 4 refines the default frame")
     story_height: float = parameter(None, "m", "floor to floor", type=float)
     bay: float = parameter(None, "m", "column axis to column axis", type=float)
     E: float = 30e9
@@ -154,6 +167,8 @@ class Frame:
         materials.Material(self.E, self.nu, self.rho)
         self.debris()
         checkpoints.check_every(self.restart_every)
+        if isinstance(self.across, bool) or not isinstance(self.across, int) or self.across < 1:
+            raise ParameterError(f"across = {self.across!r} must be a whole number of elements, at least 1")
         if self.steel_ratio is not None and not self.steel_ratio >= 0:
             raise ParameterError(f"steel_ratio = {self.steel_ratio} must be >= 0")
         for name in ("element", "story_height", "bay", "duration", "shaking", "amplitude_g", "floor_mass"):
@@ -162,9 +177,13 @@ class Frame:
                 raise ParameterError(f"{name} = {value} must be > 0")
         layout = self.layout()
         story = min(np.atleast_1d(layout["story"]))
-        if story < 4 * self.element or layout["bay"] < 4 * self.element:
-            raise ParameterError(f"element {self.element} m is too coarse for stories of {story} m and bays of "
-                                 f"{layout['bay']} m (two elements per section and a clear span)")
+        if story < 2 * self.section() or layout["bay"] < 2 * self.section():
+            raise ParameterError(f"sections of {self.across} x {self.element} m are too deep for stories of {story} m "
+                                 f"and bays of {layout['bay']} m (a clear span at least as deep as the section)")
+
+    def section(self):
+        """Depth of the columns and beams (m)."""
+        return self.across * self.element
 
     def debris(self):
         """How the broken elements touch: concrete debris (materials.Debris)."""
@@ -183,25 +202,25 @@ class FrameGeometry:
 
     def __init__(self, frame):
         layout = frame.layout()
-        d = frame.element
+        d, across = frame.element, frame.across
         self.frame, self.layout, self.d = frame, layout, d
         stories = layout["stories"]
         story = layout["story"]
         heights = list(story) if isinstance(story, tuple) else [story] * stories
         heights[0] *= layout["first_story"]
-        self.rows = [max(4, round(h / d)) for h in heights]        # rows per story, 2 of them beam
-        self.bay_cells = max(4, round(layout["bay"] / d))
-        self.width_cells = layout["bays"] * self.bay_cells + 2
+        self.rows = [max(2 * across, round(h / d)) for h in heights]    # rows per story, `across` of them beam
+        self.bay_cells = max(2 * across, round(layout["bay"] / d))
+        self.width_cells = layout["bays"] * self.bay_cells + across
         self.cells = {}                                            # (i, k) -> (part, story, line)
         for i in range(-1, self.width_cells + 1):
             self.cells[(i, 0)] = ("ground", -1, -1)
         bottom = 1
         for s, rows in enumerate(self.rows):
-            for k in range(bottom, bottom + rows - 2):
+            for k in range(bottom, bottom + rows - across):
                 for line in range(layout["bays"] + 1):
-                    for i in (line * self.bay_cells, line * self.bay_cells + 1):
+                    for i in range(line * self.bay_cells, line * self.bay_cells + across):
                         self.cells[(i, k)] = ("column", s, line)
-            for k in (bottom + rows - 2, bottom + rows - 1):
+            for k in range(bottom + rows - across, bottom + rows):
                 for i in range(self.width_cells):
                     self.cells[(i, k)] = ("floor", s, -1)
             bottom += rows
@@ -298,10 +317,13 @@ def member_table(frame, geometry, springs, pairs, spring_members):
 
 def reinforcement(frame, steel_ratio, factor):
     """bond_coeff's steel keywords of a member whose strength is `factor` times the frame's.
-    Each of the two rows of springs along a member (its two faces) holds half its bars: an area
-    of steel_ratio x d per unit thickness over the spring's length d, so k_s = steel_ratio E_s
-    and F_y = steel_ratio d f_y; a weak member's bars yield at `factor` times that force (their
-    stiffness is the same). Before a spring
+    Each row of springs along a member holds an area of steel_ratio x d per unit thickness over
+    the spring's length d, so k_s = steel_ratio E_s and F_y = steel_ratio d f_y; a weak member's
+    bars yield at `factor` times that force (their stiffness is the same). With two rows (the
+    frame paper's sections) the rows are the member's faces, each with steel_ratio of the
+    section's half; with `across` rows the same steel spreads over them, and its mean lever arm
+    about the section's axis stays a quarter of the depth, so the section's yield moment and
+    axial capacity do not change with the resolution. Before a spring
     cracks its kn stands for concrete and steel together; after, the bars keep the crack's
     faces together until they rupture (the frame paper's reinforced specimen, Fig. 2b)."""
     steel = materials.Steel(frame.steel_modulus, frame.steel_yield, frame.steel_rupture)
