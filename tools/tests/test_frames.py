@@ -100,7 +100,7 @@ def section_cut(frame, height):
             {n: (steel * np.abs(a[cut, 0] - axis))[line == n].sum() for n in set(line)})
 
 
-@pytest.mark.parametrize("kind", ["pancake", "cypress", "tumbling"])
+@pytest.mark.parametrize("kind", sorted(frames.KINDS))
 def test_a_finer_frame_has_the_same_sections_masses_and_strengths(kind):
     """--element 0.2 --across 4 refines the default frame: the same outline and mass, and a cut
     through a column meets the same shear strength, steel and steel yield moment."""
@@ -238,8 +238,8 @@ def test_bad_parameters():
     with pytest.raises(ParameterError, match="too deep for stories"):
         frames.Frame(element=1.5).validate()
     with pytest.raises(ParameterError, match="too deep for stories"):
-        frames.Frame(element=0.4, across=5).validate()
-    for across in (0, 2.5, True):
+        frames.Frame(element=0.4, across=6).validate()
+    for across in (0, 1, 3, 2.5, True):
         with pytest.raises(ParameterError, match="across = .* whole number"):
             frames.Frame(across=across).validate()
     with pytest.raises(ParameterError, match="span"):

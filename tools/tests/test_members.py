@@ -54,3 +54,6 @@ def test_compare_sequences_of_two_resolutions():
     other = members.compare_sequences(default, sequence(beam=1.1, column=0.7, footing=None, roof=3.0), 0.2)
     assert other["sequences"] == (["beam", "column"], ["column", "beam", "roof"]) and not other["same_sequence"]
     assert other["within"] == {"beam": True, "column": False, "roof": False} and not other["all_within"]
+    # a member only one run has (named in either, as failing in the other)
+    extra = members.compare_sequences(default, sequence(beam=1.0, column=2.0, brace=0.5), 0.2)
+    assert extra["sequences"][1] == ["brace", "beam", "column"] and extra["times_s"]["brace"] == (None, 0.5)

@@ -113,4 +113,10 @@ def test_the_finer_resolution_says_where_the_answer_changes():
     # pier 3 falls at the finer elements: a member failing in one run only is not the same answer
     bridge_line = text.split("| bridge |")[1]
     assert "pier 3 standing, the slab on the ground / pier 3 down, the slab on the ground" in bridge_line
-    assert "pier3 never / 0.60" in bridge_line and bridge_line.rstrip().endswith("| no |")
+    assert "pier3 never / 0.60" in bridge_line and "| no |" in bridge_line
+    pier3_down["scene"] = bridge.Bridge(radius=0.35)
+    rounding = structures.resolution_section(structures.resolution_comparisons(cases, fine, defaults, pier3_down))[-2]
+    assert rounding == ("The bridge's members come out as whole elements (the lattice's size, the scene's in brackets): "
+                        "r = 0.5 m: deck depth 2.00 m (2.15), deck width 17.00 m (16.8), pier 3 height 12.00 m "
+                        "(12.25); r = 0.35 m: deck depth 2.10 m (2.15), column along the deck 2.10 m (2), column across "
+                        "it 2.80 m (3), pier 2 height 9.10 m (9), pier 3 height 12.60 m (12.25).")

@@ -96,9 +96,12 @@ def compare_sequences(first, second, tolerance):
     def close(a, b):
         return a is not None and b is not None and abs(b - a) <= tolerance * a
 
-    names = [name for name in first if first[name]["lost_10pc_s"] is not None or
-             second.get(name, {}).get("lost_10pc_s") is not None]
-    times = {name: (first[name]["lost_10pc_s"], second[name]["lost_10pc_s"]) for name in names}
+    def at_10(report, name):
+        return report.get(name, {}).get("lost_10pc_s")
+
+    names = [*first, *(name for name in second if name not in first)]
+    times = {name: (at_10(first, name), at_10(second, name)) for name in names
+             if at_10(first, name) is not None or at_10(second, name) is not None}
     within = {name: close(*pair) for name, pair in times.items()}
     sequences = (failed_in_order(first), failed_in_order(second))
     return {"sequences": sequences, "same_sequence": sequences[0] == sequences[1], "times_s": times,

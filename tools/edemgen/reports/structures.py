@@ -407,7 +407,19 @@ def resolution_section(comparisons):
         lines.append(row(name, f"{default['summary']['elements']} / {fine['summary']['elements']}",
                          f"{default['wall_s']:.0f} / {fine['wall_s']:.0f}", f"{outcome(default)} / {outcome(fine)}",
                          sequence, times or "none", yes_no(compared["all_within"])))
+    if "bridge" in comparisons:
+        lines += ["", rounding_text([case["scene"] for case in comparisons["bridge"][:2]])]
     return lines + [""]
+
+
+def rounding_text(scenes):
+    """How the bridge's members come out as whole elements at each scene's resolution."""
+    def rounded(scene):
+        changed = [f"{name} {modelled:.2f} m ({given:g})" for name, (given, modelled)
+                   in bridge.modelled_dimensions(scene).items() if abs(modelled - given) > 1e-9]
+        return f"r = {scene.radius:g} m: {', '.join(changed) or 'as given'}"
+    return ("The bridge's members come out as whole elements (the lattice's size, the scene's in brackets): " +
+            "; ".join(rounded(scene) for scene in scenes) + ".")
 
 
 def _seconds(value):

@@ -68,6 +68,7 @@ THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), sprin
           "cpuremain")
 POSITIONS = ("id", "type", "x", "y", "z")
 STANDING_INTACT = 0.5    # pier 3 stands with at least this fraction of its springs intact (and its top in place)
+STANDING_TOP_MOVED = 1.0  # m: its top in place, within one element diameter of the default resolution
 
 
 @dataclass
@@ -152,6 +153,21 @@ class Bridge:
                                  "zero of its acceleration")
 
 
+def whole_elements(length, d):
+    """How many elements of diameter d a member's `length` gets: the nearest whole number, at
+    least one."""
+    return max(1, int(round(length / d)))
+
+
+def modelled_dimensions(scene):
+    """{dimension: (the scene's, the lattice's)} in m: the members come out as whole elements."""
+    d = 2.0 * scene.radius
+    given = {"deck depth": scene.deck_depth, "deck width": scene.deck_width, "column along the deck": scene.column[0],
+             "column across it": scene.column[1], "pier 2 height": scene.pier2_height,
+             "pier 3 height": scene.pier3_height}
+    return {name: (length, whole_elements(length, d) * d) for name, length in given.items()}
+
+
 class Geometry:
     """Element centres, atom types, member of each element, and the pore springs."""
 
@@ -161,8 +177,8 @@ class Geometry:
         self.d = d
         self.grade = (scene.pier3_height - scene.pier2_height) / scene.span2
         self.ncol = int(round((scene.span1 + scene.span2 + scene.hinge_offset) / d))
-        self.ny = int(round(scene.deck_width / d))
-        self.nz = max(1, int(round(scene.deck_depth / d)))
+        self.ny = whole_elements(scene.deck_width, d)
+        self.nz = whole_elements(scene.deck_depth, d)
         self.x_pier2 = scene.span1
         self.x_pier3 = scene.span1 + scene.span2
         self.points, self.kind, self.layer = [], [], []    # layer: a pier element's level from the top
@@ -195,9 +211,9 @@ class Geometry:
                     self._add(x, y, self.soffit(x) + (k + 0.5) * self.d, "deck")
 
     def _pier(self, name, x_axis, height):
-        n_along = max(1, int(round(self.scene.column[0] / self.d)))
-        n_across = max(1, int(round(self.scene.column[1] / self.d)))
-        nz = int(round(height / self.d))
+        n_along = whole_elements(self.scene.column[0], self.d)
+        n_across = whole_elements(self.scene.column[1], self.d)
+        nz = whole_elements(height, self.d)
         first = int(math.floor(x_axis / self.d - 0.5 * (n_along - 1) + 0.5))
         for a in range(n_along):
             x = (first + a) * self.d
@@ -796,23 +812,27 @@ def pier_top_displacement(outdir, pier="pier3"):
 
 def span_on_the_ground(outdir):
     """Fraction of the span's deck elements (from the abutment to two element diameters short of
-    pier 3's column) within 2.5 element diameters of the ground at the end: how much of the
-    slab has come to rest on the ground."""
+    pier 3's column) at the end within the deck's depth and half an element of the ground (a
+    slab lying flat has its top layer half an element below its depth): how much of the slab
+    has come to rest on the ground."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     d = float(saved["spacing"])
-    x_pier3 = saved["points"][saved["kind"] == "pier3", 0].min()
-    span = np.flatnonzero((saved["kind"] == "deck") & (saved["points"][:, 0] < x_pier3 - 2.0 * d))
-    return float(np.mean(final_positions(outdir, span)[:, 2] < 2.5 * d))
+    points, deck = saved["points"], saved["kind"] == "deck"
+    x_pier3 = points[saved["kind"] == "pier3", 0].min()
+    first_column = deck & np.isclose(points[:, 0], points[deck, 0].min())
+    depth = len(np.unique(np.round(points[first_column, 2] / d))) * d
+    span = np.flatnonzero(deck & (points[:, 0] < x_pier3 - 2.0 * d))
+    return float(np.mean(final_positions(outdir, span)[:, 2] < depth + 0.5 * d))
 
 
-def pier3_state(outdir, sequence, spacing):
+def pier3_state(outdir, sequence, tolerance=STANDING_TOP_MOVED):
     """Pier 3 at the end: its springs intact (fraction), how far its top moved (m) and whether it
-    stands: at least STANDING_INTACT of its springs intact and its top within one element
-    diameter of its place."""
+    stands: at least STANDING_INTACT of its springs intact and its top within `tolerance` (m)
+    of its place."""
     entry = sequence["pier3"]
     intact = 1.0 - entry["failed"] / entry["springs"]
     moved = pier_top_displacement(outdir)
-    return {"intact": intact, "top_moved_m": moved, "standing": bool(intact >= STANDING_INTACT and moved <= spacing)}
+    return {"intact": intact, "top_moved_m": moved, "standing": bool(intact >= STANDING_INTACT and moved <= tolerance)}
 
 
 def plot_member_forces(path, forces, scene):
@@ -854,7 +874,7 @@ def report(outdir, scene, dt, duration):
              for pier in ("pier2", "pier3") if sequence[pier]["first_failure_s"] is not None}
     peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
     at_failure = forces_at_failure(sequence, forces, scene)
-    pier3 = pier3_state(outdir, sequence, 2.0 * scene.radius)
+    pier3 = pier3_state(outdir, sequence)
     on_ground = span_on_the_ground(outdir)
     (outdir / "failure-sequence.json").write_text(json.dumps(
         {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure,
@@ -867,7 +887,7 @@ def report(outdir, scene, dt, duration):
     elevation(outdir, scene, geometry, dt, duration)
     ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
     return "\n".join([members.summary_text(sequence), forces_text(at_failure), loads_text(loads),
-                      pier3_text(pier3, scene),
+                      pier3_text(pier3),
                       f"the span from the abutment to pier 3 at the end: {100 * on_ground:.0f} % of its deck "
                       "elements on the ground",
                       f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
@@ -906,11 +926,11 @@ def section_loads_clause(entry):
             f"{entry['mid_height_peak_share']:.1f} times an even share")
 
 
-def pier3_text(state, scene):
+def pier3_text(state):
     verdict = "standing" if state["standing"] else "not standing"
     return (f"pier 3 at the end: {100 * state['intact']:.0f} % of its springs intact, its top "
             f"{state['top_moved_m']:.1f} m from its place: {verdict} (standing: at least "
-            f"{100 * STANDING_INTACT:.0f} % intact and the top within {2.0 * scene.radius:g} m)")
+            f"{100 * STANDING_INTACT:.0f} % intact and the top within {STANDING_TOP_MOVED:g} m)")
 
 
 class BridgeScene(Scene):

@@ -60,9 +60,10 @@ the shear strength and the bars per element face), and the masses per area, so a
 steel. What changes with the rows is bending: a section of n rows of springs bends as n lumped
 fibres, with (1 - 1/n^2) of the continuous section's bending stiffness (0.75 at two rows, 0.94
 at four) and, its outer rows failing at the tensile strength, a cracking moment (n + 1) / n
-times the continuous section's (1.5 at two rows, 1.25 at four). The finer frames sway 6-15 %
-faster (their sine follows), and their members crack at a lower moment: the report's
-resolution section gives what that does to each collapse.
+times the continuous section's (1.5 at two rows, 1.25 at four). The finer frames' first sway
+mode is 6-15 % faster (the bending stiffness alone would give up to 12 %; their sine follows),
+and their members crack at a lower moment: the report's resolution section gives what that
+does to each collapse.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
@@ -129,8 +130,8 @@ class Frame:
     kind: str = parameter("pancake", "", "pancake, soft-story, weak-floor, slender, tumbling or cypress "
                           "(see the module's doc)", choices=sorted(KINDS))
     element: float = parameter(0.4, "m", "element diameter (a column or beam section is --across elements deep)")
-    across: int = parameter(2, "", "elements across a column or beam section (the frame paper: 2); its depth is "
-                            "across x element, so --element 0.2 --across 4 refines the default frame")
+    across: int = parameter(2, "", "elements across a column or beam section, even (the frame paper: 2); its "
+                            "depth is across x element, so --element 0.2 --across 4 refines the default frame")
     story_height: float = parameter(None, "m", "floor to floor", type=float)
     bay: float = parameter(None, "m", "column axis to column axis", type=float)
     E: float = 30e9
@@ -139,7 +140,7 @@ class Frame:
     tension: float = 8.0e6           # Pa: effective tensile strength of a reinforced member
     shear: float = 6.0e6             # Pa
     # the reinforcement that holds a cracked spring together (see member_table)
-    steel_ratio: float = parameter(None, "", "reinforcement per spring's area, each face of a member "
+    steel_ratio: float = parameter(None, "", "reinforcement per spring's area, each row of a member "
                                    "(0: plain concrete or masonry, cracked springs carry no tension; "
                                    "the kinds: 0.01, pancake 0)", type=float)
     steel_modulus: float = 200e9     # Pa
@@ -167,8 +168,10 @@ class Frame:
         materials.Material(self.E, self.nu, self.rho)
         self.debris()
         checkpoints.check_every(self.restart_every)
-        if isinstance(self.across, bool) or not isinstance(self.across, int) or self.across < 1:
-            raise ParameterError(f"across = {self.across!r} must be a whole number of elements, at least 1")
+        # even: half a section is whole elements (cells), and the bars spread over the rows keep
+        # the faces' lever arm (reinforcement)
+        if isinstance(self.across, bool) or not isinstance(self.across, int) or self.across < 2 or self.across % 2:
+            raise ParameterError(f"across = {self.across!r} must be an even whole number of elements, at least 2")
         if self.steel_ratio is not None and not self.steel_ratio >= 0:
             raise ParameterError(f"steel_ratio = {self.steel_ratio} must be >= 0")
         for name in ("element", "story_height", "bay", "duration", "shaking", "amplitude_g", "floor_mass"):
@@ -184,6 +187,12 @@ class Frame:
     def section(self):
         """Depth of the columns and beams (m)."""
         return self.across * self.element
+
+    def cells(self, length):
+        """Grid cells along a story's height or a bay: the length rounded to half sections, so
+        that a finer frame (more elements across the same section) rounds it as the default's
+        two elements do."""
+        return round(2.0 * length / self.section()) * (self.across // 2)
 
     def debris(self):
         """How the broken elements touch: concrete debris (materials.Debris)."""
@@ -208,8 +217,8 @@ class FrameGeometry:
         story = layout["story"]
         heights = list(story) if isinstance(story, tuple) else [story] * stories
         heights[0] *= layout["first_story"]
-        self.rows = [max(2 * across, round(h / d)) for h in heights]    # rows per story, `across` of them beam
-        self.bay_cells = max(2 * across, round(layout["bay"] / d))
+        self.rows = [max(2 * across, frame.cells(h)) for h in heights]    # rows per story, `across` of them beam
+        self.bay_cells = max(2 * across, frame.cells(layout["bay"]))
         self.width_cells = layout["bays"] * self.bay_cells + across
         self.cells = {}                                            # (i, k) -> (part, story, line)
         for i in range(-1, self.width_cells + 1):
@@ -321,9 +330,11 @@ def reinforcement(frame, steel_ratio, factor):
     the spring's length d, so k_s = steel_ratio E_s and F_y = steel_ratio d f_y; a weak member's
     bars yield at `factor` times that force (their stiffness is the same). With two rows (the
     frame paper's sections) the rows are the member's faces, each with steel_ratio of the
-    section's half; with `across` rows the same steel spreads over them, and its mean lever arm
-    about the section's axis stays a quarter of the depth, so the section's yield moment and
-    axial capacity do not change with the resolution. Before a spring
+    section's half; with an even number of rows the same steel spreads over them, and its mean
+    lever arm about the section's axis stays a quarter of the depth, so the section's plastic
+    moment and axial capacity do not change with the resolution (its cracked bending stiffness,
+    the sum of A y^2, is 1.25 times the two rows' at four, and its outer bars yield first at
+    0.83 of the two rows' moment). Before a spring
     cracks its kn stands for concrete and steel together; after, the bars keep the crack's
     faces together until they rupture (the frame paper's reinforced specimen, Fig. 2b)."""
     steel = materials.Steel(frame.steel_modulus, frame.steel_yield, frame.steel_rupture)
@@ -591,7 +602,8 @@ class FrameScene(Scene):
     generate = staticmethod(generate)
 
     def describe(self, params, summary, outdir):
-        return (f"wrote {outdir}: {params.kind} frame, {summary['elements']} elements of d = {params.element:g} m, "
+        return (f"wrote {outdir}: {params.kind} frame, {summary['elements']} elements of d = {params.element:g} m "
+                f"({params.across} across a section), "
                 f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz, "
                 f"the input sine at {summary['sine_hz']:.3f} Hz ({params.layout()['resonance']}); dt = {summary['dt']:.3g} s "
                 f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
