@@ -9,7 +9,7 @@ import pathlib
 import sys
 import tempfile
 
-from . import checkpoints, materials, scene
+from . import checkpoints, lammps_run, materials, scene
 from .analysis import pictures, viewer
 from .checks import calibration, validation
 from .errors import ParameterError
@@ -140,10 +140,15 @@ def saved_parameters(saved, parameters):
     return parameters(**values)
 
 
+THREADS_HELP = ("OpenMP threads per MPI rank for the run, default 1 (more: the edem/omp styles, -sf omp -pk omp N; "
+                "needs a LAMMPS built with the OPENMP package)")
+
+
 def add_scene(sub, a_scene):
     p = sub.add_parser(a_scene.name, help=a_scene.help, description=a_scene.help)
     add_parameters(p, a_scene.parameters)
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the scene run (default 2)")
+    p.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     p.add_argument("--run", action="store_true", help=a_scene.run_help)
     if a_scene.pictures_title(a_scene.parameters()) is not None:
         p.add_argument("--movie", action="store_true",
@@ -155,14 +160,17 @@ def add_scene(sub, a_scene):
 def run_scene(a_scene, args):
     """Generate the scene and, with --run, run it and report what it shows."""
     params = parameters_from(args, a_scene.parameters)
+    if args.run:
+        lammps_run.check_threads(args.threads, lammps_run.lmp_path())
     summary = a_scene.generate(params, args.out)
     (pathlib.Path(args.out) / checkpoints.RUN_RECORD).write_text(json.dumps(
         {"scene": a_scene.name, "parameters": dataclasses.asdict(params), "summary": summary,
          "input": a_scene.input_name, "log": a_scene.log_name}, indent=2) + "\n")
     print(a_scene.describe(params, summary, args.out))
-    print(f"run: cd {args.out} && mpirun -np 2 <build>/lmp -in {a_scene.input_name}")
+    omp = f" -sf omp -pk omp {args.threads}" if args.threads > 1 else ""
+    print(f"run: cd {args.out} && mpirun -np {args.np} <build>/lmp{omp} -in {a_scene.input_name}")
     if args.run:
-        a_scene.run(args.out, args.np)
+        a_scene.run(args.out, args.np, args.threads)
         report_run(a_scene, params, summary, args)
 
 
@@ -171,7 +179,7 @@ def resume_scene(args):
     record = checkpoints.run_record(args.out)
     a_scene = scene.registry()[record["scene"]]
     params = saved_parameters(record["parameters"], a_scene.parameters)
-    step = checkpoints.resume(args.out, args.np)
+    step = checkpoints.resume(args.out, args.np, args.threads)
     print(f"resumed {args.out} from its checkpoint at step {step}")
     args.movie = False
     report_run(a_scene, params, record["summary"], args)
@@ -244,6 +252,7 @@ def parser():
     p.add_argument("out", help="the scene's folder")
     p.add_argument("--np", type=int, default=2, help="MPI ranks for the run, default 2 (those it was started "
                    "on give the same run bit for bit)")
+    p.add_argument("--threads", type=int, default=1, help=THREADS_HELP)
     p.set_defaults(handler=resume_scene)
 
     p = sub.add_parser("rupture", help="rupture velocity and crack-location plot of fault-b runs")

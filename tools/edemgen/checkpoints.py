@@ -296,7 +296,7 @@ def run_record(folder):
     return json.loads(path.read_text())
 
 
-def resume(folder, nprocs):
+def resume(folder, nprocs, threads=1):
     """Continue the killed run of the scene in folder from its newest whole checkpoint (see the
     module); returns the step it resumed at."""
     folder = pathlib.Path(folder)
@@ -314,7 +314,7 @@ def resume(folder, nprocs):
     dumps = _text_dumps(text)
     for dump in dumps:
         cut_dump(folder / dump, step)
-    lammps_run.run_streaming(resumed_input, folder, nprocs, log=resumed_log.name)
+    lammps_run.run_streaming(resumed_input, folder, nprocs, log=resumed_log.name, threads=threads)
     for dump in dumps:
         drop_repeated_snapshots(folder / dump)
     _splice_into(log, resumed_log)

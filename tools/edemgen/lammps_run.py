@@ -12,6 +12,7 @@ import time
 import numpy as np
 
 from .edem_outputs import CRITERIA, spring_count
+from .errors import ParameterError
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -61,11 +62,21 @@ def mpirun_command(input_name, nprocs, log="log.lammps", lmp=None, threads=1):
     lmp = pathlib.Path(lmp) if lmp else lmp_path()
     if not lmp.exists():
         raise FileNotFoundError(f"{lmp} is missing: build the project first (scripts/setup.sh)")
+    check_threads(threads, lmp)
     mpirun = os.environ.get("MPIEXEC") or shutil.which("mpirun") or "mpirun"
     omp = ["-sf", "omp", "-pk", "omp", str(threads)] if threads > 1 else []
     binding = ["--bind-to", "none"] if threads > 1 and nprocs * threads <= (os.cpu_count() or 1) else []
     return [mpirun, "--allow-run-as-root", "--oversubscribe", *binding, "-np", str(nprocs), str(lmp), *omp,
             "-in", input_name, "-log", log, "-nocite"]
+
+
+def check_threads(threads, lmp):
+    """threads must be a whole number >= 1, and more than one needs lmp built with OPENMP."""
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise ParameterError(f"threads = {threads!r} must be a whole number of OpenMP threads per rank, at least 1")
+    if threads > 1 and "OPENMP" not in installed_packages(lmp):
+        raise ParameterError(f"{threads} threads per rank need the edem/omp styles, which {lmp} lacks: build it with "
+                             "the OPENMP package (scripts/setup.sh -D BUILD_OMP=on -D PKG_OPENMP=on)")
 
 
 def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None, threads=1):
@@ -79,10 +90,10 @@ def run(input_name, folder, nprocs=1, log="log.lammps", timeout=None, lmp=None, 
     return done.stdout
 
 
-def run_streaming(input_name, folder, nprocs=2, log="log.lammps", out=sys.stdout):
+def run_streaming(input_name, folder, nprocs=2, log="log.lammps", out=sys.stdout, threads=1):
     """Like run(), with LAMMPS's screen output going to `out` as it comes, and after each thermo
     row of a run one line a person reads (see Progress)."""
-    process = subprocess.Popen(mpirun_command(input_name, nprocs, log), cwd=folder, stdin=subprocess.DEVNULL,
+    process = subprocess.Popen(mpirun_command(input_name, nprocs, log, threads=threads), cwd=folder, stdin=subprocess.DEVNULL,
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, bufsize=1)
     progress = Progress()
     for line in process.stdout:

@@ -76,8 +76,9 @@ class Scene:
         """What generate wrote, one or two lines."""
         raise NotImplementedError
 
-    def run(self, outdir, nprocs):
-        lammps_run.run_streaming(self.input_name, outdir, nprocs, log=self.log_name)
+    def run(self, outdir, nprocs, threads=1):
+        """Run the generated input on nprocs MPI ranks of `threads` OpenMP threads each."""
+        lammps_run.run_streaming(self.input_name, outdir, nprocs, log=self.log_name, threads=threads)
 
     def report(self, outdir, params, summary):
         """What the run shows: writes the report's files, returns its text."""

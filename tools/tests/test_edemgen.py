@@ -116,7 +116,8 @@ def test_cli_help_on_every_subcommand():
 
 @pytest.mark.parametrize("args, message", [
     (["block", "--radius", "-1"], "radius"), (["block", "--nu", "0.5"], "Poisson"),
-    (["block", "--beta", "1.0"], "beta"), (["block", "--gravity"], "base")])
+    (["block", "--beta", "1.0"], "beta"), (["block", "--gravity"], "base"),
+    (["block", "--run", "--threads", "0"], "threads = 0 must be a whole number")])
 def test_cli_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
     out = tmp_path / "scene"
     done = run_cli(*args, "--out", str(out))
@@ -124,6 +125,31 @@ def test_cli_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
     assert message in done.stderr
     assert not out.exists()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_cli_threads_need_the_openmp_package(tmp_path):
+    """--threads 2 on a LAMMPS without OPENMP: refused before anything is written."""
+    fake = tmp_path / "lmp"
+    fake.write_text("#!/bin/sh\nprintf 'Installed packages:\\n\\nBPM EDEM GRANULAR\\n\\nList of individual style "
+                    "options'\n")
+    fake.chmod(0o755)
+    out = tmp_path / "scene"
+    done = subprocess.run([sys.executable, "-m", "edemgen", "block", "--run", "--threads", "2", "--out", str(out)],
+                          capture_output=True, text=True, cwd=ROOT / "tools",
+                          env={**os.environ, "PYTHONPATH": str(ROOT / "tools"), "EDEM_LMP": str(fake)})
+    assert done.returncode == 2 and "2 threads per rank need the edem/omp styles" in done.stderr
+    assert not out.exists()
+
+
+@pytest.mark.skipif("OPENMP" not in lammps_run.installed_packages(), reason="this LAMMPS is built without OPENMP")
+def test_cli_runs_a_scene_on_threads(tmp_path):
+    out = tmp_path / "cypress"
+    done = run_cli("frame", "--kind", "cypress", "--duration", "0.02", "--run", "--np", "1", "--threads", "2",
+                   "--out", str(out))
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    assert "-sf omp -pk omp 2" in done.stdout and "collapse mode of the collapse paper" in done.stdout
+    log = (out / "log.frame").read_text()
+    assert "Last active /omp style is bond_style edem/omp" in log and "pair edem/omp" in log
 
 
 def test_cli_unknown_scene_exits_2():

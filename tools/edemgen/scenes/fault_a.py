@@ -235,8 +235,8 @@ def generate(scene, outdir):
 
 # -- the shear run and its report --------------------------------------------------------------
 
-def run_shear(outdir, nprocs=2):
-    lammps_run.run("in.shear", outdir, nprocs, log="log.shear")
+def run_shear(outdir, nprocs=2, threads=1):
+    lammps_run.run("in.shear", outdir, nprocs, log="log.shear", threads=threads)
     return shear_history(outdir)
 
 
@@ -291,8 +291,8 @@ class FaultAScene(Scene):
         return (f"wrote {outdir}: {summary['elements']} log-normal disks (r = {summary['radius_min']:.2f} "
                 f"to {summary['radius_max']:.2f} m) packed under {params.pressure:g} Pa, in packed.restart")
 
-    def run(self, outdir, nprocs):
-        run_shear(outdir, nprocs)
+    def run(self, outdir, nprocs, threads=1):
+        run_shear(outdir, nprocs, threads)
 
     def report(self, outdir, params, summary):
         history = plot_report(outdir)

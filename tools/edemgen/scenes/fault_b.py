@@ -414,11 +414,11 @@ def generate(scene, outdir):
 
 # -- the rupture run and its report ------------------------------------------------------------
 
-def run_rupture(outdir, nprocs=2):
+def run_rupture(outdir, nprocs=2, threads=1):
     """Run in.rupture of a generated scene; returns (times, x, y, causes) of every failure."""
     outdir = pathlib.Path(outdir)
     summary = json.loads((outdir / "scene.json").read_text())
-    lammps_run.run("in.rupture", outdir, nprocs, log="log.rupture")
+    lammps_run.run("in.rupture", outdir, nprocs, log="log.rupture", threads=threads)
     return failures(outdir, summary["dt"])
 
 
@@ -479,8 +479,8 @@ class FaultBScene(Scene):
                 f"{summary['boundary']} boundary), {summary['pore_springs']} pore springs, "
                 f"Vp = {summary['vp']:.0f} m/s; stressed state in prestressed.restart")
 
-    def run(self, outdir, nprocs):
-        run_rupture(outdir, nprocs)
+    def run(self, outdir, nprocs, threads=1):
+        run_rupture(outdir, nprocs, threads)
 
     def failures(self, outdir, summary):
         """(times, x) of every failure of the rupture run."""
