@@ -226,7 +226,7 @@ def bridge_rows(case, copies=()):
             row(f"pier 3 remains standing ({cited(BRIDGE)})",
                 f"pier 3 keeps {100 * pier3['intact']:.0f} % of its springs intact, its top "
                 f"{pier3['top_moved_m']:.1f} m from its place (standing: at least "
-                f"{100 * bridge.STANDING_INTACT:.0f} % and one element diameter)" + runs("standing"),
+                f"{100 * bridge.STANDING_INTACT:.0f} % and its top within {bridge.STANDING_TOP_MOVED:g} m)" + runs("standing"),
                 ensemble_verdict(pier3["standing"], counts["standing"], total)),
             row(f"pier 2's shear strength is 830 t ({cited(BRIDGE)}; the scene assigns it): it fails near it",
                 f"mid-height shear of pier 2 (its pore and element springs) when its first spring failed: "
@@ -395,7 +395,8 @@ def resolution_section(comparisons):
              f"{FINER_FRAME['across']}`): the same sections, masses and reinforcement, the springs' strengths per "
              "area of section (the scene's module); and the bridge at r = "
              f"{FINER_BRIDGE['radius']:g} m (`edemgen bridge --radius {FINER_BRIDGE['radius']:g}`; pier 3 standing: "
-             "its top within one element diameter). Each cell: the defaults, then the finer elements. A member's 10 % "
+             f"its top within {bridge.STANDING_TOP_MOVED:g} m). Each cell: the defaults, then the finer elements. "
+             "A member's 10 % "
              f"time is the same where the finer run's is within {100 * SAME_TIME:.0f} % of the defaults'.", "",
              *header_row("scene", "elements", "wall (s)", "outcome", "failure sequence (members by their 10 % time)",
                          "10 % times (s)", f"all within {100 * SAME_TIME:.0f} %")]
