@@ -103,8 +103,14 @@ def test_the_finer_resolution_says_where_the_answer_changes():
     row = structures.resolution_row(comparisons)
     # the slender frame loses its mode and its order at the finer elements; the pancake keeps both
     assert verdicts([row]) == ["in 1 of 2 frames"]
-    assert "the mode the same in 1 of 2 frames (not: slender); the failure sequence the same in 1 of 2" in row
+    assert ("the paper's mode, which 2 of 2 frames show at the defaults, kept by 1 of them; lost at the finer size: "
+            "slender; the failure sequence the same in 1 of 2") in row
     assert "every member's 10 % time within 20 % in 1 of 2" in row
+    # a frame without the mode at either size does not count for the claim, and is named
+    cases["slender"]["mode"] = {**cases["slender"]["mode"], "matches": False}
+    row = structures.resolution_row(structures.resolution_comparisons(cases, fine, defaults, pier3_down))
+    assert verdicts([row]) == ["yes"] and "which 1 of 2 frames show at the defaults, kept by 1 of them; at neither " \
+        "size: slender;" in row
     text = "\n".join(structures.resolution_section(comparisons))
     assert ("| frame pancake | 1000 / 4000 | 10 / 80 | the paper's mode: yes / the paper's mode: yes | the same: "
             "story 4 columns -> story 1 columns | story 1 columns 2.00 / 2.30 (+15 %), story 4 columns 1.00 / 1.10 "

@@ -258,25 +258,38 @@ def resolution_comparisons(cases, finer, bridge_case, finer_bridge):
 
 
 def resolution_row(comparisons):
-    """The frame paper's two elements across a section, against four."""
-    frame_pairs = {name: entry for name, entry in comparisons.items() if name.startswith("frame ")}
+    """The frame paper's two elements across a section, against four: of the frames whose
+    defaults show the paper's mode, how many show it at the finer elements too (a frame showing
+    it at neither size says nothing of the claim, and is named)."""
+    frame_pairs = {name.split()[1]: entry for name, entry in comparisons.items() if name.startswith("frame ")}
     total = len(frame_pairs)
-    same_outcome = [name for name, (default, fine, _) in frame_pairs.items() if outcome(default) == outcome(fine)]
-    differ = [name.split()[1] for name in frame_pairs if name not in same_outcome]
+
+    def shows(case):
+        return case["mode"]["matches"]
+
+    shown = [kind for kind, (default, _, _) in frame_pairs.items() if shows(default)]
+    kept = [kind for kind in shown if shows(frame_pairs[kind][1])]
+    others = {"lost at the finer size": [kind for kind in shown if kind not in kept],
+              "at neither size": [kind for kind, (d, f, _) in frame_pairs.items() if not shows(d) and not shows(f)],
+              "at the finer size only": [kind for kind, (d, f, _) in frame_pairs.items() if not shows(d) and shows(f)]}
     same_sequence = sum(compared["same_sequence"] for _, _, compared in frame_pairs.values())
     within = sum(compared["all_within"] for _, _, compared in frame_pairs.values())
-    measured = (f"with {FINER_FRAME['across']} across (elements of {FINER_FRAME['element']:g} m): the verdict on the "
-                f"mode the same in {len(same_outcome)} of {total} frames" +
-                (f" (not: {', '.join(differ)})" if differ else "") +
+    measured = (f"with {FINER_FRAME['across']} across (elements of {FINER_FRAME['element']:g} m): the paper's mode, "
+                f"which {len(shown)} of {total} frames show at the defaults, kept by {len(kept)} of them" +
+                "".join(f"; {label}: {', '.join(kinds)}" for label, kinds in others.items() if kinds) +
                 f"; the failure sequence the same in {same_sequence} of {total}; every member's 10 % time within "
                 f"{100 * SAME_TIME:.0f} % in {within} of {total}")
-    verdict = yes_no(True) if len(same_outcome) == total else f"in {len(same_outcome)} of {total} frames"
+    verdict = yes_no(bool(shown)) if len(kept) == len(shown) else f"in {len(kept)} of {len(shown)} frames"
     return row(f"two elements across the sections of the columns and beams are enough for the global collapse mode "
                f"({cited(FRAME)}, Case 2: the local fracture given up for the global mode)", measured, verdict)
 
 
+def _seconds(value):
+    return f"{value:.2f}" if value is not None else "never"
+
+
 def _time(value):
-    return f"{value:.2f} s" if value is not None else "never"
+    return f"{_seconds(value)} s" if value is not None else _seconds(value)
 
 
 # -- the report --------------------------------------------------------------------------------
@@ -421,10 +434,6 @@ def rounding_text(scenes):
         return f"r = {scene.radius:g} m: {', '.join(changed) or 'as given'}"
     return ("The bridge's members come out as whole elements (the lattice's size, the scene's in brackets): " +
             "; ".join(rounded(scene) for scene in scenes) + ".")
-
-
-def _seconds(value):
-    return f"{value:.2f}" if value is not None else "never"
 
 
 def write_report(doc, work, nprocs=2):
