@@ -107,6 +107,11 @@ def test_the_speed_verdict():
     assert faults.speed_verdict(1.3, 1.16) == "no"
 
 
+def test_drops_are_counted_and_sized():
+    assert faults.drops_text([0.1, 0.4, 0.2]) == "3 (median 20%, largest 40%)"
+    assert faults.drops_text([]) == "no drop"
+
+
 def model_a_case(**values):
     case = {"compaction": 0.0, "rise": 1.0, "in_middle": 0.2,
             "orientation": {"mean": None, "spread": None, "segments": 0}}
@@ -119,8 +124,8 @@ def test_model_a_claims():
     assert not cases.dips_then_rises(model_a_case(compaction=0.001, rise=0.5))    # too small to see
     assert not cases.dips_then_rises(model_a_case(compaction=0.5, rise=0.1))      # mostly compaction
     assert cases.localised(model_a_case(in_middle=0.45)) and not cases.localised(model_a_case(in_middle=0.25))
-    assert cases.sticks_and_slips(model_a_case(stick_slip_drops=3))
-    assert not cases.sticks_and_slips(model_a_case(stick_slip_drops=1))
+    assert cases.sticks_and_slips(model_a_case(drop_sizes=[0.2, 0.1, 0.3]))
+    assert not cases.sticks_and_slips(model_a_case(drop_sizes=[0.5]))
     at_angle = model_a_case(orientation={"mean": 20.0, "spread": 8.0, "segments": 9})
     along = model_a_case(orientation={"mean": 1.0, "spread": 8.0, "segments": 9})
     scattered = model_a_case(orientation={"mean": 20.0, "spread": 40.0, "segments": 9})

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import lammps_run
-from ..analysis import cracks, rupture
+from ..analysis import cracks, rupture, stick_slip
 from ..edem_outputs import cause_code
 from ..scenes import fault_a, fault_b
 
@@ -16,7 +16,7 @@ STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopp
 # s: a failure this long after the front first broke a spring near it is a later event (the
 # front crosses 25 m in 10 ms; 50 ms is five times that)
 LATE = 0.05
-STICK_SLIP = 0.1     # a stick-slip drop: the friction force falls by this share of its peak between rows
+STICK_SLIP = 0.1     # a stick-slip drop: the friction force falls by this share of its peak, peak to trough
 STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
 # aligned crack segments: at least this many, their axial spread under this (the paper's
 # echelon fissures are parallel); at an angle: between the two limits from the shear plane
@@ -193,15 +193,15 @@ def model_a(work, nprocs, **changes):
     middle = np.abs(np.asarray(log["y"]) - 0.5 * (bottom + top)) < 0.1 * (top - bottom)
     return {"scene": scene, "folder": folder, "history": history, "wall_s": wall, "log": log,
             "compaction": max(0.0, float(-dilatancy.min())), "rise": float(dilatancy[-1] - min(0.0, dilatancy.min())),
-            "stick_slip_drops": int((np.diff(force) < -STICK_SLIP * np.max(np.abs(force))).sum()),
+            "drop_sizes": stick_slip.drop_sizes(force, STICK_SLIP),
             "cracks": len(log["y"]), "tension": int(history["tension"][-1]),
             "in_middle": float(middle.mean()) if len(middle) else 0.0,
             "orientation": cracks.orientation(log["x"], log["y"], link=1.1 * 2 * scene.radius),
-            "elements": summary["elements"], "steps": fault_a.shear_production(scene, summary["dt"]).steps}
+            "elements": summary["elements"]}
 
 
 def sticks_and_slips(a):
-    return a["stick_slip_drops"] >= STICK_SLIP_EVENTS
+    return len(a["drop_sizes"]) >= STICK_SLIP_EVENTS
 
 
 def dips_then_rises(a):
@@ -291,10 +291,13 @@ def progressive_cracks(path, a, title, fractions=(0.25, 0.5, 0.75, 1.0)):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    log, total = a["log"], a["history"]["shear_displacement"][-1]
+    log, history = a["log"], a["history"]
+    total = history["shear_displacement"][-1]
     fig, axes = plt.subplots(1, len(fractions), figsize=(4 * len(fractions), 2.6), sharey=True)
     for ax, fraction in zip(axes, fractions):
-        shown = log["time"] <= fraction * a["steps"]    # the shear runs at a constant rate
+        # the step at which the top side had moved this share of its way (its speed ramps up first)
+        station = np.interp(fraction * total, history["shear_displacement"], history["step"])
+        shown = log["time"] <= station
         tension = log["cause"][shown] == cause_code("tension")
         ax.scatter(log["x"][shown], log["y"][shown], s=3, c=np.where(tension, "tab:blue", "tab:red"))
         ax.set_aspect("equal")

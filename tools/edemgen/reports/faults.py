@@ -175,8 +175,8 @@ def model_a_claims(model_a):
             "compaction, then the rise after it: " + listed(lambda c: f"{c['compaction']:.4f} m, {c['rise']:.3f} m"),
             which(model_a, cases.dips_then_rises)),
         row("Model A: stick-slip friction forces (Fig. 5)",
-            f"drops of more than {cases.STICK_SLIP:.0%} of the peak force between thermo rows: "
-            + listed(lambda c: c["stick_slip_drops"]), which(model_a, cases.sticks_and_slips)),
+            f"falls of the friction force from a peak to the next trough by at least {cases.STICK_SLIP:.0%} of its "
+            "largest value: " + listed(lambda c: drops_text(c["drop_sizes"])), which(model_a, cases.sticks_and_slips)),
         row("Model A: the cracks form a shear zone (Fig. 6)",
             "share of the cracks in the middle fifth of the height (20 % if spread evenly): "
             + listed(lambda c: f"{c['in_middle']:.0%}"), which(model_a, cases.localised)),
@@ -184,6 +184,13 @@ def model_a_claims(model_a):
             "orientation of the elongated crack segments: " + listed(lambda c: orientation_text(c["orientation"])),
             which(model_a, cases.echelon)),
     ]
+
+
+def drops_text(sizes):
+    """The stick-slip drops counted and sized (shares of the peak friction force)."""
+    if not sizes:
+        return "no drop"
+    return f"{len(sizes)} (median {np.median(sizes):.0%}, largest {max(sizes):.0%})"
 
 
 def orientation_text(found):
@@ -424,7 +431,7 @@ def model_b_section(run, fields):
 
 def model_a_row(label, a):
     return row(label, f"{a['cracks']} ({a['tension']} by tension)", f"{a['in_middle']:.0%}", f"{a['compaction']:.4f}",
-               f"{a['rise']:.3f}", a["stick_slip_drops"], orientation_text(a["orientation"]), f"{a['wall_s']:.0f}")
+               f"{a['rise']:.3f}", drops_text(a["drop_sizes"]), orientation_text(a["orientation"]), f"{a['wall_s']:.0f}")
 
 
 def changes_text(scene):
@@ -461,7 +468,10 @@ def model_a_section(model_a, nprocs):
             "longer shear; 2. with a band across the middle fifth of the height whose springs have half the cohesion "
             "(a fault zone of damaged rock); 3. with the grains packed with friction 0.5 (a natural, looser packing); "
             "4. as 3 with half the cohesion. Cracks in the middle fifth (20 % if spread evenly), the dilatancy's "
-            "first decrease (compaction) and the rise after it, the stick-slip drops, and the crack segments' "
+            "first decrease (compaction) and the rise after it, the stick-slip drops (`edemgen.analysis.stick_slip`: "
+            f"falls of the friction force from a peak to the next trough by at least {cases.STICK_SLIP:.0%} of its "
+            "largest value; their count, and their median and largest size as shares of that value), and the crack "
+            "segments' "
             "orientation (`edemgen.analysis.cracks`: failures within 1.1 median diameters joined into segments; "
             f"the mean axial angle from the shear direction x of those of at least {cases.ALIGNED_SEGMENTS} failures "
             "and elongation 2):", "",
@@ -503,7 +513,7 @@ def numbers(run):
     def model_a(a):
         return {"scene": {k: getattr(a["scene"], k) for k in ("cohesion", "band", "band_cohesion", "packing_friction",
                                                               "shear_strain")},
-                **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "stick_slip_drops", "wall_s")},
+                **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "drop_sizes", "wall_s")},
                 "orientation": {k: a["orientation"][k] for k in ("mean", "spread", "segments")}}
 
     return {"speeds": run["speeds"], "chain_reflection": run["chain"],

@@ -8,7 +8,8 @@ springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), opti
 in a band across the middle (`band`, `band_cohesion`: a fault zone of damaged rock), the box
 opens in y, and the disks of the top and bottom layers become the sides of the model.
 The bottom side is held; the top side moves along x at a constant rate (displacement
-control) and, servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
+control), reached from rest over a few shear-wave transits of the model (ramp_time), and,
+servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
 (dilatancy), the x force it needs (friction force), and every pore-spring failure (crack map).
 """
 import json
@@ -30,6 +31,12 @@ from ..papers import FAULT, cited
 from ..scene import Scene, parameter, restart_every_option
 
 NDISKS = 1800
+# the top side's speed rises linearly from rest over this many shear-wave transits of the model's
+# height: set at once, it would send a shear wave of rho Vs v through the model (14 MPa at the
+# default 3 m/s, 0.7 of the confinement; in the brittle variant of doc/faults.md the first thermo
+# row's friction force was 0.28 of its peak), a shock that a slowly sheared crust does not feel
+RAMP_TRANSITS = 5
+PACKING_FRACTION = 0.85    # of the packed disks: the model's area from theirs (ramp_time)
 SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the top and bottom
 BAND_TYPE = 2    # bond type of the weaker band's springs
 PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its height
@@ -164,10 +171,20 @@ def servo_gain(scene, springs, dt):
     return 1.0 / (stiffness * 200 * dt)
 
 
+def ramp_time(scene):
+    """How long the top side's speed takes to rise from rest (s): RAMP_TRANSITS shear-wave
+    transits of the model's height, the height from the disks' area (known before they are
+    packed, so that the packing's failure log and the shear run agree on the steps)."""
+    height = math.sqrt(np.sum(math.pi * radii(scene) ** 2) / PACKING_FRACTION / scene.aspect)
+    return RAMP_TRANSITS * height / materials.Material(scene.E, scene.nu, scene.rho).vs
+
+
 def shear_production(scene, dt):
-    """The shear run (checkpoints.Production): the failure log it dumps is defined with the
-    packed state's bond_style."""
-    return checkpoints.Production.of(round(scene.shear_strain / scene.shear_rate / dt), dt, scene.restart_every)
+    """The shear run (checkpoints.Production), until the top side has moved shear_strain times
+    the height (the ramp's half duration longer than at the full speed); the failure log it dumps
+    is defined with the packed state's bond_style."""
+    duration = scene.shear_strain / scene.shear_rate + 0.5 * ramp_time(scene)
+    return checkpoints.Production.of(round(duration / dt), dt, scene.restart_every)
 
 
 def packed_height(log):
@@ -192,7 +209,9 @@ def shear_script(scene, springs, dt, band, height):
         w.command("group", "bottom region bottom_band"), w.command("group", "top region top_band"),
         w.command("group", "inside subtract all bottom top"),
         w.command("variable", f"height equal {height!r}"),
-        w.command("variable", f"speed equal {scene.shear_rate!r}*v_height"),
+        w.command("variable", f"full_speed equal {scene.shear_rate!r}*v_height"),
+        w.command("variable", f"ramp equal {ramp_time(scene):.6g}"),
+        w.command("variable", "speed equal v_full_speed*ternary(time<v_ramp,time/v_ramp,1)"),
         w.command("fix", "hold bottom move linear 0 0 0"),
         # the top side moves as one along x at the shear speed and, servo-controlled, along y
         # so that the sample pushes on it with the normal pressure: its height is the dilatancy
@@ -202,7 +221,8 @@ def shear_script(scene, springs, dt, band, height):
         w.command("fix", "side top move variable NULL NULL NULL v_speed v_servo NULL"),
         *w.integrate("inside", 2),
         w.spring_counts(),
-        w.command("variable", "shear_displacement equal v_speed*time"),
+        w.command("variable", "shear_displacement equal "
+                              "v_full_speed*ternary(time<v_ramp,0.5*time^2/v_ramp,time-0.5*v_ramp)"),
         *w.thermo(max(1, nsteps // 200), *THERMO),
         w.run(0, "post no    # defines the failure log again from the restart file"),
         *production.lines(),
@@ -241,13 +261,14 @@ def run_shear(outdir, nprocs=2, threads=1):
 
 
 def shear_history(outdir):
-    """Columns of the shear run's thermo output: shear displacement, dilatancy (height of the
+    """Columns of the shear run's thermo output: step, shear displacement, dilatancy (height of the
     top side above its start), friction force (x force the top side needs), intact springs,
     failed by tension, by shear."""
     text = (pathlib.Path(outdir) / "log.shear").read_text()
     thermo = checkpoints.production_thermo(text, THERMO)
     height = thermo["c_side_at[2]"]
-    return {"shear_displacement": thermo["v_shear_displacement"], "dilatancy": height - height[0],
+    return {"step": thermo["step"], "shear_displacement": thermo["v_shear_displacement"],
+            "dilatancy": height - height[0],
             "friction_force": -thermo["c_side_x"], "intact": thermo[spring_count("intact")],
             "tension": thermo[spring_count("tension")], "shear": thermo[spring_count("shear")]}
 
