@@ -41,7 +41,11 @@ def run_in_library(input_name, folder, log="log.lammps"):
 
 
 def lmp_path():
-    return pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
+    """The LAMMPS executable: EDEM_LMP, or the project's build/lmp. A path relative to where
+    edemgen was started is made absolute (the runs start lmp in their own folders); a bare name
+    is looked up on PATH."""
+    given = pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
+    return given.absolute() if len(given.parts) > 1 else given
 
 
 def installed_packages(lmp=None):

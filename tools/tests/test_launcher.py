@@ -33,3 +33,12 @@ def test_relative_out_is_taken_from_the_current_folder_and_absolute_as_it_is(tmp
     done = edemgen(work, "block", "--n", "3", "3", "3", "--out", str(absolute))
     assert done.returncode == 0, done.stderr
     assert (absolute / "in.block").exists() and (absolute / "block.data").exists()
+
+
+def test_a_relative_edem_lmp_is_taken_from_where_edemgen_starts(tmp_path, monkeypatch):
+    from edemgen import lammps_run
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("EDEM_LMP", "build/lmp")
+    assert lammps_run.lmp_path() == tmp_path / "build" / "lmp"
+    monkeypatch.setenv("EDEM_LMP", "lmp")    # a bare name: found on PATH
+    assert str(lammps_run.lmp_path()) == "lmp"
