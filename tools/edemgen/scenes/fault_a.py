@@ -33,8 +33,9 @@ from ..scene import Scene, parameter, restart_every_option
 NDISKS = 1800
 # the top side's speed rises linearly from rest over this many shear-wave transits of the model's
 # height: set at once, it would send a shear wave of rho Vs v through the model (14 MPa at the
-# default 3 m/s, 0.7 of the confinement; in the brittle variant of doc/faults.md the first thermo
-# row's friction force was 0.28 of its peak), a shock that a slowly sheared crust does not feel
+# default 3 m/s, 0.7 of the confinement; without the ramp the brittle variant of doc/faults.md
+# showed 0.28 of its peak friction force in its first thermo row), a shock that a slowly sheared
+# crust does not feel
 RAMP_TRANSITS = 5
 PACKING_FRACTION = 0.85    # of the packed disks: the model's area from theirs (ramp_time)
 SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the top and bottom
