@@ -372,6 +372,11 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     break_spring(g, SEPARATION);
     return false;
   }
+  if (EVOLVING && break_flag && state != INTACT && crack_crushed(c, r, r0, fn_elastic)) {
+    record_failure(g.i, g.j, CRUSHING);
+    break_spring(g, CRUSHING);
+    return false;
+  }
 
   double plastic = history[PLASTIC];
   out.fn = pore_spring_force(c, state, cracked_now, fn_elastic, r, r0, m, history[SLIP], h, out.fs,

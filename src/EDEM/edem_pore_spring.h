@@ -190,6 +190,14 @@ namespace EDEM {
     return s.fn_elastic > c.crush;
   }
 
+  // A crack's concrete is crushed (two-stage): its faces pressed together beyond the compressive
+  // strength, as an intact spring's concrete would be (cracked concrete crushes as well; the
+  // frame paper's stage-2 spring resists compression, up to what concrete can take).
+  inline bool crack_crushed(const PoreSpringCoefficients &c, double r, double r0, double fn_elastic)
+  {
+    return fails_by_crushing({r, r0, fn_elastic, 0.0, 0.0}, c);
+  }
+
   // A failure criterion: the cause it records, its name (per-atom failure counts
   // i_edem_<name>_failures, compute edem/springs' columns), its test.
   struct FailureCriterion {

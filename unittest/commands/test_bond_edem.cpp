@@ -159,6 +159,26 @@ protected:
         return result;
     }
     double *torque_on(int tag) { return lmp->atom->torque[lmp->atom->map(tag)]; }
+
+    // atom 2 put at x, at rest, and one step run
+    void place_and_step(double x)
+    {
+        HIDE_OUTPUT([&] {
+            command("set atom 2 x " + std::to_string(x) + " vx 0 vy 0 vz 0");
+            command("run 1 post no");
+        });
+    }
+
+    // atom 2 pulled away from atom 1 until their two-stage spring cracks by tension (R = 1.012
+    // > beta R0 = 1.01), then at rest
+    void crack_by_tension()
+    {
+        HIDE_OUTPUT([&] {
+            command("fix pull right move linear 0.02 0 0");
+            command("run 600 post no");
+            command("unfix pull");
+        });
+    }
 };
 
 TEST_F(BondEDEMTest, CreatePoreSpringsFollowsAlphaTimesRadiusSum)
@@ -280,6 +300,29 @@ TEST_F(BondEDEMTest, ACrushedSpringIsRemovedAlsoInTheTwoStageModel)
     EXPECT_EQ(force_on(2)[0], 0.0);    // 0.4 % closer than R0, and no force
 }
 
+TEST_F(BondEDEMTest, ACrackedSpringIsCrushedByACompressionPastTheStrength)
+{
+    // cracked concrete still crushes: the crack's faces push back until kn (R0 - R) exceeds
+    // crush, then the spring goes (logged and counted as crushing, its crack still counted)
+    const double kn = 1e6, crush = 3000.0;
+    two_spheres(1.0, "edem two-stage yes remove 1.3 store/local fail 1 time cause",
+                "1e6 5e5 1.01 1e9 0.5 0 0 crush 3000");
+    crack_by_tension();
+    ASSERT_EQ(springs(1), 1.0);
+    place_and_step(1.0 - 0.8 * crush / kn);    // below the strength: the crack pushes back
+    EXPECT_NEAR(force_on(2)[0], 0.8 * crush, 1e-6 * crush);
+    EXPECT_EQ(springs(1), 1.0);
+    place_and_step(1.0 - 1.2 * crush / kn);    // past it: crushed
+    EXPECT_EQ(springs(1), 0.0);
+    EXPECT_EQ(springs(0), 0.0);
+    EXPECT_EQ(force_on(2)[0], 0.0);
+    auto log = fix("fail");
+    ASSERT_EQ(log->size_local_rows, 1);
+    EXPECT_EQ(log->array_local[0][1], 4);    // cause: crushing
+    EXPECT_EQ(springs(2), 1.0);              // cracked by tension first
+    EXPECT_EQ(springs(4), 1.0);              // then crushed
+}
+
 TEST_F(BondEDEMTest, TwoStageShearCrackCarriesTauThenSlidesAtMuFn)
 {
     const double C = 500.0, mu = 0.5, N = 1000.0;
@@ -376,20 +419,10 @@ TEST_F(BondEDEMTest, CrackedSpringPushesBackAndCarriesNoTension)
     const double kn = 1e6;
     two_spheres(1.0, "edem two-stage yes remove 1.3 store/local fail 1 time cause",
                 "1e6 5e5 1.01 1e9 0.5 0 0");
-    HIDE_OUTPUT([&] {
-        command("fix pull right move linear 0.02 0 0");
-        command("run 600 post no");    // R = 1.012 > beta R0: cracked by tension
-        command("unfix pull");
-    });
+    crack_by_tension();
     EXPECT_EQ(springs(1), 1.0);
     EXPECT_EQ(springs(2), 1.0);
 
-    auto place_and_step = [&](double x) {
-        HIDE_OUTPUT([&] {
-            command("set atom 2 x " + std::to_string(x) + " vx 0 vy 0 vz 0");
-            command("run 1 post no");
-        });
-    };
     place_and_step(0.99);    // compressed by 1 %: pushes back like the intact spring
     EXPECT_NEAR(force_on(2)[0], kn * 0.01, 1e-6 * kn * 0.01);
     EXPECT_NEAR(force_on(1)[0], -kn * 0.01, 1e-6 * kn * 0.01);
@@ -413,25 +446,18 @@ TEST_F(BondEDEMTest, CrackedSpringKeepsItsReinforcementElasticPlasticUntilRuptur
     two_spheres(1.0, "edem two-stage yes remove 1.5 store/local fail 1 time cause",
                 fmt::format("1e6 5e5 1.01 1e9 0.5 0 0 steel_k {} steel_yield {} steel_strain {}", ks,
                             fy, strain));
-    HIDE_OUTPUT([&] {
-        command("fix pull right move linear 0.02 0 0");
-        command("run 600 post no");    // R = 1.012: cracked by tension
-        command("unfix pull");
-    });
+    crack_by_tension();
     ASSERT_EQ(springs(1), 1.0);
-    auto place_and_step = [&](double x) {
-        HIDE_OUTPUT([&] {
-            command("set atom 2 x " + std::to_string(x) + " vx 0 vy 0 vz 0");
-            command("run 1 post no");
-        });
+    auto force_at = [&](double x) {
+        place_and_step(x);
         return force_on(2)[0];
     };
-    EXPECT_NEAR(place_and_step(1.01), -ks * 0.01, 1e-9 * ks);     // elastic: 2e3 < F_y
-    EXPECT_NEAR(place_and_step(1.05), -fy, 1e-9 * fy);            // yields: p = 0.05 - 0.015
+    EXPECT_NEAR(force_at(1.01), -ks * 0.01, 1e-9 * ks);     // elastic: 2e3 < F_y
+    EXPECT_NEAR(force_at(1.05), -fy, 1e-9 * fy);            // yields: p = 0.05 - 0.015
     const double plastic = 0.05 - fy / ks;
-    EXPECT_NEAR(place_and_step(1.04), -ks * (0.04 - plastic), 1e-9 * ks);    // unloads elastically
+    EXPECT_NEAR(force_at(1.04), -ks * (0.04 - plastic), 1e-9 * ks);    // unloads elastically
     // pushed back to R0 the bars are in compression by their set, with the concrete
-    EXPECT_NEAR(place_and_step(0.99), 1e6 * 0.01 + fy, 1e-6 * fy);
+    EXPECT_NEAR(force_at(0.99), 1e6 * 0.01 + fy, 1e-6 * fy);
     EXPECT_EQ(springs(1), 1.0);
     place_and_step(1.0 + strain + 0.001);    // the bars rupture: the spring is removed
     EXPECT_EQ(springs(1), 0.0);

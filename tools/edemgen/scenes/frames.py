@@ -55,7 +55,7 @@ stories below give way and the part above tips as a block, rigid up to 20 deg, t
 as it comes down; it passes 30 deg with 87 % of its springs intact.
 
 The strengths are per area of section (the tensile strength as the springs' critical strain,
-the shear strength and the bars per element face), and the masses per area, so a finer frame
+the shear and compressive strengths and the bars per element face), and the masses per area, so a finer frame
 (--element 0.2 --across 4) has the same sections, masses and capacities in tension, shear and
 steel. What changes with the rows is bending: a section of n rows of springs bends as n lumped
 fibres, with (1 - 1/n^2) of the continuous section's bending stiffness (0.75 at two rows, 0.94
@@ -67,7 +67,12 @@ does to each collapse.
 
 The pore springs are the frame paper's two-stage springs (bond_style edem two-stage yes): a
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
-paper introduced for collapsing concrete; --no-two-stage removes it instead. Loose elements
+paper introduced for collapsing concrete; --no-two-stage removes it instead. The compression
+a spring resists, intact or cracked, ends at concrete's compressive strength (`compression`,
+30 MPa on the spring's face, times the member's strength factor; bond_coeff crush): the
+papers' springs have no such limit, and without it a cracked column carried any load, the
+impact of a falling story included. In the default frames but the Cypress viaduct's it crushes
+40-190 springs, most of them in the debris of a collapse, and changes no collapse mode. Loose elements
 touch as concrete debris (materials.Debris: friction and rolling resistance), so that rubble
 heaps up instead of flowing. The report tests the collapse paper's mode of the kind
 (analysis/collapse_modes.py, its criterion printed beside the verdict) and gives the sizes of
@@ -139,6 +144,8 @@ class Frame:
     rho: float = 2400.0
     tension: float = 8.0e6           # Pa: effective tensile strength of a reinforced member
     shear: float = 6.0e6             # Pa
+    # Pa: concrete's compressive strength: a spring, intact or cracked, is crushed past it
+    compression: float = 30.0e6
     # the reinforcement that holds a cracked spring together (see member_table)
     steel_ratio: float = parameter(None, "", "reinforcement per spring's area, each row of a member "
                                    "(0: plain concrete or masonry, cracked springs carry no tension; "
@@ -309,8 +316,9 @@ def member_table(frame, geometry, springs, pairs, spring_members):
 
     def coefficients(name, factor):
         # beta from the tensile strength on a section of one element (d per unit thickness)
-        pore = w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
-                                   factor * frame.shear * frame.element, repr(frame.mu))
+        pore = replace(w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
+                                           factor * frame.shear * frame.element, repr(frame.mu)),
+                       crush=f"{factor * frame.compression * frame.element:.6g}")
         steel = frame.layout()["steel_ratio"]
         # the bars hold cracks, which only two-stage springs keep (bond_style edem's check)
         return (name, replace(pore, **reinforcement(frame, steel, factor)) if steel > 0 and frame.two_stage else pore)
