@@ -18,7 +18,8 @@
    extended distinct element method applied to bridge collapse analysis") or, with two-stage
    yes ("Simulation of concrete frame collapse due to dynamic loading"), cracked: it then
    resists compression only, its tangential force capped at crack_mu Fn (at most C + mu Fn),
-   and is removed once its elements are farther apart than remove_ratio R0.
+   and is removed once its elements are farther apart than remove_ratio R0 or its crack is
+   crushed (crush).
 ------------------------------------------------------------------------- */
 
 #include "bond_edem.h"
@@ -372,7 +373,10 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     break_spring(g, SEPARATION);
     return false;
   }
-  if (EVOLVING && break_flag && state != INTACT && crack_crushed(c, r, r0, fn_elastic)) {
+  // a crack of an earlier step crushed (a spring cracking now under such a compression is
+  // crushed at the next step: one failure a step)
+  if (EVOLVING && break_flag && state != INTACT && cracked_now == INTACT &&
+      crushed(c, fn_elastic)) {
     record_failure(g.i, g.j, CRUSHING);
     break_spring(g, CRUSHING);
     return false;

@@ -99,7 +99,8 @@ namespace EDEM {
 
   // Why a spring failed, as the failure log records it; a cracked spring's state keeps the cause
   // of its crack (state INTACT: not failed). SEPARATION: a cracked spring removed because its
-  // elements moved apart (two-stage, R > remove R0), no criterion of its own.
+  // elements moved apart (two-stage, R > remove R0), no criterion of its own. CRUSHING also
+  // ends a cracked spring (its second row in the log).
   enum Cause { INTACT = 0, TENSION = 1, SHEAR = 2, SEPARATION = 3, CRUSHING = 4 };
 
   // The load of an intact pore spring at this step, as the failure criteria see it.
@@ -184,18 +185,17 @@ namespace EDEM {
   }
 
   // Compressive strength: the elastic compressive force kn (R0 - R) exceeds crush (concrete's
-  // compressive strength on the spring's area; off unless bond_coeff gives it).
-  inline bool fails_by_crushing(const SpringLoad &s, const PoreSpringCoefficients &c)
+  // compressive strength on the spring's area; off unless bond_coeff gives it). It ends an
+  // intact spring and, with two-stage yes, a cracked one (the compression on its crack's faces:
+  // cracked concrete crushes too; our addition, the frame paper's stage-2 spring has no limit).
+  inline bool crushed(const PoreSpringCoefficients &c, double fn_elastic)
   {
-    return s.fn_elastic > c.crush;
+    return fn_elastic > c.crush;
   }
 
-  // A crack's concrete is crushed (two-stage): its faces pressed together beyond the compressive
-  // strength, as an intact spring's concrete would be (cracked concrete crushes as well; the
-  // frame paper's stage-2 spring resists compression, up to what concrete can take).
-  inline bool crack_crushed(const PoreSpringCoefficients &c, double r, double r0, double fn_elastic)
+  inline bool fails_by_crushing(const SpringLoad &s, const PoreSpringCoefficients &c)
   {
-    return fails_by_crushing({r, r0, fn_elastic, 0.0, 0.0}, c);
+    return crushed(c, s.fn_elastic);
   }
 
   // A failure criterion: the cause it records, its name (per-atom failure counts

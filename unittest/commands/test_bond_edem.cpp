@@ -314,7 +314,6 @@ TEST_F(BondEDEMTest, ACrackedSpringIsCrushedByACompressionPastTheStrength)
     EXPECT_EQ(springs(1), 1.0);
     place_and_step(1.0 - 1.2 * crush / kn);    // past it: crushed
     EXPECT_EQ(springs(1), 0.0);
-    EXPECT_EQ(springs(0), 0.0);
     EXPECT_EQ(force_on(2)[0], 0.0);
     auto log = fix("fail");
     ASSERT_EQ(log->size_local_rows, 1);

@@ -305,18 +305,18 @@ def introduction(nprocs):
 
 def frames_section(cases, figures, names):
     lines = ["## The frames", "",
-             "Each frame: the frame paper's two-stage pore springs (a cracked spring keeps resisting compression and "
-             "friction), with the reinforcement of reinforced concrete across its cracks (bond_style edem's steel "
-             "keywords: 1 % of steel per face, yielding at 400 MPa, rupturing at 10 % strain; none in the pancake "
-             "frame, whose columns the collapse paper calls masonry), loose elements touching as concrete debris, and "
-             "the horizontal sine at the frame's first sway frequency, 0.4 g for 6 s; the slender frame's at its "
-             "rocking frequency, 0.25 g for 12 s (once its anchors crack it rocks on its footing as a block, "
-             "Housner's inverted pendulum, whose resonance is far below the elastic sway: the scene's module "
-             "gives the numbers). The stories above the tumbling frame's weak story and above the soft-story "
-             f"frame's first story are braced: their columns and floors {frames.UPPER_PART_BRACING:g} times as strong, "
-             "for the walls that brace such stories (our choice: the collapse paper gives no strengths; the "
-             "scene's module gives what the frames did without it). The criterion of each mode is printed with "
-             "its measure.", "",
+             "Each frame: the frame paper's two-stage pore springs (a cracked spring keeps resisting compression, up "
+             "to concrete's compressive strength, and friction), with the reinforcement of reinforced concrete "
+             "across its cracks (bond_style edem's steel keywords: 1 % of steel per face, yielding at 400 MPa, "
+             "rupturing at 10 % strain; none in the pancake frame, whose columns the collapse paper calls "
+             "masonry), loose elements touching as concrete debris, and the horizontal sine at the frame's first "
+             "sway frequency, 0.4 g for 6 s; the slender frame's at its rocking frequency, 0.25 g for 12 s (once "
+             "its anchors crack it rocks on its footing as a block, Housner's inverted pendulum, whose resonance "
+             "is far below the elastic sway: the scene's module gives the numbers). The stories above the "
+             "tumbling frame's weak story and above the soft-story frame's first story are braced: their columns "
+             f"and floors {frames.UPPER_PART_BRACING:g} times as strong, for the walls that brace such stories (our "
+             "choice: the collapse paper gives no strengths; the scene's module gives what the frames did without "
+             "it). The criterion of each mode is printed with its measure.", "",
              *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
     for kind, case in cases.items():
         tables = case["fragments"]

@@ -41,18 +41,20 @@ for 12 s. The report gives the rigid block's response beside the frame's.
 A soft first story is an open one (shops, parking) under stories that infill walls brace: the
 soft-story frame's columns and floors above the first story are UPPER_PART_BRACING times as
 strong. Without that, the upper stories, as strong as a bare frame's, broke up in their fall
-onto the crushed first story (26 % of their springs intact); braced, they come down on it
+onto the crushed first story (26 % of their springs intact, before concrete's crushing was
+modelled); braced, they come down on it
 largely intact, as in the collapse paper's Fig. 7 and Photo 3. The weak-floor frame is not
 braced: with every other story braced its weak story (at 0.3 or 0.15) held and nothing was
 crushed in 6 s.
 
 The tumbling frame's upper part tips as a block only where it is stronger than the stories
 below it. With every story's members alike it racks and cracks first: it passed 30 deg with 22 %
-of its springs intact, and was a rigid block (collapse_modes.RIGID) up to 1 deg only. Its
+of its springs intact, and was a rigid block (collapse_modes.RIGID) up to 1 deg only (before
+concrete's crushing was modelled). Its
 members 3 times as strong (UPPER_PART_BRACING) stand for what braces a building's upper floors
 (infill walls, partitions): our choice, as the collapse paper gives no strengths. Then the
-stories below give way and the part above tips as a block, rigid up to 20 deg, then deforming
-as it comes down; it passes 30 deg with 87 % of its springs intact.
+stories below give way and the part above tips as a block, rigid up to 11 deg, then deforming
+as it comes down; it passes 30 deg with 83 % of its springs intact.
 
 The strengths are per area of section (the tensile strength as the springs' critical strain,
 the shear and compressive strengths and the bars per element face), and the masses per area, so a finer frame
@@ -69,10 +71,11 @@ The pore springs are the frame paper's two-stage springs (bond_style edem two-st
 failed spring cracks and keeps resisting compression and, by friction, shear, as the frame
 paper introduced for collapsing concrete; --no-two-stage removes it instead. The compression
 a spring resists, intact or cracked, ends at concrete's compressive strength (`compression`,
-30 MPa on the spring's face, times the member's strength factor; bond_coeff crush): the
+30 MPa on the spring's face, times the member's strength factor; crushing_force): the
 papers' springs have no such limit, and without it a cracked column carried any load, the
-impact of a falling story included. In the default frames but the Cypress viaduct's it crushes
-40-190 springs, most of them in the debris of a collapse, and changes no collapse mode. Loose elements
+impact of a falling story included. In the default frames it crushes 140-460 springs, most of
+them in the debris of a collapse (none in the Cypress viaduct, whose hinges crack but are not
+crushed), and changes no collapse mode. Loose elements
 touch as concrete debris (materials.Debris: friction and rolling resistance), so that rubble
 heaps up instead of flowing. The report tests the collapse paper's mode of the kind
 (analysis/collapse_modes.py, its criterion printed beside the verdict) and gives the sizes of
@@ -318,7 +321,7 @@ def member_table(frame, geometry, springs, pairs, spring_members):
         # beta from the tensile strength on a section of one element (d per unit thickness)
         pore = replace(w.pore_coefficients(springs, 1.0 + factor * frame.tension / springs.kn_pore,
                                            factor * frame.shear * frame.element, repr(frame.mu)),
-                       crush=f"{factor * frame.compression * frame.element:.6g}")
+                       crush=f"{factor * crushing_force(frame, springs):.6g}")
         steel = frame.layout()["steel_ratio"]
         # the bars hold cracks, which only two-stage springs keep (bond_style edem's check)
         return (name, replace(pore, **reinforcement(frame, steel, factor)) if steel > 0 and frame.two_stage else pore)
@@ -330,6 +333,17 @@ def member_table(frame, geometry, springs, pairs, spring_members):
         table.append(coefficients("weak column line", factor))
         types = np.where(weak, len(table), types)
     return types, table
+
+
+def crushing_force(frame, springs):
+    """bond_coeff crush of a member of strength factor 1: the pore spring's share of the force
+    that crushes a face of concrete, `compression` x element. The elements of a frame touch
+    where their springs are at rest, so in compression the element spring (k_e) and the pore
+    spring (k_p) carry the face's force together (K_N = k_e + k_p, eq. 9 of "Three dimensional
+    extended distinct element method applied to bridge collapse analysis"), the pore spring
+    k_p / (k_e + k_p) of it."""
+    share = springs.kn_pore / (springs.kn_pore + springs.kn_element)
+    return share * frame.compression * frame.element
 
 
 def reinforcement(frame, steel_ratio, factor):
