@@ -41,11 +41,15 @@ def run_in_library(input_name, folder, log="log.lammps"):
 
 
 def lmp_path():
-    """The LAMMPS executable: EDEM_LMP, or the project's build/lmp. A path relative to where
-    edemgen was started is made absolute (the runs start lmp in their own folders); a bare name
-    is looked up on PATH."""
-    given = pathlib.Path(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
-    return given.absolute() if len(given.parts) > 1 else given
+    """The LAMMPS executable: EDEM_LMP, or the project's build/lmp. A path (with a /) relative to
+    where edemgen was started is made absolute, since the runs start lmp in their own folders; a
+    bare name is looked up on PATH (and stays as it is where PATH has none, which
+    mpirun_command reports as missing)."""
+    given = str(os.environ.get("EDEM_LMP", ROOT / "build" / "lmp"))
+    if os.sep not in given:
+        found = shutil.which(given)
+        return pathlib.Path(found).absolute() if found else pathlib.Path(given)
+    return pathlib.Path(given).absolute()
 
 
 def installed_packages(lmp=None):

@@ -66,3 +66,14 @@ def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     assert (tmp_path / "a" / "dilatancy-friction.png").stat().st_size > 1000
     assert (tmp_path / "a" / "crack-map.png").stat().st_size > 1000
     assert summary["elements"] == 1800
+
+
+@pytest.mark.parametrize("shear_strain, within_the_ramp", [(0.04, False), (0.001, True)])
+def test_the_shear_runs_until_the_top_side_has_moved_shear_strain_times_the_height(shear_strain, within_the_ramp):
+    scene = fault_a.FaultA(shear_strain=shear_strain)
+    ramp, duration = fault_a.ramp_time(scene), fault_a.shear_duration(scene)
+    t = np.linspace(0.0, duration, 200001)
+    speed_over_height = scene.shear_rate * np.minimum(t / ramp, 1.0)    # the input's v_speed / v_height
+    moved = np.sum(0.5 * (speed_over_height[1:] + speed_over_height[:-1]) * np.diff(t))
+    assert moved == pytest.approx(shear_strain, rel=1e-6)
+    assert (duration < ramp) == within_the_ramp

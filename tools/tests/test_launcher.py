@@ -4,6 +4,8 @@ import os
 import pathlib
 import subprocess
 
+import pytest
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LAUNCHER = ROOT / "bin" / "edemgen"
 
@@ -35,10 +37,21 @@ def test_relative_out_is_taken_from_the_current_folder_and_absolute_as_it_is(tmp
     assert (absolute / "in.block").exists() and (absolute / "block.data").exists()
 
 
-def test_a_relative_edem_lmp_is_taken_from_where_edemgen_starts(tmp_path, monkeypatch):
+def test_a_relative_edem_lmp_is_taken_from_where_edemgen_starts_a_bare_name_from_path(tmp_path, monkeypatch):
     from edemgen import lammps_run
+    tools = tmp_path / "tools"
+    tools.mkdir()
+    fake = tools / "my-lmp"
+    fake.write_text("#!/bin/sh\n")
+    fake.chmod(0o755)
     monkeypatch.chdir(tmp_path)
-    monkeypatch.setenv("EDEM_LMP", "build/lmp")
-    assert lammps_run.lmp_path() == tmp_path / "build" / "lmp"
-    monkeypatch.setenv("EDEM_LMP", "lmp")    # a bare name: found on PATH
-    assert str(lammps_run.lmp_path()) == "lmp"
+    for given in ("tools/my-lmp", "./tools/my-lmp"):
+        monkeypatch.setenv("EDEM_LMP", given)
+        assert lammps_run.lmp_path() == fake
+        assert lammps_run.mpirun_command("in.x", 1)[-6] == str(fake)    # lmp before -in in.x -log ... -nocite
+    monkeypatch.setenv("PATH", f"{tools}{os.pathsep}{os.environ['PATH']}")
+    monkeypatch.setenv("EDEM_LMP", "my-lmp")
+    assert lammps_run.lmp_path() == fake
+    monkeypatch.setenv("EDEM_LMP", "no-such-lmp")
+    with pytest.raises(FileNotFoundError, match="no-such-lmp is missing"):
+        lammps_run.mpirun_command("in.x", 1)

@@ -41,3 +41,14 @@ def test_a_record_that_ends_falling_counts_its_last_drop_and_a_rising_one_has_no
     assert stick_slip.drop_sizes(force, 0.1) == pytest.approx([0.8])
     assert stick_slip.drop_sizes(np.linspace(0.0, 1.0, 20), 0.1) == []
     assert stick_slip.drop_sizes(np.zeros(5), 0.1) == []
+
+
+def test_a_small_rebound_or_a_repeated_value_within_a_fall_does_not_split_it():
+    # a fall of 0.6 from 1.0 with a rebound of 0.05 and a repeated sample inside it, then a rise
+    force = np.array([0.0, 0.5, 1.0, 0.8, 0.85, 0.6, 0.6, 0.4, 0.7, 1.0])
+    found = stick_slip.drops(force, 0.1)
+    assert [(start, end) for start, end, _ in found] == [(2, 7)]
+    assert found[0][2] == pytest.approx(0.6)
+    # a rebound larger than the threshold ends the fall: two drops
+    force = np.array([0.0, 1.0, 0.8, 0.97, 0.5, 0.9])
+    assert [size for _, _, size in stick_slip.drops(force, 0.15)] == pytest.approx([0.2, 0.47])

@@ -2,28 +2,35 @@
 when they slip ("Study of fracture process of an earthquake fault", Fig. 5: "stick-slip type
 of forces").
 
-A drop is one fall of the force from a local maximum to the next local minimum of the record
-(the samples between them falling), sized by the whole fall: a slip that the record samples
-over several rows is one drop of its full size, not several small ones, and a drop counts
-where its size is at least `least`.
+The record is reduced to its turning points at a scale `least`: a fall goes on until the
+force has risen again by `least` above the lowest value of the fall, and a rise until it has
+fallen by `least` below its highest value (a zigzag). A drop is one fall from a turning peak to
+the next turning trough, sized by the whole fall: a slip that the record samples over several
+rows, or with a small rebound or a repeated value within it, is one drop of its full size.
 """
 import numpy as np
 
 
 def drops(force, least):
-    """The force drops of at least `least`: a list of (first sample, last sample, size), the
-    first sample a local maximum, the last the local minimum the fall ends at."""
+    """The force drops of at least `least`: a list of (peak sample, trough sample, size)."""
     force = np.asarray(force, float)
-    found, start = [], None
+    if len(force) == 0:
+        return []
+    found, falling = [], False
+    peak = trough = 0    # the highest sample of the rise, the lowest of the fall
     for k in range(1, len(force)):
-        falling = force[k] < force[k - 1]
-        if falling and start is None:
-            start = k - 1
-        if start is not None and (not falling or k == len(force) - 1):
-            end = k - 1 if not falling else k
-            if force[start] - force[end] >= least:
-                found.append((start, end, float(force[start] - force[end])))
-            start = None
+        if not falling:
+            if force[k] > force[peak]:
+                peak = k
+            elif force[peak] - force[k] >= least:
+                falling, trough = True, k
+        elif force[k] < force[trough]:
+            trough = k
+        elif force[k] - force[trough] >= least:
+            found.append((peak, trough, float(force[peak] - force[trough])))
+            falling, peak = False, k
+    if falling:
+        found.append((peak, trough, float(force[peak] - force[trough])))
     return found
 
 

@@ -180,12 +180,20 @@ def ramp_time(scene):
     return RAMP_TRANSITS * height / materials.Material(scene.E, scene.nu, scene.rho).vs
 
 
+def shear_duration(scene):
+    """How long the top side takes to move shear_strain times the height (s): at the full speed
+    it would take strain / rate; the ramp's first T seconds cover as much as T / 2 at the full
+    speed, and a shear that ends within the ramp (strain / rate < T / 2) takes sqrt(2 T strain /
+    rate), its displacement rate x height x t^2 / (2 T) (the input's shear_displacement)."""
+    at_full_speed, ramp = scene.shear_strain / scene.shear_rate, ramp_time(scene)
+    return at_full_speed + 0.5 * ramp if at_full_speed >= 0.5 * ramp else math.sqrt(2.0 * ramp * at_full_speed)
+
+
 def shear_production(scene, dt):
     """The shear run (checkpoints.Production), until the top side has moved shear_strain times
-    the height (the ramp's half duration longer than at the full speed); the failure log it dumps
-    is defined with the packed state's bond_style."""
-    duration = scene.shear_strain / scene.shear_rate + 0.5 * ramp_time(scene)
-    return checkpoints.Production.of(round(duration / dt), dt, scene.restart_every)
+    the height (shear_duration); the failure log it dumps is defined with the packed state's
+    bond_style."""
+    return checkpoints.Production.of(round(shear_duration(scene) / dt), dt, scene.restart_every)
 
 
 def packed_height(log):
