@@ -9,7 +9,8 @@ FAILURE_VALUES_IN_PLANE = tuple(value for value in FAILURE_VALUES if value != "z
 
 # the failure log's cause codes
 CAUSES = {1: "tension", 2: "shear", 3: "separation", 4: "crushing"}
-# 3, separation: a cracked spring removed when R > remove R0; 4: crushing (compressive strength)
+# 3, separation: a cracked spring removed when R > remove R0; 4: crushing (compressive strength), of
+# an intact spring or of a cracked one (its second record)
 
 # compute edem/springs' global vector, in order (doc/src/compute_edem_springs.rst): springs
 # intact, cracked, failed by each criterion
