@@ -351,7 +351,8 @@ def write_report(doc, work, nprocs=2):
               "shear failure at (C + mu N) / (k_s v) within 0.5 %; the two-stage crack's tau then sliding "
               "at mu Fn to 1e-9 (at crack_mu Fn where given, never above C + mu Fn); a cracked "
               "spring pushes back with k_n and carries no tension; removal at "
-              "remove R0; rigid-body motion gives zero force and torque to 1e-10.", "",
+              "remove R0; a cracked spring pushed together past its compressive strength is crushed, below it "
+              "not; rigid-body motion gives zero force and torque to 1e-10.", "",
               "## Not covered", "",
               "The time-step check covers the pore springs and the element springs between bonded "
               "elements, not granular contacts between unbonded elements (pair edem alone)."]
