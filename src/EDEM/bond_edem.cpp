@@ -361,7 +361,7 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
     if (failed) {
       record_failure(g.i, g.j, failed->cause);
       if (!two_stage || failed->always_removed) {
-        break_spring(g, failed->cause);
+        break_spring(g);
         return false;
       }
       cracked_now = failed->cause;
@@ -369,17 +369,13 @@ inline bool BondEDEM::pore_spring(SpringGeometry &g, SpringForce &out, int eflag
       history[STATE] = state;
     }
   }
-  if (EVOLVING && state != INTACT && (r > remove_ratio * r0 || reinforcement_ruptured(c, r, r0))) {
-    break_spring(g, SEPARATION);
-    return false;
-  }
-  // a crack of an earlier step crushed (a spring cracking now under such a compression is
-  // crushed at the next step: one failure a step)
-  if (EVOLVING && break_flag && state != INTACT && cracked_now == INTACT &&
-      crushed(c, fn_elastic)) {
-    record_failure(g.i, g.j, CRUSHING);
-    break_spring(g, CRUSHING);
-    return false;
+  if (EVOLVING && state != INTACT) {
+    const Cause removed = crack_removal(c, r, r0, fn_elastic, cracked_now);
+    if (removed != INTACT) {
+      record_failure(g.i, g.j, removed);
+      break_spring(g);
+      return false;
+    }
   }
 
   double plastic = history[PLASTIC];
@@ -525,13 +521,24 @@ void BondEDEM::check_time_step()
   }
 }
 
+// Why a cracked spring goes now, INTACT where it stays: its elements apart (past remove R0, or
+// its bars ruptured), or its crack's faces crushed (crush, with break yes). A crack of this step
+// is crushed from the next one: one failure a step.
+Cause BondEDEM::crack_removal(const PoreSpringCoefficients &c, double r, double r0,
+                              double fn_elastic, Cause cracked_now) const
+{
+  if (r > remove_ratio * r0 || reinforcement_ruptured(c, r, r0)) return SEPARATION;
+  if (break_flag && cracked_now == INTACT && crushed(c, fn_elastic)) return CRUSHING;
+  return INTACT;
+}
+
 /* ----------------------------------------------------------------------
-   the spring is gone: BPM removes it from the atoms and the special lists
+   the spring is gone (its failure recorded by the caller): BPM removes it from the atoms and
+   the special lists
 ------------------------------------------------------------------------- */
 
-void BondEDEM::break_spring(const SpringGeometry &g, Cause cause)
+void BondEDEM::break_spring(const SpringGeometry &g)
 {
-  if (cause == SEPARATION) record_failure(g.i, g.j, cause);
   neighbor->bondlist[g.n][2] = 0;
   EDEM_ONE_THREAD_AT_A_TIME
   {

@@ -155,7 +155,9 @@ class BondEDEM : public BondBPM {
   void store_natural_length(int n, int i, int j);
   void record_failure(int i, int j, EDEM::Cause cause);
   void log_failure(int i, int j, EDEM::Cause cause);
-  void break_spring(const SpringGeometry &g, EDEM::Cause cause);
+  void break_spring(const SpringGeometry &g);
+  EDEM::Cause crack_removal(const EDEM::PoreSpringCoefficients &c, double r, double r0,
+                            double fn_elastic, EDEM::Cause cracked_now) const;
   void copy_history_to_atom(int n, int atom_index, int partner);
   std::string restart_layout() const;
   void write_string(FILE *fp, const std::string &text);

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from edemgen.errors import ParameterError
+from edemgen import lammps_run
 from edemgen.scenes import fault_a
 
 
@@ -62,6 +63,17 @@ def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     total = history["intact"] + history["tension"] + history["shear"]
     assert np.all(total == springs)
     assert history["friction_force"][-1] > 0    # the sample resists the shear
+    # the top side has moved shear_strain times the height (the shear ends within the speed's
+    # ramp here), as fix move took it and as the thermo's shear displacement says
+    height = fault_a.packed_height(packing_log)
+    frames = lammps_run.read_dump_by_step(tmp_path / "a" / "view.dump")
+    first, last = (dict(zip(f["id"], f["x"])) for _, f in (frames[0], frames[-1]))
+    top = frames[0][1]["id"][frames[0][1]["y"] > frames[0][1]["y"].max() - fault_a.SIDE_LAYER * 2 * 2.5]
+    width = frames[0][1]["x"].max() - frames[0][1]["x"].min()
+    moved = np.array([(last[i] - first[i] + 0.5 * width) % width - 0.5 * width for i in top])
+    assert fault_a.shear_duration(fault_a.FaultA(shear_strain=0.004)) < fault_a.ramp_time(fault_a.FaultA())
+    assert np.median(moved) == pytest.approx(0.004 * height, rel=0.01)
+    assert history["shear_displacement"][-1] == pytest.approx(0.004 * height, rel=0.01)
     fault_a.plot_report(tmp_path / "a")
     assert (tmp_path / "a" / "dilatancy-friction.png").stat().st_size > 1000
     assert (tmp_path / "a" / "crack-map.png").stat().st_size > 1000

@@ -244,3 +244,21 @@ def test_bad_parameters():
             frames.Frame(across=across).validate()
     with pytest.raises(ParameterError, match="span"):
         beam.Beam(span=0.5).validate()
+
+
+@pytest.mark.parametrize("element, across", [(0.4, 2), (0.2, 4)])
+def test_a_face_crushes_at_concretes_compressive_strength_times_the_members_factor(element, across):
+    """The pore spring is crushed at its share of the face's force: at that shortening the pore
+    and element springs of touching elements (they touch at rest) carry compression x element
+    together, times the member's strength factor (the pancake's columns weaken upwards)."""
+    frame = frames.Frame(kind="pancake", element=element, across=across)
+    geometry = frames.FrameGeometry(frame)
+    pairs, member = geometry.springs()
+    springs = frames.frame_springs(frame)
+    _, table = frames.member_table(frame, geometry, springs, pairs, member)
+    factors = geometry.strength_factors()
+    for name, pore in table:
+        shortening = float(pore.crush) / springs.kn_pore
+        face_force = (springs.kn_pore + springs.kn_element) * shortening
+        assert face_force == pytest.approx(factors[name] * frame.compression * element, rel=1e-5)
+    assert len({pore.crush for _, pore in table}) > 1
