@@ -262,3 +262,19 @@ def test_a_face_crushes_at_concretes_compressive_strength_times_the_members_fact
         face_force = (springs.kn_pore + springs.kn_element) * shortening
         assert face_force == pytest.approx(factors[name] * frame.compression * element, rel=1e-5)
     assert len({pore.crush for _, pore in table}) > 1
+
+
+@pytest.mark.parametrize("kind", sorted(frames.KINDS))
+@pytest.mark.parametrize("element, across", [(0.4, 2), (0.2, 4)])
+def test_a_storys_clear_height_is_its_column_rows(kind, element, across):
+    """The crushed-story measure's clear height: from the footing row's or a floor's top face to
+    the next floor's bottom face, the story's column rows times the element (a taller first
+    story's too)."""
+    frame = frames.Frame(kind=kind, element=element, across=across)
+    geometry = frames.FrameGeometry(frame)
+    levels = frames.level_masks(geometry.story, geometry.kind)
+    clear = frames.clear_heights(geometry.points[:, :2], levels)
+    assert clear == pytest.approx([(rows - across) * element for rows in geometry.rows])
+    story = frame.layout()["story"]
+    first = (story[0] if isinstance(story, tuple) else story) * frame.layout()["first_story"]
+    assert clear[0] == pytest.approx(first - frame.section(), abs=element)

@@ -2,9 +2,12 @@
 extended distinct element method" (the collapse paper), each recognised from a frame run.
 
 The measures, from a frame's snapshots and failure log (frames.FrameRun gathers them):
-  story height ratio: the distance between the centroids of the floors below and above a
-    story (the ground for the first) over its initial value; a story is crushed when it
-    falls below CRUSHED;
+  story height ratio: the story's clear height (between the faces of the floors below and
+    above it, the footing row for the first) over its initial value, the floors' faces
+    followed by their centroids; a story is crushed when it falls below CRUSHED. The clear
+    height, not the floor-to-floor one: a floor beam keeps its depth when the columns under it
+    are crushed, and a story that came down onto its columns' debris kept 43-60 % of its
+    floor-to-floor height (the weak-floor frame at 0.5-0.8 g), 26-48 % of its clear height;
   tilt of the part above a level: the angle from vertical of the line from that floor's
     centroid (the ground's for the whole frame) to the roof's;
   intact share of a part: the fraction of its pore springs that have not failed (a cracked
@@ -18,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-CRUSHED = 0.5          # a story below half its height is crushed
+CRUSHED = 0.5          # a story below half its clear height is crushed
 OVERTURNED = 60.0      # degrees: a frame tilted past it has overturned
 MOSTLY_INTACT = 0.5    # "largely intact": at least half of the part's springs
 RIGID = 0.05           # a part within 5 % of its size (RMS) of a rigid motion moves as a block
@@ -102,7 +105,7 @@ def _crushed_list(h):
 def pancake(h):
     crushed = [s for s in range(1, h.stories + 1) if h.crushed_at(s) is not None]
     return _result(len(crushed) == h.stories,
-                   f"every story crushed (height below {CRUSHED:.0%} of its initial)",
+                   f"every story crushed (clear height below {CRUSHED:.0%} of its initial)",
                    f"stories crushed: {_crushed_list(h)}")
 
 
@@ -162,7 +165,7 @@ def cypress(h, hinges_lost_at):
     drops = upper is not None and hinges_lost_at is not None and upper >= hinges_lost_at and lower is None
     hinge_text = f"{hinges_lost_at:.2f} s" if hinges_lost_at is not None else "never"
     return _result(drops, f"the hinges lose half their springs, then the upper deck drops onto the lower deck "
-                   f"(the upper story's height below {CRUSHED:.0%}) while the lower story stands",
+                   f"(the upper story's clear height below {CRUSHED:.0%}) while the lower story stands",
                    f"hinges lost half at {hinge_text}; stories crushed: {_crushed_list(h)}")
 
 

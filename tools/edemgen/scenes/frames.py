@@ -14,7 +14,8 @@ concrete strengths times a factor, which is how the kinds differ:
   pancake      5 stories, 3 bays, columns weaker upwards (frame paper Fig. 3, collapse paper Fig. 9)
   soft-story   5 stories, 3 bays, a taller and weaker first story under braced stories (the
                columns and floors above 3 times as strong) (collapse paper Fig. 7)
-  weak-floor   7 stories, 3 bays, a weak fourth story (collapse paper Fig. 6)
+  weak-floor   7 stories, 3 bays, a weak fourth story under and over braced stories, shaken at
+               0.7 g (collapse paper Fig. 6)
   slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that crack, so that
                the frame rocks on its footing (collapse paper Fig. 5)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line, the columns
@@ -25,7 +26,7 @@ concrete strengths times a factor, which is how the kinds differ:
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g for 6 s.
+the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s.
 
 The slender frame's resonance is another one. Once its anchors crack it stands on its footing
 as a block and rocks (analysis/rocking.py, Housner's inverted pendulum), and a rocking block's
@@ -43,9 +44,18 @@ soft-story frame's columns and floors above the first story are UPPER_PART_BRACI
 strong. Without that, the upper stories, as strong as a bare frame's, broke up in their fall
 onto the crushed first story (26 % of their springs intact, before concrete's crushing was
 modelled); braced, they come down on it
-largely intact, as in the collapse paper's Fig. 7 and Photo 3. The weak-floor frame is not
-braced: with every other story braced its weak story (at 0.3 or 0.15) held and nothing was
-crushed in 6 s.
+largely intact, as in the collapse paper's Fig. 7 and Photo 3.
+
+A weak middle floor is the same open story higher up (a floor of shops, offices or parking among
+walled ones): the weak-floor frame's other stories are braced too, and its fourth story's
+columns are a tenth of theirs. Unbraced, the upper part fell onto its weak story and crushed the
+bare stories 3, 5 and 2 after it (a third of the springs intact above and below): fracture did
+not concentrate. Braced, the weak story's columns crack through at every amplitude, and what
+brings the stories above down onto them is the shaking: at 0.4 g floor 3 bends down under
+them instead, at 0.5 g story 4 comes down to 48 % of its clear height after 5 s, at 0.6-0.8 g to
+26-47 % within 1.6 s, the other stories keeping 95-97 % of their springs. The collapse paper
+gives no amplitude; this frame's sine is 0.7 g (WEAK_FLOOR_AMPLITUDE), the middle of that range
+and within the strongest records' peaks (the bridge paper's record has peaks above 0.5 g).
 
 The tumbling frame's upper part tips as a block only where it is stronger than the stories
 below it. With every story's members alike it racks and cracks first: it passed 30 deg with 22 %
@@ -102,7 +112,8 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
-UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story: the module doc)
+UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
+WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
@@ -123,7 +134,9 @@ KINDS = {
     # an open ground floor under stories that walls brace (UPPER_PART_BRACING)
     "soft-story": dict(stories=5, bays=3, columns=(0.35,) + (UPPER_PART_BRACING,) * 4,
                        floors=(UPPER_PART_BRACING,) * 5, first_story=1.6),
-    "weak-floor": dict(stories=7, bays=3, columns=(1.0, 1.0, 1.0, 0.3, 1.0, 1.0, 1.0)),
+    # a weak fourth story among braced ones (UPPER_PART_BRACING)
+    "weak-floor": dict(stories=7, bays=3, columns=(UPPER_PART_BRACING,) * 3 + (0.3,) + (UPPER_PART_BRACING,) * 3,
+                       floors=(UPPER_PART_BRACING,) * 7, amplitude_g=WEAK_FLOOR_AMPLITUDE),
     "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, duration=12.0,
                     resonance="rocking"),
     # the part above the weak story braced (UPPER_PART_BRACING): it tips as a block
@@ -162,7 +175,7 @@ class Frame:
     floor_mass: float = None         # floor elements' mass factor (None: the kind's)
     damping: float = 0.05
     safety: float = 0.2
-    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, slender 0.25)",
+    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, slender 0.25)",
                                    flag="--amplitude", type=float)
     duration: float = parameter(None, "s", "simulated time after settling (the kinds: 6, slender 12)", type=float)
     shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the frame "
@@ -487,23 +500,43 @@ def positions_by_step(outdir):
     return result
 
 
+def level_masks(story, kind):
+    """The elements of each level from the ground up (FrameGeometry's story and kind): the
+    footing row, then every floor."""
+    return [kind == "ground"] + [(kind == "floor") & (story == s) for s in range(story.max() + 1)]
+
+
+def clear_heights(points, levels):
+    """Each story's clear height: from the top of the level below (the footing row, a floor)
+    to the bottom of the level above, less an element diameter (their rows are elements'
+    centres), for the initial points and the levels' element masks from the ground up."""
+    diameter = np.diff(np.sort(points[levels[0], 0])).min()       # the footing row's spacing
+    tops = np.array([points[level, 1].max() for level in levels[:-1]])
+    bottoms = np.array([points[level, 1].min() for level in levels[1:]])
+    return bottoms - tops - diameter
+
+
 def collapse_history(outdir, dt, layout):
-    """The measures of collapse_modes (CollapseHistory) of a frame run: story height ratios,
-    the tilt above every level and the intact share of any part."""
+    """The measures of collapse_modes (CollapseHistory) of a frame run: story height ratios
+    (of the clear height, between the floors' faces), the tilt above every level and the intact
+    share of any part."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     story, kind = saved["story"], saved["kind"]
-    floors = [kind == "ground"] + [(kind == "floor") & (story == s) for s in range(story.max() + 1)]
+    floors = level_masks(story, kind)
 
     def levels(points):
         return np.array([points[f].mean(axis=0) for f in floors])
 
-    initial = np.linalg.norm(np.diff(levels(saved["points"][:, :2]), axis=0), axis=1)
+    start = saved["points"][:, :2]
+    between_centres = np.linalg.norm(np.diff(levels(start), axis=0), axis=1)
+    clear = clear_heights(start, floors)
+    half_depths = between_centres - clear         # the floors' half depths, which a collapse does not shorten
     times, ratios, tilts, snapshots = [], [], [], []
     for step, points in positions_by_step(outdir):
         snapshots.append(points)
         centres = levels(points)
         times.append(step * dt)
-        ratios.append(np.linalg.norm(np.diff(centres, axis=0), axis=1) / initial)
+        ratios.append((np.linalg.norm(np.diff(centres, axis=0), axis=1) - half_depths) / clear)
         axes = centres[-1] - centres[:-1]          # from each level to the roof
         tilts.append(np.degrees(np.arctan2(np.abs(axes[:, 0]), axes[:, 1])))
     times, tilts = np.array(times), np.array(tilts)
