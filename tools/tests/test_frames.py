@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from edemgen import lammps_run
-from edemgen.analysis import modes, pictures, rocking, viewer
+from edemgen.analysis import collapse_modes, modes, pictures, rocking, viewer
 from edemgen.errors import ParameterError
 from edemgen.scenes import beam, frames
 
@@ -172,6 +172,8 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     text = frames.report(tmp_path / "f", summary, frame.layout())
     assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
     assert "stories crushed: none" in text
+    history = frames.collapse_history(tmp_path / "f", summary["dt"], frame.layout())
+    assert np.abs(history.ratios - 1.0).max() < 0.01      # every story keeps its clear height
     footing = (frames.FrameGeometry(frames.Frame()).types == frames.GROUND).sum()
     assert f"fragments held by intact springs at the end: 1 from {summary['elements'] - footing} elements" in text
     steps = [step for step, _ in pictures.snapshot_images(tmp_path / "f")]
@@ -278,3 +280,26 @@ def test_a_storys_clear_height_is_its_column_rows(kind, element, across):
     story = frame.layout()["story"]
     first = (story[0] if isinstance(story, tuple) else story) * frame.layout()["first_story"]
     assert clear[0] == pytest.approx(first - frame.section(), abs=element)
+
+
+def test_a_story_come_down_onto_its_columns_debris_is_crushed():
+    """The weak-floor frame's fourth story brought down to 40 % of its clear height, the floors
+    above moved down as a block: its clear-height ratio is 0.4 (crushed), the other stories' 1,
+    though the floors' centroids are still 53 % of the floor-to-floor height apart."""
+    frame = frames.Frame(kind="weak-floor")
+    geometry = frames.FrameGeometry(frame)
+    levels = frames.level_masks(geometry.story, geometry.kind)
+    start = geometry.points[:, :2]
+    ratios = frames.clear_height_ratios(start, levels)
+    clear = frames.clear_heights(start, levels)
+    assert ratios(start) == pytest.approx(np.ones(7))
+    weak = 3                                  # story 4, from the ground
+    floor_below = start[levels[weak], 1].max()
+    drop = 0.6 * clear[weak]
+    fallen = start.copy()
+    fallen[start[:, 1] > floor_below + 0.5 * frame.element, 1] -= drop
+    measured = ratios(fallen)
+    assert measured[weak] == pytest.approx(0.4) and measured[weak] < collapse_modes.CRUSHED
+    assert np.delete(measured, weak) == pytest.approx(np.ones(6))
+    story = frame.layout()["story"]
+    assert (story - drop) / story == pytest.approx(0.533, abs=0.001)   # above CRUSHED floor to floor

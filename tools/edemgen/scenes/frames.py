@@ -506,6 +506,11 @@ def level_masks(story, kind):
     return [kind == "ground"] + [(kind == "floor") & (story == s) for s in range(story.max() + 1)]
 
 
+def level_centres(points, levels):
+    """The centroid of each level's elements."""
+    return np.array([points[level].mean(axis=0) for level in levels])
+
+
 def clear_heights(points, levels):
     """Each story's clear height: from the top of the level below (the footing row, a floor)
     to the bottom of the level above, less an element diameter (their rows are elements'
@@ -516,6 +521,18 @@ def clear_heights(points, levels):
     return bottoms - tops - diameter
 
 
+def clear_height_ratios(start, levels):
+    """points -> each story's clear height over its initial one (collapse_modes' story height
+    ratio). The floors' faces follow their centroids: a floor keeps its depth, so the distance
+    between two floors' centroids less their half depths is the clear height between them."""
+    clear = clear_heights(start, levels)
+    half_depths = np.linalg.norm(np.diff(level_centres(start, levels), axis=0), axis=1) - clear
+
+    def ratios(points):
+        return (np.linalg.norm(np.diff(level_centres(points, levels), axis=0), axis=1) - half_depths) / clear
+    return ratios
+
+
 def collapse_history(outdir, dt, layout):
     """The measures of collapse_modes (CollapseHistory) of a frame run: story height ratios
     (of the clear height, between the floors' faces), the tilt above every level and the intact
@@ -523,20 +540,13 @@ def collapse_history(outdir, dt, layout):
     saved = np.load(pathlib.Path(outdir) / "members.npz")
     story, kind = saved["story"], saved["kind"]
     floors = level_masks(story, kind)
-
-    def levels(points):
-        return np.array([points[f].mean(axis=0) for f in floors])
-
-    start = saved["points"][:, :2]
-    between_centres = np.linalg.norm(np.diff(levels(start), axis=0), axis=1)
-    clear = clear_heights(start, floors)
-    half_depths = between_centres - clear         # the floors' half depths, which a collapse does not shorten
+    story_ratios = clear_height_ratios(saved["points"][:, :2], floors)
     times, ratios, tilts, snapshots = [], [], [], []
     for step, points in positions_by_step(outdir):
         snapshots.append(points)
-        centres = levels(points)
+        centres = level_centres(points, floors)
         times.append(step * dt)
-        ratios.append((np.linalg.norm(np.diff(centres, axis=0), axis=1) - half_depths) / clear)
+        ratios.append(story_ratios(points))
         axes = centres[-1] - centres[:-1]          # from each level to the roof
         tilts.append(np.degrees(np.arctan2(np.abs(axes[:, 0]), axes[:, 1])))
     times, tilts = np.array(times), np.array(tilts)
