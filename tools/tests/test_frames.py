@@ -292,14 +292,16 @@ def test_a_story_come_down_onto_its_columns_debris_is_crushed():
     start = geometry.points[:, :2]
     ratios = frames.clear_height_ratios(start, levels)
     clear = frames.clear_heights(start, levels)
-    assert ratios(start) == pytest.approx(np.ones(7))
+    assert ratios(frames.level_centres(start, levels)) == pytest.approx(np.ones(7))
     weak = 3                                  # story 4, from the ground
     floor_below = start[levels[weak], 1].max()
     drop = 0.6 * clear[weak]
     fallen = start.copy()
     fallen[start[:, 1] > floor_below + 0.5 * frame.element, 1] -= drop
-    measured = ratios(fallen)
+    centres = frames.level_centres(fallen, levels)
+    measured = ratios(centres)
     assert measured[weak] == pytest.approx(0.4) and measured[weak] < collapse_modes.CRUSHED
     assert np.delete(measured, weak) == pytest.approx(np.ones(6))
-    story = frame.layout()["story"]
-    assert (story - drop) / story == pytest.approx(0.533, abs=0.001)   # above CRUSHED floor to floor
+    initial = np.diff(frames.level_centres(start, levels)[:, 1])
+    floor_to_floor = np.diff(centres[:, 1])[weak] / initial[weak]
+    assert floor_to_floor == pytest.approx(0.533, abs=0.001) and floor_to_floor > collapse_modes.CRUSHED

@@ -6,8 +6,9 @@ The measures, from a frame's snapshots and failure log (frames.FrameRun gathers 
     above it, the footing row for the first) over its initial value, the floors' faces
     followed by their centroids; a story is crushed when it falls below CRUSHED. The clear
     height, not the floor-to-floor one: a floor beam keeps its depth when the columns under it
-    are crushed, and a story that came down onto its columns' debris kept 43-60 % of its
-    floor-to-floor height (the weak-floor frame at 0.5-0.8 g), 26-48 % of its clear height;
+    are crushed, so a story that came down onto its columns' debris kept 43-60 % of its
+    floor-to-floor height, on either side of CRUSHED as the debris lay, and 26-48 % of its clear
+    height (the weak-floor frame at 0.5-0.8 g);
   tilt of the part above a level: the angle from vertical of the line from that floor's
     centroid (the ground's for the whole frame) to the roof's;
   intact share of a part: the fraction of its pore springs that have not failed (a cracked

@@ -48,11 +48,11 @@ largely intact, as in the collapse paper's Fig. 7 and Photo 3.
 
 A weak middle floor is the same open story higher up (a floor of shops, offices or parking among
 walled ones): the weak-floor frame's other stories are braced too, and its fourth story's
-columns are a tenth of theirs. Unbraced, the upper part fell onto its weak story and crushed the
-bare stories 3, 5 and 2 after it (a third of the springs intact above and below): fracture did
-not concentrate. Braced, the weak story's columns crack through at every amplitude, and what
+columns are a tenth of theirs. Unbraced, the upper part fell onto its weak story and the bare
+stories 3, 5 and 2 were crushed (33 % of the springs intact above story 4, 15 % below):
+fracture did not concentrate. Braced, the weak story's columns crack through at every amplitude, and what
 brings the stories above down onto them is the shaking: at 0.4 g floor 3 bends down under
-them instead, at 0.5 g story 4 comes down to 48 % of its clear height after 5 s, at 0.6-0.8 g to
+them instead, at 0.5 g story 4 comes down to 48 % of its clear height only after 5 s, at 0.6-0.8 g to
 26-47 % within 1.6 s, the other stories keeping 95-97 % of their springs. The collapse paper
 gives no amplitude; this frame's sine is 0.7 g (WEAK_FLOOR_AMPLITUDE), the middle of that range
 and within the strongest records' peaks (the bridge paper's record has peaks above 0.5 g).
@@ -515,21 +515,23 @@ def clear_heights(points, levels):
     """Each story's clear height: from the top of the level below (the footing row, a floor)
     to the bottom of the level above, less an element diameter (their rows are elements'
     centres), for the initial points and the levels' element masks from the ground up."""
-    diameter = np.diff(np.sort(points[levels[0], 0])).min()       # the footing row's spacing
+    diameter = np.diff(np.unique(points[levels[0], 0])).min()     # the footing row's spacing
     tops = np.array([points[level, 1].max() for level in levels[:-1]])
     bottoms = np.array([points[level, 1].min() for level in levels[1:]])
     return bottoms - tops - diameter
 
 
 def clear_height_ratios(start, levels):
-    """points -> each story's clear height over its initial one (collapse_modes' story height
-    ratio). The floors' faces follow their centroids: a floor keeps its depth, so the distance
-    between two floors' centroids less their half depths is the clear height between them."""
+    """the levels' centres (level_centres) -> each story's clear height over its initial one
+    (collapse_modes' story height ratio). The floors' faces follow their centroids: a floor
+    keeps its depth, so the distance between two floors' centroids less their half depths
+    (face_offsets) is the clear height between them. The distance, not its vertical part: a story
+    racked sideways reads as taller than its floors' heights make it."""
     clear = clear_heights(start, levels)
-    half_depths = np.linalg.norm(np.diff(level_centres(start, levels), axis=0), axis=1) - clear
+    face_offsets = np.linalg.norm(np.diff(level_centres(start, levels), axis=0), axis=1) - clear
 
-    def ratios(points):
-        return (np.linalg.norm(np.diff(level_centres(points, levels), axis=0), axis=1) - half_depths) / clear
+    def ratios(centres):
+        return (np.linalg.norm(np.diff(centres, axis=0), axis=1) - face_offsets) / clear
     return ratios
 
 
@@ -546,7 +548,7 @@ def collapse_history(outdir, dt, layout):
         snapshots.append(points)
         centres = level_centres(points, floors)
         times.append(step * dt)
-        ratios.append(story_ratios(points))
+        ratios.append(story_ratios(centres))
         axes = centres[-1] - centres[:-1]          # from each level to the roof
         tilts.append(np.degrees(np.arctan2(np.abs(axes[:, 0]), axes[:, 1])))
     times, tilts = np.array(times), np.array(tilts)
