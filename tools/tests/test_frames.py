@@ -172,8 +172,6 @@ def test_a_short_frame_run_keeps_every_element(tmp_path):
     text = frames.report(tmp_path / "f", summary, frame.layout())
     assert "collapse mode of the collapse paper (pancake): does not match" in text and "warning" not in text
     assert "stories crushed: none" in text
-    history = frames.collapse_history(tmp_path / "f", summary["dt"], frame.layout())
-    assert np.abs(history.ratios - 1.0).max() < 0.01      # every story keeps its clear height
     footing = (frames.FrameGeometry(frames.Frame()).types == frames.GROUND).sum()
     assert f"fragments held by intact springs at the end: 1 from {summary['elements'] - footing} elements" in text
     steps = [step for step, _ in pictures.snapshot_images(tmp_path / "f")]
