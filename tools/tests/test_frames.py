@@ -9,7 +9,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from edemgen import lammps_run
+from edemgen import lammps_input, lammps_run
 from edemgen.analysis import collapse_modes, modes, pictures, rocking, viewer
 from edemgen.errors import ParameterError
 from edemgen.scenes import beam, frames
@@ -214,6 +214,23 @@ def test_the_slender_frame_rocks_and_overturns_as_a_body(tmp_path):
     assert f"frequency {summary['first_sway_hz']:.3f} Hz it stands" in rigid
 
 
+def test_the_sine_ends_at_a_zero_of_its_acceleration_and_the_frame_moves_on_after_it(tmp_path):
+    """The sine lasts the kind's shaking rounded to whole half periods, so that the ground stops
+    accelerating where the sine is zero, and the run goes on AFTER_SHAKING under gravity."""
+    frame = frames.Frame(kind="tumbling")
+    summary = frames.generate(frame, tmp_path / "f")
+    half_period = 0.5 / summary["sine_hz"]
+    halves = summary["shaking_s"] / half_period
+    assert halves == pytest.approx(round(halves), abs=1e-9)
+    assert abs(summary["shaking_s"] - 6.0) <= 0.5 * half_period
+    production = (tmp_path / "f" / "in.frame").read_text().split(lammps_input.PRODUCTION)[1]
+    shaken, after = ([int(line.split()[1]) for line in part.splitlines() if line.startswith("run")]
+                     for part in production.split(lammps_input.command("unfix", "shake")))
+    assert sum(shaken) * summary["dt"] == pytest.approx(summary["shaking_s"], abs=summary["dt"])
+    assert (sum(shaken) + sum(after)) * summary["dt"] == pytest.approx(6.0 + frames.AFTER_SHAKING,
+                                                                     abs=summary["dt"])
+
+
 def test_beam_specimens(tmp_path):
     plain, reinforced = beam.Beam(), beam.Beam(reinforced=True)
     pairs, member = beam.BeamGeometry(plain).springs(plain)
@@ -242,6 +259,8 @@ def test_bad_parameters():
     for across in (0, 1, 3, 2.5, True):
         with pytest.raises(ParameterError, match="across = .* whole number"):
             frames.Frame(across=across).validate()
+    with pytest.raises(ParameterError, match="shaking = 8 s must be at most the duration"):
+        frames.Frame(shaking=8.0, duration=7.0).validate()
     with pytest.raises(ParameterError, match="span"):
         beam.Beam(span=0.5).validate()
 

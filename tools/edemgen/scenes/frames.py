@@ -26,7 +26,13 @@ concrete strengths times a factor, which is how the kinds differ:
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s.
+the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s, ended at a zero of its
+acceleration. The run goes on AFTER_SHAKING = 3 s after the sine: a collapse under way when the
+ground stops goes on under gravity, and 3 s is the time the top of the tallest frame (12
+stories, 43 m) takes to fall freely to the ground, sqrt(2 h / g). The report judges the mode
+over the whole run. Watched 6 s only, the finer tumbling frame (--element 0.2 --across 4) had
+not tipped past 30 deg when the run ended; 3 s later its upper part had passed it at 8.4 s,
+89 % of its springs intact, rigid to 15 deg.
 
 The slender frame's resonance is another one. Once its anchors crack it stands on its footing
 as a block and rocks (analysis/rocking.py, Housner's inverted pendulum), and a rocking block's
@@ -37,7 +43,7 @@ angle alpha of 5.1 deg, and the EDEM frame tilts as little (1 deg at 0.4 g, 0.8 
 Its sine is therefore at the block's free rocking frequency at a fifth of alpha
 (ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
 bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
-for 12 s. The report gives the rigid block's response beside the frame's.
+for 12 s (and 3 s more after it). The report gives the rigid block's response beside the frame's.
 
 A soft first story is an open one (shops, parking) under stories that infill walls brace: the
 soft-story frame's columns and floors above the first story are UPPER_PART_BRACING times as
@@ -114,14 +120,15 @@ FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
 WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
+AFTER_SHAKING = 3.0                # s the run goes on after the sine: the tallest frame's free fall (the module doc)
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
-# column line from 0, factor), floor mass factor, the shaking: the sine's amplitude (g), the
-# simulated time after settling (s) and the resonance it excites ("sway": the first sway mode;
+# column line from 0, factor), floor mass factor, the shaking: the sine's amplitude (g), how
+# long it lasts (s; the run lasts AFTER_SHAKING more) and the resonance it excites ("sway": the first sway mode;
 # "rocking": see the module's doc)
 DEFAULT_LAYOUT = {"story": 3.6, "bay": 6.4, "first_story": 1.0, "foundation": 1.0, "hinges": None, "floors": None,
-                  "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01, "amplitude_g": 0.4, "duration": 6.0,
+                  "weak_line": None, "floor_mass": 3.0, "steel_ratio": 0.01, "amplitude_g": 0.4, "shaking": 6.0,
                   "resonance": "sway"}
 # kind: stories, bays, the column strength factor of each story (from the ground), and what
 # differs from DEFAULT_LAYOUT
@@ -137,7 +144,7 @@ KINDS = {
     # a weak fourth story among braced ones (UPPER_PART_BRACING)
     "weak-floor": dict(stories=7, bays=3, columns=(UPPER_PART_BRACING,) * 3 + (0.3,) + (UPPER_PART_BRACING,) * 3,
                        floors=(UPPER_PART_BRACING,) * 7, amplitude_g=WEAK_FLOOR_AMPLITUDE),
-    "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, duration=12.0,
+    "slender": dict(stories=12, bays=1, bay=3.2, columns=(3.0,) * 12, foundation=0.3, amplitude_g=0.25, shaking=12.0,
                     resonance="rocking"),
     # the part above the weak story braced (UPPER_PART_BRACING): it tips as a block
     "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 4 + (UPPER_PART_BRACING,) * 8,
@@ -177,9 +184,11 @@ class Frame:
     safety: float = 0.2
     amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, slender 0.25)",
                                    flag="--amplitude", type=float)
-    duration: float = parameter(None, "s", "simulated time after settling (the kinds: 6, slender 12)", type=float)
-    shaking: float = parameter(None, "s", "how long the sine lasts (default: the whole duration); the frame "
-                               "moves on freely after it", type=float)
+    duration: float = parameter(None, "s", "simulated time after settling (default: the shaking and 3 s more)",
+                                type=float)
+    shaking: float = parameter(None, "s", "how long the sine lasts, rounded to whole half periods and at most the "
+                               "duration (the kinds: 6, slender 12); the frame moves on under gravity after it",
+                               type=float)
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction (the frame paper's "
                                 "two stages); --no-two-stage: a failed spring is removed")
     settle_time: float = 0.5         # s of damped settling under gravity first
@@ -201,6 +210,8 @@ class Frame:
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ParameterError(f"{name} = {value} must be > 0")
+        if self.shaking is not None and self.duration is not None and self.shaking > self.duration:
+            raise ParameterError(f"shaking = {self.shaking:g} s must be at most the duration ({self.duration:g} s)")
         layout = self.layout()
         story = min(np.atleast_1d(layout["story"]))
         if story < 2 * self.section() or layout["bay"] < 2 * self.section():
@@ -223,10 +234,13 @@ class Frame:
 
     def layout(self):
         """The kind's layout with this frame's story height, bay, floor mass, reinforcement and
-        shaking where given."""
+        shaking where given; "duration": the run after settling (the shaking and AFTER_SHAKING
+        unless given), "shaking" at most that."""
         given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass,
-                 "steel_ratio": self.steel_ratio, "amplitude_g": self.amplitude_g, "duration": self.duration}
-        return {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
+                 "steel_ratio": self.steel_ratio, "amplitude_g": self.amplitude_g, "shaking": self.shaking}
+        layout = {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
+        duration = layout["shaking"] + AFTER_SHAKING if self.duration is None else self.duration
+        return {**layout, "duration": duration, "shaking": min(layout["shaking"], duration)}
 
 
 class FrameGeometry:
@@ -406,17 +420,24 @@ def sine_frequency(frame, geometry, springs, sway):
     return block.frequency_at(ROCKING_AMPLITUDE), block
 
 
+def sine_seconds(layout, frequency):
+    """How long the sine at `frequency` lasts: the layout's shaking rounded to whole half
+    periods, so that it ends at a zero of its acceleration (lammps_input.shaken_run), and at
+    most the run."""
+    half_period = 0.5 / frequency
+    return min(layout["duration"], max(1, round(layout["shaking"] / half_period)) * half_period)
+
+
 def rigid_block_response(block, layout, shaking, sway, frequency):
     """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine (for
-    `shaking` seconds, None: all the run) and under the same sine at the elastic sway
-    frequency: what Housner's model predicts for the frame, overturned past the tilt the
-    slender mode's criterion takes (collapse_modes.OVERTURNED)."""
+    `shaking` seconds) and under the same sine at the elastic sway frequency: what Housner's
+    model predicts for the frame, overturned past the tilt the slender mode's criterion takes
+    (collapse_modes.OVERTURNED)."""
     duration, amplitude = layout["duration"], layout["amplitude_g"] * G
-    until = duration if shaking is None else shaking
 
     def sine(f):
         ramped = rocking.ramped_sine(f, amplitude, 1.0 / f)
-        return lambda t: ramped(t) if t < until else 0.0
+        return lambda t: ramped(t) if t < shaking else 0.0
     return {label: block.response(sine(f), duration, overturn=math.radians(collapse_modes.OVERTURNED))
             for label, f in (("scene", frequency), ("sway", sway))}
 
@@ -456,7 +477,7 @@ def frame_script(frame, geometry, springs, table, frequencies, production, longe
               *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
-    lines += production.chunked(w.shaken_run(nsteps, springs.dt, frame.shaking))
+    lines += production.chunked(w.shaken_run(nsteps, springs.dt, sine_seconds(geometry.layout, frequency)))
     return "\n".join(lines) + "\n"
 
 
@@ -481,6 +502,7 @@ def generate(frame, outdir):
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
                    "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(geometry.member_names())},
                    "rows_per_story": geometry.rows, "first_sway_hz": sway, "sine_hz": frequency,
+                   "shaking_s": sine_seconds(geometry.layout, frequency),
                    "rigid_block": asdict(block) if block else None,
                    "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
                    "steps": production.steps, "bond_types": [row[0] for row in table]}
@@ -619,7 +641,7 @@ def rigid_block_text(summary, layout):
     """What Housner's rigid block of the frame's masses does under the scene's sine and under
     the same sine at the frame's first sway frequency."""
     block = rocking.RockingBlock(**summary["rigid_block"])
-    responses = rigid_block_response(block, layout, summary["frame"]["shaking"], summary["first_sway_hz"],
+    responses = rigid_block_response(block, layout, summary["shaking_s"], summary["first_sway_hz"],
                                      summary["sine_hz"])
 
     def said(rocked):
@@ -672,7 +694,8 @@ class FrameScene(Scene):
         return (f"wrote {outdir}: {params.kind} frame, {summary['elements']} elements of d = {params.element:g} m "
                 f"({params.across} across a section), "
                 f"{sum(summary['springs'].values())} pore springs; first sway mode {summary['first_sway_hz']:.3f} Hz, "
-                f"the input sine at {summary['sine_hz']:.3f} Hz ({params.layout()['resonance']}); dt = {summary['dt']:.3g} s "
+                f"the input sine at {summary['sine_hz']:.3f} Hz ({params.layout()['resonance']}) for "
+                f"{summary['shaking_s']:.3g} s of {params.layout()['duration']:g} s; dt = {summary['dt']:.3g} s "
                 f"(2 / omega_max = {summary['dt_limit_2_over_omega_max']:.3g} s), {summary['steps']} steps")
 
     def report(self, outdir, params, summary):
