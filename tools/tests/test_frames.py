@@ -229,6 +229,9 @@ def test_the_sine_ends_at_a_zero_of_its_acceleration_and_the_frame_moves_on_afte
     assert sum(shaken) * summary["dt"] == pytest.approx(summary["shaking_s"], abs=summary["dt"])
     assert (sum(shaken) + sum(after)) * summary["dt"] == pytest.approx(6.0 + frames.AFTER_SHAKING,
                                                                      abs=summary["dt"])
+    # a run no longer than the shaking is shaken all of it; a short sine lasts at least its ramp
+    assert frames.sine_seconds(frames.Frame(duration=0.6).layout(), 1.0) == 0.6
+    assert frames.sine_seconds(frames.Frame(shaking=0.1).layout(), 1.0) == 1.0
 
 
 def test_beam_specimens(tmp_path):

@@ -26,8 +26,9 @@ concrete strengths times a factor, which is how the kinds differ:
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s, ended at a zero of its
-acceleration. The run goes on AFTER_SHAKING = 3 s after the sine: a collapse under way when the
+the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s, ended at the nearest zero of
+its acceleration (whole half periods). The run lasts the 6 s and AFTER_SHAKING = 3 s more, about
+3 s after the sine: a collapse under way when the
 ground stops goes on under gravity, and 3 s is the time the top of the tallest frame (12
 stories, 43 m) takes to fall freely to the ground, sqrt(2 h / g). The report judges the mode
 over the whole run. Watched 6 s only, the finer tumbling frame (--element 0.2 --across 4) had
@@ -43,7 +44,7 @@ angle alpha of 5.1 deg, and the EDEM frame tilts as little (1 deg at 0.4 g, 0.8 
 Its sine is therefore at the block's free rocking frequency at a fifth of alpha
 (ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
 bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
-for 12 s (and 3 s more after it). The report gives the rigid block's response beside the frame's.
+for 12 s (and 3 s more). The report gives the rigid block's response beside the frame's.
 
 A soft first story is an open one (shops, parking) under stories that infill walls brace: the
 soft-story frame's columns and floors above the first story are UPPER_PART_BRACING times as
@@ -184,10 +185,11 @@ class Frame:
     safety: float = 0.2
     amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, slender 0.25)",
                                    flag="--amplitude", type=float)
-    duration: float = parameter(None, "s", "simulated time after settling (default: the shaking and 3 s more)",
-                                type=float)
-    shaking: float = parameter(None, "s", "how long the sine lasts, rounded to whole half periods and at most the "
-                               "duration (the kinds: 6, slender 12); the frame moves on under gravity after it",
+    duration: float = parameter(None, "s", "simulated time after settling", type=float,
+                                none_means=f"the shaking and {AFTER_SHAKING:g} s more")
+    shaking: float = parameter(None, "s", "how long the sine lasts, rounded to whole half periods (at least "
+                               "two) and at most the duration (the kinds: 6, slender 12); the frame moves on under "
+                               "gravity after it",
                                type=float)
     two_stage: bool = parameter(True, "", "cracked pore springs keep compression and friction (the frame paper's "
                                 "two stages); --no-two-stage: a failed spring is removed")
@@ -235,12 +237,11 @@ class Frame:
     def layout(self):
         """The kind's layout with this frame's story height, bay, floor mass, reinforcement and
         shaking where given; "duration": the run after settling (the shaking and AFTER_SHAKING
-        unless given), "shaking" at most that."""
+        unless given)."""
         given = {"story": self.story_height, "bay": self.bay, "floor_mass": self.floor_mass,
                  "steel_ratio": self.steel_ratio, "amplitude_g": self.amplitude_g, "shaking": self.shaking}
         layout = {**DEFAULT_LAYOUT, **KINDS[self.kind], **{k: v for k, v in given.items() if v is not None}}
-        duration = layout["shaking"] + AFTER_SHAKING if self.duration is None else self.duration
-        return {**layout, "duration": duration, "shaking": min(layout["shaking"], duration)}
+        return {**layout, "duration": layout["shaking"] + AFTER_SHAKING if self.duration is None else self.duration}
 
 
 class FrameGeometry:
@@ -421,11 +422,14 @@ def sine_frequency(frame, geometry, springs, sway):
 
 
 def sine_seconds(layout, frequency):
-    """How long the sine at `frequency` lasts: the layout's shaking rounded to whole half
-    periods, so that it ends at a zero of its acceleration (lammps_input.shaken_run), and at
-    most the run."""
+    """How long the sine at `frequency` lasts: all the run if the layout's shaking is as long;
+    else that shaking rounded to whole half periods, so that it ends at a zero of its
+    acceleration (lammps_input.shaken_run), and at least a period, the ramp of its envelope,
+    during which the half periods do not end at zeros."""
+    if layout["shaking"] >= layout["duration"]:
+        return layout["duration"]
     half_period = 0.5 / frequency
-    return min(layout["duration"], max(1, round(layout["shaking"] / half_period)) * half_period)
+    return min(layout["duration"], max(2, round(layout["shaking"] / half_period)) * half_period)
 
 
 def rigid_block_response(block, layout, shaking, sway, frequency):
@@ -442,10 +446,10 @@ def rigid_block_response(block, layout, shaking, sway, frequency):
             for label, f in (("scene", frequency), ("sway", sway))}
 
 
-def frame_script(frame, geometry, springs, table, frequencies, production, longest_spring):
-    """The frame's input; frequencies: (its first sway mode's, the sine's), in Hz;
-    longest_spring: the longest of the data's springs."""
-    sway, frequency = frequencies
+def frame_script(frame, geometry, springs, table, sine, production, longest_spring):
+    """The frame's input; sine: (its first sway mode's frequency, the sine's, in Hz, and how
+    long the sine lasts, s); longest_spring: the longest of the data's springs."""
+    sway, frequency, shaking = sine
     nsteps = production.steps
     d = frame.element
     settle = round(frame.settle_time / springs.dt)
@@ -477,7 +481,7 @@ def frame_script(frame, geometry, springs, table, frequencies, production, longe
               *w.viewer_dumps(max(1, nsteps // 24)),
               w.positions_dump(max(1, nsteps // 60), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
-    lines += production.chunked(w.shaken_run(nsteps, springs.dt, sine_seconds(geometry.layout, frequency)))
+    lines += production.chunked(w.shaken_run(nsteps, springs.dt, shaking))
     return "\n".join(lines) + "\n"
 
 
@@ -489,20 +493,21 @@ def generate(frame, outdir):
     types, table = member_table(frame, geometry, springs, pairs, spring_members)
     sway, highest = first_frequency(frame, geometry, springs, pairs)
     frequency, block = sine_frequency(frame, geometry, springs, sway)
+    shaking = sine_seconds(geometry.layout, frequency)
     production = checkpoints.Production.of(round(geometry.layout["duration"] / springs.dt), springs.dt,
                                            frame.restart_every)
     with staged_folder(outdir) as staging:
         d = frame.element
         write_elements(staging / "frame.data", f"{frame.kind} frame ({cited(FRAME)}; {cited(COLLAPSE)})",
                        geometry.points, geometry.types, d, frame.rho, 3, 2 * d, (-0.5 * d, 0.5 * d), len(table), (types, pairs))
-        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, (sway, frequency), production,
+        (staging / "in.frame").write_text(frame_script(frame, geometry, springs, table, (sway, frequency, shaking), production,
                                                        lattices.longest_spring(geometry.points, pairs)))
         members.save(staging / "members.npz", pairs + 1, spring_members, geometry.member_names(),
                      points=geometry.points, story=geometry.story, kind=geometry.kind)
         summary = {"frame": asdict(frame), "elements": len(geometry.points),
                    "springs": {name: int((spring_members == m).sum()) for m, name in enumerate(geometry.member_names())},
                    "rows_per_story": geometry.rows, "first_sway_hz": sway, "sine_hz": frequency,
-                   "shaking_s": sine_seconds(geometry.layout, frequency),
+                   "shaking_s": shaking,
                    "rigid_block": asdict(block) if block else None,
                    "dt": springs.dt, "dt_limit_2_over_omega_max": 1.0 / (math.pi * highest),
                    "steps": production.steps, "bond_types": [row[0] for row in table]}
