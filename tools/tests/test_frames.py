@@ -234,6 +234,17 @@ def test_the_sine_ends_at_a_zero_of_its_acceleration_and_the_frame_moves_on_afte
     assert frames.sine_seconds(frames.Frame(shaking=0.1).layout(), 1.0) == 1.0
 
 
+def test_the_modes_are_judged_on_positions_a_tenth_of_a_second_apart(tmp_path):
+    """The positions the collapse modes are measured on are POSITIONS_EVERY apart in a default
+    run, whatever its length, and 60 times a shorter run."""
+    for kind in ("pancake", "slender"):
+        summary = frames.generate(frames.Frame(kind=kind), tmp_path / kind)
+        every = [int(line.split()[4]) for line in (tmp_path / kind / "in.frame").read_text().splitlines()
+                 if line.startswith("dump") and "frames.dump" in line]
+        assert every[0] * summary["dt"] == pytest.approx(frames.POSITIONS_EVERY, abs=summary["dt"])
+    assert frames.positions_every(600, 1e-3) == 10
+
+
 def test_beam_specimens(tmp_path):
     plain, reinforced = beam.Beam(), beam.Beam(reinforced=True)
     pairs, member = beam.BeamGeometry(plain).springs(plain)

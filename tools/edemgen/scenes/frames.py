@@ -95,7 +95,8 @@ them in the debris of a collapse (none in the Cypress viaduct, whose hinges crac
 crushed), and changes no collapse mode. Loose elements
 touch as concrete debris (materials.Debris: friction and rolling resistance), so that rubble
 heaps up instead of flowing. The report tests the collapse paper's mode of the kind
-(analysis/collapse_modes.py, its criterion printed beside the verdict) and gives the sizes of
+(analysis/collapse_modes.py, its criterion printed beside the verdict, on the positions every
+0.1 s: POSITIONS_EVERY, the resolution of its times) and gives the sizes of
 the pieces left at the end (analysis/fragments.py).
 """
 import json
@@ -122,6 +123,7 @@ ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking fr
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
 WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
 AFTER_SHAKING = 3.0                # s the run goes on after the sine: the tallest frame's free fall (the module doc)
+POSITIONS_EVERY = 0.1              # s between the positions the modes are judged on, at most: their times' resolution
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
 # factor, strength factors of the foundation, the hinges and each floor (None: 1), the weak column line (story from 1,
@@ -446,6 +448,12 @@ def rigid_block_response(block, layout, shaking, sway, frequency):
             for label, f in (("scene", frequency), ("sway", sway))}
 
 
+def positions_every(nsteps, dt):
+    """Steps between the positions dumped (frames.dump): POSITIONS_EVERY, and 60 dumps in a
+    shorter run."""
+    return max(1, min(nsteps // 60, round(POSITIONS_EVERY / dt)))
+
+
 def frame_script(frame, geometry, springs, table, sine, production, longest_spring):
     """The frame's input; sine: (its first sway mode's frequency, the sine's, in Hz, and how
     long the sine lasts, s); longest_spring: the longest of the data's springs."""
@@ -479,7 +487,7 @@ def frame_script(frame, geometry, springs, table, sine, production, longest_spri
               *production.lines(),
               *w.failure_log_dump("failures", production.log_every),
               *w.viewer_dumps(max(1, nsteps // 24)),
-              w.positions_dump(max(1, nsteps // 60), POSITIONS),
+              w.positions_dump(positions_every(nsteps, springs.dt), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "zoom 1.6 size 900 900", 4)]
     lines += production.chunked(w.shaken_run(nsteps, springs.dt, shaking))
     return "\n".join(lines) + "\n"
