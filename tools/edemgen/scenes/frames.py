@@ -32,7 +32,7 @@ about 3 s after the sine: a collapse under way when the ground stops goes on und
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g). The report judges the mode over the whole run. Watched 6 s only,
 the finer tumbling frame (--element 0.2 --across 4) had not tipped past 30 deg when the run
-ended; with the 3 s its upper part passes it at 8.55 s with 88 % of its springs intact, rigid
+ended; with the 3 s its upper part passes it at 8.5 s with 89 % of its springs intact, rigid
 up to 16 deg. The other frames' verdicts are the same either way.
 
 The slender frame's resonance is another one. Once its anchors crack it stands on its footing
