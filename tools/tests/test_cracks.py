@@ -8,55 +8,77 @@ import pytest
 from edemgen.analysis import cracks
 
 
-def echelon(angle, count=12, per_segment=10, spacing=1.0, noise=0.1, seed=3):
-    """`count` straight cracks of `per_segment` failures each at `angle` degrees, their centres
+def echelon(angle, count=12, per_crack=10, spacing=1.0, noise=0.1, seed=3):
+    """`count` straight cracks of `per_crack` failures each at `angle` degrees, their centres
     on a line along x, far enough apart not to touch."""
     rng = np.random.default_rng(seed)
     t = np.radians(angle)
-    along = (np.arange(per_segment) - per_segment / 2) * spacing
+    along = (np.arange(per_crack) - per_crack / 2) * spacing
     x, y = [], []
     for k in range(count):
-        x += list(30.0 * k + along * math.cos(t) + rng.normal(0, noise, per_segment))
-        y += list(along * math.sin(t) + rng.normal(0, noise, per_segment))
+        x += list(30.0 * k + along * math.cos(t) + rng.normal(0, noise, per_crack))
+        y += list(along * math.sin(t) + rng.normal(0, noise, per_crack))
     return np.array(x), np.array(y)
 
 
+def scattered(count, size, seed):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(0, size, count), rng.uniform(0, size, count)
+
+
 @pytest.mark.parametrize("angle", [-40.0, 15.0, 30.0, 75.0])
-def test_recovers_the_angle_of_echelon_segments(angle):
+def test_recovers_the_angle_of_echelon_cracks(angle):
     x, y = echelon(angle)
-    found = cracks.orientation(x, y, link=1.5)
-    assert found["segments"] == 12
+    found = cracks.chain_orientation(x, y, link=1.5)
+    assert found["failures"] == 120
     assert found["mean"] == pytest.approx(angle, abs=2.0)
-    assert found["spread"] < 3.0
-    assert np.allclose(found["lengths"], 9.0, atol=1.0)
+    assert found["resultant"] > 0.9 and found["spread"] < 15.0
+    assert found["p"] < 1e-20
 
 
 def test_axial_mean_across_the_vertical():
-    """Segments at 85 and -85 degrees are 10 degrees apart, their mean is vertical, not 0."""
+    """Cracks at 85 and -85 degrees are 10 degrees apart, their mean is vertical, not 0."""
     x1, y1 = echelon(85.0, count=6)
     x2, y2 = echelon(-85.0, count=6, seed=4)
-    found = cracks.orientation(np.r_[x1, x2 + 1000.0], np.r_[y1, y2], link=1.5)
+    found = cracks.chain_orientation(np.r_[x1, x2 + 1000.0], np.r_[y1, y2], link=1.5)
     assert abs(abs(found["mean"]) - 90.0) < 2.0
-    assert found["spread"] == pytest.approx(5.0, abs=1.5)
 
 
-def test_scattered_failures_have_no_orientation():
-    rng = np.random.default_rng(1)
-    x, y = rng.uniform(0, 1000, 300), rng.uniform(0, 1000, 300)
-    found = cracks.orientation(x, y, link=1.5)
-    assert found["segments"] == 0 and found["mean"] is None
+def test_scattered_failures_have_no_significant_direction():
+    """As dense as a crack map (neighbours within the link), but without cracks: the resultant
+    is small and the Rayleigh test does not reject a uniform direction."""
+    x, y = scattered(600, 100.0, seed=1)
+    found = cracks.chain_orientation(x, y, link=5.0)
+    assert found["pairs"] > 1000
+    assert found["resultant"] < 0.1 and found["p"] > 0.01
 
 
-def test_a_round_cluster_is_not_a_crack_segment():
-    """A dense disk of failures is one connected set but not elongated: no direction."""
-    rng = np.random.default_rng(2)
-    radius, angle = np.sqrt(rng.uniform(0, 25, 200)), rng.uniform(0, 2 * np.pi, 200)
-    x, y = radius * np.cos(angle), radius * np.sin(angle)
-    assert len(cracks.segments(x, y, 1.5)[0]) > 150
-    assert cracks.orientation(x, y, link=1.5)["segments"] == 0
+def test_cracks_among_scattered_failures_are_found_with_their_angle():
+    """Twelve cracks at -35 degrees with as many failures scattered over the same ground: a
+    weaker but significant direction, at the cracks' angle."""
+    x1, y1 = echelon(-35.0, spacing=2.5, noise=0.3)
+    x2, y2 = scattered(120, 1.0, seed=2)
+    x2, y2 = x2 * (x1.max() - x1.min()) + x1.min(), y2 * (y1.max() - y1.min()) + y1.min()
+    alone = cracks.chain_orientation(x1, y1, link=3.0)
+    found = cracks.chain_orientation(np.r_[x1, x2], np.r_[y1, y2], link=3.0)
+    assert found["pairs"] > alone["pairs"] + 20    # the scattered failures pair with the cracks and each other
+    assert found["resultant"] < alone["resultant"]
+    assert found["mean"] == pytest.approx(-35.0, abs=5.0)
+    assert found["p"] < 1e-6
 
 
-def test_segments_are_connected_sets():
-    x, y = np.array([0.0, 1.0, 2.0, 10.0, 11.0]), np.zeros(5)
-    assert [len(s) for s in cracks.segments(x, y, 1.5)] == [3, 2]
-    assert cracks.segments([], [], 1.5) == []
+def test_the_rayleigh_chance_is_honest_for_sparse_scattered_failures():
+    """Failures scattered without a direction, as sparse as Model A's first cracks (a few pairs
+    each): p < 0.01 in about 1 % of the sets, not more."""
+    chances = [cracks.chain_orientation(*scattered(80, 1.0, seed), link=0.04)["p"] for seed in range(400)]
+    chances = [p for p in chances if p is not None]
+    assert len(chances) > 350
+    assert np.mean(np.array(chances) < 0.01) < 0.025
+
+
+def test_no_neighbours_no_direction():
+    for x, y in (([], []), ([0.0], [0.0]), ([0.0, 10.0], [0.0, 0.0])):
+        found = cracks.chain_orientation(x, y, link=1.5)
+        assert found["pairs"] == 0 and found["mean"] is None and found["p"] is None
+    one_pair = cracks.chain_orientation([0.0, 1.0], [0.0, 1.0], link=1.5)
+    assert one_pair["mean"] == pytest.approx(45.0) and one_pair["spread"] == pytest.approx(0.0, abs=1e-3)

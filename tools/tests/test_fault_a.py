@@ -53,7 +53,7 @@ def test_weak_band_springs_get_their_own_type(tmp_path):
 
 
 def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
-    summary = fault_a.generate(fault_a.FaultA(shear_strain=0.004), tmp_path / "a")
+    summary = fault_a.generate(fault_a.FaultA(shear_strain=0.0004), tmp_path / "a")
     packing_log = (tmp_path / "a" / "log.packing").read_text()
     springs = int(packing_log.split("added ")[1].split()[0])
     assert springs > 1.5 * 1800    # a dense packing: most disks touch 3 or more others
@@ -71,16 +71,16 @@ def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     top = frames[0][1]["id"][frames[0][1]["y"] > frames[0][1]["y"].max() - fault_a.SIDE_LAYER * 2 * 2.5]
     width = frames[0][1]["x"].max() - frames[0][1]["x"].min()
     moved = np.array([(last[i] - first[i] + 0.5 * width) % width - 0.5 * width for i in top])
-    assert fault_a.shear_duration(fault_a.FaultA(shear_strain=0.004)) < fault_a.ramp_time(fault_a.FaultA())
-    assert np.median(moved) == pytest.approx(0.004 * height, rel=0.01)
-    assert history["shear_displacement"][-1] == pytest.approx(0.004 * height, rel=0.01)
+    assert fault_a.shear_duration(fault_a.FaultA(shear_strain=0.0004)) < fault_a.ramp_time(fault_a.FaultA())
+    assert np.median(moved) == pytest.approx(0.0004 * height, rel=0.01)
+    assert history["shear_displacement"][-1] == pytest.approx(0.0004 * height, rel=0.01)
     fault_a.plot_report(tmp_path / "a")
     assert (tmp_path / "a" / "dilatancy-friction.png").stat().st_size > 1000
     assert (tmp_path / "a" / "crack-map.png").stat().st_size > 1000
     assert summary["elements"] == 1800
 
 
-@pytest.mark.parametrize("shear_strain, within_the_ramp", [(0.04, False), (0.001, True)])
+@pytest.mark.parametrize("shear_strain, within_the_ramp", [(0.04, False), (0.0001, True)])
 def test_the_shear_runs_until_the_top_side_has_moved_shear_strain_times_the_height(shear_strain, within_the_ramp):
     scene = fault_a.FaultA(shear_strain=shear_strain)
     ramp, duration = fault_a.ramp_time(scene), fault_a.shear_duration(scene)
@@ -89,3 +89,18 @@ def test_the_shear_runs_until_the_top_side_has_moved_shear_strain_times_the_heig
     moved = np.sum(0.5 * (speed_over_height[1:] + speed_over_height[:-1]) * np.diff(t))
     assert moved == pytest.approx(shear_strain, rel=1e-6)
     assert (duration < ramp) == within_the_ramp
+
+
+def test_the_cracks_up_to_the_first_slip_are_those_logged_by_its_step():
+    """The first slip is the thermo row where the friction force first drops by a tenth of its
+    largest value; the failures logged up to its step are judged, in a line at 30 degrees, the
+    later ones elsewhere not."""
+    history = {"friction_force": np.array([0.0, 5.0, 9.5, 8.0, 10.0, 9.6]),
+               "step": np.array([0, 10, 20, 30, 40, 50])}
+    along = np.arange(3) * 4.0
+    log = {"time": np.array([5, 15, 20, 25, 45]),
+           "x": np.r_[along * np.cos(np.pi / 6), 100.0, 103.0], "y": np.r_[along * np.sin(np.pi / 6), 0.0, 3.0]}
+    row, formed, found = fault_a.chains_to_first_slip(fault_a.FaultA(), history, log)
+    assert row == 2
+    assert formed.tolist() == [True, True, True, False, False]
+    assert found["mean"] == pytest.approx(30.0) and found["failures"] == 3

@@ -7,7 +7,7 @@ import pytest
 
 from edemgen.reports import fault_cases as cases
 from edemgen.reports import faults
-from edemgen.scenes import fault_b
+from edemgen.scenes import fault_a, fault_b
 
 
 def front_case(x, t):
@@ -114,7 +114,7 @@ def test_drops_are_counted_and_sized():
 
 def model_a_case(**values):
     case = {"compaction": 0.0, "rise": 1.0, "in_middle": 0.2,
-            "orientation": {"mean": None, "spread": None, "segments": 0}}
+            "orientation_to_slip": {"mean": None, "p": None}}
     case.update(values)
     return case
 
@@ -126,13 +126,25 @@ def test_model_a_claims():
     assert cases.localised(model_a_case(in_middle=0.45)) and not cases.localised(model_a_case(in_middle=0.25))
     assert cases.sticks_and_slips(model_a_case(drop_sizes=[0.2, 0.1, 0.3]))
     assert not cases.sticks_and_slips(model_a_case(drop_sizes=[0.5]))
-    at_angle = model_a_case(orientation={"mean": 20.0, "spread": 8.0, "segments": 9})
-    along = model_a_case(orientation={"mean": 1.0, "spread": 8.0, "segments": 9})
-    scattered = model_a_case(orientation={"mean": 20.0, "spread": 40.0, "segments": 9})
-    assert cases.echelon(at_angle) and not cases.echelon(along) and not cases.echelon(scattered)
+    at_angle = model_a_case(orientation_to_slip={"mean": -35.0, "p": 1e-4})
+    along = model_a_case(orientation_to_slip={"mean": 1.0, "p": 1e-4})
+    by_chance = model_a_case(orientation_to_slip={"mean": -35.0, "p": 0.2})
+    wrong_sense = model_a_case(orientation_to_slip={"mean": 35.0, "p": 1e-4})
+    assert cases.echelon(at_angle) and not cases.echelon(along) and not cases.echelon(by_chance)
+    assert not cases.echelon(wrong_sense) and not cases.along_the_plane(wrong_sense)
+    assert not cases.echelon(model_a_case())    # no two failures side by side
     assert cases.along_the_plane(along) and not cases.along_the_plane(at_angle)
     assert cases.which({"a": at_angle, "b": along}, cases.echelon) == "yes: a"
     assert cases.which({"b": along}, cases.echelon) == "no"
+
+
+def test_the_first_slip_is_the_peak_of_the_first_drop_by_a_tenth_of_the_largest_force():
+    """Wiggles smaller than STICK_SLIP of the largest force are not slips, nor are drops of a force
+    still under LOADED of it; the first slip is the first drop's peak, not the highest peak; a
+    force that never drops slips at the end."""
+    force = np.array([0.0, 0.3, 0.15, 0.5, 0.85, 0.8, 0.92, 0.78, 0.95, 1.0, 0.9])
+    assert fault_a.first_slip_index(force) == 6
+    assert fault_a.first_slip_index(np.array([0.0, 0.5, 0.9, 0.95])) == 3
 
 
 def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():

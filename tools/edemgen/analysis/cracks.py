@@ -1,60 +1,48 @@
-"""Crack patterns from the failure log: cracked springs joined into crack segments, and the
-segments' orientation (the en-echelon fissures "at a certain angle to the shear plane" of
-"Study of fracture process of an earthquake fault", Fig. 6).
+"""Crack patterns from the failure log: the direction of the crack chains (the en-echelon
+fissures "at a certain angle to the shear plane" of "Study of fracture process of an earthquake
+fault", Fig. 6).
 
-A crack segment is a connected set of failures whose midpoints lie within `link` of each
-other (about one element diameter: neighbouring springs of one crack). Its direction is the
-principal axis of its points (the largest eigenvector of their covariance) and its elongation
-the ratio of the axes; directions are axial (theta and theta + 180 degrees are one), so their
-mean and spread are those of the doubled angles (the axial statistics of "Statistics of
-Directional Data").
+The failures of one crack are springs side by side along it, their midpoints about an element
+diameter apart: the directions between failures within `link` of each other (neighbours) are
+the cracks' directions. Directions are axial (theta and theta + 180 degrees are one), so their
+mean, resultant length R and spread are those of the doubled angles (the axial statistics of
+"Statistics of Directional Data"). R is near 0 for failures scattered without a preferred
+direction and 1 for straight parallel cracks. The Rayleigh test of the same book gives the
+chance p that failures without a preferred direction show a resultant as long: exp(-n R^2) for n
+directions (large-n form). n is the number of pairs where the failures are scattered (the
+directions of pairs that share a failure are then independent), and at most the number of
+failures with a neighbour, so that a dense cluster, whose many pairs repeat its few failures,
+does not count as more evidence than it holds: n = min(pairs, failures).
 """
 import math
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 from scipy.spatial import cKDTree
 
 
-def segments(x, y, link):
-    """The crack segments: a list of index arrays into (x, y), largest first."""
+def neighbour_pairs(points, link):
+    """The index pairs of the points within `link` of each other, as an (n, 2) array."""
+    if len(points) < 2:
+        return np.empty((0, 2), int)
+    return cKDTree(points).query_pairs(link, output_type="ndarray")
+
+
+def chain_orientation(x, y, link):
+    """The direction of the crack chains among failures at (x, y): {mean (degrees from the x
+    axis, axial, in (-90, 90]), resultant (R), spread (degrees, axial circular standard
+    deviation), p (Rayleigh), pairs, failures (those with a neighbour)}; mean, resultant,
+    spread and p None when no two failures are neighbours."""
     points = np.c_[np.asarray(x, float), np.asarray(y, float)]
-    if len(points) == 0:
-        return []
-    pairs = cKDTree(points).query_pairs(link, output_type="ndarray")
-    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(points), len(points)))
-    _, label = connected_components(graph, directed=False)
-    found = [np.flatnonzero(label == k) for k in np.unique(label)]
-    return sorted(found, key=len, reverse=True)
-
-
-def direction(x, y):
-    """(angle in degrees in (-90, 90] from the x axis, elongation, length) of a set of points."""
-    points = np.c_[x, y] - np.mean(np.c_[x, y], axis=0)
-    values, vectors = np.linalg.eigh(np.cov(points.T))
-    major = vectors[:, 1]
-    angle = math.degrees(math.atan2(major[1], major[0]))
-    angle = angle - 180.0 if angle > 90.0 else angle + 180.0 if angle <= -90.0 else angle
-    elongation = math.sqrt(values[1] / max(values[0], 1e-30 * values[1]))
-    projected = points @ major
-    return angle, elongation, float(projected.max() - projected.min())
-
-
-def orientation(x, y, link, min_size=5, min_elongation=2.0):
-    """The orientation of the elongated crack segments of at least `min_size` failures: {mean
-    angle (degrees from the x axis, axial), spread (degrees, axial circular standard deviation),
-    segment count, their angles, elongations and lengths}, the mean weighted by the segments'
-    failure counts; mean and spread None when no segment qualifies."""
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    rows = [(*direction(x[k], y[k]), len(k)) for k in segments(x, y, link) if len(k) >= min_size]
-    rows = [r for r in rows if r[1] >= min_elongation]
-    result = {"segments": len(rows), "angles": [r[0] for r in rows], "elongations": [r[1] for r in rows],
-              "lengths": [r[2] for r in rows], "mean": None, "spread": None}
-    if rows:
-        doubled = np.radians(2 * np.array(result["angles"]))
-        weights = np.array([r[3] for r in rows], float)
-        resultant = np.sum(weights * np.exp(1j * doubled)) / weights.sum()
-        result["mean"] = 0.5 * math.degrees(np.angle(resultant))
-        result["spread"] = 0.5 * math.degrees(math.sqrt(-2.0 * math.log(max(abs(resultant), 1e-12))))
+    pairs = neighbour_pairs(points, link)
+    result = {"pairs": len(pairs), "failures": len(np.unique(pairs)), "mean": None, "resultant": None,
+              "spread": None, "p": None}
+    if len(pairs) == 0:
+        return result
+    step = points[pairs[:, 1]] - points[pairs[:, 0]]
+    doubled = np.mean(np.exp(2j * np.arctan2(step[:, 1], step[:, 0])))
+    resultant = min(abs(doubled), 1.0)
+    mean = 0.5 * math.degrees(np.angle(doubled))
+    result.update(mean=mean + 180.0 if mean <= -90.0 else mean, resultant=resultant,
+                  spread=0.5 * math.degrees(math.sqrt(-2.0 * math.log(max(resultant, 1e-12)))),
+                  p=math.exp(-min(result["pairs"], result["failures"]) * resultant ** 2))
     return result

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import lammps_run
-from ..analysis import cracks, rupture, stick_slip
+from ..analysis import rupture, stick_slip
 from ..edem_outputs import cause_code
 from ..scenes import fault_a, fault_b
 
@@ -16,11 +16,14 @@ STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopp
 # s: a failure this long after the front first broke a spring near it is a later event (the
 # front crosses 25 m in 10 ms; 50 ms is five times that)
 LATE = 0.05
-STICK_SLIP = 0.1     # a stick-slip drop: the friction force falls by this share of its peak, peak to trough
+STICK_SLIP = fault_a.STICK_SLIP
 STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
-# aligned crack segments: at least this many, their axial spread under this (the paper's
-# echelon fissures are parallel); at an angle: between the two limits from the shear plane
-ALIGNED_SEGMENTS, ALIGNED_SPREAD, ANGLE_LIMITS = 5, 15.0, (5.0, 85.0)
+# the cracks have a direction: the Rayleigh test's chance that failures without one show it is
+# under this; at an angle to the shear plane: between the two limits (degrees) on the side of the
+# shear's compression axis (the top side moves along +x over the held bottom: that axis is at
+# -45 deg, the tension cracks along it and the Riedel shears at -10 to -20 deg; cracks at
+# positive angles would be of the opposite sense of shear)
+SIGNIFICANCE, ANGLE_LIMITS = 0.01, (-85.0, -5.0)
 
 
 def case_folder(work, model, changes):
@@ -178,7 +181,8 @@ def force_ahead(front, field):
 def model_a(work, nprocs, **changes):
     """Model A with these changes to its defaults: the dilatancy, friction force and cracks of
     its shear run, the share of the cracks in the middle fifth of the model's height (where a
-    band forms or is weakened) and the orientation of the crack segments."""
+    band forms or is weakened) and the direction of the crack chains, of those that formed up to
+    the first slip, up to the largest friction force and of all."""
     scene = replace(fault_a.FaultA(), **changes)
     folder = case_folder(work, "model-a", changes)
     summary = fault_a.generate(scene, folder)
@@ -191,12 +195,18 @@ def model_a(work, nprocs, **changes):
     first_frame = lammps_run.read_dump_by_step(folder / "view.dump")[0][1]
     bottom, top = float(first_frame["y"].min()), float(first_frame["y"].max())
     middle = np.abs(np.asarray(log["y"]) - 0.5 * (bottom + top)) < 0.1 * (top - bottom)
+    peak = int(np.argmax(force))
+    slipped, formed, to_slip = fault_a.chains_to_first_slip(scene, history, log)
     return {"scene": scene, "folder": folder, "history": history, "wall_s": wall, "log": log,
             "compaction": max(0.0, float(-dilatancy.min())), "rise": float(dilatancy[-1] - min(0.0, dilatancy.min())),
             "drop_sizes": stick_slip.drop_sizes(force, STICK_SLIP),
             "cracks": len(log["y"]), "tension": int(history["tension"][-1]),
             "in_middle": float(middle.mean()) if len(middle) else 0.0,
-            "orientation": cracks.orientation(log["x"], log["y"], link=1.1 * 2 * scene.radius),
+            "peak_displacement": float(history["shear_displacement"][peak]),
+            "slip_displacement": float(history["shear_displacement"][slipped]),
+            "cracks_to_slip": int(formed.sum()),
+            "orientation": fault_a.crack_chains(scene, log["x"], log["y"]), "orientation_to_slip": to_slip,
+            "orientation_to_peak": fault_a.chains_up_to(scene, history, log, peak)[1],
             "elements": summary["elements"]}
 
 
@@ -215,23 +225,27 @@ def localised(a):
     return a["in_middle"] >= 0.4
 
 
-def aligned(found):
-    """The segments' mean angle if they line up (ALIGNED_SEGMENTS or more within
-    ALIGNED_SPREAD degrees), else None."""
-    if found["mean"] is None or found["segments"] < ALIGNED_SEGMENTS or found["spread"] >= ALIGNED_SPREAD:
-        return None
-    return found["mean"]
+def directed(found):
+    """The cracks' mean direction if they have one (Rayleigh p under SIGNIFICANCE), else None."""
+    return found["mean"] if found["p"] is not None and found["p"] < SIGNIFICANCE else None
+
+
+def oblique(found):
+    """Cracks with a direction (directed) at an angle to the shear plane, within ANGLE_LIMITS."""
+    angle = directed(found)
+    return angle is not None and ANGLE_LIMITS[0] < angle < ANGLE_LIMITS[1]
 
 
 def echelon(a):
-    """Model A's Fig. 6: crack segments lined up at an angle to the shear plane."""
-    angle = aligned(a["orientation"])
-    return angle is not None and ANGLE_LIMITS[0] < abs(angle) < ANGLE_LIMITS[1]
+    """Model A's Fig. 6: the cracks that form up to the first slip run at an angle to
+    the shear plane (later they join into the shear zone: first the oblique Riedel shears, then
+    the zone through them, as in "Similarities between shear zones of different magnitudes")."""
+    return oblique(a["orientation_to_slip"])
 
 
 def along_the_plane(a):
-    angle = aligned(a["orientation"])
-    return angle is not None and abs(angle) <= ANGLE_LIMITS[0]
+    angle = directed(a["orientation_to_slip"])
+    return angle is not None and abs(angle) <= -ANGLE_LIMITS[1]
 
 
 def which(cases, test):
@@ -285,23 +299,28 @@ def force_panels(path, case, field):
                  "growth of |Fs| (MN per m)")
 
 
-def progressive_cracks(path, a, title, fractions=(0.25, 0.5, 0.75, 1.0)):
-    """Model A's cracks at shear displacement stations (the paper's Fig. 6, as it develops)."""
+def progressive_cracks(path, a, title):
+    """Model A's cracks as the shear proceeds (the paper's Fig. 6): at the first slip,
+    at its largest value, halfway from there to the end, and at the end, with the direction of the
+    crack chains at each."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    log, history = a["log"], a["history"]
+    log, history, peak = a["log"], a["history"], a["peak_displacement"]
     total = history["shear_displacement"][-1]
-    fig, axes = plt.subplots(1, len(fractions), figsize=(4 * len(fractions), 2.6), sharey=True)
-    for ax, fraction in zip(axes, fractions):
-        # the step at which the top side had moved this share of its way (its speed ramps up first)
-        station = np.interp(fraction * total, history["shear_displacement"], history["step"])
-        shown = log["time"] <= station
+    stations = ((" (first slip)", a["slip_displacement"]), (" (largest force)", peak), ("", 0.5 * (peak + total)),
+                ("", total))
+    fig, axes = plt.subplots(1, len(stations), figsize=(4 * len(stations), 2.8), sharey=True)
+    for ax, (what, displacement) in zip(axes, stations):
+        # the step at which the top side had moved so far (its speed ramps up first)
+        shown = log["time"] <= np.interp(displacement, history["shear_displacement"], history["step"])
         tension = log["cause"][shown] == cause_code("tension")
         ax.scatter(log["x"][shown], log["y"][shown], s=3, c=np.where(tension, "tab:blue", "tab:red"))
         ax.set_aspect("equal")
-        ax.set_title(f"shear displacement {fraction * total:.1f} m: {shown.sum()} cracks", fontsize=8)
+        found = fault_a.crack_chains(a["scene"], log["x"][shown], log["y"][shown])
+        ax.set_title(f"shear displacement {displacement:.1f} m{what}: {shown.sum()} cracks\n"
+                     f"chains {fault_a.chains_text(found)}", fontsize=8)
         ax.set_xlabel("x (m)")
     axes[0].set_ylabel("y (m)")
     fig.suptitle(title + ": cracks (blue tension, red shear) as the shear proceeds", fontsize=9)

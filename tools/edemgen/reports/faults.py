@@ -19,7 +19,7 @@ from .. import lattices, materials
 from ..analysis import rupture
 from ..checks import wave
 from ..papers import FAULT, cited
-from ..scenes import fault_b
+from ..scenes import fault_a, fault_b
 from . import fault_cases as cases
 from .fault_cases import outcome, speed_text, which
 from .markdown import header_row, row
@@ -37,13 +37,15 @@ SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
 # per spring). From half the elastic slip of the paper's springs at their cohesion (C / k_s, 1.9 cm
 # at r = 2.5 m) to the slip the strip's stored shear can give (a few cm)
 SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
-# Model A variants: brittle rock (the springs' cohesion, 100 MPa on a 5 m disk, five times the
-# confinement), a weaker band across the middle (a fault zone of damaged rock), a looser packing
-# (grains settled with friction), half the cohesion; each sheared to 0.1 to give a band time to form
-MODEL_A_VARIANTS = ({"cohesion": 5e8, "shear_strain": 0.1},
-                    {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5},
-                    {"cohesion": 5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
-                    {"cohesion": 2.5e8, "shear_strain": 0.1, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5})
+# Model A variants: weaker rock (the springs' cohesion equal to the confinement's force on them:
+# they slide rather than crack), a weaker band across the middle (a fault zone of damaged rock), a
+# looser packing (grains settled with friction), and that with half the cohesion; each sheared as
+# far as the defaults (0.04), past the first slip and through several stick-slip drops at the
+# quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
+MODEL_A_VARIANTS = ({"cohesion": 1e8},
+                    {"band": 0.2, "band_cohesion": 0.5},
+                    {"band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
+                    {"cohesion": 2.5e8, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5})
 
 
 # -- the runs ----------------------------------------------------------------------------------
@@ -87,8 +89,9 @@ def draw_figures(figures, run):
     model_a = run["model_a"]
     for name in ("dilatancy-friction.png", "crack-map.png"):
         (figures / f"model-a-{name}").write_bytes((model_a["defaults"]["folder"] / name).read_bytes())
+    cases.progressive_cracks(figures / "model-a-progressive.png", model_a["defaults"], "Model A, defaults")
     most = most_localised(model_a)
-    cases.progressive_cracks(figures / "model-a-progressive.png", model_a[most], f"Model A, {most}")
+    cases.progressive_cracks(figures / "model-a-progressive-localised.png", model_a[most], f"Model A, {most}")
     return fields
 
 
@@ -181,7 +184,9 @@ def model_a_claims(model_a):
             "share of the cracks in the middle fifth of the height (20 % if spread evenly): "
             + listed(lambda c: f"{c['in_middle']:.0%}"), which(model_a, cases.localised)),
         row("Model A: cracks like echelon fissures develop at an angle to the shear plane (Fig. 6)",
-            "orientation of the elongated crack segments: " + listed(lambda c: orientation_text(c["orientation"])),
+            "direction of the crack chains (angle from the shear direction) that formed up to the first slip: "
+            + listed(lambda c: fault_a.chains_text(c["orientation_to_slip"])) + "; up to the largest friction force: "
+            + listed(lambda c: fault_a.chains_text(c["orientation_to_peak"])),
             which(model_a, cases.echelon)),
     ]
 
@@ -191,12 +196,6 @@ def drops_text(sizes):
     if not sizes:
         return "no drop"
     return f"{len(sizes)} (median {np.median(sizes):.0%}, largest {max(sizes):.0%})"
-
-
-def orientation_text(found):
-    if found["mean"] is None:
-        return "no elongated segment"
-    return f"{found['mean']:.0f} deg, spread {found['spread']:.0f} deg over {found['segments']} segments"
 
 
 # -- the sections ------------------------------------------------------------------------------
@@ -430,8 +429,11 @@ def model_b_section(run, fields):
 
 
 def model_a_row(label, a):
+    before = a["orientation_to_slip"]
     return row(label, f"{a['cracks']} ({a['tension']} by tension)", f"{a['in_middle']:.0%}", f"{a['compaction']:.4f}",
-               f"{a['rise']:.3f}", drops_text(a["drop_sizes"]), orientation_text(a["orientation"]), f"{a['wall_s']:.0f}")
+               f"{a['rise']:.3f}", drops_text(a["drop_sizes"]),
+               f"{a['slip_displacement']:.1f} m, {a['cracks_to_slip']} cracks: {fault_a.chains_text(before)}",
+               fault_a.chains_text(a["orientation"]), f"{a['wall_s']:.0f}")
 
 
 def changes_text(scene):
@@ -450,40 +452,69 @@ def model_a_text(model_a):
              for label, c in model_a.items() if cases.dips_then_rises(c)]
     along = [label for label, c in model_a.items() if cases.along_the_plane(c)]
     if along:
-        said.append(f"in {', '.join(along)} the crack segments line up along the shear plane (the band), not at an angle")
+        said.append(f"in {', '.join(along)} the cracks up to the first slip run along the shear plane, not at an angle")
     at_angle = [label for label, c in model_a.items() if cases.echelon(c)]
-    said.append(f"in {', '.join(at_angle)} the segments line up at an angle to the shear plane" if at_angle else
-                "in no case do the cracks line up in en-echelon segments at an angle to the shear plane: Model A's "
-                "echelon fissures are not reproduced")
+    said.append(f"in {', '.join(at_angle)} the cracks that form up to the first slip run at an angle to "
+                "the shear plane" if at_angle else
+                "in no case do the cracks up to the first slip have a significant direction at an angle to "
+                "the shear plane: Model A's echelon fissures are not reproduced as the paper's criterion here "
+                "asks")
+    later = [label for label, c in model_a.items() if cases.oblique(c["orientation_to_peak"]) and not cases.echelon(c)]
+    if later:
+        said.append(f"in {', '.join(later)} the cracks that form up to the largest friction force, after the first slip, "
+                    "run at an angle to the shear plane")
     text = "; ".join(said)
     return text[0].upper() + text[1:] + "."
+
+
+def confinement_share(scene):
+    """A pore spring's cohesion over the confinement's force on a median disk's spring."""
+    return scene.cohesion / (scene.pressure * 2 * scene.radius)
+
+
+def transits(scene, strain):
+    """Shear-wave transits of the model's height while the top side adds this shear strain."""
+    return strain / scene.shear_rate / (fault_a.ramp_time(scene) / fault_a.RAMP_TRANSITS)
 
 
 def model_a_section(model_a, nprocs):
     defaults = model_a["defaults"]
     return ["## Model A", "",
             f"`edemgen fault-a` ({defaults['elements']} log-normal disks, {defaults['wall_s']:.0f} s on {nprocs} ranks at "
-            "its defaults) and variants with physically motivated changes (options of `edemgen fault-a`): 1. brittle "
-            "rock, the springs' cohesion five times the confinement's force on them (100 MPa against 20 MPa) and a "
-            "longer shear; 2. with a band across the middle fifth of the height whose springs have half the cohesion "
-            "(a fault zone of damaged rock); 3. with the grains packed with friction 0.5 (a natural, looser packing); "
-            "4. as 3 with half the cohesion. Cracks in the middle fifth (20 % if spread evenly), the dilatancy's "
-            "first decrease (compaction) and the rise after it, the stick-slip drops (`edemgen.analysis.stick_slip`: "
-            f"falls of the friction force from a peak to the next trough by at least {cases.STICK_SLIP:.0%} of its "
-            "largest value; their count, and their median and largest size as shares of that value), and the crack "
-            "segments' "
-            "orientation (`edemgen.analysis.cracks`: failures within 1.1 median diameters joined into segments; "
-            f"the mean axial angle from the shear direction x of those of at least {cases.ALIGNED_SEGMENTS} failures "
-            "and elongation 2):", "",
+            f"its defaults: brittle rock, the springs' cohesion {confinement_share(defaults['scene']):.0f} times the "
+            f"confinement's force on them, {defaults['scene'].cohesion / (2 * defaults['scene'].radius) / 1e6:.0f} MPa "
+            f"over a median disk against {defaults['scene'].pressure / 1e6:.0f} MPa, sheared quasi-statically, a strain "
+            f"of 0.01 over {transits(defaults['scene'], 0.01):.0f} shear-wave transits of the model) "
+            "and variants with physically motivated changes (options of `edemgen fault-a`): 1. weaker rock, the "
+            "springs' cohesion equal to the confinement's force on them; 2. with a band across the middle fifth of "
+            "the height whose springs have half the cohesion (a fault zone of damaged rock); 3. as 2 with the grains "
+            "packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the cohesion. Cracks in the "
+            "middle fifth (20 % if spread evenly), the dilatancy's first decrease (compaction) and the rise after "
+            "it, the stick-slip drops (`edemgen.analysis.stick_slip`: falls of the friction force from a peak to the "
+            f"next trough by at least {cases.STICK_SLIP:.0%} of its largest value; their count, and their median and "
+            "largest size as shares of that value), and the direction of the crack chains "
+            "(`edemgen.analysis.cracks`: the axial mean of the directions between failures within "
+            f"{fault_a.CHAIN_LINK:g} median diameters of each other, from the shear direction x; R the resultant, 0 for "
+            "failures without a preferred direction, 1 for straight parallel cracks; p the Rayleigh test's chance "
+            f"that failures without one show it; a direction where p < {cases.SIGNIFICANCE:g}, at an angle to the "
+            f"shear plane where it is between {cases.ANGLE_LIMITS[0]:g} and {cases.ANGLE_LIMITS[1]:g} deg, on the "
+            "side of the shear's compression axis, -45 deg), for the cracks that "
+            "formed up to the first slip (the peak of the friction force's first stick-slip drop from at least "
+            f"{fault_a.LOADED:.0%} of its largest value: the model's peak strength, where it first fails as a whole; "
+            "Riedel's shears form before it, the shear zone through them after), up to the largest friction force (in "
+            "the claims above) and over the whole run:", "",
             *header_row("case", "cracks", "in the middle fifth", "compaction (m)", "rise after it (m)",
-                        "stick-slip drops", "segment orientation", "wall time (s)"),
+                        "stick-slip drops", "first slip (shear displacement, cracks by then, their chains)",
+                        "chains over the run", "wall time (s)"),
             *(model_a_row(label + changes_text(c["scene"]), c) for label, c in model_a.items()),
             "", model_a_text(model_a), "",
             "At the defaults: dilatancy and friction force (Fig. 5) and the cracks (Fig. 6):", "",
             "![Model A dilatancy and friction](faults/model-a-dilatancy-friction.png)", "",
             "![Model A cracks](faults/model-a-crack-map.png)", "",
-            f"The most localised case ({most_localised(model_a)}), the cracks as the shear proceeds:", "",
-            "![Model A progressive cracks](faults/model-a-progressive.png)", ""]
+            "The cracks as the shear proceeds, at the defaults:", "",
+            "![Model A progressive cracks](faults/model-a-progressive.png)", "",
+            f"and in the most localised case ({most_localised(model_a)}):", "",
+            "![Model A progressive cracks, localised](faults/model-a-progressive-localised.png)", ""]
 
 
 def write_report(doc, work, nprocs=2):
@@ -512,9 +543,11 @@ def numbers(run):
 
     def model_a(a):
         return {"scene": {k: getattr(a["scene"], k) for k in ("cohesion", "band", "band_cohesion", "packing_friction",
-                                                              "shear_strain")},
+                                                              "shear_strain", "shear_rate")},
                 **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "drop_sizes", "wall_s")},
-                "orientation": {k: a["orientation"][k] for k in ("mean", "spread", "segments")}}
+                **{k: a[k] for k in ("peak_displacement", "slip_displacement", "cracks_to_slip")},
+                **{name: {k: a[name][k] for k in ("mean", "resultant", "spread", "p", "failures")}
+                   for name in ("orientation", "orientation_to_slip", "orientation_to_peak")}}
 
     return {"speeds": run["speeds"], "chain_reflection": run["chain"],
             "barriers": {b: model_b(c) for b, c in run["barriers"].items()},

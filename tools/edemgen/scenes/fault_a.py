@@ -22,7 +22,7 @@ import numpy as np
 
 from .. import lammps_input as w
 from .. import checkpoints, lammps_run, materials
-from ..analysis import pictures
+from ..analysis import cracks, pictures, stick_slip
 from ..edem_outputs import FAILURE_VALUES_IN_PLANE, spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_data
@@ -32,8 +32,8 @@ from ..scene import Scene, parameter, restart_every_option
 
 NDISKS = 1800
 # the top side's speed rises linearly from rest over this many shear-wave transits of the model's
-# height: set at once, it would send a shear wave of rho Vs v through the model (14 MPa at the
-# default 3 m/s, 0.7 of the confinement; without the ramp the brittle variant of doc/faults.md
+# height: set at once, it would send a shear wave of rho Vs v through the model (1.4 MPa at the
+# default 0.3 m/s, 14 MPa, 0.7 of the confinement, at 3 m/s; without the ramp a run at 3 m/s
 # showed 0.28 of its peak friction force in its first thermo row), a shock that a slowly sheared
 # crust does not feel
 RAMP_TRANSITS = 5
@@ -41,6 +41,20 @@ PACKING_FRACTION = 0.85    # of the packed disks: the model's area from theirs (
 SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the top and bottom
 BAND_TYPE = 2    # bond type of the weaker band's springs
 PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its height
+# a stick-slip drop: the friction force falls by this share of its largest value, peak to trough.
+# The first drop is the first slip: the model's peak strength, where it first fails as a whole;
+# the echelon cracks are those that form up to it (Riedel's shears form before the peak strength,
+# the shear zone through them after it: "Similarities between shear zones of different
+# magnitudes"). A station at a share of the largest force would move with the run's length (the
+# largest force is one of the stick-slip peaks that follow, which one a matter of chance)
+STICK_SLIP = 0.1
+# the first slip's peak is at least this share of the largest force: the drops of a force still
+# near zero are the noise of a loose packing at rest (variant 3 of doc/faults.md: 10 % of its
+# largest force at its first thermo row), not the model failing
+LOADED = 0.5
+# neighbouring failures of one crack: within this many median diameters of each other (the
+# springs side by side along a crack, their midpoints about a diameter apart, log-normal sizes)
+CHAIN_LINK = 1.4
 THERMO = ("step", "time", "v_shear_displacement", "c_side_at[2]", "c_side_x", spring_count("intact"),
           spring_count("tension"), spring_count("shear"), "cpuremain")
 
@@ -57,14 +71,24 @@ class FaultA:
     packing_friction: float = parameter(0.0, "", "friction coefficient of the contacts while packing (0: the "
                                         "densest packing)")
     beta: float = 1.005
-    cohesion: float = parameter(1.0e8, "N per m thickness", "pore-spring cohesion")
+    # brittle rock: five times the confinement's force on a spring (20 MPa over a 5 m disk,
+    # 1e8 N per m), so that the springs break in tension (beta) before they slide, as brittle
+    # rock under a moderate confinement does (its tension cracks are those of echelon arrays); at
+    # 1e8 they fail by sliding (variant 1 of doc/faults.md: 3 of its 814 cracks by tension), and
+    # the few cracks up to the first slip have no direction
+    cohesion: float = parameter(5.0e8, "N per m thickness", "pore-spring cohesion")
     band: float = parameter(0.0, "", "height of a weaker band across the middle of the model, as a fraction of "
                             "its height (0: none)")
     # half the cohesion: damaged rock of a fault zone, clearly weaker than the rock around it
     band_cohesion: float = parameter(0.5, "", "cohesion of the band's pore springs over the rest's")
     mu: float = parameter(0.5, "", "friction coefficient")
     alpha: float = 1.02
-    shear_rate: float = parameter(0.02, "1/s", "top-side speed / model height")
+    # quasi-static: a strain of 0.01 (about what breaks a spring of beta 1.005 in simple shear)
+    # takes 5 s, some 50 shear-wave transits of the model's 150 m height, so that the stress
+    # stays in balance with the sides and each crack's stress concentration decides where the
+    # next one forms; at 0.02 (5 transits) this rock had 554 cracks scattered over the whole
+    # model by 3.9 m of shear displacement, in no chains that the eye could see
+    shear_rate: float = parameter(0.002, "1/s", "top-side speed / model height")
     shear_strain: float = parameter(0.04, "", "final top-side displacement / model height")
     seed: int = parameter(1800, "", "seed of the radii")
     safety: float = 0.1
@@ -282,6 +306,52 @@ def shear_history(outdir):
             "tension": thermo[spring_count("tension")], "shear": thermo[spring_count("shear")]}
 
 
+def first_slip_index(force):
+    """The row of the first slip: the peak of the friction force's first drop by STICK_SLIP of its
+    largest value from at least LOADED of it (the last row if there is none)."""
+    force = np.asarray(force, float)
+    largest = float(np.max(np.abs(force)))
+    peaks = [peak for peak, _, _ in stick_slip.drops(force, STICK_SLIP * largest) if force[peak] >= LOADED * largest]
+    return peaks[0] if peaks else len(force) - 1
+
+
+def crack_chains(scene, x, y):
+    """The direction of the crack chains among the failures at (x, y) (cracks.chain_orientation)."""
+    return cracks.chain_orientation(x, y, link=CHAIN_LINK * 2 * scene.radius)
+
+
+def chains_up_to(scene, history, log, row):
+    """The failures up to the thermo row `row`: (which failures of the log had formed by then,
+    the direction of their crack chains)."""
+    formed = np.asarray(log["time"]) <= history["step"][row]
+    return formed, crack_chains(scene, np.asarray(log["x"])[formed], np.asarray(log["y"])[formed])
+
+
+def chains_to_first_slip(scene, history, log):
+    """The failures up to the first slip: (its thermo row, which failures of the log had formed
+    by then, the direction of their crack chains)."""
+    row = first_slip_index(history["friction_force"])
+    return (row, *chains_up_to(scene, history, log, row))
+
+
+def chains_to_first_slip_text(scene, history, outdir):
+    """The direction of the crack chains that formed up to the first slip, in words (the paper's
+    echelon cracks at an angle to the shear plane, Fig. 6)."""
+    log = lammps_run.read_local_dump(pathlib.Path(outdir) / "failures.dump")
+    row, formed, found = chains_to_first_slip(scene, history, log)
+    return (f"first slip (the friction force's first drop by {STICK_SLIP:.0%} of its largest) at shear displacement "
+            f"{history['shear_displacement'][row]:.2f} m, {formed.sum()} cracks by then, their chains "
+            f"{chains_text(found)}")
+
+
+def chains_text(found):
+    """The direction of crack chains (crack_chains) in words."""
+    if found["mean"] is None:
+        return "none (no two failures side by side)"
+    chance = f"p {found['p']:.1g}" if found["p"] > 0 else "p < 1e-300"
+    return f"{found['mean']:.0f} deg (R {found['resultant']:.2f}, {chance})"
+
+
 def plot_report(outdir):
     """The fault paper's Fig. 5 (dilatancy and friction force against shear displacement) and Fig. 6
     (crack map), as PNG files in outdir."""
@@ -331,4 +401,5 @@ class FaultAScene(Scene):
                 f"{history['shear_displacement'][dilatancy.argmin()]:.3f} m, final {dilatancy[-1]:.4f} m; "
                 f"friction force up to {history['friction_force'].max():.4g} N/m; failed springs: "
                 f"{history['tension'][-1]:.0f} by tension, {history['shear'][-1]:.0f} by shear\n"
+                f"{chains_to_first_slip_text(params, history, outdir)}\n"
                 f"wrote {outdir}/dilatancy-friction.png and {outdir}/crack-map.png")
