@@ -234,6 +234,24 @@ def test_the_sine_ends_at_a_zero_of_its_acceleration_and_the_frame_moves_on_afte
     assert frames.sine_seconds(frames.Frame(shaking=0.1).layout(), 1.0) == 1.0
 
 
+def test_the_rigid_blocks_sines_each_end_at_a_zero_of_their_own_acceleration():
+    """Housner's block is shaken at the scene's frequency and at the sway frequency, each sine
+    rounded to whole half periods of its own (sine_seconds), as fix edem/excite's is."""
+    class Recorder:
+        def response(self, forcing, duration, overturn):
+            return forcing
+
+    layout = frames.Frame(kind="slender").layout()
+    sway, scene = 0.83, 0.21
+    forcings = frames.rigid_block_response(Recorder(), layout, sway, scene)
+    for label, f in (("scene", scene), ("sway", sway)):
+        end, amplitude = frames.sine_seconds(layout, f), layout["amplitude_g"] * frames.G
+        assert 2 * end * f == pytest.approx(round(2 * end * f), abs=1e-9)
+        assert abs(forcings[label](end - 1e-9)) < 1e-6 * amplitude
+        assert abs(forcings[label](end - 0.25 / f)) == pytest.approx(amplitude, rel=1e-9)
+        assert forcings[label](end + 1e-9) == 0.0
+
+
 def test_the_modes_are_judged_on_positions_a_tenth_of_a_second_apart(tmp_path):
     """The positions the collapse modes are measured on are POSITIONS_EVERY apart in a default
     run, whatever its length, and 60 times a shorter run."""

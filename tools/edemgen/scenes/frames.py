@@ -434,15 +434,16 @@ def sine_seconds(layout, frequency):
     return min(layout["duration"], max(2, round(layout["shaking"] / half_period)) * half_period)
 
 
-def rigid_block_response(block, layout, shaking, sway, frequency):
-    """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine (for
-    `shaking` seconds) and under the same sine at the elastic sway frequency: what Housner's
-    model predicts for the frame, overturned past the tilt the slender mode's criterion takes
-    (collapse_modes.OVERTURNED)."""
+def rigid_block_response(block, layout, sway, frequency):
+    """{"scene", "sway": rocking.Rocking} of the rigid block under the scene's sine and under the
+    same sine at the elastic sway frequency, each lasting as sine_seconds rounds the layout's
+    shaking at its own frequency (so that it too ends at a zero of its acceleration): what
+    Housner's model predicts for the frame, overturned past the tilt the slender mode's
+    criterion takes (collapse_modes.OVERTURNED)."""
     duration, amplitude = layout["duration"], layout["amplitude_g"] * G
 
     def sine(f):
-        ramped = rocking.ramped_sine(f, amplitude, 1.0 / f)
+        ramped, shaking = rocking.ramped_sine(f, amplitude, 1.0 / f), sine_seconds(layout, f)
         return lambda t: ramped(t) if t < shaking else 0.0
     return {label: block.response(sine(f), duration, overturn=math.radians(collapse_modes.OVERTURNED))
             for label, f in (("scene", frequency), ("sway", sway))}
@@ -654,8 +655,7 @@ def rigid_block_text(summary, layout):
     """What Housner's rigid block of the frame's masses does under the scene's sine and under
     the same sine at the frame's first sway frequency."""
     block = rocking.RockingBlock(**summary["rigid_block"])
-    responses = rigid_block_response(block, layout, summary["shaking_s"], summary["first_sway_hz"],
-                                     summary["sine_hz"])
+    responses = rigid_block_response(block, layout, summary["first_sway_hz"], summary["sine_hz"])
 
     def said(rocked):
         return (f"tilts past {collapse_modes.OVERTURNED:g} deg at {rocked.overturned_at:.1f} s"
