@@ -104,3 +104,10 @@ def test_the_cracks_up_to_the_first_slip_are_those_logged_by_its_step():
     assert row == 2
     assert formed.tolist() == [True, True, True, False, False]
     assert found["mean"] == pytest.approx(30.0) and found["failures"] == 3
+    # without a slip the failures of the whole run are judged, and the text says there was none
+    history.update(friction_force=np.array([0.0, 5.0, 9.5, 9.6, 10.0, 10.0]),
+                   shear_displacement=np.linspace(0.0, 1.0, 6))
+    row, formed, _ = fault_a.chains_to_first_slip(fault_a.FaultA(), history, log)
+    assert row is None and formed.all()
+    assert fault_a.slip_text(history, row) == "none by the end of the run"
+    assert fault_a.slip_text(history, 2) == "at shear displacement 0.40 m, the friction force 95% of its largest"

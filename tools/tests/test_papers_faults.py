@@ -138,13 +138,34 @@ def test_model_a_claims():
     assert cases.which({"b": along}, cases.echelon) == "no"
 
 
+def test_cracks_at_an_angle_by_the_largest_force_are_said_only_when_it_follows_the_first_slip():
+    oblique = {"mean": -34.0, "p": 1e-3}
+    after = model_a_case(orientation_to_peak=oblique, slip_row=2, peak_row=5)
+    before = model_a_case(orientation_to_peak=oblique, slip_row=5, peak_row=2)
+    unslipped = model_a_case(orientation_to_peak=oblique, slip_row=None, peak_row=2)
+    text = faults.model_a_text({"defaults": after, "variant 1": before, "variant 2": unslipped})
+    assert "in defaults the cracks that form up to the largest friction force, after the first slip" in text
+    assert "variant 1 the cracks" not in text and "variant 2 the cracks" not in text
+    assert "echelon fissures are not reproduced" in text
+
+
+def test_the_report_follows_the_cracks_of_the_echelon_variant_else_the_most_localised():
+    echelon = model_a_case(orientation_to_slip={"mean": -40.0, "p": 1e-4})
+    spread, localised = model_a_case(in_middle=0.3), model_a_case(in_middle=0.9)
+    assert faults.second_progression({"defaults": echelon, "variant 1": localised, "variant 2": echelon})[0] == \
+        "variant 2"
+    assert faults.second_progression({"defaults": localised, "variant 1": spread, "variant 2": localised})[0] == \
+        "variant 2"
+    assert faults.second_progression({"defaults": localised, "variant 1": spread})[0] == "variant 1"
+
+
 def test_the_first_slip_is_the_peak_of_the_first_drop_by_a_tenth_of_the_largest_force():
     """Wiggles smaller than STICK_SLIP of the largest force are not slips, nor are drops of a force
     still under LOADED of it; the first slip is the first drop's peak, not the highest peak; a
-    force that never drops slips at the end."""
+    force that never drops has no slip."""
     force = np.array([0.0, 0.3, 0.15, 0.5, 0.85, 0.8, 0.92, 0.78, 0.95, 1.0, 0.9])
     assert fault_a.first_slip_index(force) == 6
-    assert fault_a.first_slip_index(np.array([0.0, 0.5, 0.9, 0.95])) == 3
+    assert fault_a.first_slip_index(np.array([0.0, 0.5, 0.9, 0.95])) is None
 
 
 def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():

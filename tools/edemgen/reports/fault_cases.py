@@ -21,9 +21,11 @@ STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this 
 # the cracks have a direction: the Rayleigh test's chance that failures without one show it is
 # under this; at an angle to the shear plane: between the two limits (degrees) on the side of the
 # shear's compression axis (the top side moves along +x over the held bottom: that axis is at
-# -45 deg, the tension cracks along it and the Riedel shears at -10 to -20 deg; cracks at
-# positive angles would be of the opposite sense of shear)
-SIGNIFICANCE, ANGLE_LIMITS = 0.01, (-85.0, -5.0)
+# -45 deg, the tension cracks along it and the Riedel shears at -10 to -20 deg; at positive angles
+# lie the P shears, which form later, and the cracks of the opposite sense of shear). Over the
+# report's five Model A cases, a 1 % test in each is a 5 % chance that one of them shows a
+# direction by chance (Bonferroni). Along the plane: within ALONG degrees of it
+SIGNIFICANCE, ANGLE_LIMITS, ALONG = 0.01, (-85.0, -5.0), 5.0
 
 
 def case_folder(work, model, changes):
@@ -203,7 +205,8 @@ def model_a(work, nprocs, **changes):
             "cracks": len(log["y"]), "tension": int(history["tension"][-1]),
             "in_middle": float(middle.mean()) if len(middle) else 0.0,
             "peak_displacement": float(history["shear_displacement"][peak]),
-            "slip_displacement": float(history["shear_displacement"][slipped]),
+            "slip_row": slipped, "peak_row": peak,
+            "slip_displacement": None if slipped is None else float(history["shear_displacement"][slipped]),
             "cracks_to_slip": int(formed.sum()),
             "orientation": fault_a.crack_chains(scene, log["x"], log["y"]), "orientation_to_slip": to_slip,
             "orientation_to_peak": fault_a.chains_up_to(scene, history, log, peak)[1],
@@ -245,7 +248,7 @@ def echelon(a):
 
 def along_the_plane(a):
     angle = directed(a["orientation_to_slip"])
-    return angle is not None and abs(angle) <= -ANGLE_LIMITS[1]
+    return angle is not None and abs(angle) <= ALONG
 
 
 def which(cases, test):
@@ -300,26 +303,24 @@ def force_panels(path, case, field):
 
 
 def progressive_cracks(path, a, title):
-    """Model A's cracks as the shear proceeds (the paper's Fig. 6): at the first slip,
-    at its largest value, halfway from there to the end, and at the end, with the direction of the
-    crack chains at each."""
+    """Model A's cracks as the shear proceeds (the paper's Fig. 6): at the first slip (if any), at
+    the largest friction force, at the row halfway from there to the end, and at the end, with the
+    direction of the crack chains at each."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    log, history, peak = a["log"], a["history"], a["peak_displacement"]
-    total = history["shear_displacement"][-1]
-    stations = ((" (first slip)", a["slip_displacement"]), (" (largest force)", peak), ("", 0.5 * (peak + total)),
-                ("", total))
+    log, history = a["log"], a["history"]
+    displacement, last = history["shear_displacement"], len(history["step"]) - 1
+    stations = [(" (first slip)", a["slip_row"])] if a["slip_row"] is not None else []
+    stations += [(" (largest force)", a["peak_row"]), ("", (a["peak_row"] + last) // 2), ("", last)]
     fig, axes = plt.subplots(1, len(stations), figsize=(4 * len(stations), 2.8), sharey=True)
-    for ax, (what, displacement) in zip(axes, stations):
-        # the step at which the top side had moved so far (its speed ramps up first)
-        shown = log["time"] <= np.interp(displacement, history["shear_displacement"], history["step"])
+    for ax, (what, row) in zip(axes, stations):
+        shown, found = fault_a.chains_up_to(a["scene"], history, log, row)
         tension = log["cause"][shown] == cause_code("tension")
         ax.scatter(log["x"][shown], log["y"][shown], s=3, c=np.where(tension, "tab:blue", "tab:red"))
         ax.set_aspect("equal")
-        found = fault_a.crack_chains(a["scene"], log["x"][shown], log["y"][shown])
-        ax.set_title(f"shear displacement {displacement:.1f} m{what}: {shown.sum()} cracks\n"
+        ax.set_title(f"shear displacement {displacement[row]:.1f} m{what}: {shown.sum()} cracks\n"
                      f"chains {fault_a.chains_text(found)}", fontsize=8)
         ax.set_xlabel("x (m)")
     axes[0].set_ylabel("y (m)")

@@ -90,13 +90,20 @@ def draw_figures(figures, run):
     for name in ("dilatancy-friction.png", "crack-map.png"):
         (figures / f"model-a-{name}").write_bytes((model_a["defaults"]["folder"] / name).read_bytes())
     cases.progressive_cracks(figures / "model-a-progressive.png", model_a["defaults"], "Model A, defaults")
-    most = most_localised(model_a)
-    cases.progressive_cracks(figures / "model-a-progressive-localised.png", model_a[most], f"Model A, {most}")
+    label, _ = second_progression(model_a)
+    cases.progressive_cracks(figures / "model-a-progressive-variant.png", model_a[label], f"Model A, {label}")
     return fields
 
 
-def most_localised(model_a):
-    return max(model_a, key=lambda label: model_a[label]["in_middle"])
+def second_progression(model_a):
+    """(label, why) of the variant whose cracks the report follows beside the defaults': the first
+    whose cracks up to the first slip run at an angle to the shear plane (the paper's echelon
+    fissures), else the most localised."""
+    variants = {label: c for label, c in model_a.items() if label != "defaults"}
+    echelon = [label for label, c in variants.items() if cases.echelon(c)]
+    if echelon:
+        return echelon[0], "whose cracks up to the first slip run at an angle to the shear plane"
+    return max(variants, key=lambda label: variants[label]["in_middle"]), "the most localised"
 
 
 # -- the claims --------------------------------------------------------------------------------
@@ -430,9 +437,10 @@ def model_b_section(run, fields):
 
 def model_a_row(label, a):
     before = a["orientation_to_slip"]
+    slip = "no slip" if a["slip_row"] is None else f"{a['slip_displacement']:.1f} m"
     return row(label, f"{a['cracks']} ({a['tension']} by tension)", f"{a['in_middle']:.0%}", f"{a['compaction']:.4f}",
                f"{a['rise']:.3f}", drops_text(a["drop_sizes"]),
-               f"{a['slip_displacement']:.1f} m, {a['cracks_to_slip']} cracks: {fault_a.chains_text(before)}",
+               f"{slip}, {a['cracks_to_slip']} cracks: {fault_a.chains_text(before)}",
                fault_a.chains_text(a["orientation"]), f"{a['wall_s']:.0f}")
 
 
@@ -457,9 +465,10 @@ def model_a_text(model_a):
     said.append(f"in {', '.join(at_angle)} the cracks that form up to the first slip run at an angle to "
                 "the shear plane" if at_angle else
                 "in no case do the cracks up to the first slip have a significant direction at an angle to "
-                "the shear plane: Model A's echelon fissures are not reproduced as the paper's criterion here "
+                "the shear plane: Model A's echelon fissures are not reproduced as this report's criterion "
                 "asks")
-    later = [label for label, c in model_a.items() if cases.oblique(c["orientation_to_peak"]) and not cases.echelon(c)]
+    later = [label for label, c in model_a.items() if cases.oblique(c["orientation_to_peak"]) and not cases.echelon(c)
+             and c["slip_row"] is not None and c["peak_row"] > c["slip_row"]]
     if later:
         said.append(f"in {', '.join(later)} the cracks that form up to the largest friction force, after the first slip, "
                     "run at an angle to the shear plane")
@@ -496,13 +505,15 @@ def model_a_section(model_a, nprocs):
             "(`edemgen.analysis.cracks`: the axial mean of the directions between failures within "
             f"{fault_a.CHAIN_LINK:g} median diameters of each other, from the shear direction x; R the resultant, 0 for "
             "failures without a preferred direction, 1 for straight parallel cracks; p the Rayleigh test's chance "
-            f"that failures without one show it; a direction where p < {cases.SIGNIFICANCE:g}, at an angle to the "
+            f"that failures without one show it; a direction where p < {cases.SIGNIFICANCE:g}, over the {len(model_a)} "
+            f"cases a {len(model_a) * cases.SIGNIFICANCE:.0%} chance that one shows a direction by chance; at an angle to the "
             f"shear plane where it is between {cases.ANGLE_LIMITS[0]:g} and {cases.ANGLE_LIMITS[1]:g} deg, on the "
-            "side of the shear's compression axis, -45 deg), for the cracks that "
+            "side of the shear's compression axis, -45 deg; the measure is the chains' direction, the pictures show "
+            "whether they are offset segments), for the cracks that "
             "formed up to the first slip (the peak of the friction force's first stick-slip drop from at least "
-            f"{fault_a.LOADED:.0%} of its largest value: the model's peak strength, where it first fails as a whole; "
-            "Riedel's shears form before it, the shear zone through them after), up to the largest friction force (in "
-            "the claims above) and over the whole run:", "",
+            f"{fault_a.LOADED:.0%} of its largest value: where the model first fails as a whole; the oblique Riedel "
+            "shears are the first structures of a shear zone, the zone through them forms later), up to the largest "
+            "friction force (in the claims above) and over the whole run:", "",
             *header_row("case", "cracks", "in the middle fifth", "compaction (m)", "rise after it (m)",
                         "stick-slip drops", "first slip (shear displacement, cracks by then, their chains)",
                         "chains over the run", "wall time (s)"),
@@ -513,8 +524,8 @@ def model_a_section(model_a, nprocs):
             "![Model A cracks](faults/model-a-crack-map.png)", "",
             "The cracks as the shear proceeds, at the defaults:", "",
             "![Model A progressive cracks](faults/model-a-progressive.png)", "",
-            f"and in the most localised case ({most_localised(model_a)}):", "",
-            "![Model A progressive cracks, localised](faults/model-a-progressive-localised.png)", ""]
+            "and in {}, {}:".format(*second_progression(model_a)), "",
+            "![Model A progressive cracks, a variant](faults/model-a-progressive-variant.png)", ""]
 
 
 def write_report(doc, work, nprocs=2):
@@ -546,7 +557,7 @@ def numbers(run):
                                                               "shear_strain", "shear_rate")},
                 **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "drop_sizes", "wall_s")},
                 **{k: a[k] for k in ("peak_displacement", "slip_displacement", "cracks_to_slip")},
-                **{name: {k: a[name][k] for k in ("mean", "resultant", "spread", "p", "failures")}
+                **{name: {k: a[name][k] for k in ("mean", "resultant", "spread", "p", "failures", "pairs")}
                    for name in ("orientation", "orientation_to_slip", "orientation_to_peak")}}
 
     return {"speeds": run["speeds"], "chain_reflection": run["chain"],

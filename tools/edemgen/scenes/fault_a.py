@@ -42,11 +42,12 @@ SIDE_LAYER = 2    # sides: the disks within SIDE_LAYER median diameters of the t
 BAND_TYPE = 2    # bond type of the weaker band's springs
 PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its height
 # a stick-slip drop: the friction force falls by this share of its largest value, peak to trough.
-# The first drop is the first slip: the model's peak strength, where it first fails as a whole;
-# the echelon cracks are those that form up to it (Riedel's shears form before the peak strength,
-# the shear zone through them after it: "Similarities between shear zones of different
-# magnitudes"). A station at a share of the largest force would move with the run's length (the
-# largest force is one of the stick-slip peaks that follow, which one a matter of chance)
+# The first drop is the first slip: where the model first fails as a whole (not always at its
+# largest force, which may be one of the stick-slip peaks that follow, which one a matter of
+# chance). The echelon cracks are those that form up to it: the oblique Riedel shears are the
+# first structures of a shear zone, the zone through them forms later ("Similarities between
+# shear zones of different magnitudes"). A station at a share of the largest force would move
+# with the run's length
 STICK_SLIP = 0.1
 # the first slip's peak is at least this share of the largest force: the drops of a force still
 # near zero are the noise of a loose packing at rest (variant 3 of doc/faults.md: 10 % of its
@@ -308,11 +309,11 @@ def shear_history(outdir):
 
 def first_slip_index(force):
     """The row of the first slip: the peak of the friction force's first drop by STICK_SLIP of its
-    largest value from at least LOADED of it (the last row if there is none)."""
+    largest value from at least LOADED of it (None if there is none)."""
     force = np.asarray(force, float)
     largest = float(np.max(np.abs(force)))
     peaks = [peak for peak, _, _ in stick_slip.drops(force, STICK_SLIP * largest) if force[peak] >= LOADED * largest]
-    return peaks[0] if peaks else len(force) - 1
+    return peaks[0] if peaks else None
 
 
 def crack_chains(scene, x, y):
@@ -329,9 +330,9 @@ def chains_up_to(scene, history, log, row):
 
 def chains_to_first_slip(scene, history, log):
     """The failures up to the first slip: (its thermo row, which failures of the log had formed
-    by then, the direction of their crack chains)."""
+    by then, the direction of their crack chains); without a slip (row None) all the run's."""
     row = first_slip_index(history["friction_force"])
-    return (row, *chains_up_to(scene, history, log, row))
+    return (row, *chains_up_to(scene, history, log, len(history["step"]) - 1 if row is None else row))
 
 
 def chains_to_first_slip_text(scene, history, outdir):
@@ -339,9 +340,18 @@ def chains_to_first_slip_text(scene, history, outdir):
     echelon cracks at an angle to the shear plane, Fig. 6)."""
     log = lammps_run.read_local_dump(pathlib.Path(outdir) / "failures.dump")
     row, formed, found = chains_to_first_slip(scene, history, log)
-    return (f"first slip (the friction force's first drop by {STICK_SLIP:.0%} of its largest) at shear displacement "
-            f"{history['shear_displacement'][row]:.2f} m, {formed.sum()} cracks by then, their chains "
+    return (f"first slip (the friction force's first drop by {STICK_SLIP:.0%} of its largest, from at least "
+            f"{LOADED:.0%} of it): {slip_text(history, row)}, {formed.sum()} cracks by then, their chains "
             f"{chains_text(found)}")
+
+
+def slip_text(history, row):
+    """Where the first slip (thermo row, None: none) happened, in words."""
+    if row is None:
+        return "none by the end of the run"
+    force = history["friction_force"]
+    return (f"at shear displacement {history['shear_displacement'][row]:.2f} m, the friction force "
+            f"{force[row] / np.max(np.abs(force)):.0%} of its largest")
 
 
 def chains_text(found):
