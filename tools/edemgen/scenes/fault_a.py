@@ -11,6 +11,9 @@ The bottom side is held; the top side moves along x at a constant rate (displace
 control), reached from rest over a few shear-wave transits of the model (ramp_time), and,
 servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
 (dilatancy), the x force it needs (friction force), and every pore-spring failure (crack map).
+The report gives the direction of the crack chains that formed up to the first slip, where the
+model first fails as a whole (the paper's echelon cracks at an angle to the shear plane:
+crack_chains, first_slip_index).
 """
 import json
 import math
@@ -50,8 +53,8 @@ PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its hei
 # with the run's length
 STICK_SLIP = 0.1
 # the first slip's peak is at least this share of the largest force: the drops of a force still
-# near zero are the noise of a loose packing at rest (variant 3 of doc/faults.md: 10 % of its
-# largest force at its first thermo row), not the model failing
+# near zero are the noise of a loose packing at rest (variant 3 of doc/faults.md: a drop of 11 %
+# of its largest force over its first two thermo rows), not the model failing
 LOADED = 0.5
 # neighbouring failures of one crack: within this many median diameters of each other (the
 # springs side by side along a crack, their midpoints about a diameter apart, log-normal sizes)
