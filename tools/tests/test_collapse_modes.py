@@ -10,12 +10,16 @@ from edemgen.analysis import fragments
 TIMES = np.linspace(0.0, 4.0, 41)
 
 
-def history(stories, crushed=(), tilt=None, intact=None, weak=None):
+def history(stories, crushed=(), tilt=None, intact=None, weak=None, off=None):
     """A synthetic run: crushed {story: time}, tilt {level: (start time, degrees per s)},
-    intact {member name: time its springs all fail} (others stay intact)."""
+    intact {member name: time its springs all fail} (others stay intact), off {story: (from, to)}
+    the times its top floor is not over the level below (to None: the end)."""
     ratios = np.ones((len(TIMES), stories))
     for story, t in dict(crushed).items():
         ratios[TIMES >= t, story - 1] = 0.2
+    over = np.ones((len(TIMES), stories), dtype=bool)
+    for story, (start, end) in (off or {}).items():
+        over[(TIMES >= start) & (TIMES <= (np.inf if end is None else end)), story - 1] = False
     tilts = {level: np.zeros_like(TIMES) for level in range(stories + 1)}
     for level, (start, rate) in (tilt or {}).items():
         tilts[level] = np.clip((TIMES - start) * rate, 0.0, None)
@@ -24,7 +28,7 @@ def history(stories, crushed=(), tilt=None, intact=None, weak=None):
     def share(part):
         return np.mean([np.where(TIMES >= failing.get(name, np.inf), 0.0, 1.0) for name in part], axis=0)
 
-    return cm.CollapseHistory(TIMES, ratios, tilts, share, stories, weak)
+    return cm.CollapseHistory(TIMES, ratios, tilts, share, stories, weak, drops=ratios, over=over)
 
 
 def everything(stories):
@@ -65,10 +69,17 @@ def test_tumbling_rotates_the_part_above_the_weak_story():
     assert not cm.tumbling(history(12, {4: 1.0}, tilt={0: (1.0, 30.0)}, weak=4))["matches"]
 
 
-def test_cypress_upper_deck_drops_after_the_hinges():
+def test_cypress_upper_deck_comes_down_onto_the_lower_one_after_the_hinges():
     assert cm.cypress(history(2, {2: 1.5}), hinges_lost_at=1.0)["matches"]
-    assert not cm.cypress(history(2, {2: 1.5, 1: 1.6}), hinges_lost_at=1.0)["matches"]
+    assert not cm.cypress(history(2, {2: 1.5, 1: 1.6}), hinges_lost_at=1.0)["matches"]     # the lower story too
     assert not cm.cypress(history(2, {2: 1.5}), hinges_lost_at=None)["matches"]
+    assert not cm.cypress(history(2, {2: 1.5}), hinges_lost_at=2.0)["matches"]             # before the hinges
+    beside = cm.cypress(history(2, {2: 1.5}, off={2: (1.4, None)}), hinges_lost_at=1.0)    # fell beside it
+    assert not beside["matches"] and "its deck off the lower one" in beside["measured"]
+    # a deck sliding over the lower one's end rests on it from where it last came over it
+    crossed = cm.cypress(history(2, {2: 1.5}, off={2: (1.4, 2.05)}), hinges_lost_at=1.0)
+    assert crossed["matches"] and "on the lower one from 2.10 s" in crossed["measured"]
+    assert not cm.cypress(history(2, {2: 1.5}, off={2: (2.0, None)}), hinges_lost_at=1.0)["matches"]
 
 
 def test_fragments_are_the_connected_pieces():

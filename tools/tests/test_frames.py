@@ -2,6 +2,7 @@
 paper) and "Simulation of collapse of structures due to earthquakes using the extended
 distinct element method", the concrete specimen of the frame paper's Case 1, and the linear
 modes the frames' input frequency comes from."""
+import json
 import math
 import os
 import subprocess
@@ -79,6 +80,23 @@ def test_frame_layouts(kind, element, across):
     assert ("hinges" in names) == (kind == "cypress")
     for s in range(n_stories):
         assert (member == names.index(f"story {s + 1} columns")).sum() > 0
+
+
+@pytest.mark.parametrize("element, across", [(0.4, 2), (0.2, 4)])
+def test_the_cypress_hinges_are_the_feet_of_the_upper_columns(element, across):
+    """The hinges are the upper columns' springs within a section's depth of the lower deck (the
+    pedestals) and their joints with it: per column, `across` joints, and the square of
+    `across` x `across` elements joined inside, 2 across (across - 1) springs."""
+    frame = frames.Frame(kind="cypress", element=element, across=across)
+    geometry = frames.FrameGeometry(frame)
+    pairs, member = geometry.springs()
+    hinges = pairs[member == geometry.member_names().index("hinges")]
+    assert len(hinges) == 2 * (across + 2 * across * (across - 1))
+    deck = geometry.points[(geometry.kind == "floor") & (geometry.story == 0), 1].max()
+    heights = geometry.points[hinges][:, :, 1]
+    assert heights.min() == pytest.approx(deck) and heights.max() == pytest.approx(deck + frame.section())
+    feet = geometry.points[geometry.column_foot]
+    assert (geometry.story[geometry.column_foot] == 1).all() and len(feet) == 2 * across * across
 
 
 def section_cut(frame, height):
@@ -212,6 +230,21 @@ def test_the_slender_frame_rocks_and_overturns_as_a_body(tmp_path):
     rigid = text[text.index("the rigid block"):]
     assert f"at {summary['sine_hz']:.3f} Hz it tilts past 60 deg" in rigid
     assert f"frequency {summary['first_sway_hz']:.3f} Hz it stands" in rigid
+
+
+def test_the_cypress_upper_deck_comes_down_onto_the_lower_one(tmp_path):
+    """At the scene's defaults the hinges break and the upper deck comes to rest on the lower
+    one, which stands; unshaken the frame carries its own weight (no hinge fails over the same
+    run): the mode is the shaking's, not a frame too weak to stand."""
+    for amplitude, name in ((None, "shaken"), (1e-4, "unshaken")):
+        frame = frames.Frame(kind="cypress", amplitude_g=amplitude)
+        summary = frames.generate(frame, tmp_path / name)
+        lammps_run.run("in.frame", tmp_path / name, nprocs=2, log="log.frame")
+        frames.report(tmp_path / name, summary, frame.layout())
+    collapse = {name: json.loads((tmp_path / name / "collapse.json").read_text()) for name in ("shaken", "unshaken")}
+    assert collapse["shaken"]["mode"]["matches"], collapse["shaken"]["mode"]["measured"]
+    assert collapse["shaken"]["members"]["story 1 columns"]["failed"] == 0
+    assert collapse["unshaken"]["members"]["hinges"]["failed"] == 0 and not collapse["unshaken"]["mode"]["matches"]
 
 
 def test_the_sine_ends_at_a_zero_of_its_acceleration_and_the_frame_moves_on_after_it(tmp_path):

@@ -40,6 +40,8 @@ class CollapseHistory:
     stories: int
     weak: int = None
     rigid_motion: object = None    # level -> (deviation from a rigid motion, its rotation in deg) over time
+    drops: np.ndarray = None       # times x stories: the vertical story height ratios
+    over: np.ndarray = None        # times x stories: the story's top floor over the level below it
 
     def rigid_up_to(self, level):
         """The largest rotation (deg) the part above level reaches while it moves as a block
@@ -162,12 +164,27 @@ def tumbling(h):
 
 
 def cypress(h, hinges_lost_at):
-    upper, lower = h.crushed_at(2), h.crushed_at(1)
-    drops = upper is not None and hinges_lost_at is not None and upper >= hinges_lost_at and lower is None
+    """The upper deck comes down onto the lower one and rests on it: measured vertically, since
+    a portal that racks sideways off the lower deck, or falls beside it, keeps its distance
+    from it; at the end, since a deck sliding over the lower one's end crosses it on its way."""
+    on_it = (h.drops[:, 1] < CRUSHED) & h.over[:, 1]
+    resting = len(on_it) if on_it.all() else int(np.argmin(on_it[::-1]))     # the snapshots it rests on it to the end
+    lower = float(h.drops[:, 0].min())
     hinge_text = f"{hinges_lost_at:.2f} s" if hinges_lost_at is not None else "never"
-    return _result(drops, f"the hinges lose half their springs, then the upper deck drops onto the lower deck "
-                   f"(the upper story's clear height below {CRUSHED:.0%}) while the lower story stands",
-                   f"hinges lost half at {hinge_text}; stories crushed: {_crushed_list(h)}")
+    end = f"the upper story at {100 * h.drops[-1, 1]:.0f} % of its clear height at the end"
+    if resting:
+        since = float(h.times[len(on_it) - resting])
+        upper = f"the upper deck on the lower one from {since:.2f} s ({end})"
+    else:
+        upper = end + ("" if h.over[-1, 1] else ", its deck off the lower one")
+    after_hinges = resting > 0 and hinges_lost_at is not None and since >= hinges_lost_at
+    return _result(after_hinges and lower >= CRUSHED,
+                   f"the hinges lose half their springs, then the upper deck comes down onto the lower deck and rests "
+                   f"on it (at the end the upper story's clear height, vertically, below {CRUSHED:.0%} of its "
+                   f"initial, with the upper deck's centroid over the lower deck) while the lower story stands (its "
+                   f"clear height at least {CRUSHED:.0%} throughout)",
+                   f"hinges lost half at {hinge_text}; {upper}; the lower story's clear height at least "
+                   f"{100 * lower:.0f} %")
 
 
 MODES = {"pancake": pancake, "soft-story": soft_story, "weak-floor": weak_floor, "slender": slender,

@@ -20,13 +20,14 @@ concrete strengths times a factor, which is how the kinds differ:
                the frame rocks on its footing (collapse paper Fig. 5)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line, the columns
                and floors above it 3 times as strong (Hyatt Terrace type, collapse paper Fig. 8)
-  cypress      double deck, 1 bay of 10 m, hinges (joints at 0.15 of the concrete strength) at
-               the bottom ends of the upper-deck columns (collapse paper Fig. 4)
+  cypress      double deck, 1 bay of 10 m, hinges (0.2 of the concrete strength) at the bottom
+               ends of the upper-deck columns, on a strong lower frame, shaken at 0.5 g
+               (collapse paper Fig. 4)
 
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g (the weak-floor frame 0.7 g, below) for 6 s, ended at the nearest zero of
+the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s, ended at the nearest zero of
 its acceleration (whole half periods). The run lasts the 6 s and AFTER_SHAKING = 3 s more,
 about 3 s after the sine: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
@@ -73,6 +74,32 @@ members 3 times as strong (UPPER_PART_BRACING) stand for what braces a building'
 stories below give way and the part above tips as a block, rigid up to 11 deg, then deforming
 as it comes down; it passes 30 deg with 83 % of its springs intact.
 
+The Cypress viaduct's upper columns stood on hinges at the tops of short pedestals over the
+lower deck, and these joints, short of ties, failed in shear: the upper deck came down onto the
+lower one, its columns falling aside. The frame's hinges are that joint: the upper columns' springs
+within a section's depth of the lower deck (the pedestal) and their joint with it, at
+CYPRESS_HINGES = 0.2 of the concrete strength. The collapse paper gives no strengths; what else
+the mode needs was measured (the scene's defaults but for the strengths named):
+  - hinges only at the joint (its row of springs) at 0.15, with every other member of the reference
+    strength: the hinges crack under the frame's own weight (a hinge passes no moment) and the
+    upper portal stands on them, their bars holding it, through 0.4 g;
+  - the same hinges without bars: the portal is a mechanism; it racks sideways and its deck falls
+    beside the lower deck (the upper story's clear height -35 %), pulling the lower frame down;
+  - brittle upper columns (0.2-0.5 of the strength) shatter and the deck comes down, but the
+    lower deck breaks under it and the lower story is crushed (down to 11 % of its clear height),
+    and columns of 0.3 give way under the frame's own weight (within 5 s, unshaken);
+  - the hinges and pedestals at 0.15: they crack under the frame's own weight and the unshaken
+    portal racks 1.4 m within 5 s. At 0.2 nothing fails over 9 s unshaken.
+So the lower frame, its columns and both deck girders, is CYPRESS_LOWER_FRAME = 3 times as strong:
+the lower columns carry both decks and the girders the decks' slabs over the 10 m bay, sections
+deeper than the two elements that every member has here. Shaken at 0.4 g the portal racks and its
+deck slides over the lower deck's end (6.1-6.6 s, on one or two ranks) and hangs off it; at
+CYPRESS_AMPLITUDE = 0.5 g (within the strongest records' peaks, as the bridge paper's record has)
+the pedestals break, the deck comes down onto the lower one within 3 s and rests on it, its
+columns falling aside and the lower story standing, on one or two ranks. The finer frame's pedestals
+crack through but hold the deck (the upper story at 97 % of its clear height): the report's
+resolution section gives it.
+
 The strengths are per area of section (the tensile strength as the springs' critical strain,
 the shear and compressive strengths and the bars per element face), and the masses per area, so a finer frame
 (--element 0.2 --across 4) has the same sections, masses and capacities in tension, shear and
@@ -91,8 +118,7 @@ a spring resists, intact or cracked, ends at concrete's compressive strength (`c
 30 MPa on the spring's face, times the member's strength factor; crushing_force): the
 papers' springs have no such limit, and without it a cracked column carried any load, the
 impact of a falling story included. In the default frames it crushes 140-460 springs, most of
-them in the debris of a collapse (none in the Cypress viaduct, whose hinges crack but are not
-crushed), and changes no collapse mode. Loose elements
+them in the debris of a collapse, and changes no collapse mode. Loose elements
 touch as concrete debris (materials.Debris: friction and rolling resistance), so that rubble
 heaps up instead of flowing. The report tests the collapse paper's mode of the kind
 (analysis/collapse_modes.py, its criterion printed beside the verdict, on the positions every
@@ -122,6 +148,9 @@ FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
 WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
+CYPRESS_HINGES = 0.2               # strength factor of the Cypress viaduct's hinges and their pedestals (the module doc)
+CYPRESS_LOWER_FRAME = 3.0          # ... of its lower columns and deck girders, which take the upper deck's fall
+CYPRESS_AMPLITUDE = 0.5            # g: what brings its upper deck down to rest on the lower one (the module doc)
 AFTER_SHAKING = 3.0                # s the run goes on after the sine: the tallest frame's free fall (the module doc)
 POSITIONS_EVERY = 0.1              # s between the positions the modes are judged on, at most: their times' resolution
 
@@ -152,7 +181,9 @@ KINDS = {
     # the part above the weak story braced (UPPER_PART_BRACING): it tips as a block
     "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 4 + (UPPER_PART_BRACING,) * 8,
                      floors=(1.0,) * 3 + (UPPER_PART_BRACING,) * 9, weak_line=(4, 0, 0.2)),
-    "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(1.0, 1.0), hinges=0.15),
+    # weak hinges on their pedestals over a strong lower frame (CYPRESS_HINGES, CYPRESS_LOWER_FRAME)
+    "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(CYPRESS_LOWER_FRAME, 1.0),
+                    floors=(CYPRESS_LOWER_FRAME,) * 2, hinges=CYPRESS_HINGES, amplitude_g=CYPRESS_AMPLITUDE),
 }
 
 
@@ -185,7 +216,8 @@ class Frame:
     floor_mass: float = None         # floor elements' mass factor (None: the kind's)
     damping: float = 0.05
     safety: float = 0.2
-    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, slender 0.25)",
+    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, cypress 0.5, "
+                                   "slender 0.25)",
                                    flag="--amplitude", type=float)
     duration: float = parameter(None, "s", "simulated time after settling", type=float,
                                 none_means=f"the shaking and {AFTER_SHAKING:g} s more")
@@ -261,6 +293,7 @@ class FrameGeometry:
         self.bay_cells = max(2 * across, frame.cells(layout["bay"]))
         self.width_cells = layout["bays"] * self.bay_cells + across
         self.cells = {}                                            # (i, k) -> (part, story, line)
+        foot = set()       # cells of the upper stories' columns within a section's depth of their floor
         for i in range(-1, self.width_cells + 1):
             self.cells[(i, 0)] = ("ground", -1, -1)
         bottom = 1
@@ -269,6 +302,8 @@ class FrameGeometry:
                 for line in range(layout["bays"] + 1):
                     for i in range(line * self.bay_cells, line * self.bay_cells + across):
                         self.cells[(i, k)] = ("column", s, line)
+                        if s > 0 and k < bottom + across:
+                            foot.add((i, k))
             for k in range(bottom + rows - across, bottom + rows):
                 for i in range(self.width_cells):
                     self.cells[(i, k)] = ("floor", s, -1)
@@ -276,6 +311,7 @@ class FrameGeometry:
         keys = sorted(self.cells)
         self.points = np.array([(i * d, k * d, 0.0) for i, k in keys])
         self.part = [self.cells[key] for key in keys]
+        self.column_foot = np.array([key in foot for key in keys])
         kind = np.array([p[0] for p in self.part])
         self.types = np.where(kind == "ground", GROUND, np.where(kind == "floor", FLOOR, FREE))
         self.story = np.array([p[1] for p in self.part])
@@ -294,13 +330,14 @@ class FrameGeometry:
         pairs = cKDTree(self.points).query_pairs(1.05 * self.d, output_type="ndarray")
         result = []
         for i, j in pairs:
-            member = self._member(self.part[i], self.part[j], names)
+            member = self._member(i, j, names)
             if member is not None:
                 result.append((i, j, member))
         result = np.array(result, dtype=int)
         return result[:, :2], result[:, 2]
 
-    def _member(self, a, b, names):
+    def _member(self, i, j, names):
+        a, b = self.part[i], self.part[j]
         kinds = {a[0], b[0]}
         if kinds == {"ground"}:
             return None
@@ -308,11 +345,19 @@ class FrameGeometry:
             return names.index("foundation")
         if kinds == {"floor"}:
             return names.index(f"floor {a[1] + 1}") if a[1] == b[1] else None
+        if self.layout["hinges"] is not None and self._in_hinge(i, j):
+            return names.index("hinges")
         column = a if a[0] == "column" else b
-        other = b if column is a else a
-        if other[0] == "floor" and other[1] < column[1] and self.layout["hinges"] is not None and column[1] > 0:
-            return names.index("hinges")    # the bottom end of an upper-deck column
         return names.index(f"story {column[1] + 1} columns")
+
+    def _in_hinge(self, i, j):
+        """Whether the spring i-j is in the hinge at the bottom end of an upper-deck column: the
+        column's foot (a section's depth above its floor, the pedestal the hinge is on) and its
+        joint with that floor."""
+        if self.column_foot[i] and self.column_foot[j]:
+            return True
+        foot, other = (self.part[i], self.part[j]) if self.column_foot[i] else (self.part[j], self.part[i])
+        return bool(self.column_foot[i] or self.column_foot[j]) and other[0] == "floor" and other[1] == foot[1] - 1
 
     def strength_factors(self):
         """{member name: factor on the tensile and shear strength}, and the weak column line."""
@@ -557,18 +602,32 @@ def clear_heights(points, levels):
     return bottoms - tops - diameter
 
 
-def clear_height_ratios(start, levels):
+def clear_height_ratios(start, levels, vertical=False):
     """the levels' centres (level_centres) -> each story's clear height over its initial one
     (collapse_modes' story height ratio). The floors' faces follow their centroids: a floor
     keeps its depth, so the distance between two floors' centroids less their half depths
     (face_offsets) is the clear height between them. The distance, not its vertical part: a story
-    racked sideways reads as taller than its floors' heights make it."""
+    racked sideways reads as taller than its floors' heights make it. vertical: the height of
+    the floor above over the one below instead (negative once it is lower), what a deck that
+    came down onto another one, or beside it, lost."""
+    def apart(centres):
+        steps = np.diff(centres, axis=0)
+        return steps[:, 1] if vertical else np.linalg.norm(steps, axis=1)
+
     clear = clear_heights(start, levels)
-    face_offsets = np.linalg.norm(np.diff(level_centres(start, levels), axis=0), axis=1) - clear
+    face_offsets = apart(level_centres(start, levels)) - clear
 
     def ratios(centres):
-        return (np.linalg.norm(np.diff(centres, axis=0), axis=1) - face_offsets) / clear
+        return (apart(centres) - face_offsets) / clear
     return ratios
+
+
+def floors_over(points, levels):
+    """Whether each story's top floor has its centroid above the level below it (within the x
+    extent of that level's elements): a floor that came down onto the one below, not beside it."""
+    below = [points[level, 0] for level in levels[:-1]]
+    above = [points[level, 0].mean() for level in levels[1:]]
+    return np.array([x.min() <= centre <= x.max() for x, centre in zip(below, above)])
 
 
 def collapse_history(outdir, dt, layout):
@@ -579,12 +638,15 @@ def collapse_history(outdir, dt, layout):
     story, kind = saved["story"], saved["kind"]
     floors = level_masks(story, kind)
     story_ratios = clear_height_ratios(saved["points"][:, :2], floors)
-    times, ratios, tilts, snapshots = [], [], [], []
+    story_drops = clear_height_ratios(saved["points"][:, :2], floors, vertical=True)
+    times, ratios, drops, over, tilts, snapshots = [], [], [], [], [], []
     for step, points in positions_by_step(outdir):
         snapshots.append(points)
         centres = level_centres(points, floors)
         times.append(step * dt)
         ratios.append(story_ratios(centres))
+        drops.append(story_drops(centres))
+        over.append(floors_over(points, floors))
         axes = centres[-1] - centres[:-1]          # from each level to the roof
         tilts.append(np.degrees(np.arctan2(np.abs(axes[:, 0]), axes[:, 1])))
     times, tilts = np.array(times), np.array(tilts)
@@ -605,7 +667,7 @@ def collapse_history(outdir, dt, layout):
 
     tilt_by_level = {level: tilts[:, level] for level in range(tilts.shape[1])}
     return collapse_modes.CollapseHistory(times, np.array(ratios), tilt_by_level, intact, layout["stories"],
-                                          weak_story(layout), rigid_motion)
+                                          weak_story(layout), rigid_motion, np.array(drops), np.array(over))
 
 
 def weak_story(layout):
