@@ -10,13 +10,17 @@ from edemgen.analysis import fragments
 TIMES = np.linspace(0.0, 4.0, 41)
 
 
-def history(stories, crushed=(), tilt=None, intact=None, weak=None, off=None):
+def history(stories, crushed=(), tilt=None, intact=None, weak=None, vertical=None, off=None):
     """A synthetic run: crushed {story: time}, tilt {level: (start time, degrees per s)},
-    intact {member name: time its springs all fail} (others stay intact), off {story: (from, to)}
-    the times its top floor is not over the level below (to None: the end)."""
-    ratios = np.ones((len(TIMES), stories))
-    for story, t in dict(crushed).items():
-        ratios[TIMES >= t, story - 1] = 0.2
+    intact {member name: time its springs all fail} (others stay intact); vertical {story:
+    time} the vertical ratios' crushing (None: as crushed's), off {story: (from, to)} the times
+    its top floor is not over the level below (to None: the end)."""
+    def ratios_of(times_crushed):
+        ratios = np.ones((len(TIMES), stories))
+        for story, t in dict(times_crushed).items():
+            ratios[TIMES >= t, story - 1] = 0.2
+        return ratios
+
     over = np.ones((len(TIMES), stories), dtype=bool)
     for story, (start, end) in (off or {}).items():
         over[(TIMES >= start) & (TIMES <= (np.inf if end is None else end)), story - 1] = False
@@ -28,7 +32,8 @@ def history(stories, crushed=(), tilt=None, intact=None, weak=None, off=None):
     def share(part):
         return np.mean([np.where(TIMES >= failing.get(name, np.inf), 0.0, 1.0) for name in part], axis=0)
 
-    return cm.CollapseHistory(TIMES, ratios, tilts, share, stories, weak, drops=ratios, over=over)
+    return cm.CollapseHistory(TIMES, ratios_of(crushed), tilts, share, stories, weak,
+                              vertical_ratios=ratios_of(crushed if vertical is None else vertical), over_level_below=over)
 
 
 def everything(stories):
@@ -70,16 +75,24 @@ def test_tumbling_rotates_the_part_above_the_weak_story():
 
 
 def test_cypress_upper_deck_comes_down_onto_the_lower_one_after_the_hinges():
-    assert cm.cypress(history(2, {2: 1.5}), hinges_lost_at=1.0)["matches"]
-    assert not cm.cypress(history(2, {2: 1.5, 1: 1.6}), hinges_lost_at=1.0)["matches"]     # the lower story too
-    assert not cm.cypress(history(2, {2: 1.5}), hinges_lost_at=None)["matches"]
-    assert not cm.cypress(history(2, {2: 1.5}), hinges_lost_at=2.0)["matches"]             # before the hinges
-    beside = cm.cypress(history(2, {2: 1.5}, off={2: (1.4, None)}), hinges_lost_at=1.0)    # fell beside it
-    assert not beside["matches"] and "its deck off the lower one" in beside["measured"]
+    """Judged on the vertical ratios: a deck that came down reads as a story of full height by
+    the distance between the decks when it racked sideways (crushed stays empty here)."""
+    def cypress(vertical, hinges_lost_at=1.0, off=None):
+        return cm.cypress(history(2, vertical=vertical, off=off), hinges_lost_at=hinges_lost_at)
+
+    assert cypress({2: 1.5})["matches"]
+    assert not cm.cypress(history(2, {2: 1.5}, vertical={}), hinges_lost_at=1.0)["matches"]   # not vertically
+    assert not cypress({2: 1.5, 1: 1.6})["matches"]                        # the lower story came down too
+    assert not cypress({2: 1.5}, hinges_lost_at=None)["matches"]
+    assert not cypress({2: 1.5}, hinges_lost_at=2.0)["matches"]            # before the hinges
+    beside = cypress({2: 1.5}, off={2: (1.4, None)})                       # fell beside it
+    assert not beside["matches"] and "its deck not over the lower one" in beside["measured"]
     # a deck sliding over the lower one's end rests on it from where it last came over it
-    crossed = cm.cypress(history(2, {2: 1.5}, off={2: (1.4, 2.05)}), hinges_lost_at=1.0)
+    crossed = cypress({2: 1.5}, off={2: (1.4, 2.05)})
     assert crossed["matches"] and "on the lower one from 2.10 s" in crossed["measured"]
-    assert not cm.cypress(history(2, {2: 1.5}, off={2: (2.0, None)}), hinges_lost_at=1.0)["matches"]
+    assert not cypress({2: 1.5}, off={2: (2.0, None)})["matches"]
+    always = cypress({2: 0.0}, hinges_lost_at=0.0)                         # on it from the first snapshot
+    assert always["matches"] and "from 0.00 s" in always["measured"]
 
 
 def test_fragments_are_the_connected_pieces():

@@ -32,7 +32,9 @@ RIGID = 0.05           # a part within 5 % of its size (RMS) of a rigid motion m
 class CollapseHistory:
     """times (s); ratios (times x stories); tilts {level: degrees over time}, level 0 the ground
     and s the floor on top of story s; intact(part) -> share over time, part a set of member
-    names; stories; weak: the kind's weak story (1-based) or None."""
+    names; stories; weak: the kind's weak story (1-based) or None; vertical_ratios (times x
+    stories) and over_level_below (times x stories, bool): the vertical story height ratios and
+    whether each story's top floor is over the level below it."""
     times: np.ndarray
     ratios: np.ndarray
     tilts: dict
@@ -40,8 +42,8 @@ class CollapseHistory:
     stories: int
     weak: int = None
     rigid_motion: object = None    # level -> (deviation from a rigid motion, its rotation in deg) over time
-    drops: np.ndarray = None       # times x stories: the vertical story height ratios
-    over: np.ndarray = None        # times x stories: the story's top floor over the level below it
+    vertical_ratios: np.ndarray = None
+    over_level_below: np.ndarray = None
 
     def rigid_up_to(self, level):
         """The largest rotation (deg) the part above level reaches while it moves as a block
@@ -166,24 +168,26 @@ def tumbling(h):
 def cypress(h, hinges_lost_at):
     """The upper deck comes down onto the lower one and rests on it: measured vertically, since
     a portal that racks sideways off the lower deck, or falls beside it, keeps its distance
-    from it; at the end, since a deck sliding over the lower one's end crosses it on its way."""
-    on_it = (h.drops[:, 1] < CRUSHED) & h.over[:, 1]
-    resting = len(on_it) if on_it.all() else int(np.argmin(on_it[::-1]))     # the snapshots it rests on it to the end
-    lower = float(h.drops[:, 0].min())
+    from it; at the end, since a deck sliding over the lower one's end crosses it on its way.
+    hinges_lost_at: when the hinges (their joints and pedestals) lost half their springs."""
+    upper, lower = h.vertical_ratios[:, 1], float(h.vertical_ratios[:, 0].min())
+    on_it = (upper < CRUSHED) & h.over_level_below[:, 1]
+    off = np.flatnonzero(~on_it)
+    first_resting = off[-1] + 1 if len(off) else 0      # the first snapshot of those on it to the end
     hinge_text = f"{hinges_lost_at:.2f} s" if hinges_lost_at is not None else "never"
-    end = f"the upper story at {100 * h.drops[-1, 1]:.0f} % of its clear height at the end"
-    if resting:
-        since = float(h.times[len(on_it) - resting])
-        upper = f"the upper deck on the lower one from {since:.2f} s ({end})"
+    end = f"the upper story at {100 * upper[-1]:.0f} % of its clear height at the end"
+    since = float(h.times[first_resting]) if first_resting < len(on_it) else None
+    if since is not None:
+        deck = f"the upper deck on the lower one from {since:.2f} s ({end})"
     else:
-        upper = end + ("" if h.over[-1, 1] else ", its deck off the lower one")
-    after_hinges = resting > 0 and hinges_lost_at is not None and since >= hinges_lost_at
+        deck = end + ("" if h.over_level_below[-1, 1] else ", its deck not over the lower one")
+    after_hinges = since is not None and hinges_lost_at is not None and since >= hinges_lost_at
     return _result(after_hinges and lower >= CRUSHED,
-                   f"the hinges lose half their springs, then the upper deck comes down onto the lower deck and rests "
-                   f"on it (at the end the upper story's clear height, vertically, below {CRUSHED:.0%} of its "
-                   f"initial, with the upper deck's centroid over the lower deck) while the lower story stands (its "
-                   f"clear height at least {CRUSHED:.0%} throughout)",
-                   f"hinges lost half at {hinge_text}; {upper}; the lower story's clear height at least "
+                   f"the hinges (their joints and pedestals) lose half their springs, then the upper deck comes down "
+                   f"onto the lower deck and rests on it (at the end the upper story's clear height, vertically, "
+                   f"below {CRUSHED:.0%} of its initial, with the upper deck's centroid over the lower deck) while the "
+                   f"lower story stands (its clear height at least {CRUSHED:.0%} throughout)",
+                   f"hinges lost half at {hinge_text}; {deck}; the lower story's clear height at least "
                    f"{100 * lower:.0f} %")
 
 

@@ -310,9 +310,10 @@ def frames_section(cases, figures, names):
              "across its cracks (bond_style edem's steel keywords: 1 % of steel per face, yielding at 400 MPa, "
              "rupturing at 10 % strain; none in the pancake frame, whose columns the collapse paper calls "
              "masonry), loose elements touching as concrete debris, and the horizontal sine at the frame's first "
-             "sway frequency, 0.4 g for 6 s (the weak-floor frame 0.7 g: what brings its upper part down onto its "
-             "weak story; the Cypress viaduct 0.5 g: what brings its upper deck down to rest on the lower one); the "
-             "slender frame's at its rocking frequency, 0.25 g for 12 s (once "
+             f"sway frequency, {frames.DEFAULT_LAYOUT['amplitude_g']:g} g for {frames.DEFAULT_LAYOUT['shaking']:g} s "
+             f"(the weak-floor frame {frames.WEAK_FLOOR_AMPLITUDE:g} g: what brings its upper part down onto its "
+             f"weak story; the Cypress viaduct {frames.CYPRESS_AMPLITUDE:g} g: what brings its upper deck down to "
+             "rest on the lower one); the slender frame's at its rocking frequency, 0.25 g for 12 s (once "
              "its anchors crack it rocks on its footing as a block, Housner's inverted pendulum, whose resonance "
              "is far below the elastic sway: the scene's module gives the numbers). Each run goes on "
              f"{frames.AFTER_SHAKING:g} s after the sine, the time the top of the tallest frame takes to fall to "
@@ -321,11 +322,11 @@ def frames_section(cases, figures, names):
              "tumbling frame's weak story, above the soft-story frame's first story and around the weak-floor "
              "frame's fourth story are braced: their columns "
              f"and floors {frames.UPPER_PART_BRACING:g} times as strong, for the walls that brace such stories. The "
-             f"Cypress viaduct's hinges, on pedestals a section deep, are {frames.CYPRESS_HINGES:g} of the concrete "
-             f"strength, and its lower frame (its columns and both deck girders) {frames.CYPRESS_LOWER_FRAME:g} times "
-             "as strong, to take the upper deck's fall (our choices: the collapse paper gives no strengths; the "
-             "scene's module gives what the frames did without them). The criterion of each mode is printed with "
-             "its measure.", "",
+             f"Cypress viaduct's hinges, with their pedestals a section deep, have {frames.CYPRESS_HINGES:g} times the "
+             "reference strengths (tension, shear, compression, the bars' yield), and its deck girders and lower "
+             f"columns {frames.CYPRESS_GIRDERS_AND_LOWER_COLUMNS:g} times, to take the upper deck's fall (our "
+             "choices: the collapse paper gives no strengths; the scene's module gives what the frames did without "
+             "them). The criterion of each mode is printed with its measure.", "",
              *header_row("frame", "elements", "mode matches", "criterion", "measured", "pieces at the end", "wall (s)")]
     for kind, case in cases.items():
         tables = case["fragments"]

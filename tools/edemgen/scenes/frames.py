@@ -20,15 +20,15 @@ concrete strengths times a factor, which is how the kinds differ:
                the frame rocks on its footing (collapse paper Fig. 5)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line, the columns
                and floors above it 3 times as strong (Hyatt Terrace type, collapse paper Fig. 8)
-  cypress      double deck, 1 bay of 10 m, hinges (0.2 of the concrete strength) at the bottom
-               ends of the upper-deck columns, on a strong lower frame, shaken at 0.5 g
+  cypress      double deck, 1 bay of 10 m, weak hinges (strength factor 0.2) at the bottom ends
+               of the upper-deck columns, strong girders and lower columns, shaken at 0.5 g
                (collapse paper Fig. 4)
 
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s, ended at the nearest zero of
-its acceleration (whole half periods). The run lasts the 6 s and AFTER_SHAKING = 3 s more,
+the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
+ended at the nearest zero of its acceleration (whole half periods). The run lasts the 6 s and AFTER_SHAKING = 3 s more,
 about 3 s after the sine: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g). The report judges the mode over the whole run. Watched 6 s only,
@@ -76,29 +76,33 @@ as it comes down; it passes 30 deg with 83 % of its springs intact.
 
 The Cypress viaduct's upper columns stood on hinges at the tops of short pedestals over the
 lower deck, and these joints, short of ties, failed in shear: the upper deck came down onto the
-lower one, its columns falling aside. The frame's hinges are that joint: the upper columns' springs
-within a section's depth of the lower deck (the pedestal) and their joint with it, at
-CYPRESS_HINGES = 0.2 of the concrete strength. The collapse paper gives no strengths; what else
-the mode needs was measured (the scene's defaults but for the strengths named):
-  - hinges only at the joint (its row of springs) at 0.15, with every other member of the reference
-    strength: the hinges crack under the frame's own weight (a hinge passes no moment) and the
-    upper portal stands on them, their bars holding it, through 0.4 g;
+lower one, its columns falling aside. The frame's hinges are that joint: the upper columns'
+springs within a section's depth of the lower deck (the pedestal) and their joints with it, of
+strength factor CYPRESS_HINGES = 0.2 (as every member's factor: on its tensile, shear and
+compressive strengths and its bars' yield). The collapse paper gives no strengths; what the
+mode needs was measured at 0.4 g, the other members of factor 1 unless named:
+  - hinges only at the joints (their row of springs), factor 0.15: they crack under the frame's
+    own weight (a hinge passes no moment) and the upper portal stands on them, their bars
+    holding it;
   - the same hinges without bars: the portal is a mechanism; it racks sideways and its deck falls
     beside the lower deck (the upper story's clear height -35 %), pulling the lower frame down;
-  - brittle upper columns (0.2-0.5 of the strength) shatter and the deck comes down, but the
-    lower deck breaks under it and the lower story is crushed (down to 11 % of its clear height),
-    and columns of 0.3 give way under the frame's own weight (within 5 s, unshaken);
-  - the hinges and pedestals at 0.15: they crack under the frame's own weight and the unshaken
-    portal racks 1.4 m within 5 s. At 0.2 nothing fails over 9 s unshaken.
-So the lower frame, its columns and both deck girders, is CYPRESS_LOWER_FRAME = 3 times as strong:
+  - those hinges (0.15, barred) under brittle upper columns (0.2-0.5) and girders of 3: the
+    columns shatter and the deck comes down, but the lower deck breaks under it and the lower
+    story is crushed (down to 11 % of its clear height); upper columns of 0.3 give way under
+    the frame's own weight (within 5 s, unshaken);
+  - hinges with their pedestals at 0.15, girders and lower columns of 3: unshaken, they crack
+    under the frame's own weight and the portal racks 1.4 m within 5 s. At 0.2 nothing fails
+    over 9 s unshaken.
+So the deck girders and the lower columns have the factor CYPRESS_GIRDERS_AND_LOWER_COLUMNS = 3:
 the lower columns carry both decks and the girders the decks' slabs over the 10 m bay, sections
-deeper than the two elements that every member has here. Shaken at 0.4 g the portal racks and its
-deck slides over the lower deck's end (6.1-6.6 s, on one or two ranks) and hangs off it; at
+deeper than the two elements that every member has here; the lower girder and columns take the
+upper deck's fall, and the upper girder comes down whole. Shaken at 0.4 g the portal racks and
+its deck slides over the lower deck's end (6.1-6.6 s, on one or two ranks) and hangs off it. At
 CYPRESS_AMPLITUDE = 0.5 g (within the strongest records' peaks, as the bridge paper's record has)
-the pedestals break, the deck comes down onto the lower one within 3 s and rests on it, its
-columns falling aside and the lower story standing, on one or two ranks. The finer frame's pedestals
-crack through but hold the deck (the upper story at 97 % of its clear height): the report's
-resolution section gives it.
+the pedestals break and the deck comes down onto the lower one 2.6-2.7 s after the shaking
+starts and rests on it, its columns falling aside and the lower story standing, on one or two
+ranks. The finer frame's pedestals crack through but hold the deck (the upper story at 97 % of
+its clear height): the report's resolution section gives it.
 
 The strengths are per area of section (the tensile strength as the springs' critical strain,
 the shear and compressive strengths and the bars per element face), and the masses per area, so a finer frame
@@ -117,8 +121,8 @@ paper introduced for collapsing concrete; --no-two-stage removes it instead. The
 a spring resists, intact or cracked, ends at concrete's compressive strength (`compression`,
 30 MPa on the spring's face, times the member's strength factor; crushing_force): the
 papers' springs have no such limit, and without it a cracked column carried any load, the
-impact of a falling story included. In the default frames it crushes 140-460 springs, most of
-them in the debris of a collapse, and changes no collapse mode. Loose elements
+impact of a falling story included. In the default frames it crushes 140-460 springs (the Cypress
+viaduct a few), most of them in the debris of a collapse, and changes no collapse mode. Loose elements
 touch as concrete debris (materials.Debris: friction and rolling resistance), so that rubble
 heaps up instead of flowing. The report tests the collapse paper's mode of the kind
 (analysis/collapse_modes.py, its criterion printed beside the verdict, on the positions every
@@ -149,7 +153,7 @@ ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking fr
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
 WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
 CYPRESS_HINGES = 0.2               # strength factor of the Cypress viaduct's hinges and their pedestals (the module doc)
-CYPRESS_LOWER_FRAME = 3.0          # ... of its lower columns and deck girders, which take the upper deck's fall
+CYPRESS_GIRDERS_AND_LOWER_COLUMNS = 3.0   # ... of its deck girders and lower columns: they take the upper deck's fall
 CYPRESS_AMPLITUDE = 0.5            # g: what brings its upper deck down to rest on the lower one (the module doc)
 AFTER_SHAKING = 3.0                # s the run goes on after the sine: the tallest frame's free fall (the module doc)
 POSITIONS_EVERY = 0.1              # s between the positions the modes are judged on, at most: their times' resolution
@@ -181,9 +185,9 @@ KINDS = {
     # the part above the weak story braced (UPPER_PART_BRACING): it tips as a block
     "tumbling": dict(stories=12, bays=2, columns=(1.0,) * 4 + (UPPER_PART_BRACING,) * 8,
                      floors=(1.0,) * 3 + (UPPER_PART_BRACING,) * 9, weak_line=(4, 0, 0.2)),
-    # weak hinges on their pedestals over a strong lower frame (CYPRESS_HINGES, CYPRESS_LOWER_FRAME)
-    "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(CYPRESS_LOWER_FRAME, 1.0),
-                    floors=(CYPRESS_LOWER_FRAME,) * 2, hinges=CYPRESS_HINGES, amplitude_g=CYPRESS_AMPLITUDE),
+    # weak hinges on their pedestals over a strong lower frame (CYPRESS_HINGES, CYPRESS_GIRDERS_AND_LOWER_COLUMNS)
+    "cypress": dict(stories=2, bays=1, bay=10.0, story=(7.6, 6.0), columns=(CYPRESS_GIRDERS_AND_LOWER_COLUMNS, 1.0),
+                    floors=(CYPRESS_GIRDERS_AND_LOWER_COLUMNS,) * 2, hinges=CYPRESS_HINGES, amplitude_g=CYPRESS_AMPLITUDE),
 }
 
 
@@ -293,7 +297,7 @@ class FrameGeometry:
         self.bay_cells = max(2 * across, frame.cells(layout["bay"]))
         self.width_cells = layout["bays"] * self.bay_cells + across
         self.cells = {}                                            # (i, k) -> (part, story, line)
-        foot = set()       # cells of the upper stories' columns within a section's depth of their floor
+        foot = set()       # cells of the upper stories' columns within a section's depth of the floor below
         for i in range(-1, self.width_cells + 1):
             self.cells[(i, 0)] = ("ground", -1, -1)
         bottom = 1
@@ -352,12 +356,13 @@ class FrameGeometry:
 
     def _in_hinge(self, i, j):
         """Whether the spring i-j is in the hinge at the bottom end of an upper-deck column: the
-        column's foot (a section's depth above its floor, the pedestal the hinge is on) and its
-        joint with that floor."""
-        if self.column_foot[i] and self.column_foot[j]:
-            return True
-        foot, other = (self.part[i], self.part[j]) if self.column_foot[i] else (self.part[j], self.part[i])
-        return bool(self.column_foot[i] or self.column_foot[j]) and other[0] == "floor" and other[1] == foot[1] - 1
+        column's foot (a section's depth above the floor below it, the pedestal the hinge is on)
+        and its joint with that floor."""
+        feet = [k for k in (i, j) if self.column_foot[k]]
+        if len(feet) != 1:
+            return len(feet) == 2
+        foot, other = self.part[feet[0]], self.part[j if feet[0] == i else i]
+        return other[0] == "floor" and other[1] == foot[1] - 1
 
     def strength_factors(self):
         """{member name: factor on the tensile and shear strength}, and the weak column line."""
@@ -622,12 +627,14 @@ def clear_height_ratios(start, levels, vertical=False):
     return ratios
 
 
-def floors_over(points, levels):
-    """Whether each story's top floor has its centroid above the level below it (within the x
-    extent of that level's elements): a floor that came down onto the one below, not beside it."""
-    below = [points[level, 0] for level in levels[:-1]]
-    above = [points[level, 0].mean() for level in levels[1:]]
-    return np.array([x.min() <= centre <= x.max() for x, centre in zip(below, above)])
+def floors_over_level_below(points, levels):
+    """Whether each story's top floor is over the level below it: its centroid within the x
+    extent of that level's elements and higher than that level's centroid (a floor that came
+    down onto the one below, not beside or below it)."""
+    centres = level_centres(points, levels)
+    widths = [points[level, 0] for level in levels[:-1]]
+    return np.array([x.min() <= above[0] <= x.max() and above[1] > below[1]
+                     for x, below, above in zip(widths, centres[:-1], centres[1:])])
 
 
 def collapse_history(outdir, dt, layout):
@@ -638,15 +645,15 @@ def collapse_history(outdir, dt, layout):
     story, kind = saved["story"], saved["kind"]
     floors = level_masks(story, kind)
     story_ratios = clear_height_ratios(saved["points"][:, :2], floors)
-    story_drops = clear_height_ratios(saved["points"][:, :2], floors, vertical=True)
-    times, ratios, drops, over, tilts, snapshots = [], [], [], [], [], []
+    story_vertical_ratios = clear_height_ratios(saved["points"][:, :2], floors, vertical=True)
+    times, ratios, vertical_ratios, over, tilts, snapshots = [], [], [], [], [], []
     for step, points in positions_by_step(outdir):
         snapshots.append(points)
         centres = level_centres(points, floors)
         times.append(step * dt)
         ratios.append(story_ratios(centres))
-        drops.append(story_drops(centres))
-        over.append(floors_over(points, floors))
+        vertical_ratios.append(story_vertical_ratios(centres))
+        over.append(floors_over_level_below(points, floors))
         axes = centres[-1] - centres[:-1]          # from each level to the roof
         tilts.append(np.degrees(np.arctan2(np.abs(axes[:, 0]), axes[:, 1])))
     times, tilts = np.array(times), np.array(tilts)
@@ -667,7 +674,8 @@ def collapse_history(outdir, dt, layout):
 
     tilt_by_level = {level: tilts[:, level] for level in range(tilts.shape[1])}
     return collapse_modes.CollapseHistory(times, np.array(ratios), tilt_by_level, intact, layout["stories"],
-                                          weak_story(layout), rigid_motion, np.array(drops), np.array(over))
+                                          weak_story(layout), rigid_motion, np.array(vertical_ratios),
+                                          np.array(over))
 
 
 def weak_story(layout):
