@@ -82,3 +82,23 @@ def test_no_neighbours_no_direction():
         assert found["pairs"] == 0 and found["mean"] is None and found["p"] is None
     one_pair = cracks.chain_orientation([0.0, 1.0], [0.0, 1.0], link=1.5)
     assert one_pair["mean"] == pytest.approx(45.0) and one_pair["spread"] == pytest.approx(0.0, abs=1e-3)
+
+
+def test_the_drawn_test_takes_the_springs_own_directions_into_account():
+    """Failures drawn at random from springs that run in one direction only (a grid whose rows are
+    closer than its columns, so that only the rows' neighbours are within the link): the Rayleigh
+    test finds that direction, the drawn test among those springs does not; cracks at -45 deg
+    among springs without a preferred direction are found by both."""
+    gx, gy = np.meshgrid(np.arange(60.0), 1.3 * np.arange(30.0))
+    rows = np.c_[gx.ravel(), gy.ravel()]
+    picked = rows[np.random.default_rng(0).choice(len(rows), 200, replace=False)]
+    found = cracks.chain_orientation(picked[:, 0], picked[:, 1], link=1.2, candidates=rows)
+    assert found["mean"] == pytest.approx(0.0, abs=1e-9) and found["p"] < 1e-6
+    assert found["p_drawn"] > 0.5
+    x, y = echelon(-45.0, count=4, noise=0.05)
+    corner, size = np.array([x.min() - 5.0, y.min() - 5.0]), np.array([np.ptp(x) + 10.0, np.ptp(y) + 10.0])
+    everywhere = corner + np.c_[scattered(4000, 1.0, seed=5)] * size
+    found = cracks.chain_orientation(x, y, link=1.5, candidates=np.r_[everywhere, np.c_[x, y]])
+    assert found["mean"] == pytest.approx(-45.0, abs=3.0)
+    assert found["p"] < 1e-6 and found["p_drawn"] == pytest.approx(1.0 / (cracks.DRAWS + 1))
+    assert cracks.chain_orientation(x, y, link=1.5)["p_drawn"] is None

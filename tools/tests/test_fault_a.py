@@ -78,6 +78,10 @@ def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     assert (tmp_path / "a" / "dilatancy-friction.png").stat().st_size > 1000
     assert (tmp_path / "a" / "crack-map.png").stat().st_size > 1000
     assert summary["elements"] == 1800
+    # the drawn test's candidates: every spring's midpoint but those across the periodic x wrap
+    midpoints = fault_a.spring_midpoints(tmp_path / "a")
+    assert 0.95 * springs < len(midpoints) <= springs
+    assert (frames[0][1]["x"].min() <= midpoints[:, 0]).all() and (midpoints[:, 0] <= frames[0][1]["x"].max()).all()
 
 
 @pytest.mark.parametrize("shear_strain, within_the_ramp", [(0.04, False), (0.0001, True)])

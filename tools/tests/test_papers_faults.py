@@ -130,7 +130,10 @@ def test_model_a_claims():
     along = model_a_case(orientation_to_slip={"mean": 1.0, "p": 1e-4})
     by_chance = model_a_case(orientation_to_slip={"mean": -35.0, "p": 0.2})
     wrong_sense = model_a_case(orientation_to_slip={"mean": 35.0, "p": 1e-4})
+    the_springs_own = model_a_case(orientation_to_slip={"mean": -35.0, "p": 1e-4, "p_drawn": 0.2})
+    drawn_too = model_a_case(orientation_to_slip={"mean": -35.0, "p": 1e-4, "p_drawn": 0.002})
     assert cases.echelon(at_angle) and not cases.echelon(along) and not cases.echelon(by_chance)
+    assert cases.echelon(drawn_too) and not cases.echelon(the_springs_own)
     assert not cases.echelon(wrong_sense) and not cases.along_the_plane(wrong_sense)
     assert not cases.echelon(model_a_case())    # no two failures side by side
     assert cases.along_the_plane(along) and not cases.along_the_plane(at_angle)

@@ -13,11 +13,22 @@ directions (large-n form). n is the number of pairs where the failures are scatt
 directions of pairs that share a failure are then independent), and at most the number of
 failures with a neighbour, so that a dense cluster, whose many pairs repeat its few failures,
 does not count as more evidence than it holds: n = min(pairs, failures).
+
+The Rayleigh test's null is directions spread evenly over the half circle. The springs of a
+packing have preferred directions of their own (a lattice's rows, a poured packing's vertical
+contacts), and neighbouring failures placed at random among them inherit those. Given the
+springs that could fail (their midpoints, `candidates`), the drawn test replaces the even spread
+by theirs: it draws as many directions as the Rayleigh test counts (n) from those between
+neighbouring candidates, DRAWS times, and gives the share of draws whose resultant is at least
+the failures' own, (k + 1) / (DRAWS + 1) (a Monte Carlo test against the springs' own
+directions).
 """
 import math
 
 import numpy as np
 from scipy.spatial import cKDTree
+
+DRAWS = 999     # random draws of the drawn test: its smallest p is 1 / (DRAWS + 1)
 
 
 def neighbour_pairs(points, link):
@@ -27,22 +38,44 @@ def neighbour_pairs(points, link):
     return cKDTree(points).query_pairs(link, output_type="ndarray")
 
 
-def chain_orientation(x, y, link):
+def doubled_directions(points, pairs):
+    """exp(2 i theta) of the directions theta between the pairs' points: their mean's length is
+    the resultant R, its angle twice the axial mean."""
+    step = points[pairs[:, 1]] - points[pairs[:, 0]]
+    return np.exp(2j * np.arctan2(step[:, 1], step[:, 0]))
+
+
+def drawn_p(count, resultant, candidates, link, seed=1):
+    """The share of DRAWS random draws of `count` directions between neighbouring candidates
+    (points; without repeats within a draw, as many as there are) whose resultant is at least
+    `resultant`, as (k + 1) / (DRAWS + 1)."""
+    directions = doubled_directions(candidates, neighbour_pairs(candidates, link))
+    rng = np.random.default_rng(seed)
+    size = min(count, len(directions))
+    at_least = sum(abs(directions[rng.choice(len(directions), size, replace=False)].mean()) >= resultant
+                   for _ in range(DRAWS))
+    return (at_least + 1) / (DRAWS + 1)
+
+
+def chain_orientation(x, y, link, candidates=None):
     """The direction of the crack chains among failures at (x, y): {mean (degrees from the x
     axis, axial, in (-90, 90]), resultant (R), spread (degrees, axial circular standard
-    deviation), p (Rayleigh), pairs, failures (those with a neighbour)}; mean, resultant,
-    spread and p None when no two failures are neighbours."""
+    deviation), p (Rayleigh), p_drawn (the drawn test among `candidates`, an (n, 2) array of
+    the springs' midpoints; None without them), pairs, failures (those with a neighbour)};
+    mean, resultant, spread and the chances None when no two failures are neighbours."""
     points = np.c_[np.asarray(x, float), np.asarray(y, float)]
     pairs = neighbour_pairs(points, link)
     result = {"pairs": len(pairs), "failures": len(np.unique(pairs)), "mean": None, "resultant": None,
-              "spread": None, "p": None}
+              "spread": None, "p": None, "p_drawn": None}
     if len(pairs) == 0:
         return result
-    step = points[pairs[:, 1]] - points[pairs[:, 0]]
-    doubled = np.mean(np.exp(2j * np.arctan2(step[:, 1], step[:, 0])))
+    doubled = doubled_directions(points, pairs).mean()
     resultant = min(abs(doubled), 1.0)
     mean = 0.5 * math.degrees(np.angle(doubled))
     result.update(mean=mean + 180.0 if mean <= -90.0 else mean, resultant=resultant,
                   spread=0.5 * math.degrees(math.sqrt(-2.0 * math.log(max(resultant, 1e-12)))),
                   p=math.exp(-min(result["pairs"], result["failures"]) * resultant ** 2))
+    if candidates is not None:
+        result["p_drawn"] = drawn_p(min(result["pairs"], result["failures"]), resultant,
+                                    np.asarray(candidates, float), link)
     return result

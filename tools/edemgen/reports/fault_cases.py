@@ -18,8 +18,9 @@ STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopp
 LATE = 0.05
 STICK_SLIP = fault_a.STICK_SLIP
 STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
-# the cracks have a direction: the Rayleigh test's chance that failures without one show it is
-# under this; at an angle to the shear plane: between the two limits (degrees) on the side of the
+# the cracks have a direction: the Rayleigh test's chance that failures without one show it, and
+# the drawn test's against the springs' own directions (analysis/cracks.py), are both under this;
+# at an angle to the shear plane: between the two limits (degrees) on the side of the
 # shear's compression axis (the top side moves along +x over the held bottom: that axis is at
 # -45 deg, the tension cracks along it and the Riedel shears at -10 to -20 deg; at positive angles
 # lie the P shears, which form later, and the cracks of the opposite sense of shear). Over the
@@ -198,7 +199,8 @@ def model_a(work, nprocs, **changes):
     bottom, top = float(first_frame["y"].min()), float(first_frame["y"].max())
     middle = np.abs(np.asarray(log["y"]) - 0.5 * (bottom + top)) < 0.1 * (top - bottom)
     peak = int(np.argmax(force))
-    slipped, formed, to_slip = fault_a.chains_to_first_slip(scene, history, log)
+    candidates = fault_a.spring_midpoints(folder)
+    slipped, formed, to_slip = fault_a.chains_to_first_slip(scene, history, log, candidates)
     return {"scene": scene, "folder": folder, "history": history, "wall_s": wall, "log": log,
             "compaction": max(0.0, float(-dilatancy.min())), "rise": float(dilatancy[-1] - min(0.0, dilatancy.min())),
             "drop_sizes": stick_slip.drop_sizes(force, STICK_SLIP),
@@ -208,8 +210,9 @@ def model_a(work, nprocs, **changes):
             "slip_row": slipped, "peak_row": peak,
             "slip_displacement": None if slipped is None else float(history["shear_displacement"][slipped]),
             "cracks_to_slip": int(formed.sum()),
-            "orientation": fault_a.crack_chains(scene, log["x"], log["y"]), "orientation_to_slip": to_slip,
-            "orientation_to_peak": fault_a.chains_up_to(scene, history, log, peak)[1],
+            "orientation": fault_a.crack_chains(scene, log["x"], log["y"], candidates), "orientation_to_slip": to_slip,
+            "orientation_to_peak": fault_a.chains_up_to(scene, history, log, peak, candidates)[1],
+            "candidates": candidates,
             "elements": summary["elements"]}
 
 
@@ -229,8 +232,10 @@ def localised(a):
 
 
 def directed(found):
-    """The cracks' mean direction if they have one (Rayleigh p under SIGNIFICANCE), else None."""
-    return found["mean"] if found["p"] is not None and found["p"] < SIGNIFICANCE else None
+    """The cracks' mean direction if they have one (the chance p of the Rayleigh test and that of
+    the drawn test among the springs, where it was made, under SIGNIFICANCE), else None."""
+    chances = [found.get(key) for key in ("p", "p_drawn") if found.get(key) is not None]
+    return found["mean"] if chances and max(chances) < SIGNIFICANCE else None
 
 
 def oblique(found):
@@ -316,7 +321,7 @@ def progressive_cracks(path, a, title):
     stations += [(" (largest force)", a["peak_row"]), ("", (a["peak_row"] + last) // 2), ("", last)]
     fig, axes = plt.subplots(1, len(stations), figsize=(4 * len(stations), 2.8), sharey=True)
     for ax, (what, row) in zip(axes, stations):
-        shown, found = fault_a.chains_up_to(a["scene"], history, log, row)
+        shown, found = fault_a.chains_up_to(a["scene"], history, log, row, a["candidates"])
         tension = log["cause"][shown] == cause_code("tension")
         ax.scatter(log["x"][shown], log["y"][shown], s=3, c=np.where(tension, "tab:blue", "tab:red"))
         ax.set_aspect("equal")

@@ -16,7 +16,7 @@ import pathlib
 import numpy as np
 
 from .. import lattices, materials
-from ..analysis import rupture
+from ..analysis import cracks, rupture
 from ..checks import wave
 from ..papers import FAULT, cited
 from ..scenes import fault_a, fault_b
@@ -505,7 +505,9 @@ def model_a_section(model_a, nprocs):
             "(`edemgen.analysis.cracks`: the axial mean of the directions between failures within "
             f"{fault_a.CHAIN_LINK:g} median diameters of each other, from the shear direction x; R the resultant, 0 for "
             "failures without a preferred direction, 1 for straight parallel cracks; p the Rayleigh test's chance "
-            f"that failures without one show it; a direction where p < {cases.SIGNIFICANCE:g}, over the {len(model_a)} "
+            "that failures without one show it, and drawn the chance that as many failures drawn at random among the "
+            f"model's springs ({cracks.DRAWS} draws) show a resultant as long, the springs' own directions "
+            f"included; a direction where both are below {cases.SIGNIFICANCE:g}, over the {len(model_a)} "
             f"cases a {len(model_a) * cases.SIGNIFICANCE:.0%} chance that one shows a direction by chance; at an angle to the "
             f"shear plane where it is between {cases.ANGLE_LIMITS[0]:g} and {cases.ANGLE_LIMITS[1]:g} deg, on the "
             "side of the shear's compression axis, -45 deg; the measure is the chains' direction, the pictures show "

@@ -25,7 +25,7 @@ import numpy as np
 
 from .. import lammps_input as w
 from .. import checkpoints, lammps_run, materials
-from ..analysis import cracks, pictures, stick_slip
+from ..analysis import cracks, pictures, stick_slip, viewer
 from ..edem_outputs import FAILURE_VALUES_IN_PLANE, spring_count
 from ..errors import ParameterError
 from ..lammps_data import write_data
@@ -319,30 +319,45 @@ def first_slip_index(force):
     return peaks[0] if peaks else None
 
 
-def crack_chains(scene, x, y):
-    """The direction of the crack chains among the failures at (x, y) (cracks.chain_orientation)."""
-    return cracks.chain_orientation(x, y, link=CHAIN_LINK * 2 * scene.radius)
+def crack_chains(scene, x, y, candidates=None):
+    """The direction of the crack chains among the failures at (x, y) (cracks.chain_orientation;
+    candidates: the springs' midpoints, spring_midpoints, for its drawn test)."""
+    return cracks.chain_orientation(x, y, link=CHAIN_LINK * 2 * scene.radius, candidates=candidates)
 
 
-def chains_up_to(scene, history, log, row):
+def spring_midpoints(outdir):
+    """The midpoints of the intact pore springs at the start of the shear (the viewer dumps'
+    first step), where a failure can be: the drawn test's candidates. A spring across the
+    periodic x boundary, whose ends are a box apart in the dump, is left out (a few in a
+    hundred)."""
+    _, elements = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.ELEMENTS_DUMP)[0]
+    _, springs = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.SPRINGS_DUMP)[0]
+    place = {int(i): (x, y) for i, x, y in zip(elements["id"], elements["x"], elements["y"])}
+    ends = np.array([(place[int(a)], place[int(b)]) for a, b in zip(springs["atom1"], springs["atom2"])])
+    whole = ((np.abs(ends[:, 0, 0] - ends[:, 1, 0]) < 4.0 * float(np.max(elements["radius"])))
+             & (np.asarray(springs["state"]) == 0))
+    return ends[whole].mean(axis=1)
+
+
+def chains_up_to(scene, history, log, row, candidates=None):
     """The failures up to the thermo row `row`: (which failures of the log had formed by then,
     the direction of their crack chains)."""
     formed = np.asarray(log["time"]) <= history["step"][row]
-    return formed, crack_chains(scene, np.asarray(log["x"])[formed], np.asarray(log["y"])[formed])
+    return formed, crack_chains(scene, np.asarray(log["x"])[formed], np.asarray(log["y"])[formed], candidates)
 
 
-def chains_to_first_slip(scene, history, log):
+def chains_to_first_slip(scene, history, log, candidates=None):
     """The failures up to the first slip: (its thermo row, which failures of the log had formed
     by then, the direction of their crack chains); without a slip (row None) all the run's."""
     row = first_slip_index(history["friction_force"])
-    return (row, *chains_up_to(scene, history, log, len(history["step"]) - 1 if row is None else row))
+    return (row, *chains_up_to(scene, history, log, len(history["step"]) - 1 if row is None else row, candidates))
 
 
 def chains_to_first_slip_text(scene, history, outdir):
     """The direction of the crack chains that formed up to the first slip, in words (the paper's
     echelon cracks at an angle to the shear plane, Fig. 6)."""
     log = lammps_run.read_local_dump(pathlib.Path(outdir) / "failures.dump")
-    row, formed, found = chains_to_first_slip(scene, history, log)
+    row, formed, found = chains_to_first_slip(scene, history, log, spring_midpoints(outdir))
     return (f"first slip (the friction force's first drop by {STICK_SLIP:.0%} of its largest, from at least "
             f"{LOADED:.0%} of it): {slip_text(history, row)}, {formed.sum()} cracks by then, their chains "
             f"{chains_text(found)}")
@@ -362,7 +377,8 @@ def chains_text(found):
     if found["mean"] is None:
         return "none (no two failures side by side)"
     chance = f"p {found['p']:.1g}" if found["p"] > 0 else "p < 1e-300"
-    return f"{found['mean']:.0f} deg (R {found['resultant']:.2f}, {chance})"
+    drawn = "" if found["p_drawn"] is None else f", drawn {found['p_drawn']:.1g}"
+    return f"{found['mean']:.0f} deg (R {found['resultant']:.2f}, {chance}{drawn})"
 
 
 def plot_report(outdir):
