@@ -84,13 +84,20 @@ def test_no_neighbours_no_direction():
     assert one_pair["mean"] == pytest.approx(45.0) and one_pair["spread"] == pytest.approx(0.0, abs=1e-3)
 
 
+def jittered_grid(nx, ny, dy, jitter, seed):
+    """Points on a grid of spacing 1 along x and dy along y, each moved at random by up to
+    `jitter`: with a link between 1 and dy the neighbours are mostly those along x."""
+    rng = np.random.default_rng(seed)
+    gx, gy = np.meshgrid(np.arange(nx, dtype=float), dy * np.arange(ny))
+    return np.c_[gx.ravel(), gy.ravel()] + rng.uniform(-jitter, jitter, (nx * ny, 2))
+
+
 def test_the_drawn_test_takes_the_springs_own_directions_into_account():
-    """Failures drawn at random from springs that run in one direction only (a grid whose rows are
-    closer than its columns, so that only the rows' neighbours are within the link): the Rayleigh
-    test finds that direction, the drawn test among those springs does not; cracks at -45 deg
-    among springs without a preferred direction are found by both."""
-    gx, gy = np.meshgrid(np.arange(60.0), 1.3 * np.arange(30.0))
-    rows = np.c_[gx.ravel(), gy.ravel()]
+    """Failures drawn at random from springs that run in one direction only (points 1 apart
+    along x and 1.3 along y, so that only the neighbours along x are within the link): the
+    Rayleigh test finds that direction, the drawn test among those springs does not; cracks at
+    -45 deg among springs without a preferred direction are found by both."""
+    rows = jittered_grid(60, 30, 1.3, 0.0, seed=0)
     picked = rows[np.random.default_rng(0).choice(len(rows), 200, replace=False)]
     found = cracks.chain_orientation(picked[:, 0], picked[:, 1], link=1.2, candidates=rows)
     assert found["mean"] == pytest.approx(0.0, abs=1e-9) and found["p"] < 1e-6
@@ -102,3 +109,23 @@ def test_the_drawn_test_takes_the_springs_own_directions_into_account():
     assert found["mean"] == pytest.approx(-45.0, abs=3.0)
     assert found["p"] < 1e-6 and found["p_drawn"] == pytest.approx(1.0 / (cracks.DRAWS + 1))
     assert cracks.chain_orientation(x, y, link=1.5)["p_drawn"] is None
+    # candidates too sparse to draw from: no drawn test
+    assert cracks.chain_orientation(x, y, link=1.5, candidates=[[0.0, 0.0], [100.0, 0.0]])["p_drawn"] is None
+
+
+def test_the_drawn_test_is_honest_among_springs_with_a_preferred_direction():
+    """Failures placed at random among springs mostly along x, as sparse as Model A's first
+    cracks: the Rayleigh test calls them directed far more often than 5 % of the sets at 5 %,
+    the drawn test about 5 %; and cracks at -40 deg among those springs, along no direction of
+    their own, are found by both."""
+    springs = jittered_grid(40, 20, 1.15, 0.08, seed=1)
+    rng = np.random.default_rng(2)
+    sets = [springs[rng.choice(len(springs), 150, replace=False)] for _ in range(60)]
+    found = [cracks.chain_orientation(f[:, 0], f[:, 1], link=1.2, candidates=springs) for f in sets]
+    found = [f for f in found if f["p"] is not None]
+    assert len(found) > 50
+    assert np.mean([f["p"] < 0.05 for f in found]) > 0.2
+    assert np.mean([f["p_drawn"] < 0.05 for f in found]) < 0.12
+    x, y = echelon(-40.0, count=3, per_crack=8, noise=0.05)
+    found = cracks.chain_orientation(x + 5.0, y + 10.0, link=1.2, candidates=np.r_[springs, np.c_[x + 5.0, y + 10.0]])
+    assert found["p_drawn"] < 0.01

@@ -2,6 +2,7 @@
 packing under pressure, and a short displacement-controlled shear that keeps every disk and accounts for every spring."""
 import numpy as np
 import pytest
+from scipy.spatial import cKDTree
 
 from edemgen.errors import ParameterError
 from edemgen import lammps_run
@@ -80,8 +81,9 @@ def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     assert summary["elements"] == 1800
     # the drawn test's candidates: every spring's midpoint but those across the periodic x wrap
     midpoints = fault_a.spring_midpoints(tmp_path / "a")
-    assert 0.95 * springs < len(midpoints) <= springs
-    assert (frames[0][1]["x"].min() <= midpoints[:, 0]).all() and (midpoints[:, 0] <= frames[0][1]["x"].max()).all()
+    assert 0.95 * springs < len(midpoints) < springs
+    nearest, _ = cKDTree(np.c_[frames[0][1]["x"], frames[0][1]["y"]]).query(midpoints, k=2)
+    assert nearest.max() < 2 * 2.5 * 2.0    # each midpoint between its two disks, not half a box away
 
 
 @pytest.mark.parametrize("shear_strain, within_the_ramp", [(0.04, False), (0.0001, True)])

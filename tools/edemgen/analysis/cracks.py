@@ -19,9 +19,11 @@ packing have preferred directions of their own (a lattice's rows, a poured packi
 contacts), and neighbouring failures placed at random among them inherit those. Given the
 springs that could fail (their midpoints, `candidates`), the drawn test replaces the even spread
 by theirs: it draws as many directions as the Rayleigh test counts (n) from those between
-neighbouring candidates, DRAWS times, and gives the share of draws whose resultant is at least
-the failures' own, (k + 1) / (DRAWS + 1) (a Monte Carlo test against the springs' own
-directions).
+neighbouring candidates, DRAWS times, and gives the share of draws whose mean doubled direction
+is at least as far from the candidates' own as the failures' is, (k + 1) / (DRAWS + 1) (a Monte
+Carlo test, "Bootstrap Methods and their Application", ch. 4). Far from the candidates' mean, not
+a long resultant: failures along the springs' own preferred direction are no evidence, failures
+at an angle to it are.
 """
 import math
 
@@ -45,14 +47,18 @@ def doubled_directions(points, pairs):
     return np.exp(2j * np.arctan2(step[:, 1], step[:, 0]))
 
 
-def drawn_p(count, resultant, candidates, link, seed=1):
+def drawn_p(count, doubled_mean, candidates, link, seed=1):
     """The share of DRAWS random draws of `count` directions between neighbouring candidates
-    (points; without repeats within a draw, as many as there are) whose resultant is at least
-    `resultant`, as (k + 1) / (DRAWS + 1)."""
+    (points; without repeats within a draw) whose mean doubled direction is at least as far from
+    all the candidates' as `doubled_mean` is, as (k + 1) / (DRAWS + 1); None where the candidates
+    have fewer neighbour pairs than `count`."""
     directions = doubled_directions(candidates, neighbour_pairs(candidates, link))
+    if len(directions) < count:
+        return None
+    own = directions.mean()
+    far = abs(doubled_mean - own) - 1e-9      # a draw as far counts (a lattice's directions tie, to round-off)
     rng = np.random.default_rng(seed)
-    size = min(count, len(directions))
-    at_least = sum(abs(directions[rng.choice(len(directions), size, replace=False)].mean()) >= resultant
+    at_least = sum(abs(directions[rng.choice(len(directions), count, replace=False)].mean() - own) >= far
                    for _ in range(DRAWS))
     return (at_least + 1) / (DRAWS + 1)
 
@@ -60,7 +66,7 @@ def drawn_p(count, resultant, candidates, link, seed=1):
 def chain_orientation(x, y, link, candidates=None):
     """The direction of the crack chains among failures at (x, y): {mean (degrees from the x
     axis, axial, in (-90, 90]), resultant (R), spread (degrees, axial circular standard
-    deviation), p (Rayleigh), p_drawn (the drawn test among `candidates`, an (n, 2) array of
+    deviation), p (Rayleigh), p_drawn (the drawn test among `candidates`, an (m, 2) array of
     the springs' midpoints; None without them), pairs, failures (those with a neighbour)};
     mean, resultant, spread and the chances None when no two failures are neighbours."""
     points = np.c_[np.asarray(x, float), np.asarray(y, float)]
@@ -76,6 +82,6 @@ def chain_orientation(x, y, link, candidates=None):
                   spread=0.5 * math.degrees(math.sqrt(-2.0 * math.log(max(resultant, 1e-12)))),
                   p=math.exp(-min(result["pairs"], result["failures"]) * resultant ** 2))
     if candidates is not None:
-        result["p_drawn"] = drawn_p(min(result["pairs"], result["failures"]), resultant,
+        result["p_drawn"] = drawn_p(min(result["pairs"], result["failures"]), doubled,
                                     np.asarray(candidates, float), link)
     return result

@@ -505,9 +505,10 @@ def model_a_section(model_a, nprocs):
             "(`edemgen.analysis.cracks`: the axial mean of the directions between failures within "
             f"{fault_a.CHAIN_LINK:g} median diameters of each other, from the shear direction x; R the resultant, 0 for "
             "failures without a preferred direction, 1 for straight parallel cracks; p the Rayleigh test's chance "
-            "that failures without one show it, and drawn the chance that as many failures drawn at random among the "
-            f"model's springs ({cracks.DRAWS} draws) show a resultant as long, the springs' own directions "
-            f"included; a direction where both are below {cases.SIGNIFICANCE:g}, over the {len(model_a)} "
+            "that failures without one show it; drawn the chance that as many directions drawn at random from "
+            f"those between the model's neighbouring springs ({cracks.DRAWS} draws) have a mean as far from the "
+            "springs' own, which have preferred directions of their own; a direction where both are below "
+            f"{cases.SIGNIFICANCE:g}, over the {len(model_a)} "
             f"cases a {len(model_a) * cases.SIGNIFICANCE:.0%} chance that one shows a direction by chance; at an angle to the "
             f"shear plane where it is between {cases.ANGLE_LIMITS[0]:g} and {cases.ANGLE_LIMITS[1]:g} deg, on the "
             "side of the shear's compression axis, -45 deg; the measure is the chains' direction, the pictures show "
@@ -559,7 +560,7 @@ def numbers(run):
                                                               "shear_strain", "shear_rate")},
                 **{k: a[k] for k in ("cracks", "in_middle", "compaction", "rise", "drop_sizes", "wall_s")},
                 **{k: a[k] for k in ("peak_displacement", "slip_displacement", "cracks_to_slip")},
-                **{name: {k: a[name][k] for k in ("mean", "resultant", "spread", "p", "failures", "pairs")}
+                **{name: {k: a[name][k] for k in ("mean", "resultant", "spread", "p", "p_drawn", "failures", "pairs")}
                    for name in ("orientation", "orientation_to_slip", "orientation_to_peak")}}
 
     return {"speeds": run["speeds"], "chain_reflection": run["chain"],

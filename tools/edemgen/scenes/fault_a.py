@@ -377,7 +377,9 @@ def chains_text(found):
     if found["mean"] is None:
         return "none (no two failures side by side)"
     chance = f"p {found['p']:.1g}" if found["p"] > 0 else "p < 1e-300"
-    drawn = "" if found["p_drawn"] is None else f", drawn {found['p_drawn']:.1g}"
+    drawn = found.get("p_drawn")
+    drawn = "" if drawn is None else (f", drawn <= {drawn:.1g}" if drawn <= 1.0 / (cracks.DRAWS + 1) else
+                                      f", drawn {drawn:.1g}")
     return f"{found['mean']:.0f} deg (R {found['resultant']:.2f}, {chance}{drawn})"
 
 
