@@ -102,7 +102,7 @@ CYPRESS_AMPLITUDE = 0.5 g (within the strongest records' peaks, as the bridge pa
 the pedestals break and the deck comes down onto the lower one 2.6-2.7 s after the shaking
 starts and rests on it, its columns falling aside and the lower story standing, on one or two
 ranks. The finer frame's pedestals crack through but hold the deck (the upper story at 97 % of
-its clear height): the report's resolution section gives it.
+its clear height, at 0.5, 0.6 and 0.7 g alike): the report's resolution section gives it.
 
 The strengths are per area of section (the tensile strength as the springs' critical strain,
 the shear and compressive strengths and the bars per element face), and the masses per area, so a finer frame
