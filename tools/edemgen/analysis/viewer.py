@@ -33,22 +33,31 @@ def write_vtk(outdir):
     return written
 
 
+def spring_ends(step, elements, springs):
+    """(order, pairs): the order that sorts a dump step's elements by ID, and each spring's two
+    ends as rows of the elements in that order; ValueError naming springs whose atoms are not
+    among the elements."""
+    order = np.argsort(elements["id"])
+    ids = elements["id"][order].astype(int)
+    ends = np.c_[springs["atom1"], springs["atom2"]].astype(int)
+    pairs = np.minimum(np.searchsorted(ids, ends), len(ids) - 1)
+    missing = ends[ids[pairs] != ends]
+    if len(missing):
+        raise ValueError(f"step {step}: springs join atoms that are not among the elements: {missing[:5].tolist()}")
+    return order, pairs
+
+
 def vtk_polydata(step, elements, springs):
     """A legacy VTK POLYDATA text: the elements as vertices, the springs (if any) as lines."""
     order = np.argsort(elements["id"])
-    ids = elements["id"][order].astype(int)
     points = np.c_[elements["x"], elements["y"], elements["z"]][order]
-    n = len(ids)
+    n = len(order)
     lines = ["# vtk DataFile Version 3.0", f"EDEM elements and pore springs at step {step}", "ASCII",
              "DATASET POLYDATA", f"POINTS {n} double", *(f"{x!r} {y!r} {z!r}" for x, y, z in points),
              f"VERTICES {n} {2 * n}", *(f"1 {k}" for k in range(n))]
     pairs = np.empty((0, 2), dtype=int)
     if springs is not None and len(springs["atom1"]):
-        ends = np.c_[springs["atom1"], springs["atom2"]].astype(int)
-        pairs = np.minimum(np.searchsorted(ids, ends), n - 1)
-        missing = ends[ids[pairs] != ends]
-        if len(missing):
-            raise ValueError(f"step {step}: springs join atoms that are not among the elements: {missing[:5].tolist()}")
+        _, pairs = spring_ends(step, elements, springs)
         lines += [f"LINES {len(pairs)} {3 * len(pairs)}", *(f"2 {a} {b}" for a, b in pairs)]
     lines += [f"POINT_DATA {n}"]
     for name in ("radius", "type", "intact_springs", "cracked_springs"):

@@ -330,10 +330,10 @@ def spring_midpoints(outdir):
     first step), where a failure can be: the drawn test's candidates. A spring across the
     periodic x boundary, whose ends are a box apart in the dump, is left out (a few in a
     hundred)."""
-    _, elements = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.ELEMENTS_DUMP)[0]
+    step, elements = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.ELEMENTS_DUMP)[0]
     _, springs = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.SPRINGS_DUMP)[0]
-    place = {int(i): (x, y) for i, x, y in zip(elements["id"], elements["x"], elements["y"])}
-    ends = np.array([(place[int(a)], place[int(b)]) for a, b in zip(springs["atom1"], springs["atom2"])])
+    order, pairs = viewer.spring_ends(step, elements, springs)
+    ends = np.c_[elements["x"], elements["y"]][order][pairs]
     whole = ((np.abs(ends[:, 0, 0] - ends[:, 1, 0]) < 4.0 * float(np.max(elements["radius"])))
              & (np.asarray(springs["state"]) == 0))
     return ends[whole].mean(axis=1)
