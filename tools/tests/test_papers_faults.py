@@ -162,6 +162,15 @@ def test_the_report_follows_the_cracks_of_the_echelon_variant_else_the_most_loca
     assert faults.second_progression({"defaults": localised, "variant 1": spread})[0] == "variant 1"
 
 
+def test_the_page_shows_the_dilatancy_of_the_first_variant_that_compacts_before_it_dilates():
+    flat, compacting = model_a_case(compaction=0.001, rise=0.5), model_a_case(compaction=0.05, rise=0.5)
+    model_a = {"defaults": compacting, "variant 1": flat, "variant 2": compacting, "variant 3": compacting}
+    assert faults.first_compacting(model_a) == "variant 2"
+    assert "variant 2, which compacts" in faults.compacting_figure(model_a)[0]
+    assert faults.first_compacting({"defaults": compacting, "variant 1": flat}) is None
+    assert faults.compacting_figure({"defaults": compacting, "variant 1": flat}) == []
+
+
 def test_the_first_slip_is_the_peak_of_the_first_drop_by_a_tenth_of_the_largest_force():
     """Wiggles smaller than STICK_SLIP of the largest force are not slips, nor are drops of a force
     still under LOADED of it; the first slip is the first drop's peak, not the highest peak; a

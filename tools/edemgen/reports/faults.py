@@ -39,13 +39,16 @@ SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
 SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
 # Model A variants: weaker rock (the springs' cohesion equal to the confinement's force on them:
 # they slide rather than crack), a weaker band across the middle (a fault zone of damaged rock), a
-# looser packing (grains settled with friction), and that with half the cohesion; each sheared as
-# far as the defaults (0.04), past the first slip and through several stick-slip drops at the
-# quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
+# looser packing (grains settled with friction), that with half the cohesion, and a porous rock
+# (grains settled with friction 1: its pores close under the first shear, as a porous rock's do,
+# the compaction before the dilatancy of the fault paper's Fig. 5); each sheared as far as the
+# defaults (0.04), past the first slip and through several stick-slip drops at the quasi-static
+# rate (0.1 would take 50 s of model time, two minutes a case)
 MODEL_A_VARIANTS = ({"cohesion": 1e8},
                     {"band": 0.2, "band_cohesion": 0.5},
                     {"band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
-                    {"cohesion": 2.5e8, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5})
+                    {"cohesion": 2.5e8, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
+                    {"band": 0.2, "band_cohesion": 0.5, "packing_friction": 1.0})
 
 
 # -- the runs ----------------------------------------------------------------------------------
@@ -89,10 +92,20 @@ def draw_figures(figures, run):
     model_a = run["model_a"]
     for name in ("dilatancy-friction.png", "crack-map.png"):
         (figures / f"model-a-{name}").write_bytes((model_a["defaults"]["folder"] / name).read_bytes())
+    compacting = first_compacting(model_a)
+    if compacting:
+        (figures / "model-a-dilatancy-compacting.png").write_bytes(
+            (model_a[compacting]["folder"] / "dilatancy-friction.png").read_bytes())
     cases.progressive_cracks(figures / "model-a-progressive.png", model_a["defaults"], "Model A, defaults")
     label, _ = second_progression(model_a)
     cases.progressive_cracks(figures / "model-a-progressive-variant.png", model_a[label], f"Model A, {label}")
     return fields
+
+
+def first_compacting(model_a):
+    """The first variant whose dilatancy first decreases visibly, then increases (Fig. 5), or
+    None (the page shows the defaults' dilatancy in any case)."""
+    return next((label for label, c in model_a.items() if label != "defaults" and cases.dips_then_rises(c)), None)
 
 
 def second_progression(model_a):
@@ -497,7 +510,8 @@ def model_a_section(model_a, nprocs):
             "and variants with physically motivated changes (options of `edemgen fault-a`): 1. weaker rock, the "
             "springs' cohesion equal to the confinement's force on them; 2. with a band across the middle fifth of "
             "the height whose springs have half the cohesion (a fault zone of damaged rock); 3. as 2 with the grains "
-            "packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the cohesion. Cracks in the "
+            "packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the cohesion; 5. as 2 with the "
+            "grains packed with friction 1.0 (a porous rock). Cracks in the "
             "middle fifth (20 % if spread evenly), the dilatancy's first decrease (compaction) and the rise after "
             "it, the stick-slip drops (`edemgen.analysis.stick_slip`: falls of the friction force from a peak to the "
             f"next trough by at least {cases.STICK_SLIP:.0%} of its largest value; their count, and their median and "
@@ -525,10 +539,20 @@ def model_a_section(model_a, nprocs):
             "At the defaults: dilatancy and friction force (Fig. 5) and the cracks (Fig. 6):", "",
             "![Model A dilatancy and friction](faults/model-a-dilatancy-friction.png)", "",
             "![Model A cracks](faults/model-a-crack-map.png)", "",
+            *compacting_figure(model_a),
             "The cracks as the shear proceeds, at the defaults:", "",
             "![Model A progressive cracks](faults/model-a-progressive.png)", "",
             "and in {}, {}:".format(*second_progression(model_a)), "",
             "![Model A progressive cracks, a variant](faults/model-a-progressive-variant.png)", ""]
+
+
+def compacting_figure(model_a):
+    """The page's lines for the dilatancy of the first case that compacts before it dilates."""
+    label = first_compacting(model_a)
+    if label is None:
+        return []
+    return [f"The dilatancy and friction force of {label}, which compacts before it dilates (Fig. 5):", "",
+            "![Model A dilatancy, compacting](faults/model-a-dilatancy-compacting.png)", ""]
 
 
 def write_report(doc, work, nprocs=2):
