@@ -92,10 +92,11 @@ def draw_figures(figures, run):
     model_a = run["model_a"]
     for name in ("dilatancy-friction.png", "crack-map.png"):
         (figures / f"model-a-{name}").write_bytes((model_a["defaults"]["folder"] / name).read_bytes())
-    compacting = first_compacting(model_a)
+    compacting, picture = first_compacting(model_a), figures / "model-a-dilatancy-compacting.png"
     if compacting:
-        (figures / "model-a-dilatancy-compacting.png").write_bytes(
-            (model_a[compacting]["folder"] / "dilatancy-friction.png").read_bytes())
+        picture.write_bytes((model_a[compacting]["folder"] / "dilatancy-friction.png").read_bytes())
+    else:
+        picture.unlink(missing_ok=True)
     cases.progressive_cracks(figures / "model-a-progressive.png", model_a["defaults"], "Model A, defaults")
     label, _ = second_progression(model_a)
     cases.progressive_cracks(figures / "model-a-progressive-variant.png", model_a[label], f"Model A, {label}")

@@ -72,10 +72,10 @@ class FaultA:
     sigma: float = 0.25            # standard deviation of ln(radius)
     aspect: float = 2.0            # width / height of the packing
     pressure: float = parameter(2.0e7, "Pa", "all-round pressure of the packing and normal pressure of the test")
-    # packed with friction 1 the disks leave pores that close under the first shear, while all but
-    # one of the springs are intact: the dilatancy first decreases by 24 mm, then rises (variant 5
-    # of doc/faults.md, with the weaker band: the fault paper's Fig. 5); the dense packing compacts
-    # by 1.4 mm only
+    # packed with friction 1 the disks leave pores that close under the first shear (at the least
+    # dilatancy 2892 of the 2893 springs were intact): the dilatancy first decreases by 24 mm, then
+    # rises (variant 5 of doc/faults.md, with the weaker band: the fault paper's Fig. 5); the dense
+    # packing compacts by 1.4 mm only
     packing_friction: float = parameter(0.0, "", "friction coefficient of the contacts while packing (0: the "
                                         "densest packing)")
     beta: float = 1.005
