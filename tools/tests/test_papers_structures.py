@@ -2,6 +2,8 @@
 claim's test must say no to the look-alike."""
 import re
 
+import pytest
+
 from edemgen.reports import structures
 from edemgen.scenes import bridge, frames
 
@@ -126,3 +128,21 @@ def test_the_finer_resolution_says_where_the_answer_changes():
                         "r = 0.5 m: deck depth 2.00 m (2.15), deck width 17.00 m (16.8), pier 3 height 12.00 m "
                         "(12.25); r = 0.35 m: deck depth 2.10 m (2.15), column along the deck 2.10 m (2), column across "
                         "it 2.80 m (3), pier 2 height 9.10 m (9), pier 3 height 12.60 m (12.25).")
+
+
+def test_the_bridge_at_three_sizes_names_the_members_whose_times_the_two_finest_agree_on():
+    def sized(radius, elements, pier2, pier3, shear):
+        case = bridge_case(0.2, pier2, pier3, 40 if pier3 else 2, shear, top_moved=5.0 if pier3 else 0.1)
+        return {**case, "scene": bridge.Bridge(radius=radius), "summary": {"elements": elements}, "wall_s": 60.0}
+
+    # pier 2 at 2.9 s at the coarsest size, 0.48 s at both finer ones; pier 3 falls at one of them only
+    runs = [sized(0.5, 5566, 2.9, 5.2, 754.0), sized(0.35, 16044, 0.48, None, None), sized(0.25, 41298, 0.50, 5.4, 835.0)]
+    text = "\n".join(structures.bridge_sizes_section(*runs))
+    assert ("| 0.5 | 5566 | 60 | 2.90 | 5.20 | 2.90 | 1.00 | 0.20 | 0 | 20 % | 5.0 | 80 % | pier 3 down, the slab on the "
+            "ground | 754 t of 830 t |") in text
+    assert "| 0.35 | 16044 | 60 | 0.48 | never | 0.48 | 1.00 | 0.20 | 0 | 96 % | 0.1 | 80 % | pier 3 standing, " \
+        "the slab on the ground | never failed |" in text
+    assert ("Between r = 0.35 and 0.25 m the 10 % times agree within 20 % for pier2, pier2 joints, pier3 joints, "
+            "restrainers, not for pier3; the failure sequence is not the same.") in text
+    with pytest.raises(ValueError, match="coarsest elements to the finest"):
+        structures.bridge_sizes_section(runs[1], runs[0], runs[2])

@@ -98,6 +98,9 @@ def run_bridge(work, nprocs, **changes):
 # collapse the element size decides
 FINER_FRAME = {"element": 0.2, "across": 4}
 FINER_BRIDGE = {"radius": 0.35}
+# and the bridge once more at half the default radius (41,298 elements, about 22 minutes on 2
+# ranks): which of the collapse's times the two finer sizes agree on
+FINEST_BRIDGE = {"radius": 0.25}
 SAME_TIME = 0.2       # a member's 10 % time at the finer resolution "the same": within this share
 
 
@@ -373,6 +376,20 @@ def bridge_section(case, copies):
             "![bridge](structures/bridge.png)", "", *copies_section(case, copies)]
 
 
+# a bridge run's cells in the tables of its copies and of its element sizes (bridge_run_cells)
+BRIDGE_RUN_COLUMNS = (*(f"{name} 10 %" for name in bridge.MEMBERS if name != "deck"), "deck springs failed",
+                      "pier 3 intact", "pier 3's top moved (m)", "span on the ground")
+
+
+def bridge_run_cells(run):
+    """When each member but the deck lost 10 % of its springs (s), the deck's failed springs, and
+    pier 3 and the span at the end (BRIDGE_RUN_COLUMNS)."""
+    sequence = run["members"]
+    return (*(_seconds(sequence[name]["lost_10pc_s"]) for name in bridge.MEMBERS if name != "deck"),
+            sequence["deck"]["failed"], f"{100 * run['pier3']['intact']:.0f} %", f"{run['pier3']['top_moved_m']:.1f}",
+            f"{100 * run['span_on_ground']:.0f} %")
+
+
 def copies_section(case, copies):
     """The defaults' run beside copies of it whose elements were moved by up to PERTURB: which
     of its results one run can say."""
@@ -380,13 +397,9 @@ def copies_section(case, copies):
              f"The same bridge with every free element moved by up to {PERTURB * 1e6:g} um at random before it "
              f"settles (`edemgen bridge --perturb {PERTURB:g} --seed N`; its pore springs stress-free, as they take "
              "their lengths at the first step). When each member lost 10 % of its springs (s), and the end:", "",
-             *header_row("run", *(f"{name} 10 %" for name in bridge.MEMBERS if name != "deck"), "deck springs failed",
-                         "pier 3 intact", "pier 3's top moved (m)", "span on the ground")]
+             *header_row("run", *BRIDGE_RUN_COLUMNS)]
     for label, run in (("defaults", case), *((f"seed {run['scene'].seed}", run) for run in copies)):
-        sequence = run["members"]
-        lines.append(row(label, *(_seconds(sequence[name]["lost_10pc_s"]) for name in bridge.MEMBERS if name != "deck"),
-                         sequence["deck"]["failed"], f"{100 * run['pier3']['intact']:.0f} %",
-                         f"{run['pier3']['top_moved_m']:.1f}", f"{100 * run['span_on_ground']:.0f} %"))
+        lines.append(row(label, *bridge_run_cells(run)))
     counts, total = outcomes([case, *copies])
     lines += ["", f"Pier 3 stands in {counts['standing']} of {total} runs; the slab rests on the ground (at least "
               f"{100 * SLAB_ON_GROUND:.0f} % of the span) in {counts['on_ground']} of {total}. {spread_text(case, copies)}",
@@ -436,6 +449,38 @@ def resolution_section(comparisons):
     return lines + [""]
 
 
+def bridge_sizes_section(default, finer, finest):
+    """The bridge at its default element size and two finer ones: the members' 10 % times, pier
+    3 and the span at the end, pier 2's shear at its first failure against its strength; and
+    the members whose 10 % times the two finer runs agree on (within SAME_TIME)."""
+    def pier2_shear(run):
+        force = run["forces_at_failure"]["pier2"]
+        return f"{force['at_first_failure_t']:.0f} t of {force['assigned_t']:.0f} t" \
+            if force["at_first_failure_t"] is not None else "never failed"
+
+    runs = (default, finer, finest)
+    if not default["scene"].radius > finer["scene"].radius > finest["scene"].radius:
+        raise ValueError("bridge_sizes_section: the runs go from the coarsest elements to the finest")
+    radii = ", ".join(f"{run['scene'].radius:g}" for run in runs)
+    lines = ["### The bridge at three element sizes", "",
+             f"`edemgen bridge --radius R` at r = {radii} m: when each member lost 10 % of its springs (s), pier 3 "
+             "and the span at the end, and pier 2's mid-height shear when its first spring failed against the "
+             "strength the scene assigns it.", "",
+             *header_row("r (m)", "elements", "wall (s)", *BRIDGE_RUN_COLUMNS, "outcome",
+                         "pier 2's shear at its first failure")]
+    for run in runs:
+        lines.append(row(f"{run['scene'].radius:g}", str(run["summary"]["elements"]), f"{run['wall_s']:.0f}",
+                         *bridge_run_cells(run), outcome(run), pier2_shear(run)))
+    compared = members.compare_sequences(finer["members"], finest["members"], SAME_TIME)
+    agree = [name for name, same in compared["within"].items() if same]
+    differ = [name for name, same in compared["within"].items() if not same]
+    lines += ["", f"Between r = {finer['scene'].radius:g} and {finest['scene'].radius:g} m the 10 % times agree within "
+              f"{100 * SAME_TIME:.0f} % for {', '.join(agree) or 'no member'}"
+              + (f", not for {', '.join(differ)}" if differ else "") + "; the failure sequence is "
+              + ("the same" if compared["same_sequence"] else "not the same") + ".", ""]
+    return lines
+
+
 def rounding_text(scenes):
     """How the bridge's members come out as whole elements at each scene's resolution."""
     def rounded(scene):
@@ -457,6 +502,7 @@ def write_report(doc, work, nprocs=2):
     copies = [run_bridge(work, nprocs, perturb=PERTURB, seed=seed) for seed in COPY_SEEDS]
     finer = {kind: run_frame(work, kind, nprocs, **FINER_FRAME) for kind in PAPER_MODES}
     finer_bridge = run_bridge(work, nprocs, **FINER_BRIDGE)
+    finest_bridge = run_bridge(work, nprocs, **FINEST_BRIDGE)
     comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
@@ -466,7 +512,8 @@ def write_report(doc, work, nprocs=2):
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
              *bridge_rows(bridge_case, copies), *frame_paper_rows(cases), resolution_row(comparisons), *modes,
              *debris_rows(heaps, cases), "", *frames_section(cases, figures, names), *debris_section(heaps),
-             *bridge_section(bridge_case, copies), *resolution_section(comparisons)]
+             *bridge_section(bridge_case, copies), *resolution_section(comparisons),
+             *bridge_sizes_section(bridge_case, finer_bridge, finest_bridge)]
     report = doc / "structures.md"
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
@@ -479,8 +526,11 @@ def write_report(doc, work, nprocs=2):
                "resolution": {name: {**compared, "outcomes": [outcome(default), outcome(fine)],
                                      "elements": [default["summary"]["elements"], fine["summary"]["elements"]],
                                      "wall_s": [default["wall_s"], fine["wall_s"]]}
-                              for name, (default, fine, compared) in comparisons.items()}}
+                              for name, (default, fine, compared) in comparisons.items()},
+               "bridge_sizes": [{"radius": run["scene"].radius, "elements": run["summary"]["elements"],
+                                 **{k: run[k] for k in ("members", "forces_at_failure", "pier3", "span_on_ground", "wall_s")}}
+                                for run in (bridge_case, finer_bridge, finest_bridge)]}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
-    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge):
+    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report
