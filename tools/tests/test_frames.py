@@ -413,3 +413,11 @@ def test_a_story_come_down_onto_its_columns_debris_is_crushed():
     initial = np.diff(frames.level_centres(start, levels)[:, 1])
     floor_to_floor = np.diff(centres[:, 1])[weak] / initial[weak]
     assert floor_to_floor == pytest.approx(0.533, abs=0.001) and floor_to_floor > collapse_modes.CRUSHED
+
+
+def test_spring_ends_are_rows_of_the_elements_sorted_by_id_and_a_missing_atom_is_named():
+    ids = np.array([3, 7, 9])
+    springs = {"atom1": np.array([7, 3]), "atom2": np.array([9, 9])}
+    assert viewer.spring_ends(12, ids, springs).tolist() == [[1, 2], [0, 2]]
+    with pytest.raises(ValueError, match=r"step 12: springs join atoms that are not among the elements: \[8\]"):
+        viewer.spring_ends(12, ids, {"atom1": np.array([7]), "atom2": np.array([8])})

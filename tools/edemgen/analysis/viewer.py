@@ -33,18 +33,16 @@ def write_vtk(outdir):
     return written
 
 
-def spring_ends(step, elements, springs):
-    """(order, pairs): the order that sorts a dump step's elements by ID, and each spring's two
-    ends as rows of the elements in that order; ValueError naming springs whose atoms are not
-    among the elements."""
-    order = np.argsort(elements["id"])
-    ids = elements["id"][order].astype(int)
+def spring_ends(step, sorted_ids, springs):
+    """Each spring's two ends as rows of a dump step's elements sorted by ID (sorted_ids: their
+    IDs in that order); ValueError naming springs whose atoms are not among the elements."""
+    ids = np.asarray(sorted_ids).astype(int)
     ends = np.c_[springs["atom1"], springs["atom2"]].astype(int)
     pairs = np.minimum(np.searchsorted(ids, ends), len(ids) - 1)
     missing = ends[ids[pairs] != ends]
     if len(missing):
         raise ValueError(f"step {step}: springs join atoms that are not among the elements: {missing[:5].tolist()}")
-    return order, pairs
+    return pairs
 
 
 def vtk_polydata(step, elements, springs):
@@ -57,7 +55,7 @@ def vtk_polydata(step, elements, springs):
              f"VERTICES {n} {2 * n}", *(f"1 {k}" for k in range(n))]
     pairs = np.empty((0, 2), dtype=int)
     if springs is not None and len(springs["atom1"]):
-        _, pairs = spring_ends(step, elements, springs)
+        pairs = spring_ends(step, elements["id"][order], springs)
         lines += [f"LINES {len(pairs)} {3 * len(pairs)}", *(f"2 {a} {b}" for a, b in pairs)]
     lines += [f"POINT_DATA {n}"]
     for name in ("radius", "type", "intact_springs", "cracked_springs"):

@@ -548,7 +548,8 @@ def model_a_section(model_a, nprocs):
 
 
 def compacting_figure(model_a):
-    """The page's lines for the dilatancy of the first case that compacts before it dilates."""
+    """The page's lines for the dilatancy of the first variant that compacts before it dilates
+    (first_compacting), none if no variant does."""
     label = first_compacting(model_a)
     if label is None:
         return []

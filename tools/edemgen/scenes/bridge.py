@@ -392,13 +392,16 @@ def member_coefficients(scene, geometry, springs):
     # the deck at both mid-spans by 3.5 s of the 3 Hz vertical sine, pier 2 still standing; at
     # 20 MPa the deck outlasts the shaking and, once pier 2 is crushed, hangs from pier 3 and
     # drags its top down. Tried for pier 3 to stand (the bridge paper: it did; here in 1 of 5
-    # runs), one run each on 2 ranks, pier 3's top moved at the end (defaults: 4.2 m): deck_tension
-    # 12 and 15 MPa, 3.0 and 1.7 m; deck_shear 5 MPa, 12.7 m, and 2.5 MPa (10 MPa on the box's
-    # concrete, a quarter of the lattice's section), 0.1 m, but the deck shatters under the
-    # vertical sine (93 % of its springs by 1.8 s) and pier 3 stands in the debris; the vertical
-    # sine at 2/3 of the horizontal, 7.4 m; the joints with plain concrete's 3 MPa, 9.0 m (they crack at
-    # 0.27 s and pier 3, a cantilever under the deck, is crushed); the sine 5 s instead of 8,
-    # 3.3 m: the top moves as the span falls (4.5-7 s), pulled along the bridge and pressed down
+    # runs), one run each on 2 ranks, pier 3's top moved at the end (defaults: 4.2 m):
+    # deck_tension 12 and 15 MPa, 3.0 and 1.7 m; deck_shear 5 MPa, 12.7 m; deck_shear 2.5 MPa
+    # (10 MPa on the box's concrete, a quarter of the lattice's section), 0.1 m, but the deck
+    # shatters under the vertical sine (93 % of its springs by 1.8 s) and pier 3 stands in the
+    # debris; the joints with plain concrete's 3 MPa, 9.0 m (they crack at 0.27 s and pier 3, a
+    # cantilever under the deck, is crushed); the sine 5 s instead of 8, 3.3 m; the vertical sine
+    # at 2/3 of the horizontal, 7.4 m. At the defaults the 3 Hz vertical sine swings pier 3's
+    # axial force from 2300 t of tension to 3600 t of compression (about 1000 t at rest), its base
+    # first fails at 3.9 s, and its top moves as the span falls (4.5-7 s), pulled along the bridge
+    # and pressed down
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
     n_section = np.prod(column_section(scene, d))

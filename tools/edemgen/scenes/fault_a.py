@@ -336,7 +336,8 @@ def spring_midpoints(outdir):
     hundred)."""
     step, elements = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.ELEMENTS_DUMP)[0]
     _, springs = lammps_run.read_dump_by_step(pathlib.Path(outdir) / viewer.SPRINGS_DUMP)[0]
-    order, pairs = viewer.spring_ends(step, elements, springs)
+    order = np.argsort(elements["id"])
+    pairs = viewer.spring_ends(step, elements["id"][order], springs)
     ends = np.c_[elements["x"], elements["y"]][order][pairs]
     whole = ((np.abs(ends[:, 0, 0] - ends[:, 1, 0]) < 4.0 * float(np.max(elements["radius"])))
              & (np.asarray(springs["state"]) == 0))

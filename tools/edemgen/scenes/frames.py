@@ -29,7 +29,7 @@ wave is a horizontal sine at the frame's first sway frequency (modes.Structure),
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
 the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
 ended at the nearest zero of its acceleration (whole half periods). The run lasts the 6 s and
-AFTER_SHAKING = 3 s more, about 3 s after the sine: a collapse under way when the ground stops goes on under gravity,
+AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g). The report judges the mode over the whole run. Watched 6 s only,
 the finer tumbling frame (--element 0.2 --across 4) had not tipped past 30 deg when the run
