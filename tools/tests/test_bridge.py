@@ -38,6 +38,39 @@ def test_springs_by_member():
     assert (pairs[:, 0] != pairs[:, 1]).all()
 
 
+@pytest.mark.parametrize("radius, rings", [(0.5, 1), (0.35, 2)])
+def test_the_punching_perimeter_is_half_the_decks_depth_from_each_column(radius, rings):
+    """The cone around a column: its deck elements and those within half the deck's depth of
+    its faces (at r = 0.5 m one ring of 1 m, the depth being 2 m; at r = 0.35 m two of 0.7 m,
+    the depth 2.1 m); the perimeter, a member of its own: one spring from each cone element at
+    its edge outwards, per layer of the deck."""
+    scene = bridge.Bridge(radius=radius)
+    geometry = bridge.Geometry(scene)
+    pairs, spring_members = geometry.springs()
+    along, across = bridge.column_section(scene, geometry.d)
+    for pier, x_axis in (("pier2", geometry.x_pier2), ("pier3", geometry.x_pier3)):
+        perimeter = spring_members == bridge.MEMBERS.index(f"{pier} punching")
+        assert perimeter.sum() == geometry.nz * 2 * (along + across + 4 * rings)    # every layer, four sides
+        assert (perimeter == geometry.punching_perimeter(pier, pairs)).all()
+        rise = np.abs(np.diff(geometry.points[pairs[perimeter], 2], axis=1))
+        assert (rise < 0.1 * geometry.d).all()    # within a layer (the deck's grade only)
+        # the outer ends of the perimeter's springs: the first elements outside the cone
+        outer = np.abs(geometry.points[pairs[perimeter], :2] - (x_axis, 0.0)).max(axis=(0, 1))
+        assert outer == pytest.approx(max(along, across) * 0.5 * geometry.d + rings * geometry.d, abs=0.51 * geometry.d)
+        types = bridge.bond_types(geometry, pairs, spring_members)[perimeter]
+        assert (types == bridge.BOND_TYPES.index(f"{pier} punching") + 1).all()
+
+
+def test_the_punching_perimeter_takes_the_punching_strength_or_the_decks():
+    springs = bridge.bridge_springs(bridge.Bridge())
+    for scene, strength in ((bridge.Bridge(), bridge.Bridge().deck_shear), (bridge.Bridge(deck_shear=5e6), 5e6),
+                            (bridge.Bridge(punching_shear=7e5), 7e5)):
+        coefficients = bridge.member_coefficients(scene, bridge.Geometry(scene), springs)
+        for pier in ("pier2", "pier3"):
+            assert coefficients[f"{pier} punching"][3] == pytest.approx(strength * 1.0)    # on d^2 = 1 m^2
+            assert coefficients[f"{pier} punching"][:3] == coefficients["deck"][:3]
+
+
 def test_restrainers_share_their_capacity():
     scene = bridge.Bridge()
     geometry = bridge.Geometry(scene)
@@ -70,7 +103,7 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
         member = line.split("#")[-1].strip()
         # cracks slide as the debris do, the cables' excepted; bars only in the columns and joints
         assert ("crack_mu 0.6" in line) == (member != "restrainers")
-        assert ("steel_k" in line) == (member.startswith("pier")), line
+        assert ("steel_k" in line) == (member.startswith("pier") and "punching" not in member), line
 
 
 def test_a_perturbed_copy_is_the_same_on_one_and_two_ranks(tmp_path):
@@ -343,7 +376,8 @@ def test_pier3_state_and_the_span_on_the_ground(tmp_path):
 @pytest.mark.parametrize("kwargs, message", [
     (dict(pier2_height=13.0), "pier 2"), (dict(radius=-1), "radius"), (dict(deck_area=0.0), "deck_area"),
     (dict(hoop_spacing=0.0), "hoop_spacing"), (dict(column_bars=-1), "column_bars"),
-    (dict(shaking=13.0), "at most the duration"), (dict(shaking=4.1), "half periods")])
+    (dict(shaking=13.0), "at most the duration"), (dict(shaking=4.1), "half periods"),
+    (dict(punching_shear=0.0), "punching_shear")])
 def test_bad_parameters(kwargs, message):
     with pytest.raises(ParameterError, match=message):
         bridge.Bridge(**kwargs).validate()

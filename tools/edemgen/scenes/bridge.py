@@ -15,7 +15,8 @@ across; the deck's grade follows from the pier heights. At the default resolutio
 0.5 m) the 2.15 m box is two element layers deep and its cells are not resolved.
 
 Members and their pore springs: deck, pier 2, pier 3, the monolithic joints of each pier with
-the deck, the hinge restrainers (bond types: these, and the piers' horizontal springs). The deck rests on
+the deck, the hinge restrainers, the deck's punching perimeter around each column (bond types:
+these, and the piers' horizontal springs). The deck rests on
 the abutment seat and on the hinge seat with contacts only (the paper: simply supported); the
 abutment, the hinge-pier 4 part and the pier bases are fixed elements; the restrainers are
 created taut once the deck has settled. Member strengths come from the paper's capacities: a
@@ -59,7 +60,11 @@ BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 
 FREE, FIXED = 1, 2                                    # atom types
 HINGE_GAP = 0.1                                       # in element diameters
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
-MEMBERS = ("deck", "pier2", "pier3", "pier2 joints", "pier3 joints", "restrainers")
+# the members (their springs' groups in the reports): the deck, the piers, their joints with the
+# deck, the restrainers and the deck's springs across each column's punching perimeter, where the
+# pier can punch through the slab (Geometry.punching_perimeter)
+MEMBERS = ("deck", "pier2", "pier3", "pier2 joints", "pier3 joints", "restrainers", "pier2 punching",
+           "pier3 punching")
 # bond types: the members, then the piers' horizontal springs (their own strength, see
 # member_coefficients)
 BOND_TYPES = MEMBERS + ("pier2 horizontal", "pier3 horizontal")
@@ -107,6 +112,10 @@ class Bridge:
     concrete_shear: float = 6.0e6      # Pa, piers
     deck_tension: float = 2.0e7        # Pa: effective, the box is prestressed (see member_coefficients)
     deck_shear: float = 1.0e7          # Pa
+    punching_shear: float = parameter(None, "Pa", "the deck's shear strength across the punching perimeter "
+                                      "around each column (half the deck's depth from the column's faces, on "
+                                      "the lattice's section as deck_shear)", none_means="the deck's, deck_shear",
+                                      type=float)
     frequency: float = parameter(3.0, "Hz", "sine frequency")
     amplitude_g: float = parameter(0.5, "g", "sine amplitude in x, y, z", flag="--amplitude")
     # 8 s of shaking: the Northridge earthquake's strong motion lasted about 8 s (the bridge
@@ -133,6 +142,8 @@ class Bridge:
             raise ParameterError(f"perturb = {self.perturb} must be >= 0")
         if not self.seed > 0:
             raise ParameterError(f"seed = {self.seed} must be a positive integer")
+        if self.punching_shear is not None and not self.punching_shear > 0:
+            raise ParameterError(f"punching_shear = {self.punching_shear} Pa must be > 0")
         if not self.column_bars >= 0:
             raise ParameterError(f"column_bars = {self.column_bars} must be >= 0")
         if self.shaking is not None:
@@ -272,6 +283,20 @@ class Geometry:
         middle = (deepest + 1) // 2
         return (deepest + 1 - middle) * self.d, middle * self.d
 
+    def punching_perimeter(self, pier, pairs):
+        """Which of the springs `pairs` cross the pier's punching perimeter: deck springs with one
+        element in the column's cone (the deck elements above the column or whose centres lie
+        within half the deck's depth of its faces, ACI 318's critical section of two-way shear)
+        and the other outside it. The perimeter lies between element centres: at r = 0.5 m
+        (depth 2 m) 1 m from the faces, at r = 0.35 m (2.1 m, a centre on the line counting
+        inside) 1.4 m."""
+        deck = self.kind == "deck"
+        column = self.points[self.kind == pier, :2]
+        reach = 0.5 * self.d + 0.5 * self.nz * self.d + 1e-6 * self.d
+        lo, hi = column.min(axis=0) - reach, column.max(axis=0) + reach
+        in_cone = deck & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
+        return deck[pairs].all(axis=1) & (in_cone[pairs[:, 0]] != in_cone[pairs[:, 1]])
+
     def hinge_sides(self):
         """(IDs of the deck's end column, IDs of the hinge block's face opposite it)."""
         x = self.points[:, 0]
@@ -281,8 +306,9 @@ class Geometry:
         return self.ids(deck_end), self.ids(face)
 
     def springs(self):
-        """(pairs, member index into MEMBERS): nearest neighbours within each member, pier tops to the
-        deck above them, and the restrainers from the deck's end to the hinge block."""
+        """(pairs, member index into MEMBERS): nearest neighbours within each member (the deck's
+        across a punching perimeter its own member), pier tops to the deck above them, and the
+        restrainers from the deck's end to the hinge block."""
         from scipy.spatial import cKDTree
 
         tree = cKDTree(self.points)
@@ -295,6 +321,8 @@ class Geometry:
         near = np.linalg.norm(delta, axis=1) < 1.05 * self.d
         for m, name in enumerate(("deck", "pier2", "pier3")):
             members[same & near & (kinds[:, 0] == name)] = m
+        for pier in ("pier2", "pier3"):
+            members[(members == 0) & self.punching_perimeter(pier, pairs)] = MEMBERS.index(f"{pier} punching")
         for pier in ("pier2", "pier3"):    # piers into their bases (a base element holds the column)
             chosen = near & axis_aligned & (np.sort(kinds, axis=1) == sorted(("base", pier))).all(axis=1)
             members[chosen] = MEMBERS.index(pier)
@@ -405,7 +433,22 @@ def member_coefficients(scene, geometry, springs):
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
     n_section = np.prod(column_section(scene, d))
-    coefficients = {"deck": deck}
+    # around each column the deck can punch: fail in two-way shear across a perimeter half its
+    # depth from the column's faces (ACI 318's critical section; the bridge paper's step 4, "the
+    # pier punched through the slab"). At the defaults those springs are the deck's (deck_shear);
+    # punching_shear gives them their own strength. ACI 318's two-way shear of prestressed
+    # concrete, 0.29 sqrt(f'c) + 0.3 f_pc = 2.8 MPa at f'c = 35 MPa and f_pc = 3.5 MPa, on the
+    # box's concrete (a quarter of the lattice's section) is 0.7 MPa on the lattice's; over a
+    # single-column bent the box is a solid bent cap, which the perimeter cuts through its whole
+    # section, and ACI's upper bound there with headed shear studs is 0.66 sqrt(f'c) = 3.9 MPa.
+    # Measured (doc/structures.md, "The deck punching around the columns"; a perimeter punched:
+    # half its springs failed): at 0.7 MPa both perimeters punch in the first half second of
+    # shaking, and pier 3 stands and pier 2 keeps over 90 % of its springs; at 5 MPa pier 2 is
+    # crushed first, then the perimeters punch (3-4 s) and pier 3 stands in 2 of 3 runs; at 4 and
+    # 6 MPa it falls
+    punching_shear = scene.deck_shear if scene.punching_shear is None else scene.punching_shear
+    punching = deck[:3] + (punching_shear * area, scene.mu)
+    coefficients = {"deck": deck, "pier2 punching": punching, "pier3 punching": punching}
     for pier in ("pier2", "pier3"):
         axial = pier_axial_load(scene, pier)
         capacity = assigned_strengths(scene)[pier] * TONNE_FORCE * flexure_shear_factor(scene, geometry, pier)
