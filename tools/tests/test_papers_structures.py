@@ -8,15 +8,18 @@ from edemgen.reports import structures
 from edemgen.scenes import bridge, frames
 
 
-def member(springs, failed, lost_10):
+def member(springs, failed, lost_10, lost_50=None):
     return {"springs": springs, "failed": failed, "first_failure_s": lost_10, "lost_10pc_s": lost_10,
-            "lost_50pc_s": None}
+            "lost_50pc_s": lost_50}
 
 
-def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2, connection=1.0, on_ground=0.8):
-    members = {"deck": member(100, 0, None), "pier2": member(50, 40, pier2), "pier3": member(50, pier3_failed, pier3),
+def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2, connection=1.0, on_ground=0.8,
+                punched=None, punched_10=None):
+    members = {"deck": member(100, 0, None), "pier2": member(50, 40 if pier2 else 2, pier2),
+               "pier3": member(50, pier3_failed, pier3),
                "pier2 joints": member(6, 6, pier2), "pier3 joints": member(6, 3, connection),
-               "restrainers": member(8, 8, restrainers)}
+               "restrainers": member(8, 8, restrainers), "pier2 punching": member(36, 0, None),
+               "pier3 punching": member(36, 36 if punched else 0, punched_10 or punched, punched)}
     state = {"intact": 1.0 - pier3_failed / 50, "top_moved_m": top_moved,
              "standing": pier3_failed <= 25 and top_moved <= 1.0}
     forces = {"pier2": {"assigned_t": 830.0, "at_first_failure_t": shear, "largest_before_10pc_t": shear}}
@@ -41,6 +44,47 @@ def test_the_papers_bridge_sequence():
                                                        on_ground=0.1)))[2:4] == ["no", "no"]
     # pier 2 first, pier 3 before pier 2
     assert verdicts(structures.bridge_rows(bridge_case(0.5, 0.4, 0.3, 10, 800.0)))[:2] == ["no", "no"]
+
+
+def test_the_connection_is_the_earlier_of_the_joints_and_the_punching_perimeter():
+    # the deck punched around pier 3 before pier 2 failed, its joints after: the connection went first
+    case = bridge_case(0.2, 0.4, None, 2, 800.0, connection=1.0, punched=0.3)
+    assert verdicts(structures.bridge_rows(case))[2] == "no"
+    assert "the deck's punching perimeter around it at 0.30 s" in structures.bridge_rows(case)[2]
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, connection=None,
+                                                       punched=0.9)))[2] == "yes"
+    # the joints before pier 2, the perimeter after it: the connection went first
+    assert verdicts(structures.bridge_rows(bridge_case(0.2, 0.4, None, 2, 800.0, connection=0.3,
+                                                       punched=0.9)))[2] == "no"
+
+
+def test_the_punching_row_counts_the_runs_with_the_papers_whole_sequence():
+    def punching_case(strength, seed=1, perturb=0.0, **changes):
+        case = bridge_case(0.2, 0.4, None, 2, 800.0, **changes)
+        case["scene"] = bridge.Bridge(punching_shear=strength, seed=seed, perturb=perturb)
+        return case
+
+    whole = punching_case(5e6, punched=0.5)
+    assert structures.papers_whole_sequence(whole)
+    assert not structures.papers_whole_sequence(punching_case(5e6, punched=None))          # never punched
+    assert not structures.papers_whole_sequence(punching_case(5e6, punched=0.3))           # before pier 2
+    # the perimeter cracking before pier 2 fails is not yet its punching: half of it after pier 2 is
+    assert structures.papers_whole_sequence(punching_case(5e6, punched=0.5, punched_10=0.3))
+    assert not structures.papers_whole_sequence(punching_case(5e6, punched=0.5, on_ground=0.2))
+    assert not structures.papers_whole_sequence(punching_case(5e6, punched=0.5, top_moved=3.0))
+    pier2_intact = punching_case(7e5, punched=0.5)
+    pier2_intact["members"]["pier2"] = member(50, 3, None)
+    assert not structures.papers_whole_sequence(pier2_intact)
+    copy = punching_case(5e6, seed=2, perturb=1e-6, punched=0.5, top_moved=3.0)
+    text = structures.punching_row([pier2_intact, whole, copy])
+    assert verdicts([text]) == ["in 1 of 3 runs"]
+    assert ("0.7 MPa: pier 3 standing, pier 2 lost 6 %, the perimeter around pier 3 half at 0.50 s; 5 MPa: pier 3 "
+            "standing, pier 2 lost 80 %, the perimeter around pier 3 half at 0.50 s (the whole sequence); 5 MPa, "
+            "seed 2: pier 3 down") in text
+    assert verdicts([structures.punching_row([pier2_intact, copy])]) == ["no"]
+    table = "\n".join(structures.punching_section(bridge_case(0.2, 0.4, None, 2, 800.0), [pier2_intact, whole]))
+    assert "| the deck's | 0.40 | never |" in table and "| 0.7 MPa | never | never |" in table
+    assert table.count("| yes |") == 1
 
 
 def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
@@ -138,9 +182,9 @@ def test_the_bridge_at_three_sizes_names_the_members_whose_times_the_two_finest_
     # pier 2 at 2.9 s at the coarsest size, 0.48 s at both finer ones; pier 3 falls at one of them only
     runs = [sized(0.5, 5566, 2.9, 5.2, 754.0), sized(0.35, 16044, 0.48, None, None), sized(0.25, 41298, 0.50, 5.4, 835.0)]
     text = "\n".join(structures.bridge_sizes_section(*runs))
-    assert ("| 0.5 | 5566 | 60 | 2.90 | 5.20 | 2.90 | 1.00 | 0.20 | 0 | 20 % | 5.0 | 80 % | pier 3 down, the slab on the "
-            "ground | 754 t of 830 t |") in text
-    assert "| 0.35 | 16044 | 60 | 0.48 | never | 0.48 | 1.00 | 0.20 | 0 | 96 % | 0.1 | 80 % | pier 3 standing, " \
+    assert ("| 0.5 | 5566 | 60 | 2.90 | 5.20 | 2.90 | 1.00 | 0.20 | never | never | 0 | 20 % | 5.0 | 80 % | pier 3 down, "
+            "the slab on the ground | 754 t of 830 t |") in text
+    assert "| 0.35 | 16044 | 60 | 0.48 | never | 0.48 | 1.00 | 0.20 | never | never | 0 | 96 % | 0.1 | 80 % | pier 3 standing, " \
         "the slab on the ground | never failed |" in text
     assert ("Between r = 0.35 and 0.25 m the 10 % times agree within 20 % for pier2, pier2 joints, pier3 joints, "
             "restrainers, not for pier3; the failure sequence is not the same.") in text

@@ -101,6 +101,15 @@ FINER_BRIDGE = {"radius": 0.35}
 # and the bridge once more at half the default radius (41,298 elements, about 22 minutes on 2
 # ranks): which of the collapse's times the two finer sizes agree on
 FINEST_BRIDGE = {"radius": 0.25}
+# the deck's punching strength around the columns (Pa on the lattice's section; the scene's module):
+# ACI 318's two-way shear of prestressed concrete on the box's concrete, about ACI's upper bound
+# with headed shear studs on a solid bent cap, and above it; PUNCHING_COPIED again in copies moved
+# by up to PERTURB
+ACI_PRESTRESSED_BOX = 7e5
+ACI_STUDDED_CAP = 4e6
+PUNCHING_COPIED = 5e6
+PUNCHING_SHEARS = (ACI_PRESTRESSED_BOX, ACI_STUDDED_CAP, PUNCHING_COPIED, 6e6)
+PUNCHING_COPY_SEEDS = (1, 2)
 SAME_TIME = 0.2       # a member's 10 % time at the finer resolution "the same": within this share
 
 
@@ -212,15 +221,18 @@ def bridge_rows(case, copies=()):
     shear, capacity = pier2["at_first_failure_t"] or 0.0, pier2["assigned_t"]
     restrainers_first = bool(order) and order[0] == "restrainers"
     pier2_before_3 = "pier2" in order and ("pier3" not in order or order.index("pier2") < order.index("pier3"))
-    connection_after_pier2 = ("pier2" in order and "pier3 joints" in order
-                              and order.index("pier2") < order.index("pier3 joints"))
+    connection = [name for name in ("pier3 joints", "pier3 punching") if name in order]
+    connection_after_pier2 = ("pier2" in order and bool(connection)
+                              and all(order.index("pier2") < order.index(name) for name in connection))
     return [row(f"the hinge restrainers fail first ({cited(BRIDGE)})", "members by the time they lost 10 % of their "
                 f"springs: {' -> '.join(order) or 'none'}", yes_no(restrainers_first)),
             row(f"pier 2 fails (the paper: crushed in shear) before pier 3 ({cited(BRIDGE)})",
                 f"pier 2 lost 10 % at {_time(sequence['pier2']['lost_10pc_s'])}, pier 3 at "
                 f"{_time(sequence['pier3']['lost_10pc_s'])}", yes_no(pier2_before_3)),
-            row(f"then the pier-3 connection fails, the long span's moment tearing it ({cited(BRIDGE)})",
-                f"pier 3's joints lost 10 % at {_time(sequence['pier3 joints']['lost_10pc_s'])}",
+            row(f"then the pier-3 connection fails, the long span's moment tearing it (its joints, or the deck "
+                f"punching around it, whichever goes first) ({cited(BRIDGE)})",
+                f"pier 3's joints lost 10 % at {_time(sequence['pier3 joints']['lost_10pc_s'])}, the deck's "
+                f"punching perimeter around it at {_time(sequence['pier3 punching']['lost_10pc_s'])}",
                 yes_no(connection_after_pier2)),
             row(f"the slab comes down and rests on the ground ({cited(BRIDGE)})",
                 f"{100 * case['span_on_ground']:.0f} % of the span's deck elements on the ground at the end "
@@ -235,6 +247,40 @@ def bridge_rows(case, copies=()):
                 f"mid-height shear of pier 2 (its pore and element springs) when its first spring failed: "
                 f"{shear:.0f} t ({shear / capacity:.2f} of {capacity:.0f} t){pier_loads(case, 'pier2')}",
                 yes_no(abs(shear / capacity - 1.0) < 0.2))]
+
+
+def papers_whole_sequence(run):
+    """The bridge paper's sequence to its end: pier 2 lost 10 % of its springs before the deck
+    punched around pier 3 (half its perimeter's springs failed), pier 3 standing, the slab on
+    the ground."""
+    sequence = run["members"]
+    pier2, punched = sequence["pier2"]["lost_10pc_s"], sequence["pier3 punching"]["lost_50pc_s"]
+    return (pier2 is not None and punched is not None and pier2 < punched and run["pier3"]["standing"]
+            and run["span_on_ground"] >= SLAB_ON_GROUND)
+
+
+def punching_label(run):
+    strength = run["scene"].punching_shear
+    label = "the deck's" if strength is None else f"{strength / 1e6:g} MPa"
+    return label + (f", seed {run['scene'].seed}" if run["scene"].perturb > 0 else "")
+
+
+def punching_row(punching):
+    """The bridge paper's step 4 over the runs with the deck's punching strength lowered: in how
+    many of them the whole sequence happened (papers_whole_sequence), and what each came to."""
+    def came_to(run):
+        pier2 = run["members"]["pier2"]
+        return (f"{punching_label(run)}: pier 3 {'standing' if run['pier3']['standing'] else 'down'}, pier 2 lost "
+                f"{100 * pier2['failed'] / pier2['springs']:.0f} %, the perimeter around pier 3 half at "
+                f"{_time(run['members']['pier3 punching']['lost_50pc_s'])}"
+                + (" (the whole sequence)" if papers_whole_sequence(run) else ""))
+
+    whole = [run for run in punching if papers_whole_sequence(run)]
+    verdict = f"in {len(whole)} of {len(punching)} runs" if whole else "no"
+    return row(f"the pier punches through the slab after pier 2 is crushed; the slab comes down and rests on the "
+               f"ground, pier 3 standing ({cited(BRIDGE)}, step 4)",
+               "with the deck's punching strength lowered (`edemgen bridge --punching-shear S`, below): "
+               + "; ".join(came_to(run) for run in punching), verdict)
 
 
 def pier_loads(case, pier):
@@ -407,6 +453,24 @@ def copies_section(case, copies):
     return lines
 
 
+def punching_section(case, punching):
+    """The defaults beside the runs with the deck's punching strength around the columns lowered
+    (PUNCHING_SHEARS and the copies)."""
+    lines = ["### The deck punching around the columns", "",
+             "The deck's springs across each column's punching perimeter (half the deck's depth from the column's "
+             "faces, ACI 318's critical section of two-way shear) are as strong as the rest of the deck at the "
+             "defaults; `edemgen bridge --punching-shear S` gives them their own shear strength (Pa, on the lattice's "
+             f"section; the scene's module gives the reasons): {ACI_PRESTRESSED_BOX / 1e6:g} MPa is ACI 318's strength "
+             f"of prestressed concrete on the box's concrete, {ACI_STUDDED_CAP / 1e6:g} MPa about ACI's upper bound "
+             "with headed shear studs on a solid bent cap. When each member lost 10 % of its springs (s), the end, and "
+             "whether the paper's whole sequence happened (pier 2 lost 10 % of its springs before the perimeter around "
+             "pier 3 lost half of its, pier 3 standing, the slab on the ground):", "",
+             *header_row("punching shear", *BRIDGE_RUN_COLUMNS, "outcome", "the whole sequence")]
+    for run in (case, *punching):
+        lines.append(row(punching_label(run), *bridge_run_cells(run), outcome(run), yes_no(papers_whole_sequence(run))))
+    return [*lines, ""]
+
+
 def spread_text(case, copies):
     """How far the members' 10 % times of the copies are from the defaults' (largest difference,
     s): the early, loaded sequence against the late collapse."""
@@ -503,6 +567,9 @@ def write_report(doc, work, nprocs=2):
     finer = {kind: run_frame(work, kind, nprocs, **FINER_FRAME) for kind in PAPER_MODES}
     finer_bridge = run_bridge(work, nprocs, **FINER_BRIDGE)
     finest_bridge = run_bridge(work, nprocs, **FINEST_BRIDGE)
+    punching = [run_bridge(work, nprocs, punching_shear=strength) for strength in PUNCHING_SHEARS]
+    punching += [run_bridge(work, nprocs, punching_shear=PUNCHING_COPIED, perturb=PERTURB, seed=seed)
+                 for seed in PUNCHING_COPY_SEEDS]
     comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
@@ -510,9 +577,11 @@ def write_report(doc, work, nprocs=2):
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *bridge_rows(bridge_case, copies), *frame_paper_rows(cases), resolution_row(comparisons), *modes,
+             *bridge_rows(bridge_case, copies), punching_row(punching), *frame_paper_rows(cases),
+             resolution_row(comparisons), *modes,
              *debris_rows(heaps, cases), "", *frames_section(cases, figures, names), *debris_section(heaps),
-             *bridge_section(bridge_case, copies), *resolution_section(comparisons),
+             *bridge_section(bridge_case, copies), *punching_section(bridge_case, punching),
+             *resolution_section(comparisons),
              *bridge_sizes_section(bridge_case, finer_bridge, finest_bridge)]
     report = doc / "structures.md"
     report.write_text("\n".join(lines))
@@ -529,8 +598,11 @@ def write_report(doc, work, nprocs=2):
                               for name, (default, fine, compared) in comparisons.items()},
                "bridge_sizes": [{"radius": run["scene"].radius, "elements": run["summary"]["elements"],
                                  **{k: run[k] for k in ("members", "forces_at_failure", "pier3", "span_on_ground", "wall_s")}}
-                                for run in (bridge_case, finer_bridge, finest_bridge)]}
+                                for run in (bridge_case, finer_bridge, finest_bridge)],
+               "bridge_punching": [{"punching_shear": run["scene"].punching_shear, "seed": run["scene"].seed,
+                                    "perturb": run["scene"].perturb,
+                                    **{k: run[k] for k in ("members", "pier3", "span_on_ground")}} for run in punching]}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
-    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge):
+    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge, *punching):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report
