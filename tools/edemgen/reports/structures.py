@@ -268,19 +268,18 @@ def punching_label(run):
 def punching_row(punching):
     """The bridge paper's step 4 over the runs with the deck's punching strength lowered: in how
     many of them the whole sequence happened (papers_whole_sequence), and what each came to."""
-    def came_to(run):
+    def came_to(run, whole):
         pier2 = run["members"]["pier2"]
         return (f"{punching_label(run)}: pier 3 {'standing' if run['pier3']['standing'] else 'down'}, pier 2 lost "
                 f"{100 * pier2['failed'] / pier2['springs']:.0f} %, the perimeter around pier 3 half at "
-                f"{_time(run['members']['pier3 punching']['lost_50pc_s'])}"
-                + (" (the whole sequence)" if papers_whole_sequence(run) else ""))
+                f"{_time(run['members']['pier3 punching']['lost_50pc_s'])}" + (" (the whole sequence)" if whole else ""))
 
-    whole = [run for run in punching if papers_whole_sequence(run)]
-    verdict = f"in {len(whole)} of {len(punching)} runs" if whole else "no"
+    whole = [papers_whole_sequence(run) for run in punching]
+    verdict = f"in {sum(whole)} of {len(punching)} runs" if any(whole) else "no"
     return row(f"the pier punches through the slab after pier 2 is crushed; the slab comes down and rests on the "
                f"ground, pier 3 standing ({cited(BRIDGE)}, step 4)",
                "with the deck's punching strength lowered (`edemgen bridge --punching-shear S`, below): "
-               + "; ".join(came_to(run) for run in punching), verdict)
+               + "; ".join(came_to(run, flag) for run, flag in zip(punching, whole)), verdict)
 
 
 def pier_loads(case, pier):

@@ -444,7 +444,7 @@ def member_coefficients(scene, geometry, springs):
     # Measured (doc/structures.md, "The deck punching around the columns"; a perimeter punched:
     # half its springs failed): at 0.7 MPa both perimeters punch in the first half second of
     # shaking, and pier 3 stands and pier 2 keeps over 90 % of its springs; at 5 MPa pier 2 is
-    # crushed first, then the perimeters punch (3-4 s) and pier 3 stands in 2 of 3 runs; at 4 and
+    # crushed first, then the perimeters punch (3.2-4.2 s) and pier 3 stands in 2 of 3 runs; at 4 and
     # 6 MPa it falls
     punching_shear = scene.deck_shear if scene.punching_shear is None else scene.punching_shear
     punching = deck[:3] + (punching_shear * area, scene.mu)
