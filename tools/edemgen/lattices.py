@@ -4,6 +4,7 @@ import math
 import numpy as np
 from scipy.spatial import cKDTree
 
+from . import materials
 from .errors import ParameterError
 
 KINDS = {"square": 2, "hex": 2, "sc": 3, "fcc": 3}
@@ -115,3 +116,11 @@ def lattice_speed(kind, springs, polarisation="longitudinal"):
     """The lattice's long-wave speed (m/s) along x, of its compressed springs (K_N, K_S)."""
     d = 2 * springs.radius
     return d * math.sqrt(springs.KN / springs.mass) * lattice_factor(kind, springs.KN, springs.KS, polarisation)
+
+
+def at_p_speed(kind, springs):
+    """The springs stiffened (materials.stiffened) so that the lattice carries its long P waves at
+    springs.vp: the stiffness scale an impulsive numerical experiment on the lattice fits (the
+    frame paper estimates the normal spring "by Vp, which is obtained from the impulsive
+    numerical experiment"), here from the closed form; K_S / K_N kept."""
+    return materials.stiffened(springs, (springs.vp / lattice_speed(kind, springs)) ** 2)

@@ -18,7 +18,7 @@ which for the chain is exactly its stability limit sqrt(m / K_N); the safety fac
 0.1) leaves room for the extra stiffness of lattices with many neighbours and of rotations.
 """
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from .errors import ParameterError
 
@@ -163,6 +163,20 @@ def springs_for(material, radius, dim, s_n=1.0, s_s=1.0, damping=0.0, safety=0.1
                    gamma_n_element=dashpot(kn_e, mass, damping), gamma_s_element=dashpot(ks_e, mass, damping),
                    gamma_n_pore=dashpot(kn_p, mass, damping), gamma_s_pore=dashpot(ks_p, mass, damping),
                    dt=time_step(2 * radius, material.vp, safety), safety=safety)
+
+
+def stiffened(springs, scale):
+    """The same springs with every stiffness times `scale` and the time step over sqrt(scale): the
+    lattice's waves run sqrt(scale) times as fast, its dashpots keep their damping ratio and the
+    time step its share of the stability limit (the stiffness scale of a calibration, whose
+    impulsive numerical experiment fits the lattice's wave speed to Vp)."""
+    if not scale > 0:
+        raise ParameterError(f"stiffness scale {scale} must be > 0")
+    stiff = {name: getattr(springs, name) * scale for name in ("KN", "KS", "kn_element", "ks_element",
+                                                               "kn_pore", "ks_pore")}
+    damp = {name: getattr(springs, name) * math.sqrt(scale) for name in ("gamma_n_element", "gamma_s_element",
+                                                                         "gamma_n_pore", "gamma_s_pore")}
+    return replace(springs, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
 
 
 def table(springs):

@@ -26,7 +26,7 @@ runs it took.
 """
 import math
 import pathlib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -74,11 +74,7 @@ class Targets:
 def scaled_springs(targets, scale):
     springs = materials.springs_for(materials.Material(targets.E, targets.nu, targets.rho), targets.radius,
                                     targets.dim, damping=0.1)
-    stiff = {name: getattr(springs, name) * scale for name in ("KN", "KS", "kn_element", "ks_element",
-                                                               "kn_pore", "ks_pore")}
-    damp = {name: getattr(springs, name) * math.sqrt(scale) for name in ("gamma_n_element", "gamma_s_element",
-                                                                         "gamma_n_pore", "gamma_s_pore")}
-    return replace(springs, dt=springs.dt / math.sqrt(scale), **stiff, **damp)
+    return materials.stiffened(springs, scale)
 
 
 def strength_test(targets, springs, mode, beta, cohesion, folder, nprocs, crush=None):
