@@ -1,6 +1,7 @@
 """Fault Model B ("Study of fracture process of an earthquake fault", the fault paper): element
 counts, the rupture-velocity fit, the generated scene running in build/lmp, the barrier
 results, and bad parameters."""
+import math
 import os
 import pathlib
 import subprocess
@@ -90,16 +91,44 @@ def barrier_speed(run):
 
 
 def test_barriers_slow_and_stop_the_rupture(barrier_runs):
-    """The fault paper's Fig. 9: the rupture runs through the standard strip at about Vp, slows
-    in a 10 % stronger right half, more in a 20 % stronger one, passes both, and cannot
+    """The fault paper's Fig. 9: the rupture runs through the standard strip at about 0.9 Vp,
+    slows in a 10 % stronger right half, more in a 20 % stronger one, passes both, and cannot
     penetrate a 30 % stronger one."""
     scene = fault_b.FaultB()
     vp = materials.Material(scene.E, scene.nu, scene.rho).vp
     speed = {barrier: barrier_speed(run) for barrier, run in barrier_runs.items()}
     assert None not in (speed["0"], speed["10"], speed["20"])    # through the strip
-    assert 0.8 * vp < speed["0"] < 1.2 * vp
+    assert speed["0"] == pytest.approx(0.9 * vp, rel=0.1)
     assert speed["0"] > 1.05 * speed["10"] and speed["10"] > 1.05 * speed["20"]
     assert barrier_runs["30"][1].max() < 1000    # stopped in the barrier
+
+
+def test_the_springs_give_the_lattice_p_waves_at_vp_or_the_chain_formulas():
+    """By default the chain formula's springs are scaled until the hexagonal lattice carries P
+    waves at Vp (0.8: its factor sqrt(3/8 (3 + K_S / K_N)) = 1.118 squared), K_S / K_N and the
+    time step's share of the stability limit kept; springs_from chain keeps the formula."""
+    calibrated, chain = fault_b.fault_springs(fault_b.FaultB()), fault_b.fault_springs(fault_b.FaultB(springs_from="chain"))
+    assert lattices.lattice_speed("hex", calibrated) == pytest.approx(calibrated.vp, rel=1e-12)
+    assert lattices.lattice_speed("hex", chain) == pytest.approx(1.118034 * chain.vp, rel=1e-6)
+    assert calibrated.KN / chain.KN == pytest.approx(0.8) and calibrated.ks_pore / chain.ks_pore == pytest.approx(0.8)
+    assert calibrated.KS / calibrated.KN == pytest.approx(chain.KS / chain.KN)
+    assert calibrated.dt * math.sqrt(calibrated.KN) == pytest.approx(chain.dt * math.sqrt(chain.KN))
+
+
+def test_the_rupture_runs_at_a_share_of_the_lattices_p_speed_whatever_vp_names_the_springs(barrier_runs, tmp_path):
+    """Stiffer springs (the chain formula's, 1.25 times the default's) make a faster lattice and a
+    rupture faster in the same proportion: the loads and strengths scale with the stiffness, the
+    times with its square root."""
+    scene = fault_b.FaultB(springs_from="chain", rupture_time=0.35)
+    fault_b.generate(scene, tmp_path / "chain")
+    times, x, _, _ = fault_b.run_rupture(tmp_path / "chain", nprocs=2)
+
+    def p_speed(scene):
+        return lattices.lattice_speed("hex", fault_b.fault_springs(scene))
+
+    chain = fault_b.front_speeds(times, x)["before_barrier"] / p_speed(scene)
+    default = fault_b.front_speeds(*barrier_runs["0"][:2])["before_barrier"] / p_speed(fault_b.FaultB())
+    assert chain == pytest.approx(default, rel=0.01)
 
 
 def test_rupture_speed_survives_finer_elements(barrier_runs, tmp_path):
@@ -179,6 +208,7 @@ def run_cli(*args):
                                            (["--shear", "-1"], "shear"),
                                            (["--nucleation", "1"], "nucleation"),
                                            (["--ends", "open"], "ends"),
+                                           (["--springs-from", "cube"], "springs"),
                                            (["--slip-weakening", "-0.01"], "slip_weakening")])
 def test_bad_parameters_exit_2_and_write_nothing(tmp_path, args, message):
     done = run_cli("fault-b", *args, "--out", str(tmp_path / "b"))

@@ -21,6 +21,12 @@ cohesion. At the paper's r = 2.5 m the default patch is the paper's one spring; 
 elements the same length along the fault, one row gap high (one spring of r = 0.625 m
 releases too little to start a rupture). Springs between two boundary elements never fail.
 The ends are held (the paper's boundary elements) or absorbing (`ends`).
+The springs (`springs_from`): the seeds' formula K = pi/4 rho V^2 is that of a chain of disks,
+and the hexagonal lattice of those springs carries P waves at 1.118 Vp. The EDEM papers take
+the Vp the springs are estimated by from an impulsive numerical experiment on the assembly (the
+frame paper), so by default the springs are scaled (by 0.8, K_S / K_N kept) until the lattice
+carries P waves at the assumed Vp: the fault paper's rupture speed "about 90 % of the P-wave
+velocity assumed at the outset for determining spring-constants" is then one of this lattice's.
 Barriers (the right half, x > 750 m): C and mu raised by 10, 20 or 30 %, or by a uniformly
 random 0-50 % per spring.
 With `slip_weakening` D_c > 0 (not in the paper, whose springs are brittle) the fault's springs
@@ -53,6 +59,7 @@ INNER, TOP, BOTTOM, END = 1, 2, 3, 4
 END_ZONE_LENGTH = 30.0    # m: the stress concentration at the held ends decays over it
 BARRIERS = ("0", "10", "20", "30", "random")
 ENDS = ("held", "absorbing")
+SPRINGS_FROM = ("lattice", "chain")
 RANDOM_LEVELS = tuple(range(0, 55, 5))    # % increase of a random-barrier spring
 THERMO = ("step", "time", spring_count("intact"), spring_count("tension"), spring_count("shear"), "cpuremain")
 PRESTRESS_IDS = ("batom1", "batom2", "btype")
@@ -71,21 +78,26 @@ class FaultB:
     mu: float = 0.6
     compression: float = parameter(1.0e-3, "", "wall strain of the compression stage (stage 1)")
     shear: float = parameter(4.0e-3, "", "shear strain of the shear stage (stage 2: bottom-row displacement / height)")
-    # the paper found its strengths "after a few trials"; doc/faults.md sweeps the ratio: 0.875 is
+    # the paper found its strengths "after a few trials"; doc/faults.md sweeps the ratio: 0.88 is
     # the lowest whose 10 % and 20 % barriers slow the rupture and are passed and whose 30 %
-    # barrier stops it (the paper's Fig. 9); lower ratios are slower but stop at 20 % or 10 %
-    strength_ratio: float = parameter(0.875, "", "load / strength of the most loaded spring of each class when "
+    # barrier stops it (the paper's Fig. 9); lower ratios are slower but stop at 20 % (0.875) or 10 %
+    strength_ratio: float = parameter(0.88, "", "load / strength of the most loaded spring of each class when "
                                       "stressed")
     barrier: str = parameter("0", "%", "right-half strength increase: 0, 10, 20, 30 or random (0-50 %%)")
     seed: int = parameter(2003, "", "random barrier seed")
     safety: float = 0.1
-    rupture_time: float = parameter(0.8, "s", "simulated time of the rupture run (stage 3)")
+    # the front reaches the barrier in 0.3 s; a slow one crosses it at 0.3 Vp (1 km/s) in 0.8 s more
+    rupture_time: float = parameter(1.2, "s", "simulated time of the rupture run (stage 3)")
     nucleation: float = parameter(2.5, "m", "length of the incited patch along the bottom of the strip, from the "
                                   "left end zone: its springs to the row above lose friction and cohesion (2.5 m: "
                                   "the x-extent of the paper's one spring at r = 2.5 m)")
     ends: str = parameter("held", "", "the strip's ends in the rupture run: held (fixed, they reflect waves) or "
                           "absorbing (their static load and a viscous boundary matched to the lattice's P and S "
                           "impedance)", choices=ENDS)
+    springs_from: str = parameter("lattice", "", "the springs from Vp and Vs: lattice (scaled so that the "
+                                  "hexagonal lattice carries P waves at Vp, as an impulsive numerical experiment "
+                                  "measures them) or chain (the seeds' K = pi/4 rho V^2 of a chain of disks; the "
+                                  "lattice then carries 1.118 Vp)", choices=SPRINGS_FROM)
     radius: float = parameter(2.5, "m", "disk radius: 2.5 is the paper's 5 rows of 300; smaller keeps the 1500 m strip")
     slip_weakening: float = parameter(0.0, "m", "slip over which a fault spring that reached its strength loses its "
                                       "cohesion (bond_coeff slip_weakening D_c; 0: brittle, the paper's springs)")
@@ -112,6 +124,8 @@ class FaultB:
             raise ParameterError(f"radius {self.radius} must be in (0, 2.5] (2.5 m: the paper's 5 rows)")
         if self.ends not in ENDS:
             raise ParameterError(f"ends {self.ends!r} must be one of {', '.join(ENDS)}")
+        if self.springs_from not in SPRINGS_FROM:
+            raise ParameterError(f"springs_from {self.springs_from!r} must be one of {', '.join(SPRINGS_FROM)}")
         if not self.radius <= self.nucleation < 0.5 * LENGTH - END_ZONE_LENGTH:
             raise ParameterError(f"nucleation = {self.nucleation} m must be at least the radius ({self.radius} m: "
                                  f"one spring) and end before the strip's middle")
@@ -209,7 +223,8 @@ def incited_springs(points, pairs, scene):
 def header(scene, springs):
     height = (scene.rows - 1) * scene.radius * math.sqrt(3)
     lines = [f"# Fault Model B ({cited(FAULT)}), generated by edemgen fault-b: {json.dumps(asdict(scene))}",
-             f"# Vp = {springs.vp:.1f} m/s, K_N = pi/4 rho Vp^2 = {springs.KN:.6g} N/m per m thickness",
+             f"# Vp = {springs.vp:.1f} m/s, K_N = {springs.KN / chain_stiffness(scene):.4g} x pi/4 rho Vp^2 = "
+             f"{springs.KN:.6g} N/m per m thickness (springs from the {scene.springs_from})",
              *w.preamble(2, "s s p", w.ghosts(f"{4.4 * scene.radius:g}"))]
     return lines, height
 
@@ -380,8 +395,16 @@ def calibrate_cohesion(dump_path, scene, nclasses):
 
 
 def fault_springs(scene):
+    """The springs of the strip: the chain formula's, scaled until the hexagonal lattice carries P
+    waves at Vp (springs_from lattice) or not (chain)."""
     material = materials.Material(scene.E, scene.nu, scene.rho)
-    return materials.springs_for(material, scene.radius, 2, scene.s_n, scene.s_s, 0.0, scene.safety)
+    chain = materials.springs_for(material, scene.radius, 2, scene.s_n, scene.s_s, 0.0, scene.safety)
+    return lattices.at_p_speed("hex", chain) if scene.springs_from == "lattice" else chain
+
+
+def chain_stiffness(scene):
+    """K_N of the chain formula, pi/4 rho Vp^2 (per m thickness)."""
+    return math.pi / 4 * scene.rho * materials.Material(scene.E, scene.nu, scene.rho).vp ** 2
 
 
 def generate(scene, outdir):
