@@ -13,7 +13,7 @@ from edemgen.scenes import fault_a, fault_b
 def front_case(x, t):
     x, t = np.asarray(x, float), np.asarray(t, float)
     reach = float(x.max())
-    return {"x": x, "times": t, "reach": reach, "stopped": reach < cases.STOPPED}
+    return {"x": x, "times": t, "reach": reach, **cases.front_end(t, x, float(t.max()) + 0.2)}
 
 
 def test_a_steady_front_does_not_zigzag_an_uneven_one_does():
@@ -33,9 +33,64 @@ def test_late_breaks_count_failures_well_behind_the_front():
 
 
 def test_outcome_names_the_stop_or_the_speed():
-    assert cases.outcome({"stopped": True, "reach": 851.2, "speed": {"barrier": None}}) == "stops at 851 m"
-    assert cases.outcome({"stopped": False, "reach": 1490, "speed": {"barrier": 0.4321}}) == "passes, 0.43 Vp"
-    assert cases.outcome({"stopped": False, "reach": 1490, "speed": {"barrier": None}}) == "passes, -"
+    def case(stopped, reach, speed, running=False):
+        return {"stopped": stopped, "running": running, "reach": reach, "speed": {"barrier": speed}}
+
+    assert cases.outcome(case(True, 851.2, None)) == "stops at 851 m"
+    assert cases.outcome(case(False, 1490, 0.4321)) == "passes, 0.43 Vp"
+    assert cases.outcome(case(False, 1490, None)) == "passes, -"
+    assert cases.outcome(case(False, 1321, 0.2, running=True)) == "still running at 1321 m when the run ends"
+
+
+def test_a_front_short_of_the_end_has_stopped_only_if_it_halted_before_the_run_ended():
+    x = np.arange(0.0, 1300.0, 2.5)
+    t = x / 1000.0    # at 1 km/s, the farthest failure at 1.3 s
+    assert cases.front_end(t, x, 1.35) == {"stopped": False, "running": True}
+    assert cases.front_end(t, x, 1.3 + 2 * cases.RUNNING) == {"stopped": True, "running": False}
+    through = np.arange(0.0, 1480.0, 2.5)
+    assert cases.front_end(through / 3000.0, through, 0.5) == {"stopped": False, "running": False}
+    assert not cases.through({"stopped": True, "running": False})
+    assert not cases.through({"stopped": False, "running": True})
+
+
+def test_the_random_barrier_is_judged_over_its_draws():
+    """Fig. 11 in a draw: the front stops, zigzags and leaves patches that break later."""
+    x = np.arange(0.0, 1100.0, 2.5)
+    uneven = x / 3000.0 + np.where((x // 100) % 2 == 0, 0.0, 0.03) * (x > 750)
+    late_x, late_t = np.array([900.0, 1000.0]), np.array([0.9, 0.95])
+    as_paper = front_case(np.r_[x, late_x], np.r_[uneven, late_t])
+    assert cases.as_in_fig_11(cases.random_signs(as_paper))
+    steady = front_case(x, x / 3000.0)    # stops, but neither zigzags nor breaks late
+    signs = cases.random_signs(steady)
+    assert signs["stops"] and not signs["zigzags"] and signs["late"] == 0
+    passing = front_case(np.arange(0.0, 1480.0, 2.5), np.arange(0.0, 1480.0, 2.5) / 3000.0)
+    assert faults.draws_verdict({1: as_paper, 2: as_paper}) == "yes"
+    assert faults.draws_verdict({1: as_paper, 2: steady, 3: passing}) == "in 1 of 3 draws"
+    assert faults.draws_verdict({2: steady, 3: passing}) == "partly"
+    assert faults.draws_verdict({3: passing}) == "no"
+    assert "the front stops in 2, zigzags (by more than 20%) in 1" in faults.draws_text({1: as_paper, 2: steady, 3: passing})
+
+
+def test_a_vibration_beyond_a_stopped_front_is_told_from_a_load():
+    """Springs of 60 MN per m beyond a front stopped at 850 m: a fluctuation of 0.05 before the
+    front came, at the end a vibration of +-0.5 from 900 to 1200 m whose mean is nil."""
+    x = np.arange(0.0, 1500.0, 2.5)
+    load = np.full_like(x, 60e6)
+    zero = np.zeros_like(x)
+
+    def snapshot(t, change):
+        return (t, x, zero, load + change, zero, load, zero)
+
+    rng = np.random.default_rng(1)
+    vibration = np.where((x > 900) & (x < 1200), 0.5e6 * np.where(np.arange(x.size) % 2, 1.0, -1.0), 0.0)
+    snapshots = [snapshot(0.0, zero), snapshot(0.1, rng.uniform(-0.05e6, 0.05e6, x.size)), snapshot(1.0, vibration)]
+    ahead = cases.vibration_ahead(850.0, 0.2, snapshots)
+    assert ahead["floor"] == pytest.approx(0.025, rel=0.2)
+    assert ahead["reach"] == pytest.approx(325.0)    # the bin of 1150-1200 m
+    assert ahead["largest"] == pytest.approx(0.5)
+    assert ahead["share"] == pytest.approx(0.5 / 60, rel=0.01)
+    assert abs(ahead["mean"]) < 0.01
+    assert cases.vibration_ahead(850.0, 0.05, snapshots) is None
 
 
 def test_the_failed_zone_is_the_height_of_the_middle_failures():
@@ -103,6 +158,8 @@ def test_the_reflection_overtakes_a_front_slower_than_the_wave():
 
 def test_the_speed_verdict():
     assert faults.speed_verdict(0.92, 0.82) == "yes"
+    assert faults.speed_verdict(0.93, 0.93) == "yes"    # springs scaled to the lattice's P speed
+    assert faults.speed_verdict(0.92, 0.7).startswith("partly")
     assert faults.speed_verdict(1.03, 0.92).startswith("partly")
     assert faults.speed_verdict(1.3, 1.16) == "no"
 
@@ -182,7 +239,7 @@ def test_the_first_slip_is_the_peak_of_the_first_drop_by_a_tenth_of_the_largest_
 
 def test_barriers_behave_as_the_paper_only_when_they_slow_pass_and_stop():
     def case(stopped, speed):
-        return {"stopped": stopped, "speed": {"barrier": speed}, "reach": 800 if stopped else 1490}
+        return {"stopped": stopped, "running": False, "speed": {"barrier": speed}, "reach": 800 if stopped else 1490}
 
     sweep = {(0.9, "0"): case(False, 1.0), (0.9, "10"): case(False, 0.8), (0.9, "20"): case(False, 0.5),
              (0.9, "30"): case(True, None),
@@ -197,7 +254,7 @@ def weakening_cases(outcomes, cohesion=6e7, ks=3e9):
     runs = {}
     for (radius, dc), speed in outcomes.items():
         reach = 200.0 if speed is None else 1490.0
-        runs[(radius, dc)] = {"speed": {"left": speed}, "stopped": reach < cases.STOPPED, "reach": reach,
+        runs[(radius, dc)] = {"speed": {"left": speed}, "stopped": reach < cases.STOPPED, "running": False, "reach": reach,
                               "summary": {"class_cohesion": [0.0, cohesion * radius / 2.5]},
                               "springs": types.SimpleNamespace(ks_pore=ks), "scene": types.SimpleNamespace(slip_weakening=dc)}
     return runs
@@ -212,7 +269,7 @@ def test_the_slip_weakening_verdict_needs_one_d_c_that_runs_softening_and_alike_
     case = weakening_cases(outcomes)
     assert faults.softening_ratio(case[(2.5, d1)]) == pytest.approx(6e7 / (3e9 * d1))
     text = faults.weakening_text(case)
-    assert f"D_c = {d3 * 100:g} cm: the rupture stops at r = 1.25, 0.625 m" in text
+    assert f"D_c = {d3 * 100:g} cm: the rupture does not run through at r = 1.25, 0.625 m" in text
     assert "the speed varies by 25% from r = 2.5 m to r = 0.625 m (outside 10 %)" in text
     assert "(the springs at r = 2.5 m cannot soften)" in text
     assert text.endswith("here slip weakening does not make the strip's rupture resolution-independent.")

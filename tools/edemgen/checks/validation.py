@@ -218,9 +218,11 @@ def write_report(doc, work, nprocs=2):
     lines += ["", "Tolerance of the test (`tools/tests/test_validation.py`): 1.5 %. The front's middle lags "
               "behind c by a dispersive spreading that grows as t^(1/3), a little more at the far probe: "
               "that is the measured deficit. The hexagonal lattice of concrete (nu = 0.2) carries P waves "
-              f"{waves['hex']['expected'] / waves['hex']['vp']:.3f} times the chain-formula Vp: `edemgen rupture` "
-              "quotes rupture speeds against Vp; doc/faults.md gives Fault Model B's (nu = 0.25) against its "
-              "lattice's own P and S speeds too, and its rupture speed at three element sizes.", "",
+              f"{waves['hex']['expected'] / waves['hex']['vp']:.3f} times the chain-formula Vp. Fault Model B's "
+              "springs (nu = 0.25) are scaled until its hexagonal lattice carries P waves at Vp, as this "
+              "experiment would fit them (`edemgen.lattices.at_p_speed`, `edemgen fault-b --springs-from`): "
+              "`edemgen rupture` quotes rupture speeds against that Vp, and doc/faults.md against the lattice's S "
+              "speed too, and at three element sizes.", "",
               "![fronts](validation/wave-fronts.png)", "",
               "## Energy", "",
               "An intact block without dashpots, pore springs only (`pair_style zero`), released from "

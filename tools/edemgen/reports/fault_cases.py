@@ -12,10 +12,15 @@ from ..analysis import rupture, stick_slip
 from ..edem_outputs import cause_code
 from ..scenes import fault_a, fault_b
 
-STOPPED = 1400.0     # m: a front that does not get this far (of 1500) has stopped
+STOPPED = 1400.0     # m: a front that gets this far (of 1500) has run through the strip
+# s: a front short of STOPPED whose farthest failure is this recent at the run's end is still
+# running (25 m further on takes a tenth of that at 0.3 Vp), one whose farthest is older has stopped
+RUNNING = 0.1
 # s: a failure this long after the front first broke a spring near it is a later event (the
 # front crosses 25 m in 10 ms; 50 ms is five times that)
 LATE = 0.05
+# a front whose time per 50 m of the barrier varies by more than this (std / mean) zigzags
+ZIGZAG = 0.2
 STICK_SLIP = fault_a.STICK_SLIP
 STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
 # the cracks have a direction: the Rayleigh test's chance that failures without one show it, and
@@ -34,6 +39,10 @@ def case_folder(work, model, changes):
     return pathlib.Path(work) / "-".join([model, *(f"{k}{v}" for k, v in sorted(changes.items()))])
 
 
+# s: the force fields' times (Fig. 8 and 10), the standard front a third and two thirds along the strip
+FIELD_TIMES = (0.2, 0.4)
+
+
 # -- Model B -------------------------------------------------------------------------------------
 
 def model_b(work, nprocs, **changes):
@@ -49,8 +58,22 @@ def model_b(work, nprocs, **changes):
               for part, speed in zip(("left", "barrier"), fault_b.front_speeds(times, x).values())}
     reach = float(max(x, default=0.0))
     return {"scene": scene, "folder": folder, "summary": summary, "times": times, "x": x, "y": y, "causes": causes,
-            "speed": speeds, "reach": reach, "stopped": reach < STOPPED, "wall_s": wall,
+            "speed": speeds, "reach": reach, **front_end(times, x, scene.rupture_time), "wall_s": wall,
             "springs": fault_b.fault_springs(scene)}
+
+
+def front_end(times, x, run_time):
+    """How a front ends: {"stopped": it halted short of STOPPED, "running": it is short of it and
+    still advancing at the run's end (the run too short to tell)}; neither: it ran through."""
+    short = float(max(x, default=0.0)) < STOPPED
+    last_advance = float(times[np.argmax(x)]) if len(x) else 0.0
+    running = short and last_advance > run_time - RUNNING
+    return {"stopped": short and not running, "running": running}
+
+
+def through(case):
+    """The front ran through the strip (to STOPPED)."""
+    return not (case["stopped"] or case["running"])
 
 
 def speed_text(fraction):
@@ -61,11 +84,18 @@ def speed_text(fraction):
     return f"{fraction:.2f} Vp" + (" (the front runs back from the far end)" if fraction < 0 else "")
 
 
-def outcome(case):
-    """How a barrier case ends, in words: the speed in the barrier or where it stopped."""
+def short_of_the_end(case):
+    """Where a front that did not run through ended, in words; None for one that did."""
     if case["stopped"]:
         return f"stops at {case['reach']:.0f} m"
-    return f"passes, {speed_text(case['speed']['barrier'])}"
+    if case["running"]:
+        return f"still running at {case['reach']:.0f} m when the run ends"
+    return None
+
+
+def outcome(case):
+    """How a barrier case ends, in words: the speed in the barrier or where it ended."""
+    return short_of_the_end(case) or f"passes, {speed_text(case['speed']['barrier'])}"
 
 
 def failed_zone(case, share=0.9):
@@ -102,6 +132,24 @@ def zigzag(case):
     return float(np.std(steps) / abs(np.mean(steps))) if len(steps) > 2 and np.mean(steps) != 0 else None
 
 
+def random_signs(case):
+    """The signs of the fault paper's random barrier (Fig. 11) in one draw of its strengths: the
+    front stops, zigzags (zigzag() above ZIGZAG) and leaves patches that break later."""
+    zig = zigzag(case)
+    return {"stops": case["stopped"], "zigzag": zig, "zigzags": zig is not None and zig > ZIGZAG,
+            "late": late_breaks(case)}
+
+
+def as_in_fig_11(signs):
+    return signs["stops"] and signs["zigzags"] and signs["late"] > 0
+
+
+def first_beyond(case, position):
+    """When the front first broke a spring beyond `position` (m); the run's end if it never did."""
+    beyond = np.asarray(case["x"]) > position
+    return float(np.asarray(case["times"])[beyond].min()) if beyond.any() else case["scene"].rupture_time
+
+
 def front_at(case, t):
     """The rupture front's position at time t: the farthest failure so far."""
     before = np.asarray(case["times"]) <= t
@@ -136,14 +184,15 @@ def spring_snapshots(case):
     return snapshots
 
 
-def force_field(case, step_fraction=(0.25, 0.5, 1.0)):
+def force_field(case, times=FIELD_TIMES):
     """How much the shear force of each intact spring has grown over the stressed state, at its
-    midpoint, at fractions of the run: [(time, x, y, growth of |Fs| in MN per m, position of the
-    largest growth)]."""
+    midpoint, at the snapshots nearest these times and at the run's end: [(time, x, y, growth of
+    |Fs| in MN per m, position of the largest growth)]."""
     snapshots = spring_snapshots(case)
+    nearest = [int(np.argmin([abs(snapshot[0] - t) for snapshot in snapshots])) for t in times]
     fields = []
-    for fraction in step_fraction:
-        t, x, y, _, fs, _, fs0 = snapshots[min(len(snapshots) - 1, int(round(fraction * (len(snapshots) - 1))))]
+    for index in (*nearest, len(snapshots) - 1):
+        t, x, y, _, fs, _, fs0 = snapshots[index]
         growth = (fs - fs0) / 1e6
         fields.append((t, x, y, growth, float(x[np.argmax(growth)])))
     return fields
@@ -162,6 +211,36 @@ def total_force_reach(front, arrival, snapshots):
         return 0.0
     return max([float(x[grown].max() - front) for x, growth in growths
                 for grown in [(growth > 0.1 * largest) & (x > front)] if grown.any()], default=0.0)
+
+
+def vibration_ahead(front, quiet_until, snapshots, width=50.0):
+    """What reaches the springs beyond a front stopped at `front` (m), at the last snapshot, in
+    bins of `width` m along x: the bins' mean |change| of the total force over the stressed
+    state (MN per m). {"floor": its largest value beyond the front in the snapshots before
+    `quiet_until` (s; the front not yet at the barrier: the stressed strip's own fluctuation),
+    "reach": how far beyond the front it exceeds three times that (m), "largest": its largest
+    value beyond the first bin, "share": that over the bin's mean load, "mean": the mean signed
+    change beyond the first bin}; None without a snapshot before quiet_until but the first."""
+    def binned(snapshot):
+        _, x, _, fn, fs, fn0, fs0 = snapshot
+        load = np.hypot(fn0, fs0)
+        bins = np.floor((x - front) / width).astype(int)
+        ahead = bins >= 0
+        change, bins, load = (np.hypot(fn, fs) - load)[ahead], bins[ahead], load[ahead]
+        count = np.maximum(np.bincount(bins), 1)
+        return (np.bincount(bins, np.abs(change)) / count / 1e6, np.bincount(bins, load) / count / 1e6,
+                change[bins > 0])
+
+    early = [binned(snapshot)[0].max() for snapshot in snapshots[1:] if snapshot[0] < quiet_until]
+    if not early:
+        return None
+    floor = float(max(early))
+    size, load, beyond = binned(snapshots[-1])
+    over = np.flatnonzero(size > 3 * floor)
+    largest = int(np.argmax(size[1:])) + 1
+    return {"floor": floor, "reach": float((over.max() + 0.5) * width) if len(over) else 0.0,
+            "largest": float(size[largest]), "share": float(size[largest] / load[largest]),
+            "mean": float(beyond.mean() / 1e6)}
 
 
 def spring_keys(springs):

@@ -4,10 +4,11 @@ faults.md and its figures in faults/ (the project keeps them in doc/). The cases
 measures and the claims' tests are in reports/fault_cases.py; every verdict and sentence that
 states a result is computed from them.
 
-Model B's rupture speed is quoted against the Vp the springs are derived from (the chain
-formula of the materials module, the paper's "P-wave velocity assumed at the outset for
-determining spring-constants") and against the hexagonal lattice's own long-wave P and S
-speeds (lattices.lattice_speed), which the paper does not give.
+Model B's rupture speed is quoted against the Vp the springs are derived from (the paper's
+"P-wave velocity assumed at the outset for determining spring-constants"), which the scene's
+lattice carries (its springs scaled until it does, fault_b's springs_from), against the
+lattice's S speed (lattices.lattice_speed), and beside the run with the seeds' chain formula
+unscaled, whose lattice is faster than Vp.
 """
 import dataclasses
 import json
@@ -24,14 +25,17 @@ from . import fault_cases as cases
 from .fault_cases import outcome, speed_text, which
 from .markdown import header_row, row
 
-STRENGTH_RATIOS = (0.75, 0.8, 0.85, 0.875, 0.9)
+STRENGTH_RATIOS = (0.75, 0.8, 0.85, 0.875, 0.88, 0.9)
 BARRIER_LEVELS = ("0", "10", "20", "30")
 RADII = (2.5, 1.25, 0.625)
 PAPER_SPEED = 0.9    # the fault paper's rupture speed over its assumed Vp
+# more draws of the random barrier's strengths (fault-b --seed) beside the default's: one draw is
+# one realisation of a random fault
+RANDOM_SEEDS = tuple(range(1, 9))
 BARRIER_PENETRATION = 200.0    # m: a front that stops farther into the barrier has penetrated it
 # the strength ratio that gives the standard case, at each finer resolution, the speed it has at
 # r = 2.5 m (found by trial here, as the paper found its strengths; the report prints the speed)
-SPEED_MATCHED_RATIOS = {1.25: 0.83, 0.625: 0.8}
+SPEED_MATCHED_RATIOS = {1.25: 0.84, 0.625: 0.8}
 # slip weakening (bond_coeff slip_weakening): the fault's springs slide D_c, a length of the
 # fault and not of the lattice, while their cohesion falls to zero (a fracture energy C D_c / 2
 # per spring). From half the elastic slip of the paper's springs at their cohesion (C / k_s, 1.9 cm
@@ -57,6 +61,9 @@ def run_cases(work, nprocs):
     """Every case of the report: {name: cases}."""
     defaults = fault_b.FaultB()
     barriers = {b: cases.model_b(work, nprocs, barrier=b) for b in (*BARRIER_LEVELS, "random")}
+    draws = {defaults.seed: barriers["random"],
+             **{seed: cases.model_b(work, nprocs, barrier="random", seed=seed) for seed in RANDOM_SEEDS}}
+    chain_springs = cases.model_b(work, nprocs, springs_from="chain")
     sweep = {(ratio, b): barriers[b] if ratio == defaults.strength_ratio else
              cases.model_b(work, nprocs, strength_ratio=ratio, barrier=b) for ratio in STRENGTH_RATIOS for b in BARRIER_LEVELS}
     resolution = {(radius, b): barriers[b] if radius == defaults.radius else
@@ -71,10 +78,12 @@ def run_cases(work, nprocs):
     model_a = {"defaults": cases.model_a(work, nprocs),
                **{f"variant {k}": cases.model_a(work, nprocs, **changes) for k, changes in enumerate(MODEL_A_VARIANTS, 1)}}
     springs = barriers["0"]["springs"]
-    speeds = {"vp": springs.vp, "p": lattices.lattice_speed("hex", springs, "longitudinal"),
-              "s": lattices.lattice_speed("hex", springs, "transverse"), "ks_over_kn": springs.KS / springs.KN}
-    return {"barriers": barriers, "sweep": sweep, "resolution": resolution, "matched": matched, "weakening": weakening,
-            "absorbing": absorbing,
+    speeds = {"vp": springs.vp, "vs": springs.vs, "p": lattices.lattice_speed("hex", springs, "longitudinal"),
+              "s": lattices.lattice_speed("hex", springs, "transverse"), "ks_over_kn": springs.KS / springs.KN,
+              "scale": springs.KN / fault_b.chain_stiffness(defaults),
+              "chain_p": lattices.lattice_speed("hex", chain_springs["springs"], "longitudinal")}
+    return {"barriers": barriers, "draws": draws, "chain_springs": chain_springs, "sweep": sweep,
+            "resolution": resolution, "matched": matched, "weakening": weakening, "absorbing": absorbing,
             "chain": chain, "model_a": model_a, "speeds": speeds}
 
 
@@ -123,19 +132,57 @@ def second_progression(model_a):
 # -- the claims --------------------------------------------------------------------------------
 
 def speed_verdict(fraction, over_lattice):
-    if abs(fraction - PAPER_SPEED) <= 0.1 * PAPER_SPEED:
+    """The rupture speed over the assumed Vp against the paper's 0.9, within 10 %; where that Vp is
+    not the lattice's own P speed, over that too."""
+    def near(value):
+        return abs(value - PAPER_SPEED) <= 0.1 * PAPER_SPEED
+
+    if near(fraction) and near(over_lattice):
         return "yes"
-    if abs(over_lattice - PAPER_SPEED) <= 0.1 * PAPER_SPEED:
+    if near(over_lattice) or near(fraction):
         return (f"partly: {fraction:.2f} of the assumed Vp against the paper's {PAPER_SPEED:g}; "
                 f"{over_lattice:.2f} of the lattice's own P speed")
     return "no"
+
+
+def vibration_text(vibration):
+    """What reaches beyond the 30 % barrier's stopped front, in words ("" if it cannot be told)."""
+    if vibration is None:
+        return ""
+    return (f"; at the end the springs' total force differs from the stressed state's, on average over 50 m, by up to "
+            f"{vibration['largest']:.2f} MN per m ({vibration['share']:.1%} of their load) and by more than three times "
+            f"the strip's fluctuation before the front reached the barrier ({vibration['floor']:.3f}) out to "
+            f"{vibration['reach']:.0f} m beyond the front, by {vibration['mean']:+.3f} MN per m on average: "
+            + ("a vibration, not a load carried on" if abs(vibration["mean"]) < vibration["floor"] else
+               "a load carried on"))
+
+
+def draws_text(draws):
+    """The random barrier's signs over its draws, counted."""
+    signs = {seed: cases.random_signs(case) for seed, case in draws.items()}
+    n = len(signs)
+    return (f"over {n} draws of the random strengths (seeds {', '.join(str(seed) for seed in draws)}): the front stops "
+            f"in {sum(sign['stops'] for sign in signs.values())}, zigzags (by more than {cases.ZIGZAG:.0%}) in "
+            f"{sum(sign['zigzags'] for sign in signs.values())}, leaves patches that break later in "
+            f"{sum(sign['late'] > 0 for sign in signs.values())}, all three in "
+            f"{sum(cases.as_in_fig_11(sign) for sign in signs.values())}")
+
+
+def draws_verdict(draws):
+    signs = [cases.random_signs(case) for case in draws.values()]
+    whole = sum(cases.as_in_fig_11(sign) for sign in signs)
+    if whole == len(signs):
+        return "yes"
+    if whole:
+        return f"in {whole} of {len(signs)} draws"
+    return "partly" if any(sign["stops"] or sign["zigzags"] or sign["late"] for sign in signs) else "no"
 
 
 def slows_more_and_more(barriers):
     """10 % and 20 % barriers passed, each slower than the last (the standard case's speed over
     the same half first)."""
     speeds = [barriers[b]["speed"]["barrier"] for b in ("0", "10", "20")]
-    passed = not (barriers["10"]["stopped"] or barriers["20"]["stopped"])
+    passed = cases.through(barriers["10"]) and cases.through(barriers["20"])
     return passed and None not in speeds and speeds[0] > speeds[1] > speeds[2]
 
 
@@ -152,17 +199,21 @@ def model_b_claims(run, fields):
     concentration = [(t, cases.front_at(standard, t), peak) for t, _, _, _, peak in fields["0"][:2]]
     ahead = cases.force_ahead(thirty["reach"], fields["30"])
     _, stopped_at = cases.front_arrival(thirty)
-    total_reach = cases.total_force_reach(thirty["reach"], stopped_at, cases.spring_snapshots(thirty))
-    zigzag, late = cases.zigzag(random_case), cases.late_breaks(random_case)
-    random_ok = [random_case["stopped"], zigzag is not None and zigzag > 0.2, late > 0]
+    snapshots = cases.spring_snapshots(thirty)
+    total_reach = cases.total_force_reach(thirty["reach"], stopped_at, snapshots)
+    vibration = cases.vibration_ahead(thirty["reach"], cases.first_beyond(thirty, 0.5 * fault_b.LENGTH), snapshots)
+    signs = cases.random_signs(random_case)
+    chain_left = run["chain_springs"]["speed"]["left"] or 0.0
     return [
         row("Model B: a rupture incited in a small region at the bottom left runs through the strip (Fig. 7)",
             f"front reaches {reached:.0f} m of 1500 at {arrival:.2f} s; {len(standard['times'])} cracks",
-            "no" if standard["stopped"] else "yes"),
+            "yes" if cases.through(standard) else "no"),
         row("Model B: rupture velocity about 2.67 km/s, about 0.9 of the P speed assumed for the springs",
             f"{left * speeds['vp']:.0f} m/s = {left:.2f} of the assumed Vp ({speeds['vp']:.0f} m/s), "
             f"{left * speeds['vp'] / speeds['p']:.2f} of the lattice's own P speed ({speeds['p']:.0f} m/s), "
-            f"{left * speeds['vp'] / speeds['s']:.2f} of its S speed ({speeds['s']:.0f} m/s)",
+            f"{left * speeds['vp'] / speeds['s']:.2f} of its S speed ({speeds['s']:.0f} m/s); with the seeds' chain "
+            f"formula unscaled {chain_left:.2f} of the assumed Vp, {chain_left * speeds['vp'] / speeds['chain_p']:.2f} "
+            f"of that lattice's P speed ({speeds['chain_p']:.0f} m/s)",
             speed_verdict(left, left * speeds["vp"] / speeds["p"])),
         row("Model B: the point of stress concentration moves with the rupture (Fig. 8)",
             "; ".join(f"t = {t:.3f} s: front {front:.0f} m, largest growth of shear force at {peak:.0f} m"
@@ -178,15 +229,16 @@ def model_b_claims(run, fields):
             + (f"{ahead['mean']:.2f} MN per m" if ahead["mean"] is not None else "-")
             + f" more shear force than in the stressed state at the end; the force grew by a tenth of its largest "
             f"growth up to {ahead['reach_ahead']:.0f} m beyond the front; the total force (normal and shear, the "
-            f"paper's total force vectors) at any time after the front stopped, up to {total_reach:.0f} m beyond it",
+            f"paper's total force vectors) at any time after the front stopped, up to {total_reach:.0f} m beyond it"
+            + vibration_text(vibration),
             "yes" if thirty["stopped"] and max(ahead["reach_ahead"], total_reach) > 100 else "no"),
         row("Model B: a random 0-50 % barrier gives a zigzag front that stops, unbroken patches breaking later "
             "(Fig. 11)",
-            f"front {'stops at ' + format(random_case['reach'], '.0f') + ' m' if random_case['stopped'] else 'passes'}; "
+            f"seed {random_case['scene'].seed} (the pictures): front {cases.short_of_the_end(random_case) or 'passes'}; "
             "the time the front takes for each 50 m of the barrier varies by "
-            + (f"{zigzag:.0%}" if zigzag is not None else "-") + " (std / mean); "
-            f"{late} failures in the barrier more than {cases.LATE:g} s after the front passed them",
-            "yes" if all(random_ok) else "partly" if any(random_ok) else "no"),
+            + (f"{signs['zigzag']:.0%}" if signs["zigzag"] is not None else "-") + " (std / mean); "
+            f"{signs['late']} failures in the barrier more than {cases.LATE:g} s after the front passed them; "
+            + draws_text(run["draws"]), draws_verdict(run["draws"])),
     ]
 
 
@@ -234,19 +286,40 @@ def introduction(nprocs):
 
 def speeds_section(run):
     speeds, left = run["speeds"], run["barriers"]["0"]["speed"]["left"] or 0.0
+    chain_left = run["chain_springs"]["speed"]["left"] or 0.0
     rupture_speed = left * speeds["vp"]
     regime = ("between the lattice's S and P speeds (supershear)" if speeds["s"] < rupture_speed < speeds["p"] else
               "above the lattice's P speed" if rupture_speed >= speeds["p"] else "below the lattice's S speed")
     return ["### Speeds: which Vp", "",
-            f"The springs are derived from Vp = {speeds['vp']:.0f} m/s by the chain formula K_N = pi/4 rho Vp^2 (the "
-            "materials module; the paper's \"P-wave velocity assumed at the outset\"). The hexagonal lattice of "
-            f"compressed springs carries long P waves at {speeds['p'] / speeds['vp']:.3f} Vp = {speeds['p']:.0f} m/s and "
-            f"S waves at {speeds['s'] / speeds['vp']:.3f} Vp = {speeds['s']:.0f} m/s (its long-wave speeds with "
-            f"K_S / K_N = {speeds['ks_over_kn']:.3f}, `edemgen.lattices.lattice_speed`; the impulse test on "
-            "pore springs alone measures both within 0.5 %, `tools/tests/test_absorbing_boundary.py`, and the P "
-            "speed with element springs, doc/validation.md). The "
-            f"standard rupture runs at {left:.2f} Vp: {regime}, at "
-            f"{rupture_speed / speeds['p']:.2f} of the lattice's own P speed.", ""]
+            f"The springs follow from Vp = {speeds['vp']:.0f} m/s (the paper's \"P-wave velocity assumed at the outset "
+            "for determining spring-constants\"). The seeds' formula K_N = pi/4 rho Vp^2 is that of a chain of disks: "
+            f"the hexagonal lattice of those springs carries long P waves at {speeds['chain_p'] / speeds['vp']:.3f} Vp. "
+            "The frame paper estimates the normal spring \"by Vp, which is obtained from the impulsive numerical "
+            "experiment\", so the springs are scaled until the lattice's P waves run at Vp: by "
+            f"{speeds['scale']:.3f} (`edemgen fault-b --springs-from lattice`, the default; `edemgen.lattices.at_p_speed`; "
+            "the impulse test measures the lattice's long-wave speeds within 0.5 %, "
+            "`tools/tests/test_absorbing_boundary.py`). The lattice then carries S waves at "
+            f"{speeds['s'] / speeds['vp']:.3f} Vp = {speeds['s']:.0f} m/s (the material's Vs is {speeds['vs']:.0f} m/s; "
+            f"K_S / K_N = {speeds['ks_over_kn']:.3f}, Vs^2 / Vp^2, kept). The standard rupture runs at {left:.2f} Vp: "
+            f"{regime}. With the chain formula unscaled (`--springs-from chain`) it runs at {chain_left:.2f} of the "
+            f"assumed Vp, {chain_left * speeds['vp'] / speeds['chain_p']:.2f} of that lattice's own P speed: the "
+            "rupture keeps its share of the lattice's P speed, whichever Vp the springs are named after.", ""]
+
+
+def random_section(run):
+    draws = run["draws"]
+    rows = []
+    for seed, case in draws.items():
+        signs = cases.random_signs(case)
+        rows.append(row(f"{seed}", cases.outcome(case), "-" if signs["zigzag"] is None else f"{signs['zigzag']:.0%}",
+                        signs["late"], "yes" if cases.as_in_fig_11(signs) else "no"))
+    return ["### The random barrier", "",
+            "Each spring of the right half stronger by a level drawn from 0, 5, ..., 50 %; one draw is one "
+            "realisation of a random fault (`edemgen fault-b --barrier random --seed N`). How the front ends, how "
+            "unevenly it crosses the barrier (the standard deviation over the mean of the time it takes for each "
+            f"50 m), and the failures in the barrier more than {cases.LATE:g} s after the front passed them:", "",
+            *header_row("seed", "front", "zigzag", "late failures", "as in Fig. 11"), *rows,
+            "", draws_text(draws)[0].upper() + draws_text(draws)[1:] + ".", ""]
 
 
 def behaves_as_the_paper(sweep, ratio):
@@ -258,8 +331,7 @@ def strength_section(run):
 
     def standard(ratio):
         case = sweep[(ratio, "0")]
-        return (f"{speed_text(case['speed']['left'])}, reaches {case['reach']:.0f} m" if not case["stopped"]
-                else f"stops at {case['reach']:.0f} m")
+        return cases.short_of_the_end(case) or f"{speed_text(case['speed']['left'])}, reaches {case['reach']:.0f} m"
 
     as_paper = [ratio for ratio in STRENGTH_RATIOS if behaves_as_the_paper(sweep, ratio)]
     said = ("Barriers behave as the paper's (10 % and 20 % passed, each slower, 30 % stopped) at strength ratio "
@@ -267,7 +339,7 @@ def strength_section(run):
             else "At no ratio of the sweep do the barriers behave as the paper's")
     said += (f"; the default {default:g} is " + ("the lowest of them" if as_paper and default == min(as_paper) else
                                                   "one of them" if default in as_paper else "not one of them"))
-    through = [r for r in STRENGTH_RATIOS if not sweep[(r, "0")]["stopped"]]
+    through = [r for r in STRENGTH_RATIOS if cases.through(sweep[(r, "0")])]
     if through:
         said += f"; the standard rupture runs through the strip from {min(through):g} up"
     return ["### The strength ratio", "",
@@ -317,7 +389,7 @@ def softening_ratio(case):
 
 
 def standard_outcome(case):
-    return f"stops at {case['reach']:.0f} m" if case["stopped"] else speed_text(case["speed"]["left"])
+    return cases.short_of_the_end(case) or speed_text(case["speed"]["left"])
 
 
 def weakening_section(weakening):
@@ -341,11 +413,11 @@ def weakening_text(weakening):
     sentences = []
     for dc in SLIP_WEAKENINGS:
         column = [weakening[(radius, dc)] for radius in RADII]
-        stopped = [radius for radius, case in zip(RADII, column) if case["stopped"]]
+        stopped = [radius for radius, case in zip(RADII, column) if not cases.through(case)]
         brittle = [radius for radius, case in zip(RADII, column) if softening_ratio(case) >= 1]
         words = f"D_c = {dc * 100:g} cm: "
         if stopped:
-            words += "the rupture stops at r = " + ", ".join(f"{r:g}" for r in stopped) + " m"
+            words += "the rupture does not run through at r = " + ", ".join(f"{r:g}" for r in stopped) + " m"
         else:
             speeds = [case["speed"]["left"] for case in column]
             spread = (max(speeds) - min(speeds)) / min(speeds)
@@ -355,7 +427,7 @@ def weakening_text(weakening):
             words += " (the springs at r = " + ", ".join(f"{r:g}" for r in brittle) + " m cannot soften)"
         sentences.append(words)
     independent = [dc for dc in SLIP_WEAKENINGS
-                   if not any(weakening[(radius, dc)]["stopped"] for radius in RADII)
+                   if all(cases.through(weakening[(radius, dc)]) for radius in RADII)
                    and all(softening_ratio(weakening[(radius, dc)]) < 1 for radius in RADII)
                    and max(weakening[(radius, dc)]["speed"]["left"] for radius in RADII)
                    <= 1.1 * min(weakening[(radius, dc)]["speed"]["left"] for radius in RADII)]
@@ -446,7 +518,8 @@ def model_b_section(run, fields):
             "Growth of each intact spring's shear force over the stressed state, standard case (Fig. 8) and 30 % "
             "barrier (Fig. 10):", "",
             "![forces, standard](faults/forces-0.png)", "", "![forces, 30 %](faults/forces-30.png)", "",
-            *speeds_section(run), *strength_section(run), *resolution_section(run), *ends_section(run)]
+            *speeds_section(run), *strength_section(run), *random_section(run), *resolution_section(run),
+            *ends_section(run)]
 
 
 def model_a_row(label, a):
@@ -591,6 +664,8 @@ def numbers(run):
 
     return {"speeds": run["speeds"], "chain_reflection": run["chain"],
             "barriers": {b: model_b(c) for b, c in run["barriers"].items()},
+            "random_draws": {str(seed): model_b(c) for seed, c in run["draws"].items()},
+            "chain_springs": model_b(run["chain_springs"]),
             "strength_ratio": {f"{r:g} {b}": model_b(c) for (r, b), c in run["sweep"].items()},
             "resolution": {f"{r:g} {b}": model_b(c) for (r, b), c in run["resolution"].items()},
             "speed_matched": {f"{r:g} {b}": model_b(c) for r, pair in run["matched"].items() for b, c in pair.items()},
