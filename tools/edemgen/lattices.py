@@ -119,8 +119,8 @@ def lattice_speed(kind, springs, polarisation="longitudinal"):
 
 
 def at_p_speed(kind, springs):
-    """The springs stiffened (materials.stiffened) so that the lattice carries its long P waves at
-    springs.vp: the stiffness scale an impulsive numerical experiment on the lattice fits (the
-    frame paper estimates the normal spring "by Vp, which is obtained from the impulsive
-    numerical experiment"), here from the closed form; K_S / K_N kept."""
+    """The springs stiffened (materials.stiffened) so that the lattice's long-wave P speed, its
+    closed form above, is springs.vp (the frame paper estimates the normal spring "by Vp, which
+    is obtained from the impulsive numerical experiment"; the impulse test measures the closed
+    form within 0.5 %, its front lagging by the lattice's dispersion); K_S / K_N kept."""
     return materials.stiffened(springs, (springs.vp / lattice_speed(kind, springs)) ** 2)

@@ -195,7 +195,7 @@ def table(springs):
         ("element dashpot gamma_s", springs.gamma_s_element, "N s/m" + per),
         ("pore dashpot gamma_n", springs.gamma_n_pore, "N s/m" + per),
         ("pore dashpot gamma_s", springs.gamma_s_pore, "N s/m" + per),
-        (f"time step ({springs.safety:g} Dmin/Vp)", springs.dt, "s"),
+        (f"time step ({springs.dt * springs.vp / (2 * springs.radius):.3g} Dmin/Vp)", springs.dt, "s"),
     ]
     width = max(len(name) for name, _, _ in rows)
     return "\n".join(f"{name:<{width}}  {value:12.5g}  {unit}" for name, value, unit in rows)

@@ -203,6 +203,12 @@ def run_cli(*args):
                           cwd=ROOT / "tools", env={**os.environ, "PYTHONPATH": str(ROOT / "tools")})
 
 
+def test_bad_choices_are_rejected_by_the_scene_itself():
+    for bad in ({"springs_from": "cube"}, {"ends": "open"}, {"barrier": "40"}):
+        with pytest.raises(ParameterError, match=next(iter(bad))):
+            fault_b.FaultB(**bad).validate()
+
+
 @pytest.mark.parametrize("args, message", [(["--barrier", "40"], "barrier"),
                                            (["--strength-ratio", "1.5"], "strength_ratio"),
                                            (["--shear", "-1"], "shear"),

@@ -64,33 +64,46 @@ def test_the_random_barrier_is_judged_over_its_draws():
     signs = cases.random_signs(steady)
     assert signs["stops"] and not signs["zigzags"] and signs["late"] == 0
     passing = front_case(np.arange(0.0, 1480.0, 2.5), np.arange(0.0, 1480.0, 2.5) / 3000.0)
-    assert faults.draws_verdict({1: as_paper, 2: as_paper}) == "yes"
-    assert faults.draws_verdict({1: as_paper, 2: steady, 3: passing}) == "in 1 of 3 draws"
-    assert faults.draws_verdict({2: steady, 3: passing}) == "partly"
-    assert faults.draws_verdict({3: passing}) == "no"
-    assert "the front stops in 2, zigzags (by more than 20%) in 1" in faults.draws_text({1: as_paper, 2: steady, 3: passing})
+    farthest = float(as_paper["times"][np.argmax(as_paper["x"])])
+    running = dict(as_paper, **cases.front_end(as_paper["times"], as_paper["x"], farthest + 0.05))    # cut by the run's end
+    assert not cases.random_signs(running)["stops"]
+    signs = {seed: cases.random_signs(case) for seed, case in
+             {1: as_paper, 2: as_paper, 3: steady, 4: passing, 5: running}.items()}
+    assert faults.draws_verdict({k: signs[k] for k in (1, 2)}) == "yes"
+    assert faults.draws_verdict({k: signs[k] for k in (1, 3, 4, 5)}) == "in 1 of 4 draws"
+    assert faults.draws_verdict({k: signs[k] for k in (3, 4)}) == "partly"
+    assert faults.draws_verdict({4: signs[4]}) == "no"
+    assert "the front stops in 2, zigzags (by more than 20%) in 2" in faults.draws_text({k: signs[k] for k in (1, 3, 4, 5)})
 
 
 def test_a_vibration_beyond_a_stopped_front_is_told_from_a_load():
     """Springs of 60 MN per m beyond a front stopped at 850 m: a fluctuation of 0.05 before the
-    front came, at the end a vibration of +-0.5 from 900 to 1200 m whose mean is nil."""
+    front came; at the end the stopped tip's own concentration in the first 50 m beyond it (left
+    out), and a vibration of +-0.5 from 900 to 1200 m whose mean is nil."""
     x = np.arange(0.0, 1500.0, 2.5)
     load = np.full_like(x, 60e6)
     zero = np.zeros_like(x)
+    alternating = np.where(np.arange(x.size) % 2, 1.0, -1.0)
 
     def snapshot(t, change):
         return (t, x, zero, load + change, zero, load, zero)
 
-    rng = np.random.default_rng(1)
-    vibration = np.where((x > 900) & (x < 1200), 0.5e6 * np.where(np.arange(x.size) % 2, 1.0, -1.0), 0.0)
-    snapshots = [snapshot(0.0, zero), snapshot(0.1, rng.uniform(-0.05e6, 0.05e6, x.size)), snapshot(1.0, vibration)]
+    tip = np.where((x > 850) & (x < 900), 5e6, 0.0)
+    vibration = np.where((x >= 900) & (x < 1200), 0.5e6 * alternating, 0.0)
+    snapshots = [snapshot(0.0, zero), snapshot(0.1, 0.05e6 * alternating), snapshot(1.0, tip + vibration)]
     ahead = cases.vibration_ahead(850.0, 0.2, snapshots)
-    assert ahead["floor"] == pytest.approx(0.025, rel=0.2)
-    assert ahead["reach"] == pytest.approx(325.0)    # the bin of 1150-1200 m
+    assert ahead["floor"] == pytest.approx(0.05)
+    assert ahead["reach"] == pytest.approx(350.0)    # the far edge of the bin of 1150-1200 m
     assert ahead["largest"] == pytest.approx(0.5)
-    assert ahead["share"] == pytest.approx(0.5 / 60, rel=0.01)
+    assert ahead["share"] == pytest.approx(0.5 / 60)
     assert abs(ahead["mean"]) < 0.01
-    assert cases.vibration_ahead(850.0, 0.05, snapshots) is None
+    quiet = cases.vibration_ahead(850.0, 0.2, [*snapshots[:2], snapshot(1.0, tip + 0.1 * vibration)])
+    assert quiet["reach"] == 0.0 and quiet["largest"] == pytest.approx(0.05)
+    assert cases.vibration_ahead(850.0, 0.05, snapshots) is None    # no snapshot before the front came
+    assert cases.vibration_ahead(850.0, None, snapshots) is None    # the front never reached the barrier
+    assert cases.vibration_ahead(1460.0, 0.2, snapshots) is None    # no spring beyond the first bin
+    assert "nothing stands out from it" in faults.vibration_text(quiet)
+    assert "out to 350 m beyond the front" in faults.vibration_text(ahead)
 
 
 def test_the_failed_zone_is_the_height_of_the_middle_failures():

@@ -14,13 +14,15 @@ from ..scenes import fault_a, fault_b
 
 STOPPED = 1400.0     # m: a front that gets this far (of 1500) has run through the strip
 # s: a front short of STOPPED whose farthest failure is this recent at the run's end is still
-# running (25 m further on takes a tenth of that at 0.3 Vp), one whose farthest is older has stopped
+# running (25 m further on takes a quarter of that at 0.3 Vp), one whose farthest is older has stopped
 RUNNING = 0.1
 # s: a failure this long after the front first broke a spring near it is a later event (the
 # front crosses 25 m in 10 ms; 50 ms is five times that)
 LATE = 0.05
 # a front whose time per 50 m of the barrier varies by more than this (std / mean) zigzags
 ZIGZAG = 0.2
+# s: the force fields' times (Fig. 8 and 10), the standard front a third and two thirds along the strip
+FIELD_TIMES = (0.2, 0.4)
 STICK_SLIP = fault_a.STICK_SLIP
 STICK_SLIP_EVENTS = 3    # stick-slip, not one peak and its fall: at least this many drops
 # the cracks have a direction: the Rayleigh test's chance that failures without one show it, and
@@ -37,10 +39,6 @@ SIGNIFICANCE, ANGLE_LIMITS, ALONG = 0.01, (-85.0, -5.0), 5.0
 def case_folder(work, model, changes):
     """The run folder of a case: the model and its changes to the defaults."""
     return pathlib.Path(work) / "-".join([model, *(f"{k}{v}" for k, v in sorted(changes.items()))])
-
-
-# s: the force fields' times (Fig. 8 and 10), the standard front a third and two thirds along the strip
-FIELD_TIMES = (0.2, 0.4)
 
 
 # -- Model B -------------------------------------------------------------------------------------
@@ -66,8 +64,7 @@ def front_end(times, x, run_time):
     """How a front ends: {"stopped": it halted short of STOPPED, "running": it is short of it and
     still advancing at the run's end (the run too short to tell)}; neither: it ran through."""
     short = float(max(x, default=0.0)) < STOPPED
-    last_advance = float(times[np.argmax(x)]) if len(x) else 0.0
-    running = short and last_advance > run_time - RUNNING
+    running = short and len(x) > 0 and float(times[np.argmax(x)]) > run_time - RUNNING
     return {"stopped": short and not running, "running": running}
 
 
@@ -145,9 +142,9 @@ def as_in_fig_11(signs):
 
 
 def first_beyond(case, position):
-    """When the front first broke a spring beyond `position` (m); the run's end if it never did."""
+    """When the front first broke a spring beyond `position` (m); None if it never did."""
     beyond = np.asarray(case["x"]) > position
-    return float(np.asarray(case["times"])[beyond].min()) if beyond.any() else case["scene"].rupture_time
+    return float(np.asarray(case["times"])[beyond].min()) if beyond.any() else None
 
 
 def front_at(case, t):
@@ -215,32 +212,36 @@ def total_force_reach(front, arrival, snapshots):
 
 def vibration_ahead(front, quiet_until, snapshots, width=50.0):
     """What reaches the springs beyond a front stopped at `front` (m), at the last snapshot, in
-    bins of `width` m along x: the bins' mean |change| of the total force over the stressed
-    state (MN per m). {"floor": its largest value beyond the front in the snapshots before
-    `quiet_until` (s; the front not yet at the barrier: the stressed strip's own fluctuation),
-    "reach": how far beyond the front it exceeds three times that (m), "largest": its largest
-    value beyond the first bin, "share": that over the bin's mean load, "mean": the mean signed
-    change beyond the first bin}; None without a snapshot before quiet_until but the first."""
+    bins of `width` m along x from one bin beyond the front on (the first holds the stopped tip's
+    own concentration): the bins' mean |change| of the total force over the stressed state (MN
+    per m). {"floor": its largest value in the snapshots before `quiet_until` (s; the front not
+    yet at the barrier: the stressed strip's own fluctuation), "reach": the far edge of the
+    farthest bin where it exceeds three times that (m beyond the front, 0 if none), "largest":
+    its largest value, "share": that over the bin's mean load, "mean": the mean signed change};
+    None before the front reached the barrier (quiet_until None), without a snapshot before it
+    but the first, or without springs beyond the first bin."""
     def binned(snapshot):
         _, x, _, fn, fs, fn0, fs0 = snapshot
         load = np.hypot(fn0, fs0)
-        bins = np.floor((x - front) / width).astype(int)
+        bins = np.floor((x - front) / width).astype(int) - 1
         ahead = bins >= 0
         change, bins, load = (np.hypot(fn, fs) - load)[ahead], bins[ahead], load[ahead]
-        count = np.maximum(np.bincount(bins), 1)
-        return (np.bincount(bins, np.abs(change)) / count / 1e6, np.bincount(bins, load) / count / 1e6,
-                change[bins > 0])
+        count = np.maximum(np.bincount(bins, minlength=1), 1)
+        return (np.bincount(bins, np.abs(change), minlength=1) / count / 1e6,
+                np.bincount(bins, load, minlength=1) / count / 1e6, change)
 
+    if quiet_until is None:
+        return None
     early = [binned(snapshot)[0].max() for snapshot in snapshots[1:] if snapshot[0] < quiet_until]
-    if not early:
+    size, load, change = binned(snapshots[-1])
+    if not early or len(change) == 0:
         return None
     floor = float(max(early))
-    size, load, beyond = binned(snapshots[-1])
     over = np.flatnonzero(size > 3 * floor)
-    largest = int(np.argmax(size[1:])) + 1
-    return {"floor": floor, "reach": float((over.max() + 0.5) * width) if len(over) else 0.0,
-            "largest": float(size[largest]), "share": float(size[largest] / load[largest]),
-            "mean": float(beyond.mean() / 1e6)}
+    largest = int(np.argmax(size))
+    return {"floor": floor, "reach": float((over.max() + 2) * width) if len(over) else 0.0,
+            "largest": float(size[largest]), "share": float(size[largest] / load[largest]) if load[largest] > 0 else 0.0,
+            "mean": float(change.mean() / 1e6)}
 
 
 def spring_keys(springs):

@@ -80,9 +80,10 @@ def run_cases(work, nprocs):
     springs = barriers["0"]["springs"]
     speeds = {"vp": springs.vp, "vs": springs.vs, "p": lattices.lattice_speed("hex", springs, "longitudinal"),
               "s": lattices.lattice_speed("hex", springs, "transverse"), "ks_over_kn": springs.KS / springs.KN,
-              "scale": springs.KN / fault_b.chain_stiffness(defaults),
+              "scale": springs.KN / chain_springs["springs"].KN,
               "chain_p": lattices.lattice_speed("hex", chain_springs["springs"], "longitudinal")}
-    return {"barriers": barriers, "draws": draws, "chain_springs": chain_springs, "sweep": sweep,
+    draw_signs = {seed: cases.random_signs(case) for seed, case in draws.items()}
+    return {"barriers": barriers, "draws": draws, "draw_signs": draw_signs, "chain_springs": chain_springs, "sweep": sweep,
             "resolution": resolution, "matched": matched, "weakening": weakening, "absorbing": absorbing,
             "chain": chain, "model_a": model_a, "speeds": speeds}
 
@@ -149,33 +150,32 @@ def vibration_text(vibration):
     """What reaches beyond the 30 % barrier's stopped front, in words ("" if it cannot be told)."""
     if vibration is None:
         return ""
-    return (f"; at the end the springs' total force differs from the stressed state's, on average over 50 m, by up to "
-            f"{vibration['largest']:.2f} MN per m ({vibration['share']:.1%} of their load) and by more than three times "
-            f"the strip's fluctuation before the front reached the barrier ({vibration['floor']:.3f}) out to "
-            f"{vibration['reach']:.0f} m beyond the front, by {vibration['mean']:+.3f} MN per m on average: "
-            + ("a vibration, not a load carried on" if abs(vibration["mean"]) < vibration["floor"] else
-               "a load carried on"))
+    reach = (f", more than three times that out to {vibration['reach']:.0f} m beyond the front" if vibration["reach"]
+             else ": nothing stands out from it")
+    return (f"; at the end, from 50 m beyond the front on, the springs' total force differs from the stressed state's "
+            f"by up to {vibration['largest']:.2f} MN per m on average over 50 m ({vibration['share']:.1%} of their "
+            f"load), against up to {vibration['floor']:.2f} MN per m before the front reached the barrier (the strip's "
+            f"own fluctuation){reach}; its mean change {vibration['mean']:+.3f} MN per m: "
+            + ("a load carried on" if abs(vibration["mean"]) >= vibration["floor"] else
+               "a vibration, not a load carried on" if vibration["reach"] else "no load carried on"))
 
 
-def draws_text(draws):
-    """The random barrier's signs over its draws, counted."""
-    signs = {seed: cases.random_signs(case) for seed, case in draws.items()}
-    n = len(signs)
-    return (f"over {n} draws of the random strengths (seeds {', '.join(str(seed) for seed in draws)}): the front stops "
-            f"in {sum(sign['stops'] for sign in signs.values())}, zigzags (by more than {cases.ZIGZAG:.0%}) in "
-            f"{sum(sign['zigzags'] for sign in signs.values())}, leaves patches that break later in "
-            f"{sum(sign['late'] > 0 for sign in signs.values())}, all three in "
+def draws_text(signs):
+    """The random barrier's signs over its draws {seed: random_signs}, counted."""
+    return (f"over {len(signs)} draws of the random strengths (seeds {', '.join(str(seed) for seed in signs)}): the "
+            f"front stops in {sum(sign['stops'] for sign in signs.values())}, zigzags (by more than "
+            f"{cases.ZIGZAG:.0%}) in {sum(sign['zigzags'] for sign in signs.values())}, leaves patches that break "
+            f"later in {sum(sign['late'] > 0 for sign in signs.values())}, all three in "
             f"{sum(cases.as_in_fig_11(sign) for sign in signs.values())}")
 
 
-def draws_verdict(draws):
-    signs = [cases.random_signs(case) for case in draws.values()]
-    whole = sum(cases.as_in_fig_11(sign) for sign in signs)
+def draws_verdict(signs):
+    whole = sum(cases.as_in_fig_11(sign) for sign in signs.values())
     if whole == len(signs):
         return "yes"
     if whole:
         return f"in {whole} of {len(signs)} draws"
-    return "partly" if any(sign["stops"] or sign["zigzags"] or sign["late"] for sign in signs) else "no"
+    return "partly" if any(sign["stops"] or sign["zigzags"] or sign["late"] for sign in signs.values()) else "no"
 
 
 def slows_more_and_more(barriers):
@@ -201,8 +201,9 @@ def model_b_claims(run, fields):
     _, stopped_at = cases.front_arrival(thirty)
     snapshots = cases.spring_snapshots(thirty)
     total_reach = cases.total_force_reach(thirty["reach"], stopped_at, snapshots)
-    vibration = cases.vibration_ahead(thirty["reach"], cases.first_beyond(thirty, 0.5 * fault_b.LENGTH), snapshots)
-    signs = cases.random_signs(random_case)
+    vibration = (cases.vibration_ahead(thirty["reach"], cases.first_beyond(thirty, 0.5 * fault_b.LENGTH), snapshots)
+                 if thirty["stopped"] else None)
+    signs = run["draw_signs"][random_case["scene"].seed]
     chain_left = run["chain_springs"]["speed"]["left"] or 0.0
     return [
         row("Model B: a rupture incited in a small region at the bottom left runs through the strip (Fig. 7)",
@@ -238,7 +239,7 @@ def model_b_claims(run, fields):
             "the time the front takes for each 50 m of the barrier varies by "
             + (f"{signs['zigzag']:.0%}" if signs["zigzag"] is not None else "-") + " (std / mean); "
             f"{signs['late']} failures in the barrier more than {cases.LATE:g} s after the front passed them; "
-            + draws_text(run["draws"]), draws_verdict(run["draws"])),
+            + draws_text(run["draw_signs"]), draws_verdict(run["draw_signs"])),
     ]
 
 
@@ -295,31 +296,31 @@ def speeds_section(run):
             "for determining spring-constants\"). The seeds' formula K_N = pi/4 rho Vp^2 is that of a chain of disks: "
             f"the hexagonal lattice of those springs carries long P waves at {speeds['chain_p'] / speeds['vp']:.3f} Vp. "
             "The frame paper estimates the normal spring \"by Vp, which is obtained from the impulsive numerical "
-            "experiment\", so the springs are scaled until the lattice's P waves run at Vp: by "
-            f"{speeds['scale']:.3f} (`edemgen fault-b --springs-from lattice`, the default; `edemgen.lattices.at_p_speed`; "
-            "the impulse test measures the lattice's long-wave speeds within 0.5 %, "
-            "`tools/tests/test_absorbing_boundary.py`). The lattice then carries S waves at "
+            "experiment\", so the springs are scaled until the lattice's long-wave P speed (its closed form, which "
+            "the impulse test measures within 0.5 %, `tools/tests/test_absorbing_boundary.py`) is Vp: by "
+            f"{speeds['scale']:.3f} (`edemgen fault-b --springs-from lattice`, the default; `edemgen.lattices.at_p_speed`). "
+            "The lattice then carries S waves at "
             f"{speeds['s'] / speeds['vp']:.3f} Vp = {speeds['s']:.0f} m/s (the material's Vs is {speeds['vs']:.0f} m/s; "
             f"K_S / K_N = {speeds['ks_over_kn']:.3f}, Vs^2 / Vp^2, kept). The standard rupture runs at {left:.2f} Vp: "
             f"{regime}. With the chain formula unscaled (`--springs-from chain`) it runs at {chain_left:.2f} of the "
-            f"assumed Vp, {chain_left * speeds['vp'] / speeds['chain_p']:.2f} of that lattice's own P speed: the "
-            "rupture keeps its share of the lattice's P speed, whichever Vp the springs are named after.", ""]
+            f"assumed Vp, {chain_left * speeds['vp'] / speeds['chain_p']:.2f} of that lattice's own P speed, as it "
+            "must: the loads and strengths scale with the stiffness and the times with its square root (only the "
+            "stressing stages, of fixed durations, leave the two stressed states a little different).", ""]
 
 
 def random_section(run):
-    draws = run["draws"]
-    rows = []
-    for seed, case in draws.items():
-        signs = cases.random_signs(case)
-        rows.append(row(f"{seed}", cases.outcome(case), "-" if signs["zigzag"] is None else f"{signs['zigzag']:.0%}",
-                        signs["late"], "yes" if cases.as_in_fig_11(signs) else "no"))
+    signs = run["draw_signs"]
+    rows = [row(f"{seed}", cases.outcome(case), "-" if signs[seed]["zigzag"] is None else f"{signs[seed]['zigzag']:.0%}",
+                signs[seed]["late"], "yes" if cases.as_in_fig_11(signs[seed]) else "no")
+            for seed, case in run["draws"].items()]
+    counted = draws_text(signs)
     return ["### The random barrier", "",
             "Each spring of the right half stronger by a level drawn from 0, 5, ..., 50 %; one draw is one "
             "realisation of a random fault (`edemgen fault-b --barrier random --seed N`). How the front ends, how "
             "unevenly it crosses the barrier (the standard deviation over the mean of the time it takes for each "
             f"50 m), and the failures in the barrier more than {cases.LATE:g} s after the front passed them:", "",
             *header_row("seed", "front", "zigzag", "late failures", "as in Fig. 11"), *rows,
-            "", draws_text(draws)[0].upper() + draws_text(draws)[1:] + ".", ""]
+            "", counted[0].upper() + counted[1:] + ".", ""]
 
 
 def behaves_as_the_paper(sweep, ratio):
@@ -345,7 +346,9 @@ def strength_section(run):
     return ["### The strength ratio", "",
             "The paper found its strengths \"after a few trials\". Here one number sets them: the load over the "
             "Mohr-Coulomb strength of the most loaded spring of each class in the stressed state. Rupture speed over "
-            "the left half (/ assumed Vp) and each barrier's outcome, r = 2.5 m:", "",
+            f"the left half (/ assumed Vp) and each barrier's outcome, r = 2.5 m (a front stops where it ends short of "
+            f"{cases.STOPPED:.0f} m with its farthest failure more than {cases.RUNNING:g} s before the run's end, at "
+            f"{fault_b.FaultB().rupture_time:g} s; with a later one it is still running):", "",
             *header_row("strength ratio", "standard", *(f"{b} % barrier" for b in BARRIER_LEVELS[1:])),
             *(row(f"{ratio:g}", standard(ratio), *(outcome(sweep[(ratio, b)]) for b in BARRIER_LEVELS[1:]))
               for ratio in STRENGTH_RATIOS),
@@ -444,13 +447,16 @@ def resolution_text(resolution):
         return "At one resolution the standard rupture does not run through the strip."
     spread = (max(speeds) - min(speeds)) / min(speeds)
     stops = {radius: resolution[(radius, "30")]["stopped"] for radius in RADII}
+    running = [radius for radius in RADII if resolution[(radius, "30")]["running"]]
     text = (f"The standard case's speed varies by {spread:.0%} from r = {RADII[0]:g} m to r = {RADII[-1]:g} m "
             f"({'within' if spread <= 0.1 else 'outside'} 10 %).")
     if all(stops.values()):
         return text + " The 30 % barrier stops the rupture at every resolution."
     return (text + " The barrier outcomes are not resolution-independent: the 30 % barrier stops the rupture at r = "
             + (", ".join(f"{r:g}" for r, s in stops.items() if s) or "none") + " m and not at "
-            + ", ".join(f"{r:g}" for r, s in stops.items() if not s) + " m. Calibrating by a strength ratio keeps "
+            + ", ".join(f"{r:g}" for r, s in stops.items() if not s) + " m"
+            + (" (at r = " + ", ".join(f"{r:g}" for r in running) + " m the front still runs at the run's end)"
+               if running else "") + ". Calibrating by a strength ratio keeps "
             "the springs' strength per unit area, but a spring's energy at failure goes as its force times its "
             "stretch, both proportional to the element size in 2D, and there are 1/d springs per metre of crack: "
             "the lattice's fracture energy is proportional to the element size, so finer elements make a more "
@@ -460,12 +466,17 @@ def resolution_text(resolution):
 
 
 def matched_text(matched):
-    held = [radius for radius, pair in matched.items() if pair["30"]["stopped"]]
-    passed = [radius for radius in matched if radius not in held]
-    text = "Matching the speed, the 30 % barrier stops the rupture at r = " + (", ".join(f"{r:g}" for r in held) or "none")
-    if passed:
-        text += (" m and is passed at r = " + ", ".join(f"{r:g}" for r in passed) + " m: the fracture energy still "
-                 "shrinks with the elements")
+    def radii(ending):
+        return ", ".join(f"{radius:g}" for radius, pair in matched.items() if ending(pair["30"]))
+
+    parts = [f"{words} at r = {listed} m" for words, listed in
+             (("stops the rupture", radii(lambda case: case["stopped"])),
+              ("is passed", radii(cases.through)),
+              ("is still being crossed at the run's end", radii(lambda case: case["running"])))
+             if listed]
+    text = "Matching the speed, the 30 % barrier " + " and ".join(parts)
+    if radii(cases.through):
+        text += ": the fracture energy still shrinks with the elements"
     return text + "."
 
 
