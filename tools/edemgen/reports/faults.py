@@ -7,7 +7,7 @@ states a result is computed from them.
 Model B's rupture speed is quoted against the Vp the springs are derived from (the paper's
 "P-wave velocity assumed at the outset for determining spring-constants"), which the scene's
 lattice carries (its springs scaled until it does, fault_b's springs_from), against the
-lattice's S speed (lattices.lattice_speed), and beside the run with the seeds' chain formula
+lattice's S speed (lattices.lattice_speed), and beside the run with the papers' chain formula
 unscaled, whose lattice is faster than Vp.
 """
 import dataclasses
@@ -162,7 +162,7 @@ def vibration_text(vibration):
 
 def draws_text(signs):
     """The random barrier's signs over its draws {seed: random_signs}, counted."""
-    return (f"over {len(signs)} draws of the random strengths (seeds {', '.join(str(seed) for seed in signs)}): the "
+    return (f"over {len(signs)} draws of the random strengths (`--seed` {', '.join(str(seed) for seed in signs)}): the "
             f"front stops in {sum(sign['stops'] for sign in signs.values())}, zigzags (by more than "
             f"{cases.ZIGZAG:.0%}) in {sum(sign['zigzags'] for sign in signs.values())}, leaves patches that break "
             f"later in {sum(sign['late'] > 0 for sign in signs.values())}, all three in "
@@ -212,7 +212,7 @@ def model_b_claims(run, fields):
         row("Model B: rupture velocity about 2.67 km/s, about 0.9 of the P speed assumed for the springs",
             f"{left * speeds['vp']:.0f} m/s = {left:.2f} of the assumed Vp ({speeds['vp']:.0f} m/s), "
             f"{left * speeds['vp'] / speeds['p']:.2f} of the lattice's own P speed ({speeds['p']:.0f} m/s), "
-            f"{left * speeds['vp'] / speeds['s']:.2f} of its S speed ({speeds['s']:.0f} m/s); with the seeds' chain "
+            f"{left * speeds['vp'] / speeds['s']:.2f} of its S speed ({speeds['s']:.0f} m/s); with the papers' chain "
             f"formula unscaled {chain_left:.2f} of the assumed Vp, {chain_left * speeds['vp'] / speeds['chain_p']:.2f} "
             f"of that lattice's P speed ({speeds['chain_p']:.0f} m/s)",
             speed_verdict(left, left * speeds["vp"] / speeds["p"])),
@@ -235,7 +235,7 @@ def model_b_claims(run, fields):
             "yes" if thirty["stopped"] and max(ahead["reach_ahead"], total_reach) > 100 else "no"),
         row("Model B: a random 0-50 % barrier gives a zigzag front that stops, unbroken patches breaking later "
             "(Fig. 11)",
-            f"seed {random_case['scene'].seed} (the pictures): front {cases.short_of_the_end(random_case) or 'passes'}; "
+            f"`--seed {random_case['scene'].seed}` (the pictures): front {cases.short_of_the_end(random_case) or 'passes'}; "
             "the time the front takes for each 50 m of the barrier varies by "
             + (f"{signs['zigzag']:.0%}" if signs["zigzag"] is not None else "-") + " (std / mean); "
             f"{signs['late']} failures in the barrier more than {cases.LATE:g} s after the front passed them; "
@@ -293,7 +293,7 @@ def speeds_section(run):
               "above the lattice's P speed" if rupture_speed >= speeds["p"] else "below the lattice's S speed")
     return ["### Speeds: which Vp", "",
             f"The springs follow from Vp = {speeds['vp']:.0f} m/s (the paper's \"P-wave velocity assumed at the outset "
-            "for determining spring-constants\"). The seeds' formula K_N = pi/4 rho Vp^2 is that of a chain of disks: "
+            "for determining spring-constants\"). The papers' formula K_N = pi/4 rho Vp^2 is that of a chain of disks: "
             f"the hexagonal lattice of those springs carries long P waves at {speeds['chain_p'] / speeds['vp']:.3f} Vp. "
             "The frame paper estimates the normal spring \"by Vp, which is obtained from the impulsive numerical "
             "experiment\", so the springs are scaled until the lattice's long-wave P speed (its closed form, which "

@@ -21,7 +21,7 @@ cohesion. At the paper's r = 2.5 m the default patch is the paper's one spring; 
 elements the same length along the fault, one row gap high (one spring of r = 0.625 m
 releases too little to start a rupture). Springs between two boundary elements never fail.
 The ends are held (the paper's boundary elements) or absorbing (`ends`).
-The springs (`springs_from`): the seeds' formula K = pi/4 rho V^2 is that of a chain of disks,
+The springs (`springs_from`): the papers' formula K = pi/4 rho V^2 is that of a chain of disks,
 and the hexagonal lattice of those springs carries P waves at 1.118 Vp. The EDEM papers take
 the Vp the springs are estimated by from an impulsive numerical experiment on the assembly (the
 frame paper), so by default the springs are scaled (by 0.8, K_S / K_N kept) until the lattice's
@@ -102,7 +102,7 @@ class FaultB:
                           "impedance)", choices=ENDS)
     springs_from: str = parameter("lattice", "", "the springs from Vp and Vs: lattice (scaled so that the "
                                   "hexagonal lattice carries P waves at Vp, as an impulsive numerical experiment "
-                                  "measures them) or chain (the seeds' K = pi/4 rho V^2 of a chain of disks; the "
+                                  "measures them) or chain (the papers' K = pi/4 rho V^2 of a chain of disks; the "
                                   "lattice then carries 1.118 Vp)", choices=SPRINGS_FROM)
     radius: float = parameter(2.5, "m", "disk radius: 2.5 is the paper's 5 rows of 300; smaller keeps the 1500 m strip")
     slip_weakening: float = parameter(0.0, "m", "slip over which a fault spring that reached its strength loses its "
