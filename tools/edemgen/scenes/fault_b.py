@@ -85,7 +85,7 @@ class FaultB:
     # the paper found its strengths "after a few trials"; doc/faults.md sweeps the ratio: 0.88 is
     # the lowest whose 10 % and 20 % barriers slow the rupture and are passed and whose 30 %
     # barrier stops it (the paper's Fig. 9); lower ratios are slower but stop at 20 % (0.875) or
-    # 10 %. The window is narrow: at 0.88 the 20 % front reaches 1441 m, past the 1400 m that count
+    # 10 %. The window is narrow: at 0.88 the 20 % front reaches 1441 m, past the 1400 m that counts
     # as through the strip
     strength_ratio: float = parameter(0.88, "", "load / strength of the most loaded spring of each class when "
                                       "stressed")
