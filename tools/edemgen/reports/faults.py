@@ -314,13 +314,16 @@ def random_section(run):
                 signs[seed]["late"], "yes" if cases.as_in_fig_11(signs[seed]) else "no")
             for seed, case in run["draws"].items()]
     counted = draws_text(signs)
+    uniform = ", ".join(f"{b} %: " + ("-" if zig is None else f"{zig:.0%}")
+                        for b, zig in ((b, cases.zigzag(run["barriers"][b])) for b in BARRIER_LEVELS[1:]))
     return ["### The random barrier", "",
             "Each spring of the right half stronger by a level drawn from 0, 5, ..., 50 %; one draw is one "
             "realisation of a random fault (`edemgen fault-b --barrier random --seed N`). How the front ends, how "
             "unevenly it crosses the barrier (the standard deviation over the mean of the time it takes for each "
             f"50 m), and the failures in the barrier more than {cases.LATE:g} s after the front passed them:", "",
             *header_row("seed", "front", "zigzag", "late failures", "as in Fig. 11"), *rows,
-            "", counted[0].upper() + counted[1:] + ".", ""]
+            "", counted[0].upper() + counted[1:] + f". The uniform barriers' fronts, for comparison, zigzag by {uniform} "
+            "(- where the front crosses fewer than three 50 m steps of the barrier).", ""]
 
 
 def behaves_as_the_paper(sweep, ratio):
