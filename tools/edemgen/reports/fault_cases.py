@@ -195,14 +195,22 @@ def force_field(case, times=FIELD_TIMES):
     return fields
 
 
+def total_force_growth(snapshot):
+    """(growth, stressed value) of each spring's total force, its normal and shear force together
+    (the fault paper's total force vectors), in a spring_snapshots() entry (N per m)."""
+    _, _, _, fn, fs, fn0, fs0 = snapshot
+    stressed = np.hypot(fn0, fs0)
+    return np.hypot(fn, fs) - stressed, stressed
+
+
 def total_force_reach(front, arrival, snapshots):
     """How far beyond a front that stopped at `front` (m) at time `arrival` (s) the total force of
     a spring (its normal and shear force together: the fault paper's total force vectors,
     Fig. 10) grew over the stressed state by a tenth of the largest growth of any spring, at any
     snapshot from the arrival on (m; 0 if nowhere). Earlier snapshots would count the moving
     front's own stress concentration, which runs ahead of it (Fig. 8)."""
-    growths = [(x, np.hypot(fn, fs) - np.hypot(fn0, fs0))
-               for t, x, _, fn, fs, fn0, fs0 in snapshots if t >= arrival and len(x)]
+    growths = [(snapshot[1], total_force_growth(snapshot)[0])
+               for snapshot in snapshots if snapshot[0] >= arrival and len(snapshot[1])]
     largest = max([float(growth.max()) for _, growth in growths], default=0.0)
     if largest <= 0.0:
         return 0.0
@@ -221,11 +229,10 @@ def vibration_ahead(front, quiet_until, snapshots, width=50.0):
     None before the front reached the barrier (quiet_until None), without a snapshot before it
     but the first, or without springs beyond the first bin."""
     def binned(snapshot):
-        _, x, _, fn, fs, fn0, fs0 = snapshot
-        load = np.hypot(fn0, fs0)
-        bins = np.floor((x - front) / width).astype(int) - 1
+        change, load = total_force_growth(snapshot)
+        bins = np.floor((snapshot[1] - front) / width).astype(int) - 1
         ahead = bins >= 0
-        change, bins, load = (np.hypot(fn, fs) - load)[ahead], bins[ahead], load[ahead]
+        change, bins, load = change[ahead], bins[ahead], load[ahead]
         count = np.maximum(np.bincount(bins, minlength=1), 1)
         return (np.bincount(bins, np.abs(change), minlength=1) / count / 1e6,
                 np.bincount(bins, load, minlength=1) / count / 1e6, change)
