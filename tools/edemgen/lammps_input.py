@@ -268,6 +268,18 @@ def excite_sine(group, frequency, amplitudes, ramp):
     return command("fix", "shake", group, "edem/excite sine", frequency, *amplitudes, "ramp", ramp)
 
 
+def mass_damping(group, ratio, frequency):
+    """The equation of motion's damping term C_i du/dt ("Simulation of concrete frame collapse
+    due to dynamic loading", eq. 1) with C_i = 2 ratio omega m_i: a share `ratio` of critical
+    damping of the modes near `frequency`, on each element's velocity relative to the ground
+    (fix edem/excite's inertial load); none for ratio 0. fix langevin at zero temperature is
+    LAMMPS's per-atom drag F = -m v / tau: its random force is zero at T = 0."""
+    if ratio == 0:
+        return []
+    tau = 1.0 / (2.0 * ratio * 2.0 * math.pi * float(frequency))
+    return [command("fix", "modal_damping", group, "langevin 0.0 0.0", f"{tau:.6g}", 1)]
+
+
 # -- computes, dumps, thermo ------------------------------------------------------------------
 
 def spring_counts():

@@ -24,6 +24,19 @@ from .errors import ParameterError
 
 G = 9.80665    # m/s^2, standard gravity
 
+# The damping of a concrete structure's modes, a share of critical: the term C_i du/dt of the
+# equation of motion ("Simulation of concrete frame collapse due to dynamic loading", eq. 1),
+# which the shaken structures apply near their sine's frequency (lammps_input.mass_damping).
+# The springs' dashpots do not give it: a dashpot of damping ratio zeta on a pair of elements
+# damps a mode of frequency omega by zeta omega / omega_pair, and omega_pair = sqrt(2 K_N / m) is
+# some 5000 rad/s for elements of 0.5 m, so 5 % there is 0.02 % at 3 Hz; under a sine at a
+# resonance such a structure's response grows without bound. 2 %: the elastic damping of
+# uncracked reinforced and prestressed concrete (5 %, the design codes' value, counts the
+# cracking's hysteresis too, which the breaking springs model themselves). Applied to the
+# velocity relative to the ground, it also slows what falls: at 3 Hz a free fall of 10 m takes
+# 1.74 s instead of 1.43 s.
+STRUCTURAL_DAMPING = 0.02
+
 
 @dataclass(frozen=True)
 class Material:

@@ -363,7 +363,9 @@ def frames_section(cases, figures, names):
              f"weak story; the Cypress viaduct {frames.CYPRESS_AMPLITUDE:g} g: what brings its upper deck down to "
              "rest on the lower one); the slender frame's at its rocking frequency, 0.25 g for 12 s (once "
              "its anchors crack it rocks on its footing as a block, Housner's inverted pendulum, whose resonance "
-             "is far below the elastic sway: the scene's module gives the numbers). Each run goes on "
+             "is far below the elastic sway: the scene's module gives the numbers). The modes near the sine's "
+             f"frequency are damped at {100 * materials.STRUCTURAL_DAMPING:g} % of critical (the equation of "
+             "motion's C_i; `materials.STRUCTURAL_DAMPING` gives why). Each run goes on "
              f"{frames.AFTER_SHAKING:g} s after the sine, the time the top of the tallest frame takes to fall to "
              "the ground: a collapse under way when the ground stops is followed, and the mode is judged over the "
              "whole run. The stories above the "
@@ -416,7 +418,9 @@ def bridge_section(case, copies):
             f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks): two-stage pore springs, "
             "the columns' bars holding their cracks, the deck weighing what the box weighs, the piers' "
             "springs as strong as the section's assigned shear strength under the bending of double curvature "
-            "(the scene's module gives the reasons); this report does not change the scene.", "",
+            "(the scene's module gives the reasons), the modes near the sine's 3 Hz damped at "
+            f"{100 * case['scene'].modal_damping:g} % of critical, as the frames' are; this report does not change "
+            "the scene.", "",
             "```", case["text"], "```", "",
             "![bridge](structures/bridge.png)", "", *copies_section(case, copies)]
 

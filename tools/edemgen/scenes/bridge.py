@@ -33,7 +33,9 @@ a crack's faces slide at the friction of concrete on concrete, as the loose elem
 elements weigh what the box weighs (Geometry.densities).
 
 The shaking: the bridge paper's 3 Hz sine in x, y and z at 0.5 g (its record's peaks were
-above 0.5 g) for 8 s, then 4 s more under gravity alone (see the duration's comment).
+above 0.5 g) for 8 s, then 4 s more under gravity alone (see the duration's comment); the
+bridge's modes near 3 Hz damped at 2 % of critical (the equation of motion's C_i,
+materials.STRUCTURAL_DAMPING), which the springs' dashpots alone damp at 0.02 %.
 """
 import json
 import math
@@ -110,7 +112,7 @@ class Bridge:
     pier_mu: float = 0.1
     pier_tension: float = 2.5e7        # Pa: effective, the columns' reinforcement (see member_coefficients)
     concrete_shear: float = 6.0e6      # Pa, piers
-    deck_tension: float = 2.0e7        # Pa: effective, the box is prestressed (see member_coefficients)
+    deck_tension: float = 7.0e6        # Pa: effective, the box is prestressed (see member_coefficients)
     deck_shear: float = 1.0e7          # Pa
     punching_shear: float = parameter(None, "Pa", "the deck's shear strength across the punching perimeter "
                                       "around each column (half the deck's depth from the column's faces, on "
@@ -118,6 +120,9 @@ class Bridge:
                                       type=float)
     frequency: float = parameter(3.0, "Hz", "sine frequency")
     amplitude_g: float = parameter(0.5, "g", "sine amplitude in x, y, z", flag="--amplitude")
+    modal_damping: float = parameter(materials.STRUCTURAL_DAMPING, "", "damping of the bridge's modes near the "
+                                     "sine's frequency, a share of critical (the equation of motion's C_i; "
+                                     "materials.STRUCTURAL_DAMPING)")
     # 8 s of shaking: the Northridge earthquake's strong motion lasted about 8 s (the bridge
     # paper's FEM peaks come 5.6 s and 5.9 s into the record); then 4 s for the collapse to
     # come to rest under gravity
@@ -415,21 +420,23 @@ def member_coefficients(scene, geometry, springs):
     # the prestressed box carries its own weight over 55 m uncracked; two element layers of
     # plain concrete would not (bending stress w L^2 / 8 / (b h^2 / 6) = 6 MPa > 3 MPa), so
     # the deck gets an effective tensile strength that stands for the prestress: deck_tension,
-    # 20 MPa. Tried and not kept: 7 MPa, which gives the two layers (17 sigma d^3) about the
-    # ultimate moment of such a box (some 115 MN m from a typical 5 MPa of prestress), breaks
-    # the deck at both mid-spans by 3.5 s of the 3 Hz vertical sine, pier 2 still standing; at
-    # 20 MPa the deck outlasts the shaking and, once pier 2 is crushed, hangs from pier 3 and
-    # drags its top down. Tried for pier 3 to stand (the bridge paper: it did; here in 1 of 5
-    # runs), one run each on 2 ranks, pier 3's top moved at the end (defaults: 4.2 m):
-    # deck_tension 12 and 15 MPa, 3.0 and 1.7 m; deck_shear 5 MPa, 12.7 m; deck_shear 2.5 MPa
-    # (10 MPa on the box's concrete, a quarter of the lattice's section), 0.1 m, but the deck
-    # shatters under the vertical sine (93 % of its springs by 1.8 s) and pier 3 stands in the
-    # debris; the joints with plain concrete's 3 MPa, 9.0 m (they crack at 0.27 s and pier 3, a
-    # cantilever under the deck, is crushed); the sine 5 s instead of 8, 3.3 m; the vertical sine
-    # at 2/3 of the horizontal, 7.4 m. At the defaults the 3 Hz vertical sine swings pier 3's
-    # axial force from 2300 t of tension to 3600 t of compression (about 1000 t at rest), its base
-    # first fails at 3.9 s, and its top moves as the span falls (4.5-7 s), pulled along the bridge
-    # and pressed down
+    # 7 MPa, which gives the two layers (17 sigma d^3) about the ultimate moment of such a box
+    # (some 115 MN m from a typical 5 MPa of prestress). Over the 105 m from the abutment to pier
+    # 3 that pier 2's loss leaves, the box's own weight needs some 280 MN m (w L^2 / 8): that
+    # span breaks, the bridge paper's step 3. Before the structure's modes were damped
+    # (materials.STRUCTURAL_DAMPING) the 3 Hz vertical sine, at resonance and undamped, broke
+    # this deck at both mid-spans by 3.5 s with pier 2 still standing, and the scene took 20 MPa,
+    # with which the damped deck, once pier 2 is crushed, hangs from pier 3 over the whole 105 m
+    # and none of it reaches the ground (one run: pier 3 standing, all its springs intact).
+    # Tried, with the modes damped, for pier 3 to stand (the bridge paper: it did), on 2 ranks,
+    # the defaults and two copies moved by 1 um: deck_tension 12 MPa with punching_shear 5 MPa,
+    # pier 3 standing in none of the three (its top 1.2-8.6 m from its place), and the same with
+    # the perimeter's cracks sliding freely (crack_mu 0), in 1 of 2. Tried before, undamped,
+    # one run each (pier 3's top moved at the end, then 4.2 m at the defaults): deck_tension 12
+    # and 15 MPa, 3.0 and 1.7 m; deck_shear 5 MPa, 12.7 m; deck_shear 2.5 MPa, the deck
+    # shattered under the vertical sine; the joints at plain concrete's 3 MPa, 9.0 m (they
+    # cracked at 0.27 s and pier 3, a cantilever under the deck, was crushed); the sine 5 s
+    # instead of 8, 3.3 m; the vertical sine at 2/3 of the horizontal, 7.4 m
     deck_beta = 1.0 + scene.deck_tension * area / (springs.kn_pore * d)
     deck = (springs.kn_pore, springs.ks_pore, deck_beta, scene.deck_shear * area, scene.mu)
     n_section = np.prod(column_section(scene, d))
@@ -598,6 +605,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               w.command("reset_timestep", 0),
               # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
               w.excite_sine("free", repr(scene.frequency), [amplitude] * 3, f"{1.0 / scene.frequency:.6g}"),
+              *w.mass_damping("free", scene.modal_damping, scene.frequency),
               w.run(0, "post no"),
               *production.lines(),
               *w.failure_log_dump("failures", production.log_every),

@@ -28,7 +28,10 @@ The floors carry the slabs' weight: floor elements are `floor_mass` times heavie
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
 the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
-ended at the nearest zero of its acceleration (whole half periods). The run lasts the 6 s and
+ended at the nearest zero of its acceleration (whole half periods), the frame's modes near it
+damped at 2 % of critical (the equation of motion's C_i, materials.STRUCTURAL_DAMPING; the
+springs' dashpots alone damp them at some 0.02 %, and the amplitudes were chosen before: at
+the defaults every kind keeps its mode with the damping, the collapses 0.2-1.1 s later). The run lasts the 6 s and
 AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g). The report judges the mode over the whole run. Watched 6 s only,
@@ -219,6 +222,9 @@ class Frame:
                                   "(materials.Debris; 0: free rolling)")
     floor_mass: float = None         # floor elements' mass factor (None: the kind's)
     damping: float = 0.05
+    modal_damping: float = parameter(materials.STRUCTURAL_DAMPING, "", "damping of the frame's modes near the "
+                                     "sine's frequency, a share of critical (the equation of motion's C_i; "
+                                     "materials.STRUCTURAL_DAMPING)")
     safety: float = 0.2
     amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, cypress 0.5, "
                                    "slender 0.25)",
@@ -534,6 +540,7 @@ def frame_script(frame, geometry, springs, table, sine, production, longest_spri
               # 2. the horizontal sine at the resonance (the first sway mode's, or the rocking one's)
               w.excite_sine("free", f"{frequency:.6g}", (f"{geometry.layout['amplitude_g'] * G:.6g}", 0, "NULL"),
                             f"{1.0 / frequency:.6g}"),
+              *w.mass_damping("free", frame.modal_damping, frequency),
               w.run(0, "post no"),
               *production.lines(),
               *w.failure_log_dump("failures", production.log_every),
