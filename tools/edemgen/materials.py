@@ -29,7 +29,7 @@ G = 9.80665    # m/s^2, standard gravity
 # which the shaken structures apply near their sine's frequency (lammps_input.mass_damping).
 # The springs' dashpots do not give it: a dashpot of damping ratio zeta on a pair of elements
 # damps a mode of frequency omega by zeta omega / omega_pair, and omega_pair = sqrt(2 K_N / m) is
-# some 5000 rad/s for elements of 0.5 m, so 5 % there is 0.02 % at 3 Hz; under a sine at a
+# some 5000 rad/s for concrete elements of radius 0.5 m, so 5 % there is 0.02 % at 3 Hz; under a sine at a
 # resonance such a structure's response grows without bound. 2 %: the elastic damping of
 # uncracked reinforced and prestressed concrete (5 %, the design codes' value, counts the
 # cracking's hysteresis too, which the breaking springs model themselves). Applied to the
@@ -131,10 +131,15 @@ def split(composite, reduction):
     return element, reduction * element
 
 
-def dashpot(k, mass, zeta):
-    """gamma = 2 zeta sqrt(k m / 2) for two elements of mass m joined by a spring k."""
+def check_damping(zeta):
+    """A damping ratio (a share of critical) must be >= 0."""
     if not zeta >= 0:
         raise ParameterError(f"damping ratio {zeta} must be >= 0")
+
+
+def dashpot(k, mass, zeta):
+    """gamma = 2 zeta sqrt(k m / 2) for two elements of mass m joined by a spring k."""
+    check_damping(zeta)
     return 2.0 * zeta * math.sqrt(k * mass / 2.0)
 
 

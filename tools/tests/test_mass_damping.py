@@ -10,6 +10,8 @@ import pytest
 from edemgen import lammps_input as w
 from edemgen import lammps_run, materials
 from edemgen.checks import wave
+from edemgen.errors import ParameterError
+from edemgen.scenes import bridge, frames
 
 SPRINGS = materials.springs_for(wave.CONCRETE, 0.5, 3)
 D = 2.0 * SPRINGS.radius
@@ -60,3 +62,15 @@ def test_loose_elements_of_any_mass_slow_down_at_the_same_rate(tmp_path):
     expected = np.exp(-2.0 * ratio * 2.0 * math.pi * frequency * times)
     assert table["v_light"] == pytest.approx(expected, rel=1e-4)
     assert table["v_heavy"] == pytest.approx(expected, rel=1e-4)
+
+
+def test_the_shaken_structures_damp_their_free_elements_near_the_sines_frequency(tmp_path):
+    assert w.mass_damping("free", 0.0, 3.0) == []
+    scene = bridge.Bridge(radius=1.0, duration=0.01, shaking=None)
+    bridge.generate(scene, tmp_path / "bridge")
+    tau = 1.0 / (2.0 * materials.STRUCTURAL_DAMPING * 2.0 * math.pi * scene.frequency)
+    assert f"fix             modal_damping free langevin 0.0 0.0 {tau:.6g} 1" in (tmp_path / "bridge/in.bridge").read_text()
+    with pytest.raises(ParameterError):
+        bridge.Bridge(modal_damping=-0.01).validate()
+    with pytest.raises(ParameterError):
+        frames.Frame(kind="pancake", modal_damping=-0.01).validate()

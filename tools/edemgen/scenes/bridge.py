@@ -138,6 +138,7 @@ class Bridge:
 
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
+        materials.check_damping(self.modal_damping)
         checkpoints.check_every(self.restart_every)
         for name in ("radius", "span1", "span2", "hinge_offset", "pier2_height", "pier3_height",
                      "duration", "frequency", "deck_area", "hoop_spacing"):

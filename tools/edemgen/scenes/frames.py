@@ -30,11 +30,14 @@ excites resonance (the frame paper, Case 2: "the input seismic waves ... excite 
 the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
 ended at the nearest zero of its acceleration (whole half periods), the frame's modes near it
 damped at 2 % of critical (the equation of motion's C_i, materials.STRUCTURAL_DAMPING; the
-springs' dashpots alone damp them at some 0.02 %, and the amplitudes were chosen before: at
+springs' dashpots alone damp them at 0.01 % or less, and the amplitudes were chosen before: at
 the defaults every kind keeps its mode with the damping, the collapses 0.2-1.1 s later). The run lasts the 6 s and
 AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
-the ground, sqrt(2 h / g). The report judges the mode over the whole run. Watched 6 s only,
+the ground, sqrt(2 h / g) (the damping, on the velocity relative to the ground, slows a fall
+too: damped at 1 Hz the same fall takes 3.4 s, so the last of such a fall is not in the run;
+the slender frame's damping, at its 0.21 Hz, is a twentieth of that, and the rigid block the
+report sets beside it is undamped). The report judges the mode over the whole run. Watched 6 s only,
 the finer tumbling frame (--element 0.2 --across 4) had not tipped past 30 deg when the run
 ended; with the 3 s its upper part passes it at 8.5 s with 89 % of its springs intact, rigid
 up to 16 deg. The other frames' verdicts are the same either way.
@@ -244,6 +247,7 @@ class Frame:
         if self.kind not in KINDS:
             raise ParameterError(f"unknown frame {self.kind!r} (choose from {', '.join(KINDS)})")
         materials.Material(self.E, self.nu, self.rho)
+        materials.check_damping(self.modal_damping)
         self.debris()
         checkpoints.check_every(self.restart_every)
         # even: half a section is whole elements (cells), and the bars spread over the rows keep
