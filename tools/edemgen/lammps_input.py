@@ -268,16 +268,19 @@ def excite_sine(group, frequency, amplitudes, ramp):
     return command("fix", "shake", group, "edem/excite sine", frequency, *amplitudes, "ramp", ramp)
 
 
-def mass_damping(group, ratio, frequency):
+def mass_damping(group, ratio, frequency, masses):
     """The equation of motion's damping term C_i du/dt ("Simulation of concrete frame collapse
     due to dynamic loading", eq. 1) with C_i = 2 ratio omega m_i: a share `ratio` of critical
     damping of the modes near `frequency`, on each element's velocity relative to the ground
-    (fix edem/excite's inertial load); none for ratio 0. fix langevin at zero temperature is
-    LAMMPS's per-atom drag F = -m v / tau: its random force is zero at T = 0."""
+    (fix edem/excite's inertial load); none for ratio 0. masses: {atom type: the mass of its
+    elements} of the group's types (fix viscous's gamma is per type: the elements of a type
+    must weigh the same)."""
     if ratio == 0:
         return []
-    tau = 1.0 / (2.0 * ratio * 2.0 * math.pi * float(frequency))
-    return [command("fix", "modal_damping", group, "langevin 0.0 0.0", f"{tau:.6g}", 1)]
+    omega = 2.0 * math.pi * float(frequency)
+    (_, reference), *others = masses.items()
+    scales = [word for atom_type, mass in others for word in ("scale", atom_type, f"{mass / reference:.10g}")]
+    return [command("fix", "modal_damping", group, "viscous", f"{2.0 * ratio * omega * reference:.10g}", *scales)]
 
 
 # -- computes, dumps, thermo ------------------------------------------------------------------

@@ -40,7 +40,7 @@ undump          settling
 velocity        free set 0 0 0
 reset_timestep  0
 fix             shake free edem/excite sine 1 2 0 NULL ramp 1
-fix             modal_damping free langevin 0.0 0.0 1.2 1
+fix             modal_damping free viscous 2.5 scale 2 3.0
 run             0 post no
 {w.PRODUCTION}
 restart         500 restart.a restart.b
@@ -58,7 +58,7 @@ def test_the_resumed_input_keeps_what_the_restart_file_does_not_hold():
     for gone in ("set ", "pair_style", "bond_style", "group", "velocity", "reset_timestep", "settle", "units"):
         assert not any(line.startswith(gone) or gone in line for line in lines), gone
     assert "fix             shake free edem/excite sine 1 2 0 NULL ramp 1" in lines
-    assert "fix             modal_damping free langevin 0.0 0.0 1.2 1" in lines
+    assert "fix             modal_damping free viscous 2.5 scale 2 3.0" in lines
     production = lines[lines.index(w.PRODUCTION):]
     assert lines[lines.index(w.PRODUCTION) - 1] == "run             0 post no"
     assert production[1:] == ["restart         500 restart.a restart.b",

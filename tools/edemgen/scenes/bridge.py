@@ -59,7 +59,7 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 
 TONNE_FORCE = 1000.0 * G
 BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 and a #4 bar (ASTM A615)
-FREE, FIXED = 1, 2                                    # atom types
+FREE, FIXED, DECK = 1, 2, 3    # atom types: the piers' free elements, the held ones, the deck's (lighter)
 HINGE_GAP = 0.1                                       # in element diameters
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
 # the members (their springs' groups in the reports): the deck, the piers, their joints with the
@@ -270,6 +270,10 @@ class Geometry:
     def fixed(self):
         """The held elements: the abutment, the hinge block and the pier bases."""
         return np.isin(self.kind, ("abutment", "hinge", "base"))
+
+    def atom_types(self):
+        """Each element's atom type: FIXED where held, DECK in the deck, FREE elsewhere."""
+        return np.where(self.fixed(), FIXED, np.where(self.kind == "deck", DECK, FREE))
 
     def ids(self, selected):
         """Atom IDs (1-based, the data file's order) of the selected elements."""
@@ -587,7 +591,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
     lines += [w.bond_coeff(t, pore, member) for t, (member, pore) in enumerate(zip(BOND_TYPES, pores), start=1)]
     settle = round(scene.settle_time / springs.dt)
     amplitude = f"{scene.amplitude_g * G:.6g}"
-    lines += [w.command("group", f"fixed type {FIXED}"), w.command("group", f"free type {FREE}"),
+    lines += [w.command("group", f"fixed type {FIXED}"), w.command("group", f"free type {FREE} {DECK}"),
               *w.integrate("free", 3), w.gravity("free", 3),
               # the ground, with the element springs' contact law (pair granular's equivalent)
               w.ground_wall("ground", "free", contact, "zplane", "0.0"),
@@ -606,7 +610,8 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               w.command("reset_timestep", 0),
               # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
               w.excite_sine("free", repr(scene.frequency), [amplitude] * 3, f"{1.0 / scene.frequency:.6g}"),
-              *w.mass_damping("free", scene.modal_damping, scene.frequency),
+              *w.mass_damping("free", scene.modal_damping, scene.frequency,
+                              {FREE: springs.mass, DECK: springs.mass * geometry.deck_density() / scene.rho}),
               w.run(0, "post no"),
               *production.lines(),
               *w.failure_log_dump("failures", production.log_every),
@@ -653,12 +658,11 @@ def generate(scene, outdir):
     types = bond_types(geometry, pairs, spring_members)
     coefficients = member_coefficients(scene, geometry, springs)
     production = checkpoints.Production.of(round(scene.duration / springs.dt), springs.dt, scene.restart_every)
-    fixed = geometry.fixed()
     with staged_folder(outdir) as staging:
         # the restrainers are created on the settled deck (bridge_script)
         in_data = types != RESTRAINER_TYPE
         write_elements(staging / "bridge.data", f"SR-14 / I-5 south-end frame ({cited(BRIDGE)})", geometry.points,
-                       np.where(fixed, FIXED, FREE), geometry.d, geometry.densities(), 2, 2 * geometry.d, (-geometry.d, None),
+                       geometry.atom_types(), geometry.d, geometry.densities(), 3, 2 * geometry.d, (-geometry.d, None),
                        len(BOND_TYPES), (types[in_data], pairs[in_data]))
         (staging / "in.bridge").write_text(bridge_script(scene, geometry, springs, coefficients, production,
                                                          lattices.longest_spring(geometry.points, pairs[in_data])))

@@ -544,7 +544,8 @@ def frame_script(frame, geometry, springs, table, sine, production, longest_spri
               # 2. the horizontal sine at the resonance (the first sway mode's, or the rocking one's)
               w.excite_sine("free", f"{frequency:.6g}", (f"{geometry.layout['amplitude_g'] * G:.6g}", 0, "NULL"),
                             f"{1.0 / frequency:.6g}"),
-              *w.mass_damping("free", frame.modal_damping, frequency),
+              *w.mass_damping("free", frame.modal_damping, frequency,
+                              {FREE: springs.mass, FLOOR: springs.mass * geometry.layout["floor_mass"]}),
               w.run(0, "post no"),
               *production.lines(),
               *w.failure_log_dump("failures", production.log_every),
