@@ -454,10 +454,10 @@ def member_coefficients(scene, geometry, springs):
     # single-column bent the box is a solid bent cap, which the perimeter cuts through its whole
     # section, and ACI's upper bound there with headed shear studs is 0.66 sqrt(f'c) = 3.9 MPa.
     # Measured (doc/structures.md, "The deck punching around the columns"; a perimeter punched:
-    # half its springs failed): at 0.7 MPa both perimeters punch in the first half second of
-    # shaking, and pier 3 stands and pier 2 keeps over 90 % of its springs; at 5 MPa pier 2 is
-    # crushed first, then the perimeters punch (3.2-4.2 s) and pier 3 stands in 2 of 3 runs; at 4 and
-    # 6 MPa it falls
+    # half its springs failed): at 0.7 MPa the perimeter around pier 3 punches at 0.14 s, pier 3
+    # stands and pier 2 keeps 88 % of its springs; at 4, 5 and 6 MPa it punches at 5.3-7.2 s, after
+    # pier 2 is crushed, and pier 3 falls (at 5 MPa in 3 of 3 runs). Before the modes were damped
+    # pier 3 stood at 5 MPa in 2 of 3 runs
     punching_shear = scene.deck_shear if scene.punching_shear is None else scene.punching_shear
     punching = deck[:3] + (punching_shear * area, scene.mu)
     coefficients = {"deck": deck, "pier2 punching": punching, "pier3 punching": punching}

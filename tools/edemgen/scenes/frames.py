@@ -30,8 +30,11 @@ excites resonance (the frame paper, Case 2: "the input seismic waves ... excite 
 the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
 ended at the nearest zero of its acceleration (whole half periods), the frame's modes near it
 damped at 2 % of critical (the equation of motion's C_i, materials.STRUCTURAL_DAMPING; the
-springs' dashpots alone damp them at 0.01 % or less, and the amplitudes were chosen before: at
-the defaults every kind keeps its mode with the damping, the collapses 0.2-1.1 s later). The run lasts the 6 s and
+springs' dashpots alone damp them at 0.01 % or less). The amplitudes were chosen before the
+damping; with it five kinds keep their mode at the defaults, their collapses up to a few
+seconds later, and the weak-floor frame's is marginal at 0.7 g: story 4 crushed at 2.4 s in
+one run and not at all in another that differed only in the damping force's rounding, and in
+one run each (1 rank) not at 0.8 g, crushed at 1.5 s at 0.9 g. The run lasts the 6 s and
 AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on under gravity,
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g) (the damping, on the velocity relative to the ground, slows a fall
@@ -157,7 +160,7 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
-WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brings the braced stories down onto the weak floor (the module doc)
+WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brought the braced stories down onto the weak floor undamped (the module doc)
 CYPRESS_HINGES = 0.2               # strength factor of the Cypress viaduct's hinges and their pedestals (the module doc)
 CYPRESS_GIRDERS_AND_LOWER_COLUMNS = 3.0   # ... of its deck girders and lower columns: they take the upper deck's fall
 CYPRESS_AMPLITUDE = 0.5            # g: what brings its upper deck down to rest on the lower one (the module doc)
