@@ -352,6 +352,8 @@ def introduction(nprocs):
 
 
 def frames_section(cases, figures, names):
+    damping = " or ".join(f"{100 * ratio:g}" for ratio in sorted({case["frame"].modal_damping
+                                                                    for case in cases.values()}))
     lines = ["## The frames", "",
              "Each frame: the frame paper's two-stage pore springs (a cracked spring keeps resisting compression, up "
              "to concrete's compressive strength, and friction), with the reinforcement of reinforced concrete "
@@ -365,7 +367,7 @@ def frames_section(cases, figures, names):
              "0.25 g for 12 s (once "
              "its anchors crack it rocks on its footing as a block, Housner's inverted pendulum, whose resonance "
              "is far below the elastic sway: the scene's module gives the numbers). The modes near the sine's "
-             f"frequency are damped at {100 * materials.STRUCTURAL_DAMPING:g} % of critical (the equation of "
+             f"frequency are damped at {damping} % of critical (the equation of "
              "motion's C_i; `materials.STRUCTURAL_DAMPING` gives why). Each run goes on "
              f"{frames.AFTER_SHAKING:g} s after the sine, the time the top of the tallest frame takes to fall to "
              "the ground: a collapse under way when the ground stops is followed, and the mode is judged over the "
@@ -419,7 +421,7 @@ def bridge_section(case, copies):
             f"{case['scene'].radius:g} m; {case['wall_s']:.0f} s on the report's ranks): two-stage pore springs, "
             "the columns' bars holding their cracks, the deck weighing what the box weighs, the piers' "
             "springs as strong as the section's assigned shear strength under the bending of double curvature "
-            "(the scene's module gives the reasons), the modes near the sine's 3 Hz damped at "
+            f"(the scene's module gives the reasons), the modes near the sine's {case['scene'].frequency:g} Hz damped at "
             f"{100 * case['scene'].modal_damping:g} % of critical, as the frames' are; this report does not change "
             "the scene.", "",
             "```", case["text"], "```", "",

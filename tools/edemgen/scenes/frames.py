@@ -39,7 +39,7 @@ AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on und
 and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
 the ground, sqrt(2 h / g) (the damping, on the velocity relative to the ground, slows a fall
 too: damped at 1 Hz the same fall takes 3.4 s, so the last of such a fall is not in the run;
-the slender frame's damping, at its 0.21 Hz, is a twentieth of that, and the rigid block the
+the slender frame's damping, at its 0.21 Hz, is a fifth of that, and the rigid block the
 report sets beside it is undamped). The report judges the mode over the whole run. Watched 6 s only,
 the finer tumbling frame (--element 0.2 --across 4) had not tipped past 30 deg when the run
 ended; with the 3 s its upper part passes it at 8.5 s with 89 % of its springs intact, rigid
