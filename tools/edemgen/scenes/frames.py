@@ -15,7 +15,7 @@ concrete strengths times a factor, which is how the kinds differ:
   soft-story   5 stories, 3 bays, a taller and weaker first story under braced stories (the
                columns and floors above 3 times as strong) (collapse paper Fig. 7)
   weak-floor   7 stories, 3 bays, a weak fourth story under and over braced stories, shaken at
-               0.7 g (collapse paper Fig. 6)
+               0.9 g (collapse paper Fig. 6)
   slender      12 stories, 1 bay of 3.2 m, strong columns on weak anchors that crack, so that
                the frame rocks on its footing (collapse paper Fig. 5)
   tumbling     12 stories, 2 bays, the fourth story weak along one column line, the columns
@@ -27,23 +27,21 @@ concrete strengths times a factor, which is how the kinds differ:
 The floors carry the slabs' weight: floor elements are `floor_mass` times heavier. The input
 wave is a horizontal sine at the frame's first sway frequency (modes.Structure), so that it
 excites resonance (the frame paper, Case 2: "the input seismic waves ... excite resonance of
-the model"), of 0.4 g (the weak-floor frame 0.7 g, the Cypress viaduct 0.5 g, below) for 6 s,
+the model"), of 0.4 g (the weak-floor frame 0.9 g, the Cypress viaduct 0.5 g, below) for 6 s,
 ended at the nearest zero of its acceleration (whole half periods), the frame's modes near it
 damped at 2 % of critical (the equation of motion's C_i, materials.STRUCTURAL_DAMPING; the
-springs' dashpots alone damp them at 0.01 % or less). The amplitudes were chosen before the
-damping; with it five kinds keep their mode at the defaults, their collapses up to a few
-seconds later, and the weak-floor frame's is marginal at 0.7 g: story 4 crushed at 2.4 s in
-one run and not at all in another that differed only in the damping force's rounding, and in
-one run each (1 rank) not at 0.8 g, crushed at 1.5 s at 0.9 g. The run lasts the 6 s and
-AFTER_SHAKING = 3 s more: a collapse under way when the ground stops goes on under gravity,
-and 3 s is the time the top of the tallest frame (12 stories, 43 m) takes to fall freely to
-the ground, sqrt(2 h / g) (the damping, on the velocity relative to the ground, slows a fall
-too: damped at 1 Hz the same fall takes 3.4 s, so the last of such a fall is not in the run;
-the slender frame's damping, at its 0.21 Hz, is a fifth of that, and the rigid block the
-report sets beside it is undamped). The report judges the mode over the whole run. Watched 6 s only,
-the finer tumbling frame (--element 0.2 --across 4) had not tipped past 30 deg when the run
-ended; with the 3 s its upper part passes it at 8.5 s with 89 % of its springs intact, rigid
-up to 16 deg. The other frames' verdicts are the same either way.
+springs' dashpots alone damp them at 0.01 % or less). The amplitudes of the other kinds were
+chosen before the damping, and with it they keep their mode at the defaults, their collapses up
+to a few seconds later; the weak-floor frame's amplitude was chosen again with it (below). The
+run lasts the 6 s and AFTER_SHAKING = 6 s more: a collapse under way when the ground stops goes
+on under gravity and is followed to its end. The top of the tallest frame (12 stories, 43 m)
+falls freely to the ground in 3 s, sqrt(2 h / g), and the damping, on the velocity relative to
+the ground, slows a fall (damped at 1 Hz the same fall takes 3.4 s; the slender frame's
+damping, at its 0.21 Hz, is a fifth of that, and the rigid block the report sets beside it is
+undamped); a part that tips over turns before it falls. The slowest collapse measured, the
+finer tumbling frame's (--element 0.2 --across 4), passed 30 deg at 9.7 s, 3.7 s after the
+sine (91 % of its springs intact, rigid up to 10 deg), so 3 s more were too short for it: with
+them it had tipped 24 deg at the run's end. The report judges the mode over the whole run.
 
 The slender frame's resonance is another one. Once its anchors crack it stands on its footing
 as a block and rocks (analysis/rocking.py, Housner's inverted pendulum), and a rocking block's
@@ -54,7 +52,7 @@ angle alpha of 5.1 deg, and the EDEM frame tilts as little (1 deg at 0.4 g, 0.8 
 Its sine is therefore at the block's free rocking frequency at a fifth of alpha
 (ROCKING_AMPLITUDE), 0.21 Hz: long-period ground motion, as soft basins and near-fault pulses
 bring, of 0.25 g (a peak ground velocity near 2 m/s, as in the strongest near-fault records)
-for 12 s (and 3 s more). The report gives the rigid block's response beside the frame's.
+for 12 s (and 6 s more). The report gives the rigid block's response beside the frame's.
 
 A soft first story is an open one (shops, parking) under stories that infill walls brace: the
 soft-story frame's columns and floors above the first story are UPPER_PART_BRACING times as
@@ -70,9 +68,14 @@ stories 3, 5 and 2 were crushed (33 % of the springs intact above story 4, 15 % 
 fracture did not concentrate. Braced, the weak story's columns crack through at every amplitude, and what
 brings the stories above down onto them is the shaking: at 0.4 g floor 3 bends down under
 them instead, at 0.5 g story 4 comes down to 48 % of its clear height only after 5 s, at 0.6-0.8 g to
-26-47 % within 1.6 s, the other stories keeping 95-97 % of their springs. The collapse paper
-gives no amplitude; this frame's sine is 0.7 g (WEAK_FLOOR_AMPLITUDE), the middle of that range
-and within the strongest records' peaks (the bridge paper's record has peaks above 0.5 g).
+26-47 % within 1.6 s, the other stories keeping 95-97 % of their springs. Those runs were
+undamped. With the modes damped (2 %) 0.7 g became marginal: story 4 crushed at 2.4 s in one
+run and not at all in another that differed only in the damping force's rounding. At 0.8 g it
+was not crushed on 1 rank and crushed at 1.7 s on 2; at 0.9 g crushed at 1.5 s on 1 and on 2
+ranks, at 1.0 g at 1.8 s, the other stories keeping 96-97 % of their springs (one run each).
+The collapse paper gives no amplitude; this frame's sine is 0.9 g (WEAK_FLOOR_AMPLITUDE), the
+smallest that crushed it in every run, within the strongest records' peaks (Northridge's
+reached 0.9 g and more near the fault; the bridge paper's record has peaks above 0.5 g).
 
 The tumbling frame's upper part tips as a block only where it is stronger than the stories
 below it. With every story's members alike it racks and cracks first: it passed 30 deg with 22 %
@@ -160,11 +163,11 @@ from ..scene import Scene, SpringNetwork, parameter, restart_every_option
 FREE, GROUND, FLOOR = 1, 2, 3      # atom types: floor elements are heavier (the slabs)
 ROCKING_AMPLITUDE = 0.2            # a rocking frame's sine: its free rocking frequency at this share of alpha
 UPPER_PART_BRACING = 3.0           # strength factor of braced stories (tumbling, soft-story, weak-floor: the module doc)
-WEAK_FLOOR_AMPLITUDE = 0.7         # g: what brought the braced stories down onto the weak floor undamped (the module doc)
+WEAK_FLOOR_AMPLITUDE = 0.9         # g: what brings the braced stories down onto the weak floor, damped (the module doc)
 CYPRESS_HINGES = 0.2               # strength factor of the Cypress viaduct's hinges and their pedestals (the module doc)
 CYPRESS_GIRDERS_AND_LOWER_COLUMNS = 3.0   # ... of its deck girders and lower columns: they take the upper deck's fall
 CYPRESS_AMPLITUDE = 0.5            # g: what brings its upper deck down to rest on the lower one (the module doc)
-AFTER_SHAKING = 3.0                # s the run goes on after the sine: the tallest frame's free fall (the module doc)
+AFTER_SHAKING = 6.0                # s the run goes on after the sine: the slowest collapse's end (the module doc)
 POSITIONS_EVERY = 0.1              # s between the positions the modes are judged on, at most: their times' resolution
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
@@ -232,7 +235,7 @@ class Frame:
                                      "sine's frequency, a share of critical (the equation of motion's C_i; "
                                      "materials.STRUCTURAL_DAMPING)")
     safety: float = 0.2
-    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.7, cypress 0.5, "
+    amplitude_g: float = parameter(None, "g", "horizontal sine amplitude (the kinds: 0.4, weak-floor 0.9, cypress 0.5, "
                                    "slender 0.25)",
                                    flag="--amplitude", type=float)
     duration: float = parameter(None, "s", "simulated time after settling", type=float,
