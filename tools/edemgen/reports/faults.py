@@ -41,18 +41,18 @@ SPEED_MATCHED_RATIOS = {1.25: 0.84, 0.625: 0.8}
 # per spring). From half the elastic slip of the paper's springs at their cohesion (C / k_s, 1.9 cm
 # at r = 2.5 m) to the slip the strip's stored shear can give (a few cm)
 SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
-# Model A variants: weaker rock (the springs' cohesion equal to the confinement's force on them:
-# they slide rather than crack), a weaker band across the middle (a fault zone of damaged rock), a
-# looser packing (grains settled with friction), that with half the cohesion, and a porous rock
-# (grains settled with friction 1: its pores close under the first shear, as a porous rock's do,
-# the compaction before the dilatancy of the fault paper's Fig. 5); each sheared as far as the
-# defaults (0.04), past the first slip and through several stick-slip drops at the quasi-static
-# rate (0.1 would take 50 s of model time, two minutes a case)
-MODEL_A_VARIANTS = ({"cohesion": 1e8},
-                    {"band": 0.2, "band_cohesion": 0.5},
-                    {"band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
-                    {"cohesion": 2.5e8, "band": 0.2, "band_cohesion": 0.5, "packing_friction": 0.5},
-                    {"band": 0.2, "band_cohesion": 0.5, "packing_friction": 1.0})
+# Model A variants: the rock without the defaults' weaker band across the middle (no fault zone),
+# that rock weaker (the springs' cohesion equal to the confinement's force on them: they slide
+# rather than crack), a looser packing (grains settled with friction), that with half the
+# cohesion, and a porous rock (grains settled with friction 1: its pores close under the first
+# shear, as a porous rock's do, the compaction before the dilatancy of the fault paper's Fig. 5);
+# each sheared as far as the defaults (0.04), past the first slip and through several stick-slip
+# drops at the quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
+MODEL_A_VARIANTS = ({"band": 0.0},
+                    {"band": 0.0, "cohesion": 1e8},
+                    {"packing_friction": 0.5},
+                    {"cohesion": 2.5e8, "packing_friction": 0.5},
+                    {"packing_friction": 1.0})
 
 
 # -- the runs ----------------------------------------------------------------------------------
@@ -593,13 +593,14 @@ def model_a_section(model_a, nprocs):
             f"`edemgen fault-a` ({defaults['elements']} log-normal disks, {defaults['wall_s']:.0f} s on {nprocs} ranks at "
             f"its defaults: brittle rock, the springs' cohesion {confinement_share(defaults['scene']):.0f} times the "
             f"confinement's force on them, {defaults['scene'].cohesion / (2 * defaults['scene'].radius) / 1e6:.0f} MPa "
-            f"over a median disk against {defaults['scene'].pressure / 1e6:.0f} MPa, sheared quasi-statically, a strain "
+            f"over a median disk against {defaults['scene'].pressure / 1e6:.0f} MPa, with a band across the middle "
+            f"{defaults['scene'].band:.0%} of the height whose springs have {defaults['scene'].band_cohesion:g} of that "
+            "cohesion (the fault zone of damaged rock), sheared quasi-statically, a strain "
             f"of 0.01 over {transits(defaults['scene'], 0.01):.0f} shear-wave transits of the model) "
-            "and variants with physically motivated changes (options of `edemgen fault-a`): 1. weaker rock, the "
-            "springs' cohesion equal to the confinement's force on them; 2. with a band across the middle fifth of "
-            "the height whose springs have half the cohesion (a fault zone of damaged rock); 3. as 2 with the grains "
-            "packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the cohesion; 5. as 2 with the "
-            "grains packed with friction 1.0 (a porous rock). Cracks in the "
+            "and variants with physically motivated changes (options of `edemgen fault-a`): 1. without the band "
+            "(the rock alone); 2. as 1 with weaker rock, the springs' cohesion equal to the confinement's force on "
+            "them; 3. the grains packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the "
+            "cohesion; 5. the grains packed with friction 1.0 (a porous rock). Cracks in the "
             "middle fifth (20 % if spread evenly), the dilatancy's first decrease (compaction) and the rise after "
             "it, the stick-slip drops (`edemgen.analysis.stick_slip`: falls of the friction force from a peak to the "
             f"next trough by at least {cases.STICK_SLIP:.0%} of its largest value; their count, and their median and "

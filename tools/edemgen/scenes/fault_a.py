@@ -4,9 +4,9 @@ sheared, pressurised packing of log-normal disks.
 1800 disks with log-normal radii are packed under all-round pressure (a periodic box
 compacted by fix press/berendsen, contacts only, frictionless by default so that the packing
 is dense; `packing_friction` packs them looser, as grains settle with friction); the pore
-springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), optionally weaker
-in a band across the middle (`band`, `band_cohesion`: a fault zone of damaged rock), the box
-opens in y, and the disks of the top and bottom layers become the sides of the model.
+springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), weaker in a band
+across the middle (`band`, `band_cohesion`: the fault zone of damaged rock), the box opens in y,
+and the disks of the top and bottom layers become the sides of the model.
 The bottom side is held; the top side moves along x at a constant rate (displacement
 control), reached from rest over a few shear-wave transits of the model (ramp_time), and,
 servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
@@ -74,18 +74,24 @@ class FaultA:
     pressure: float = parameter(2.0e7, "Pa", "all-round pressure of the packing and normal pressure of the test")
     # packed with friction 1 the disks leave pores that close under the first shear (at the least
     # dilatancy 2892 of the 2893 springs were intact): the dilatancy first decreases by 24 mm, then
-    # rises (variant 5 of doc/faults.md, with the weaker band: the fault paper's Fig. 5); the dense
-    # packing compacts by 1.4 mm only
+    # rises (the fault paper's Fig. 5; a variant of doc/faults.md); the dense packing compacts by
+    # 1.4 mm only
     packing_friction: float = parameter(0.0, "", "friction coefficient of the contacts while packing (0: the "
                                         "densest packing)")
     beta: float = 1.005
     # brittle rock: five times the confinement's force on a spring (20 MPa over a 5 m disk,
     # 1e8 N per m), so that the springs break in tension (beta) before they slide, as brittle
     # rock under a moderate confinement does (its tension cracks are those of echelon arrays); at
-    # 1e8 they fail by sliding (variant 1 of doc/faults.md: 3 of its 814 cracks by tension), and
-    # the few cracks up to the first slip have no direction
+    # 1e8 they fail by sliding (without the band, a variant of doc/faults.md: 3 of its 814 cracks
+    # by tension), and the few cracks up to the first slip have no direction
     cohesion: float = parameter(5.0e8, "N per m thickness", "pore-spring cohesion")
-    band: float = parameter(0.0, "", "height of a weaker band across the middle of the model, as a fraction of "
+    # a fault is a zone of crushed and fractured rock, weaker than the rock around it, and the
+    # fault paper's Model A stands for a fault of the crust: the middle fifth of the height, its
+    # springs half as cohesive (band_cohesion). Without it (a variant of doc/faults.md) the
+    # cracks spread over the model (35 % in the middle fifth) and those up to the first slip
+    # have no significant direction; with it 67 % are in the band and those up to the first slip
+    # run at -48 deg to the shear plane, on the side of its compression axis
+    band: float = parameter(0.2, "", "height of a weaker band across the middle of the model, as a fraction of "
                             "its height (0: none)")
     # half the cohesion: damaged rock of a fault zone, clearly weaker than the rock around it
     band_cohesion: float = parameter(0.5, "", "cohesion of the band's pore springs over the rest's")
