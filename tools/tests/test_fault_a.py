@@ -53,6 +53,15 @@ def test_weak_band_springs_get_their_own_type(tmp_path):
     assert 0.25 * springs < settings < 0.6 * springs
 
 
+def test_without_the_band_every_spring_is_of_the_rock(tmp_path):
+    """band 0: no weak band region, one bond type's cohesion."""
+    fault_a.generate(fault_a.FaultA(band=0.0, shear_strain=0.0004), tmp_path / "a")
+    script = (tmp_path / "a" / "in.packing").read_text()
+    assert "weak_band" not in script
+    log = (tmp_path / "a" / "log.packing").read_text()
+    assert " settings made for bond" not in log
+
+
 def test_packed_and_sheared_model_keeps_every_disk_and_spring(tmp_path):
     summary = fault_a.generate(fault_a.FaultA(shear_strain=0.0004), tmp_path / "a")
     packing_log = (tmp_path / "a" / "log.packing").read_text()

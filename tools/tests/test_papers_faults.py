@@ -225,8 +225,11 @@ def test_cracks_at_an_angle_by_the_largest_force_are_said_only_when_it_follows_t
 def test_the_report_follows_the_cracks_of_the_echelon_variant_else_the_most_localised():
     echelon = model_a_case(orientation_to_slip={"mean": -40.0, "p": 1e-4})
     spread, localised = model_a_case(in_middle=0.3), model_a_case(in_middle=0.9)
-    assert faults.second_progression({"defaults": echelon, "variant 1": localised, "variant 2": echelon})[0] == \
+    assert faults.second_progression({"defaults": spread, "variant 1": localised, "variant 2": echelon})[0] == \
         "variant 2"
+    # echelon at the defaults: the first variant, the rock without their band, beside them
+    assert faults.second_progression({"defaults": echelon, "variant 1": spread, "variant 2": echelon})[0] == \
+        "variant 1"
     assert faults.second_progression({"defaults": localised, "variant 1": spread, "variant 2": localised})[0] == \
         "variant 2"
     assert faults.second_progression({"defaults": localised, "variant 1": spread})[0] == "variant 1"
@@ -289,3 +292,10 @@ def test_the_slip_weakening_verdict_needs_one_d_c_that_runs_softening_and_alike_
     alike = weakening_cases({(r, dc): 1.0 for r in faults.RADII for dc in faults.SLIP_WEAKENINGS}, cohesion=1e6)
     assert faults.weakening_text(alike).endswith(f"With D_c = {d1 * 100:g} cm the standard rupture is the same at "
                                                  "every resolution.")
+
+
+def test_the_shear_zone_claim_names_the_cases_whose_weaker_band_lies_there():
+    banded, plain = (model_a_case(scene=fault_a.FaultA(band=band)) for band in (0.2, 0.0))
+    assert faults.banded_text({"defaults": banded, "variant 1": plain, "variant 2": banded}) == \
+        "; the weaker band lies across the middle in defaults, variant 2"
+    assert faults.banded_text({"defaults": plain}) == ""

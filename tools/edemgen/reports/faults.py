@@ -43,9 +43,10 @@ SPEED_MATCHED_RATIOS = {1.25: 0.84, 0.625: 0.8}
 SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
 # Model A variants: the rock without the defaults' weaker band across the middle (no fault zone),
 # that rock weaker (the springs' cohesion equal to the confinement's force on them: they slide
-# rather than crack), a looser packing (grains settled with friction), that with half the
-# cohesion, and a porous rock (grains settled with friction 1: its pores close under the first
-# shear, as a porous rock's do, the compaction before the dilatancy of the fault paper's Fig. 5);
+# rather than crack), and, with the band, a looser packing (grains settled with friction), that
+# with half the cohesion, and a porous rock (grains settled with friction 1: its pores close under
+# the first shear, as a porous rock's do, the compaction before the dilatancy of the fault paper's
+# Fig. 5);
 # each sheared as far as the defaults (0.04), past the first slip and through several stick-slip
 # drops at the quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
 MODEL_A_VARIANTS = ({"band": 0.0},
@@ -120,10 +121,13 @@ def first_compacting(model_a):
 
 
 def second_progression(model_a):
-    """(label, why) of the variant whose cracks the report follows beside the defaults': the first
-    whose cracks up to the first slip run at an angle to the shear plane (the paper's echelon
-    fissures), else the most localised."""
+    """(label, why) of the variant whose cracks the report follows beside the defaults': where the
+    defaults' cracks up to the first slip run at an angle to the shear plane (the paper's echelon
+    fissures), the first variant (MODEL_A_VARIANTS: the rock without the defaults' band, to show
+    what the band does); else the first variant whose cracks do, else the most localised."""
     variants = {label: c for label, c in model_a.items() if label != "defaults"}
+    if cases.echelon(model_a["defaults"]):
+        return next(iter(variants)), "beside the defaults' cracks at an angle to the shear plane"
     echelon = [label for label, c in variants.items() if cases.echelon(c)]
     if echelon:
         return echelon[0], "whose cracks up to the first slip run at an angle to the shear plane"
@@ -243,6 +247,13 @@ def model_b_claims(run, fields):
     ]
 
 
+def banded_text(model_a):
+    """"; the weaker band lies across the middle in LABELS" (where the band, not the rock alone,
+    puts the shear zone), or "" where no case has one."""
+    banded = [label for label, c in model_a.items() if c["scene"].band > 0]
+    return f"; the weaker band lies across the middle in {', '.join(banded)}" if banded else ""
+
+
 def model_a_claims(model_a):
     def listed(measure):
         return "; ".join(f"{label} {measure(c)}" for label, c in model_a.items())
@@ -255,7 +266,8 @@ def model_a_claims(model_a):
             f"falls of the friction force from a peak to the next trough by at least {cases.STICK_SLIP:.0%} of its "
             "largest value: " + listed(lambda c: drops_text(c["drop_sizes"])), which(model_a, cases.sticks_and_slips)),
         row("Model A: the cracks form a shear zone (Fig. 6)",
-            "share of the cracks in the middle fifth of the height (20 % if spread evenly): "
+            "share of the cracks in the middle fifth of the height (20 % if spread evenly"
+            + banded_text(model_a) + "): "
             + listed(lambda c: f"{c['in_middle']:.0%}"), which(model_a, cases.localised)),
         row("Model A: cracks like echelon fissures develop at an angle to the shear plane (Fig. 6)",
             "direction of the crack chains (angle from the shear direction) that formed up to the first slip: "
@@ -594,13 +606,15 @@ def model_a_section(model_a, nprocs):
             f"its defaults: brittle rock, the springs' cohesion {confinement_share(defaults['scene']):.0f} times the "
             f"confinement's force on them, {defaults['scene'].cohesion / (2 * defaults['scene'].radius) / 1e6:.0f} MPa "
             f"over a median disk against {defaults['scene'].pressure / 1e6:.0f} MPa, with a band across the middle "
-            f"{defaults['scene'].band:.0%} of the height whose springs have {defaults['scene'].band_cohesion:g} of that "
-            "cohesion (the fault zone of damaged rock), sheared quasi-statically, a strain "
+            f"{100 * defaults['scene'].band:g} % of the height whose springs have "
+            f"{100 * defaults['scene'].band_cohesion:g} % of that cohesion (the fault zone of damaged rock, our "
+            "choice: the paper gives none), sheared quasi-statically, a strain "
             f"of 0.01 over {transits(defaults['scene'], 0.01):.0f} shear-wave transits of the model) "
             "and variants with physically motivated changes (options of `edemgen fault-a`): 1. without the band "
             "(the rock alone); 2. as 1 with weaker rock, the springs' cohesion equal to the confinement's force on "
-            "them; 3. the grains packed with friction 0.5 (a natural, looser packing); 4. as 3 with half the "
-            "cohesion; 5. the grains packed with friction 1.0 (a porous rock). Cracks in the "
+            "them; 3. with the band, the grains packed with friction 0.5 (a natural, looser packing); 4. as 3 "
+            "with half the cohesion; 5. with the band, the grains packed with friction 1.0 (a porous rock). "
+            "Cracks in the "
             "middle fifth (20 % if spread evenly), the dilatancy's first decrease (compaction) and the rise after "
             "it, the stick-slip drops (`edemgen.analysis.stick_slip`: falls of the friction force from a peak to the "
             f"next trough by at least {cases.STICK_SLIP:.0%} of its largest value; their count, and their median and "

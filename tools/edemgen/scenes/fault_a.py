@@ -4,8 +4,9 @@ sheared, pressurised packing of log-normal disks.
 1800 disks with log-normal radii are packed under all-round pressure (a periodic box
 compacted by fix press/berendsen, contacts only, frictionless by default so that the packing
 is dense; `packing_friction` packs them looser, as grains settle with friction); the pore
-springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), weaker in a band
-across the middle (`band`, `band_cohesion`: the fault zone of damaged rock), the box opens in y,
+springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), by default weaker
+in a band across the middle (`band`, `band_cohesion`: the fault zone of damaged rock; `band` 0:
+none), the box opens in y,
 and the disks of the top and bottom layers become the sides of the model.
 The bottom side is held; the top side moves along x at a constant rate (displacement
 control), reached from rest over a few shear-wave transits of the model (ramp_time), and,
@@ -53,7 +54,7 @@ PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its hei
 # with the run's length
 STICK_SLIP = 0.1
 # the first slip's peak is at least this share of the largest force: the drops of a force still
-# near zero are the noise of a loose packing at rest (variant 3 of doc/faults.md: a drop of 11 %
+# near zero are the noise of a loose packing at rest (a variant of doc/faults.md, packed with friction 0.5: a drop of 11 %
 # of its largest force over its first two thermo rows), not the model failing
 LOADED = 0.5
 # neighbouring failures of one crack: within this many median diameters of each other (the
@@ -86,11 +87,12 @@ class FaultA:
     # by tension), and the few cracks up to the first slip have no direction
     cohesion: float = parameter(5.0e8, "N per m thickness", "pore-spring cohesion")
     # a fault is a zone of crushed and fractured rock, weaker than the rock around it, and the
-    # fault paper's Model A stands for a fault of the crust: the middle fifth of the height, its
-    # springs half as cohesive (band_cohesion). Without it (a variant of doc/faults.md) the
-    # cracks spread over the model (35 % in the middle fifth) and those up to the first slip
-    # have no significant direction; with it 67 % are in the band and those up to the first slip
-    # run at -48 deg to the shear plane, on the side of its compression axis
+    # fault paper's Model A stands for a fault of the crust. The band is our choice (the paper
+    # gives none): the middle fifth of the height, its springs half as cohesive (band_cohesion).
+    # Without it (a variant of doc/faults.md) the cracks spread over the model (35 % in the
+    # middle fifth) and those up to the first slip have no significant direction; with it 67 %
+    # are in the band and those up to the first slip run at -48 deg to the shear plane, on the
+    # side of its compression axis
     band: float = parameter(0.2, "", "height of a weaker band across the middle of the model, as a fraction of "
                             "its height (0: none)")
     # half the cohesion: damaged rock of a fault zone, clearly weaker than the rock around it

@@ -32,13 +32,14 @@ ended at the nearest zero of its acceleration (whole half periods), the frame's 
 damped at 2 % of critical (the equation of motion's C_i, materials.STRUCTURAL_DAMPING; the
 springs' dashpots alone damp them at 0.01 % or less). The amplitudes of the other kinds were
 chosen before the damping, and with it they keep their mode at the defaults, their collapses up
-to a few seconds later; the weak-floor frame's amplitude was chosen again with it (below). The
-run lasts the 6 s and AFTER_SHAKING = 6 s more: a collapse under way when the ground stops goes
-on under gravity and is followed to its end. The top of the tallest frame (12 stories, 43 m)
+to a few seconds later; the weak-floor frame's amplitude was chosen again with the damping
+(below). The run lasts the 6 s and AFTER_SHAKING = 6 s more: a collapse under way when the
+ground stops goes on under gravity and is followed past its mode's criterion. The top of the tallest frame (12 stories, 43 m)
 falls freely to the ground in 3 s, sqrt(2 h / g), and the damping, on the velocity relative to
 the ground, slows a fall (damped at 1 Hz the same fall takes 3.4 s; the slender frame's
 damping, at its 0.21 Hz, is a fifth of that, and the rigid block the report sets beside it is
-undamped); a part that tips over turns before it falls. The slowest collapse measured, the
+undamped); a part that tips over rotates about its base first, so it comes down later than a
+free fall. The slowest collapse measured, the
 finer tumbling frame's (--element 0.2 --across 4), passed 30 deg at 9.7 s, 3.7 s after the
 sine (91 % of its springs intact, rigid up to 10 deg), so 3 s more were too short for it: with
 them it had tipped 24 deg at the run's end. The report judges the mode over the whole run.
@@ -74,7 +75,7 @@ run and not at all in another that differed only in the damping force's rounding
 was not crushed on 1 rank and crushed at 1.7 s on 2; at 0.9 g crushed at 1.5 s on 1 and on 2
 ranks, at 1.0 g at 1.8 s, the other stories keeping 96-97 % of their springs (one run each).
 The collapse paper gives no amplitude; this frame's sine is 0.9 g (WEAK_FLOOR_AMPLITUDE), the
-smallest that crushed it in every run, within the strongest records' peaks (Northridge's
+smallest that crushed it in every run (2 of 2), within the strongest records' peaks (Northridge's
 reached 0.9 g and more near the fault; the bridge paper's record has peaks above 0.5 g).
 
 The tumbling frame's upper part tips as a block only where it is stronger than the stories
@@ -167,7 +168,7 @@ WEAK_FLOOR_AMPLITUDE = 0.9         # g: what brings the braced stories down onto
 CYPRESS_HINGES = 0.2               # strength factor of the Cypress viaduct's hinges and their pedestals (the module doc)
 CYPRESS_GIRDERS_AND_LOWER_COLUMNS = 3.0   # ... of its deck girders and lower columns: they take the upper deck's fall
 CYPRESS_AMPLITUDE = 0.5            # g: what brings its upper deck down to rest on the lower one (the module doc)
-AFTER_SHAKING = 6.0                # s the run goes on after the sine: the slowest collapse's end (the module doc)
+AFTER_SHAKING = 6.0                # s the run goes on after the sine: the slowest mode measured is seen (the module doc)
 POSITIONS_EVERY = 0.1              # s between the positions the modes are judged on, at most: their times' resolution
 
 # what every kind has unless it says otherwise: story height and bay (m), first-story height
