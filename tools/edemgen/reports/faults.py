@@ -565,11 +565,16 @@ def changes_text(scene):
     return ": " + ", ".join(changed) if changed else ""
 
 
+def case_does(label, verb):
+    """"the defaults gather" / "variant 2 gathers": a case as the subject of a verb."""
+    return f"the defaults {verb}" if label == "defaults" else f"{label} {verb}s"
+
+
 def model_a_text(model_a):
     """What the Model A table shows, in words, from its numbers."""
-    said = [f"{label} gathers {c['in_middle']:.0%} of the cracks in the middle fifth" for label, c in model_a.items()
-            if cases.localised(c)]
-    said += [f"{label} compacts by {c['compaction']:.3f} m before it dilates by {c['rise']:.3f} m"
+    said = [f"{case_does(label, 'gather')} {c['in_middle']:.0%} of the cracks in the middle fifth"
+            for label, c in model_a.items() if cases.localised(c)]
+    said += [f"{case_does(label, 'compact')} by {c['compaction']:.3f} m before dilating by {c['rise']:.3f} m"
              for label, c in model_a.items() if cases.dips_then_rises(c)]
     along = [label for label, c in model_a.items() if cases.along_the_plane(c)]
     if along:
