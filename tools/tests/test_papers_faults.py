@@ -223,13 +223,18 @@ def test_cracks_at_an_angle_by_the_largest_force_are_said_only_when_it_follows_t
 
 
 def test_the_report_follows_the_cracks_of_the_echelon_variant_else_the_most_localised():
-    echelon = model_a_case(orientation_to_slip={"mean": -40.0, "p": 1e-4})
-    spread, localised = model_a_case(in_middle=0.3), model_a_case(in_middle=0.9)
+    rock, banded = fault_a.FaultA(band=0.0), fault_a.FaultA(band=0.2)
+    echelon = model_a_case(orientation_to_slip={"mean": -40.0, "p": 1e-4}, scene=rock)
+    spread, localised = model_a_case(in_middle=0.3, scene=rock), model_a_case(in_middle=0.9, scene=rock)
     assert faults.second_progression({"defaults": spread, "variant 1": localised, "variant 2": echelon})[0] == \
         "variant 2"
-    # echelon at the defaults: the first variant, the rock without their band, beside them
+    # echelon in the defaults' band: the first variant without the band beside them
+    echelon_in_band, spread_in_band = (dict(case, scene=banded) for case in (echelon, spread))
+    assert faults.second_progression({"defaults": echelon_in_band, "variant 1": spread_in_band,
+                                      "variant 2": spread, "variant 3": echelon})[0] == "variant 2"
+    # echelon without a band: the first other echelon variant, as for any defaults
     assert faults.second_progression({"defaults": echelon, "variant 1": spread, "variant 2": echelon})[0] == \
-        "variant 1"
+        "variant 2"
     assert faults.second_progression({"defaults": localised, "variant 1": spread, "variant 2": localised})[0] == \
         "variant 2"
     assert faults.second_progression({"defaults": localised, "variant 1": spread})[0] == "variant 1"

@@ -46,9 +46,8 @@ SLIP_WEAKENINGS = (0.005, 0.01, 0.02)    # m
 # rather than crack), and, with the band, a looser packing (grains settled with friction), that
 # with half the cohesion, and a porous rock (grains settled with friction 1: its pores close under
 # the first shear, as a porous rock's do, the compaction before the dilatancy of the fault paper's
-# Fig. 5);
-# each sheared as far as the defaults (0.04), past the first slip and through several stick-slip
-# drops at the quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
+# Fig. 5); each sheared as far as the defaults (0.04), past the first slip and through several
+# stick-slip drops at the quasi-static rate (0.1 would take 50 s of model time, two minutes a case)
 MODEL_A_VARIANTS = ({"band": 0.0},
                     {"band": 0.0, "cohesion": 1e8},
                     {"packing_friction": 0.5},
@@ -123,11 +122,12 @@ def first_compacting(model_a):
 def second_progression(model_a):
     """(label, why) of the variant whose cracks the report follows beside the defaults': where the
     defaults' cracks up to the first slip run at an angle to the shear plane (the paper's echelon
-    fissures), the first variant (MODEL_A_VARIANTS: the rock without the defaults' band, to show
-    what the band does); else the first variant whose cracks do, else the most localised."""
+    fissures) in their weaker band, the first variant without the band, to show what the band
+    does; else the first variant whose cracks run at that angle, else the most localised."""
     variants = {label: c for label, c in model_a.items() if label != "defaults"}
-    if cases.echelon(model_a["defaults"]):
-        return next(iter(variants)), "beside the defaults' cracks at an angle to the shear plane"
+    unbanded = [label for label, c in variants.items() if c["scene"].band == 0]
+    if cases.echelon(model_a["defaults"]) and model_a["defaults"]["scene"].band > 0 and unbanded:
+        return unbanded[0], "the rock without the band, beside the defaults' cracks at an angle to the shear plane"
     echelon = [label for label, c in variants.items() if cases.echelon(c)]
     if echelon:
         return echelon[0], "whose cracks up to the first slip run at an angle to the shear plane"

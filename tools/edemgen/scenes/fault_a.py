@@ -6,8 +6,8 @@ compacted by fix press/berendsen, contacts only, frictionless by default so that
 is dense; `packing_friction` packs them looser, as grains settle with friction); the pore
 springs are then set between the disks that touch (R0 < alpha (r_i + r_j)), by default weaker
 in a band across the middle (`band`, `band_cohesion`: the fault zone of damaged rock; `band` 0:
-none), the box opens in y,
-and the disks of the top and bottom layers become the sides of the model.
+none), the box opens in y, and the disks of the top and bottom layers become the sides of the
+model.
 The bottom side is held; the top side moves along x at a constant rate (displacement
 control), reached from rest over a few shear-wave transits of the model (ramp_time), and,
 servo-controlled, along y so that it keeps the normal pressure. Recorded: the top side's height
@@ -54,8 +54,9 @@ PACKED_HEIGHT = "EDEM_PACKED_HEIGHT"    # what the packing prints before its hei
 # with the run's length
 STICK_SLIP = 0.1
 # the first slip's peak is at least this share of the largest force: the drops of a force still
-# near zero are the noise of a loose packing at rest (a variant of doc/faults.md, packed with friction 0.5: a drop of 11 %
-# of its largest force over its first two thermo rows), not the model failing
+# near zero are the noise of a loose packing at rest (a variant of doc/faults.md, packed with
+# friction 0.5: a drop of 11 % of its largest force over its first two thermo rows), not the
+# model failing
 LOADED = 0.5
 # neighbouring failures of one crack: within this many median diameters of each other (the
 # springs side by side along a crack, their midpoints about a diameter apart, log-normal sizes)

@@ -34,15 +34,15 @@ springs' dashpots alone damp them at 0.01 % or less). The amplitudes of the othe
 chosen before the damping, and with it they keep their mode at the defaults, their collapses up
 to a few seconds later; the weak-floor frame's amplitude was chosen again with the damping
 (below). The run lasts the 6 s and AFTER_SHAKING = 6 s more: a collapse under way when the
-ground stops goes on under gravity and is followed past its mode's criterion. The top of the tallest frame (12 stories, 43 m)
-falls freely to the ground in 3 s, sqrt(2 h / g), and the damping, on the velocity relative to
-the ground, slows a fall (damped at 1 Hz the same fall takes 3.4 s; the slender frame's
-damping, at its 0.21 Hz, is a fifth of that, and the rigid block the report sets beside it is
-undamped); a part that tips over rotates about its base first, so it comes down later than a
-free fall. The slowest collapse measured, the
-finer tumbling frame's (--element 0.2 --across 4), passed 30 deg at 9.7 s, 3.7 s after the
-sine (91 % of its springs intact, rigid up to 10 deg), so 3 s more were too short for it: with
-them it had tipped 24 deg at the run's end. The report judges the mode over the whole run.
+ground stops goes on under gravity and is followed past its mode's criterion. The top of the
+tallest frame (12 stories, 43 m) falls freely to the ground in 3 s, sqrt(2 h / g), and the
+damping, on the velocity relative to the ground, slows a fall (damped at 1 Hz the same fall
+takes 3.4 s; the slender frame's damping, at its 0.21 Hz, is a fifth of that, and the rigid
+block the report sets beside it is undamped); a part that tips over rotates about its base
+first, so it comes down later than a free fall. The slowest collapse measured, the finer
+tumbling frame's (--element 0.2 --across 4), passed 30 deg at 9.7 s, 3.7 s after the sine (91 %
+of its springs intact, rigid up to 10 deg), so 3 s more were too short for it: with them it had
+tipped 24 deg at the run's end. The report judges the mode over the whole run.
 
 The slender frame's resonance is another one. Once its anchors crack it stands on its footing
 as a block and rocks (analysis/rocking.py, Housner's inverted pendulum), and a rocking block's
