@@ -243,21 +243,35 @@ void BondEDEM::tally_spring(int i, int j, double energy, const double *f_i, cons
 }
 
 /* ----------------------------------------------------------------------
-   The springs go in batches: first the geometry of every spring of a batch (a short loop in
-   which the processor overlaps one spring's square roots and divisions with the next one's;
-   in one long loop each spring waited for them), then their forces. Per spring the arithmetic
-   is that of one pass. EVOLVING: the history advances and springs may fail (not at setup).
-   ELEMENT: this style computes the element springs between bonded elements (overlay/pair no).
+   The springs go in batches, each step of their computation over the whole batch before the
+   next: the geometry (spring_geometry), the relative velocities, the element springs, the
+   pore springs, then the forces added to the atoms in the bond list's order. A step's loop is
+   short, so that the processor overlaps one spring's square roots and divisions with the next
+   ones' (in one long loop each spring waited for them). Per spring the arithmetic is that of
+   one pass, and so are the results, to the bit. EVOLVING: the history advances and springs may
+   fail (not at setup). ELEMENT: this style computes the element springs between bonded
+   elements (overlay/pair no).
 ------------------------------------------------------------------------- */
 
 template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
 void BondEDEM::spring_batches(int eflag, int first, int last, double **f, double **torque)
 {
   SpringGeometry batch[SPRING_BATCH];
+  SpringForces forces[SPRING_BATCH];
+  double **v = atom->v, **omega = atom->omega;
   for (int start = first; start < last; start += SPRING_BATCH) {
     const int count = spring_geometry<EVOLVING>(start, MIN(start + SPRING_BATCH, last), batch);
+    for (int b = 0; b < count; b++) {
+      SpringGeometry &g = batch[b];
+      relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
+    }
+    // the element spring first: a pore spring that is removed now hands its history over
     for (int b = 0; b < count; b++)
-      spring_forces<EVOLVING, EVFLAG, ELEMENT>(batch[b], eflag, f, torque);
+      forces[b].touching =
+          ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(batch[b], forces[b].element, eflag);
+    for (int b = 0; b < count; b++)
+      forces[b].pore_acts = pore_spring<EVOLVING, EVFLAG>(batch[b], forces[b].pore, eflag);
+    for (int b = 0; b < count; b++) add_spring_forces<EVFLAG>(batch[b], forces[b], f, torque);
   }
 }
 
@@ -307,25 +321,22 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
                  "{}: the elements of the spring between atoms {} and {} are at the same "
                  "place: a pore spring needs a direction",
                  STYLE, tag[g.i], tag[g.j]);
-    if (EVOLVING) keep_tangent(&g.history[HX], g.motion.n);
   }
+  if (EVOLVING)
+    for (int b = 0; b < count; b++) keep_tangent(&batch[b].history[HX], batch[b].motion.n);
   return count;
 }
 
-// The pore spring and (ELEMENT) the element spring of one bonded pair, added to the atoms. Both
-// act at the same contact point along the same normal: their forces add before the moments.
-template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
-void BondEDEM::spring_forces(SpringGeometry &g, int eflag, double **f, double **torque)
+// The pore spring and the element spring of one bonded pair, added to the atoms. Both act at
+// the same contact point along the same normal: their forces add before the moments.
+template <bool EVFLAG>
+void BondEDEM::add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
+                                 double **torque)
 {
-  double **v = atom->v, **omega = atom->omega;
-  relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
-  // the element spring first: a pore spring that is removed now hands its history over
-  SpringForce element, pore;
-  const bool touching = ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(g, element, eflag);
-  const bool pore_acts = pore_spring<EVOLVING, EVFLAG>(g, pore, eflag);
-  if (!touching && !pore_acts) return;
-  SpringForce &total = pore_acts ? pore : element;
-  if (touching && pore_acts) {
+  if (!forces.touching && !forces.pore_acts) return;
+  const SpringForce &element = forces.element;
+  SpringForce &total = forces.pore_acts ? forces.pore : forces.element;
+  if (forces.touching && forces.pore_acts) {
     total.fn += element.fn;
     for (int d = 0; d < 3; d++) total.fs[d] += element.fs[d];
     total.energy += element.energy;

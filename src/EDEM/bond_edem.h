@@ -120,6 +120,12 @@ class BondEDEM : public BondBPM {
   struct SpringForce {
     double fn, fs[3], energy;
   };
+  // both springs of a bonded pair: whether the elements touch (the element spring acts) and
+  // whether the pore spring acts (it was not removed now)
+  struct SpringForces {
+    SpringForce element, pore;
+    bool touching, pore_acts;
+  };
   static constexpr int SPRING_BATCH = 64;
   // a step: begin_springs, the springs of the bond list (in threads in bond_style edem/omp),
   // end_springs; compute_springs: the springs of entries [first, last), their forces and torques
@@ -134,8 +140,9 @@ class BondEDEM : public BondBPM {
   void spring_batches(int eflag, int first, int last, double **f, double **torque);
   static bool pair_geometry(double **x, const double *radius, SpringGeometry &g);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
-  template <bool EVOLVING, bool EVFLAG, bool ELEMENT>
-  void spring_forces(SpringGeometry &g, int eflag, double **f, double **torque);
+  template <bool EVFLAG>
+  void add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
+                         double **torque);
   template <bool EVOLVING, bool EVFLAG>
   bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
   template <bool EVOLVING, bool EVFLAG>
