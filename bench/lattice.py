@@ -9,6 +9,8 @@ layers clamped, gravity, nothing breaks), at rest or vibrating (STATES), run wit
   bpm       bond_style bpm/rotational + pair_style bpm/spring (what a user would otherwise pick)
   harmonic  bond_style harmonic + pair_style edem (the cheapest bond LAMMPS has: the floor for
             the bond kernel's cost)
+  edem-before  (with --before LMP) edem run by another lmp, e.g. a build of an earlier commit:
+            a change's speed-up, and whether it ends in the same state to the last digit
 alternately, several repetitions, in one invocation; reports medians of the loop time,
 particle-steps per second, nanoseconds per bond-step (the Bond section of LAMMPS's timing
 breakdown over bonds x steps, wall time), the breakdown, the memory per element, and the
@@ -16,6 +18,7 @@ ratios edem/bpm and bond edem/bond harmonic, as a table and a JSON file.
 
     /usr/bin/python3 bench/lattice.py [--size small|large|both] [--nprocs 1 2]
                                       [--state quiet vibrating] [--repeats 3] [--json out.json]
+                                      [--before LMP]
 """
 import argparse
 import json
@@ -62,6 +65,7 @@ velocity        free create {temperature:.6g} 5151 dist gaussian mom yes rot yes
 fix             weight free gravity 9.80665 vector 0 0 -1
 timestep        {dt}
 thermo          {steps}
+thermo_modify   format float %.17g
 {record}
 run             {steps}
 """
@@ -154,26 +158,34 @@ def contact_changes(counts, steps, state, workdir):
 
 
 def parse(out):
-    """Loop time, atoms, bonds, the timing breakdown (avg s) and memory (avg MB per rank) of
-    the run's screen output."""
+    """Loop time, atoms, bonds, the timing breakdown (avg s), memory (avg MB per rank) and the
+    last thermo row (17 digits: the end state) of the run's screen output."""
     run = lammps_run.runs(out)[-1]
     bonds = int(re.findall(r"^bench-bonds (\d+)", out, re.M)[-1])
     memory = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+) \|", out)[-1]
+    end_state = re.findall(r"^(.*)\n\s*Loop time of", out, re.M)[-1].split()
     return {"loop_s": run["loop_s"], "atoms": run["atoms"], "steps": run["steps"], "bonds": bonds,
-            "breakdown_s": run["sections"], "memory_mb_per_rank": float(memory)}
+            "breakdown_s": run["sections"], "memory_mb_per_rank": float(memory), "end_state": end_state}
 
 
-def run_once(model, counts, steps, state, nprocs, workdir):
+def run_once(model, counts, steps, state, nprocs, workdir, lmp=None):
     (workdir / "in.lattice").write_text(input_text(model, counts, steps, state))
-    return parse(lammps_run.run("in.lattice", workdir, nprocs, log="none"))
+    return parse(lammps_run.run("in.lattice", workdir, nprocs, log="none", lmp=lmp))
 
 
-def bench(size, state, nprocs, repeats, workdir, contacts):
+# edem-before: the edem model run by the lmp of --before
+BEFORE = "edem-before"
+
+
+def bench(size, state, nprocs, repeats, workdir, contacts, before=None):
     counts, steps = SIZES[size]
-    samples = {model: [] for model in MODELS}
+    runs = {model: (model, None) for model in MODELS}
+    if before:
+        runs[BEFORE] = ("edem", before)
+    samples = {name: [] for name in runs}
     for _ in range(repeats):    # alternating, so that every model sees the same machine load
-        for model in MODELS:
-            samples[model].append(run_once(model, counts, steps, state, nprocs, workdir))
+        for name, (model, lmp) in runs.items():
+            samples[name].append(run_once(model, counts, steps, state, nprocs, workdir, lmp))
     result = {"size": size, "state": state, "lattice": counts, "steps": steps, "nprocs": nprocs, "repeats": repeats,
               "contacts": contacts, "models": {}}
     for model, runs in samples.items():
@@ -194,6 +206,11 @@ def bench(size, state, nprocs, repeats, workdir, contacts):
     # spheres are in its Bond section, harmonic's in its Pair section
     springs = {m: models[m]["breakdown_s"]["Bond"] + models[m]["breakdown_s"]["Pair"] for m in models}
     result["springs_edem_over_harmonic"] = springs["edem"] / springs["harmonic"]
+    if before:
+        result["edem_over_before"] = models[BEFORE]["median_loop_s"] / models["edem"]["median_loop_s"]
+        result["bond_edem_over_before"] = models[BEFORE]["ns_per_bond_step"] / models["edem"]["ns_per_bond_step"]
+        result["same_end_state_as_before"] = all(run["end_state"] == samples["edem"][0]["end_state"]
+                                                 for run in samples["edem"] + samples[BEFORE])
     return result
 
 
@@ -214,6 +231,10 @@ def print_table(result):
           f"Bond + Pair sections edem / harmonic {result['springs_edem_over_harmonic']:.2f}x")
     print(f"edem is {result['edem_over_bpm']:.2f}x bpm/rotational + bpm/spring (loop time); "
           f"bond edem costs {result['bond_edem_over_harmonic']:.2f}x bond harmonic per bond-step")
+    if "edem_over_before" in result:
+        same = "the same" if result["same_end_state_as_before"] else "NOT the same"
+        print(f"edem is {result['edem_over_before']:.2f}x edem-before (loop time), its Bond section "
+              f"{result['bond_edem_over_before']:.2f}x; {same} end state (17 digits) in every run")
 
 
 def print_state_ratios(results):
@@ -234,6 +255,8 @@ def main(argv=None):
     parser.add_argument("--state", choices=tuple(STATES), nargs="+", default=list(STATES))
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--json", type=pathlib.Path)
+    parser.add_argument("--before", type=pathlib.Path,
+                        help="another lmp (a build of an earlier commit) that runs the edem model too")
     args = parser.parse_args(argv)
     sizes = ("small", "large") if args.size == "both" else (args.size,)
     results = []
@@ -243,7 +266,8 @@ def main(argv=None):
             contacts = {state: contact_changes(counts, steps, state, pathlib.Path(tmp)) for state in args.state}
             for nprocs in args.nprocs:
                 for state in args.state:
-                    results.append(bench(size, state, nprocs, args.repeats, pathlib.Path(tmp), contacts[state]))
+                    results.append(bench(size, state, nprocs, args.repeats, pathlib.Path(tmp), contacts[state],
+                                         args.before))
                     print_table(results[-1])
     for size in sizes:
         for state in args.state:
