@@ -22,8 +22,9 @@ runs after lammps_input.PRODUCTION (the shaking, the shear, the rupture):
     the fixes and dumps already undone before the production; a run 0 defines the failure log
     from the restart file; the production's runs run `upto` their ends, the ones done are
     skipped and the commands between them still apply;
-  - the dumps are cut back to S and appended to, and the log is spliced so that its thermo
-    tables read as the uninterrupted run's (the reports read them).
+  - the dumps and the files of time averages (fix ave/time ... file) are cut back to S and
+    appended to, and the log is spliced so that its thermo tables read as the uninterrupted
+    run's (the reports read them).
 On the ranks it was started on, a resumed run equals the uninterrupted one bit for bit in the
 tests: LAMMPS rebuilds the neighbour lists on the steps it writes a restart file, atoms are
 sorted on the checkpoints' period, both runs set the checkpoint's state up the same way. One
@@ -189,10 +190,40 @@ def _production(lines, started_at, step):
             if end > step:
                 kept.append(w.run(end, "upto"))
             continue
+        if _averages_file(words):
+            line = w.command(*words[:words.index("file")], "append", *words[words.index("file") + 1:])
         kept.append(line)
         if _single_file_dump(words):
             kept.append(w.command("dump_modify", words[1], "append yes"))
     return kept
+
+
+def _averages_file(words):
+    """Whether a command's words define a fix ave/time writing to a file (its rows: the step,
+    then the values), which a resumed run appends to."""
+    return len(words) > 3 and words[0] == "fix" and words[3] == "ave/time" and "file" in words
+
+
+def cut_rows(path, step):
+    """Keep the header and the rows up to `step` of a fix ave/time file, less a last row the
+    kill cut short (then, after a resumed run, each step's first row: its setup may write the
+    checkpoint's step again)."""
+    if not pathlib.Path(path).exists():
+        return
+    seen, kept = set(), []
+    lines = pathlib.Path(path).read_text().splitlines(keepends=True)
+    if lines and not lines[-1].endswith("\n"):
+        lines.pop()
+    for line in lines:
+        words = line.split()
+        if line.startswith("#") or not words:
+            kept.append(line)
+            continue
+        at = int(words[0])
+        if at <= step and at not in seen:
+            seen.add(at)
+            kept.append(line)
+    pathlib.Path(path).write_text("".join(kept))
 
 
 def _single_file_dump(words):
@@ -311,12 +342,16 @@ def resume(folder, nprocs, threads=1):
     text = (folder / run["input"]).read_text()
     resumed_input = RESUME_INPUT.format(input=run["input"])
     (folder / resumed_input).write_text(resume_input(text, name, step))
-    dumps = _text_dumps(text)
+    dumps, averages = _text_dumps(text), _averages_files(text)
     for dump in dumps:
         cut_dump(folder / dump, step)
+    for averaged in averages:
+        cut_rows(folder / averaged, step)
     lammps_run.run_streaming(resumed_input, folder, nprocs, log=resumed_log.name, threads=threads)
     for dump in dumps:
         drop_repeated_snapshots(folder / dump)
+    for averaged in averages:
+        cut_rows(folder / averaged, math.inf)
     _splice_into(log, resumed_log)
     return step
 
@@ -338,6 +373,13 @@ def _production_steps(lines):
         return []
     steps = (_row_step(line) for line in lines[_production_start(lines):])
     return [step for step in steps if step is not None]
+
+
+def _averages_files(text):
+    """The files of the production's fix ave/time."""
+    lines = text.splitlines()
+    return [words[words.index("file") + 1] for words in map(_words, lines[lines.index(w.PRODUCTION) + 1:])
+            if _averages_file(words)]
 
 
 def _text_dumps(text):

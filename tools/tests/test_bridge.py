@@ -90,6 +90,12 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     text = bridge.report(tmp_path / "bridge", bridge.Bridge(radius=1.0), summary["dt"], 0.01)
     assert "failure sequence" in text and "peak shear" in text and "forces at failure" in text
     assert "pier 3 at the end: 100 % of its springs intact" in text and ": standing" in text
+    # nothing loose touches the columns of a bridge at rest: the deck over each column is part
+    # of its body, not debris
+    for pier in bridge.PIERS:
+        times, force = bridge.debris_force(tmp_path / "bridge", pier, summary["dt"])
+        assert len(times) > 0 and np.all(force == 0.0), pier
+    assert "the largest force of debris on its column 0 t" in text
     for picture in ("intact-springs.png", "member-forces.png", "elevation.png"):
         assert (tmp_path / "bridge" / picture).stat().st_size > 1000
     # the restrainers are installed on the settled deck: every deck-end element to the hinge
@@ -370,6 +376,16 @@ def test_pier3_state_and_the_span_on_the_ground(tmp_path):
     assert not bridge.pier3_state(tmp_path / "bridge", {"pier3": {"springs": 10, "failed": 6}}, 2.0)["standing"]
     # the span: deck elements short of pier 3's column by two diameters (x < 8), half of them down
     assert bridge.span_on_the_ground(tmp_path / "bridge") == pytest.approx(0.5)
+
+
+def test_the_debris_force_at_a_piers_failure_and_after_it():
+    record = (np.array([0.0, 1.0, 2.0, 2.05, 2.2, 3.0]), np.array([0.0, 5.0, 100.0, 3000.0, 4000.0, 50.0]))
+    entry = bridge.debris_at_failure(record, 2.01)
+    # the last record up to the failure, and the largest within DEBRIS_WINDOW (0.1 s) after it
+    assert entry == {"debris_t": 100.0, "largest_debris_after_t": 3000.0}
+    assert bridge.largest_debris_force(record) == (4000.0, 2.2)
+    assert bridge.largest_debris_force(record, 3.5) == (0.0, None)
+    assert "with 100 t then, 3000 t at most in the 0.1 s after" in bridge.debris_clause(entry)
 
 
 @pytest.mark.parametrize("kwargs, message", [

@@ -1,6 +1,7 @@
 """Checkpoints and `edemgen resume` (checkpoints.py): the resumed input, the dumps and the log cut
 back to a checkpoint, and a frame run killed with SIGKILL and resumed on 2 ranks that ends
 exactly as the uninterrupted run."""
+import math
 import os
 import pathlib
 import re
@@ -46,6 +47,7 @@ run             0 post no
 restart         500 restart.a restart.b
 dump            failures all local 500 failures.dump f_failures[*]
 dump            snapshots all image 1000 snapshot.*.png type diameter
+fix             speed all ave/time 100 1 100 c_thermo_temp file speed.txt
 run             1500
 unfix           shake
 run             1000
@@ -65,6 +67,7 @@ def test_the_resumed_input_keeps_what_the_restart_file_does_not_hold():
                               "dump            failures all local 500 failures.dump f_failures[*]",
                               "dump_modify     failures append yes",
                               "dump            snapshots all image 1000 snapshot.*.png type diameter",
+                              "fix             speed all ave/time 100 1 100 c_thermo_temp append speed.txt",
                               "run             1500 upto", "unfix           shake", "run             2500 upto"]
 
 
@@ -119,6 +122,20 @@ def test_dumps_are_cut_back_to_the_checkpoint_and_keep_its_first_snapshot(tmp_pa
     dump.write_text(dump_text([0, 500]) + "ITEM: TIMESTEP\n")         # killed as it wrote a step
     checkpoints.cut_dump(dump, 1000)
     assert dump.read_text() == dump_text([0, 500])
+
+
+def test_time_averages_are_cut_back_to_the_checkpoint_and_keep_each_steps_first_row(tmp_path):
+    """A fix ave/time file as a dump: its rows up to the checkpoint stay, a row the kill cut
+    short goes, and the resumed run's repeat of the checkpoint's row (and its header) go too."""
+    header = "# Time-averaged data for fix speed\n# TimeStep c_thermo_temp\n"
+    averages = tmp_path / "speed.txt"
+    averages.write_text(header + "500 1.5\n1000 2.5\n1500 3.5\n20")
+    assert checkpoints._averages_files(SCENE) == ["speed.txt"]
+    checkpoints.cut_rows(averages, 1000)
+    assert averages.read_text() == header + "500 1.5\n1000 2.5\n"
+    averages.write_text(averages.read_text() + header + "1000 2.5\n1500 3.5\n")
+    checkpoints.cut_rows(averages, math.inf)
+    assert np.loadtxt(averages).tolist() == [[500, 1.5], [1000, 2.5], [1500, 3.5]]
 
 
 def test_the_spliced_log_reads_as_one_run():

@@ -300,12 +300,16 @@ class Geometry:
         and the other outside it. The perimeter lies between element centres: at r = 0.5 m
         (depth 2 m) 1 m from the faces, at r = 0.35 m (2.1 m, a centre on the line counting
         inside) 1.4 m."""
-        deck = self.kind == "deck"
+        deck, in_cone = self.kind == "deck", self.punching_cone(pier)
+        return deck[pairs].all(axis=1) & (in_cone[pairs[:, 0]] != in_cone[pairs[:, 1]])
+
+    def punching_cone(self, pier):
+        """The deck elements above the pier's column or whose centres lie within half the deck's
+        depth of its faces (punching_perimeter)."""
         column = self.points[self.kind == pier, :2]
         reach = 0.5 * self.d + 0.5 * self.nz * self.d + 1e-6 * self.d
         lo, hi = column.min(axis=0) - reach, column.max(axis=0) + reach
-        in_cone = deck & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
-        return deck[pairs].all(axis=1) & (in_cone[pairs[:, 0]] != in_cone[pairs[:, 1]])
+        return (self.kind == "deck") & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
 
     def hinge_sides(self):
         """(IDs of the deck's end column, IDs of the hinge block's face opposite it)."""
@@ -463,8 +467,8 @@ def member_coefficients(scene, geometry, springs):
     # joints at 0.49 s, the deck punches around pier 3 at 0.90 s in three runs and pier 3 stands
     # in those three; in the other two it punches at 1.17 and 1.35 s and pier 3 ends leaning or
     # fallen, its top 4.4 and 11.4 m from its place (in seed 2, standing free, its base's first
-    # spring fails at 2.97 s at a mid-height shear of 199 t, a seventh of its strength: a load
-    # on a few springs, perhaps from the slab at its foot, not measured here), and pier 2 loses
+    # spring fails at 2.97 s at a mid-height shear of 199 t, a seventh of its strength: the
+    # span falling beside it strikes its column low down, see below), and pier 2 loses
     # 10 % of its springs at 0.5-1.35 s, after that punch in the three standing runs, so the
     # paper's order (pier 2 crushed, then the connection) holds only up to pier 2's first
     # failures. Four more copies (`--seed` 5 to 8): pier 3 stands in three (6 of 9 in all); in
@@ -473,7 +477,12 @@ def member_coefficients(scene, geometry, springs):
     # defaults and copies 1, 2, 4) pier 3 stands in all four, but the deck's perimeters around
     # both piers lose 10 % of their springs at 0.45-0.47 s and pier 2 keeps more than 88 % of
     # its springs in three (the paper: pier 2 crushed); at 3.5 MPa (copies 1 to 4) pier 3 stands
-    # in one; at 10 MPa in none of five
+    # in one; at 10 MPa in none of five. Where pier 3 falls at 3.0 MPa, debris knocks it over:
+    # the report's debris force on its column (DEBRIS_FILE) is 2440-3430 t within 0.1 s of its
+    # first failure at 2.97-3.23 s (seeds 2, 3, 6: 1.8-2.5 times its 1390 t, most of it along
+    # the bridge), and it tips as a body, 85-91 % of its springs intact; where it stands, the
+    # largest debris force on it over the whole run is 965 t (the defaults), 146 and 767 t
+    # (seeds 1, 4). Whether the falling span's slab comes down against the column is the draw.
     punching = deck[:3] + (scene.punching_shear * area, scene.mu)
     coefficients = {"deck": deck, "pier2 punching": punching, "pier3 punching": punching}
     for pier in ("pier2", "pier3"):
@@ -557,6 +566,63 @@ def section_lines(geometry):
     return lines
 
 
+# the force that loose elements (debris: any element but the column's own and the deck's in its
+# punching cone) press on each column with, the normal forces of their contacts (compute
+# group/group of pair_style edem's element springs), recorded with the sections: what a falling
+# slab's impact puts on a pier
+PIERS = ("pier2", "pier3")
+DEBRIS_FILE = "debris_{}.txt"
+
+
+def debris_lines(geometry):
+    """Groups and computes of the debris forces on the columns."""
+    lines = []
+    for pier in PIERS:
+        column = geometry.kind == pier
+        lines += [id_group(f"{pier}_column", geometry.ids(column)),
+                  id_group(f"{pier}_body", geometry.ids(column | geometry.punching_cone(pier))),
+                  w.command("group", f"{pier}_debris subtract all {pier}_body"),
+                  w.command("compute", f"debris_{pier} {pier}_column group/group {pier}_debris")]
+    return lines
+
+
+def debris_records(every):
+    return [w.command("fix", f"debris_{pier} all ave/time {every} 1 {every}",
+                      *(f"c_debris_{pier}[{k}]" for k in (1, 2, 3)), "file", DEBRIS_FILE.format(pier))
+            for pier in PIERS]
+
+
+def debris_force(outdir, pier, dt):
+    """(times (s), the debris force on the pier's column (t)) of its record."""
+    rows = np.loadtxt(pathlib.Path(outdir) / DEBRIS_FILE.format(pier), ndmin=2)
+    return rows[:, 0] * dt, np.linalg.norm(rows[:, 1:4], axis=1) / TONNE_FORCE
+
+
+# a falling slab's impact lasts some hundredths of a second: the window after a pier's first
+# failure in which the report gives the largest debris force on it
+DEBRIS_WINDOW = 0.1
+
+
+def debris_at_failure(record, when):
+    """The debris force on a column (t) at `when` (its first failure; the last record up to it)
+    and the largest in the DEBRIS_WINDOW after it."""
+    times, force = record
+    before = np.flatnonzero(times <= when)
+    largest, _ = largest_debris_force(record, when, when + DEBRIS_WINDOW)
+    return {"debris_t": float(force[before[-1]]) if len(before) else 0.0, "largest_debris_after_t": largest}
+
+
+def largest_debris_force(record, start=-math.inf, end=math.inf):
+    """The largest debris force (t) of a record (debris_force) between start and end (s), and
+    when; (0, None) where none was recorded."""
+    times, force = record
+    within = np.flatnonzero((times >= start) & (times <= end))
+    if len(within) == 0:
+        return 0.0, None
+    k = within[np.argmax(force[within])]
+    return float(force[k]), float(times[k])
+
+
 def section_dumps(every):
     return [line for name in SECTIONS
             for line in w.local_dump(f"section_{name}", f"section_{name}", every, f"section_{name}.dump",
@@ -612,6 +678,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               w.ground_wall("ground", "free", contact, "zplane", "0.0"),
               w.spring_counts(),
               *section_lines(geometry),
+              *debris_lines(geometry),
               *w.thermo(max(1, nsteps // 60), *THERMO),
               w.timestep(springs.dt),
               *perturbation(scene),
@@ -632,6 +699,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               *w.failure_log_dump("failures", production.log_every),
               *w.viewer_dumps(max(1, nsteps // 24)),
               *section_dumps(section_every(nsteps)),
+              *debris_records(section_every(nsteps)),
               w.positions_dump(max(1, nsteps // 24), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),
               *production.chunked(w.shaken_run(nsteps, springs.dt, scene.shaking))]
@@ -950,12 +1018,15 @@ def report(outdir, scene, dt, duration):
     records = section_records(outdir, dt)
     forces = member_forces(records)
     geometry = Geometry(scene)
-    loads = {pier: pier_interaction(scene, geometry, pier, records[pier], sequence[pier]["first_failure_s"],
-                                    first_failed_end(outdir, pier))
-             for pier in ("pier2", "pier3") if sequence[pier]["first_failure_s"] is not None}
+    debris = {pier: debris_force(outdir, pier, dt) for pier in PIERS}
+    loads = {pier: {**pier_interaction(scene, geometry, pier, records[pier], sequence[pier]["first_failure_s"],
+                                       first_failed_end(outdir, pier)),
+                    **debris_at_failure(debris[pier], sequence[pier]["first_failure_s"])}
+             for pier in PIERS if sequence[pier]["first_failure_s"] is not None}
     peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
     at_failure = forces_at_failure(sequence, forces, scene)
     pier3 = pier3_state(outdir, sequence)
+    pier3["largest_debris_t"], pier3["largest_debris_at_s"] = largest_debris_force(debris["pier3"])
     on_ground = span_on_the_ground(outdir)
     (outdir / "failure-sequence.json").write_text(json.dumps(
         {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure,
@@ -991,7 +1062,14 @@ def loads_text(loads):
     """What the piers carried when their first spring failed, and the strength of their weaker
     end section under those loads (pier_interaction)."""
     return "\n".join(f"{pier} at its first failure ({entry['time_s']:.2f} s): mid-height shear {entry['shear_t']:.0f} t, "
-                     + section_loads_clause(entry) for pier, entry in loads.items())
+                     + section_loads_clause(entry) + f"; {debris_clause(entry)}" for pier, entry in loads.items())
+
+
+def debris_clause(entry):
+    """The debris force on a pier at its first failure (debris_at_failure), as a clause."""
+    return (f"debris (elements neither the column's nor the deck's over it) pressed on the column with "
+            f"{entry['debris_t']:.0f} t then, {entry['largest_debris_after_t']:.0f} t at most in the "
+            f"{DEBRIS_WINDOW:g} s after")
 
 
 def section_loads_clause(entry):
@@ -1009,9 +1087,12 @@ def section_loads_clause(entry):
 
 def pier3_text(state):
     verdict = "standing" if state["standing"] else "not standing"
+    when = state["largest_debris_at_s"]
+    debris = f", at {when:.2f} s" if when is not None else ""
     return (f"pier 3 at the end: {100 * state['intact']:.0f} % of its springs intact, its top "
             f"{state['top_moved_m']:.1f} m from its place: {verdict} (standing: at least "
-            f"{100 * STANDING_INTACT:.0f} % intact and the top within {STANDING_TOP_MOVED:g} m)")
+            f"{100 * STANDING_INTACT:.0f} % intact and the top within {STANDING_TOP_MOVED:g} m); the largest "
+            f"force of debris on its column {state['largest_debris_t']:.0f} t{debris}")
 
 
 class BridgeScene(Scene):
