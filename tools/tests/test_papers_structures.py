@@ -20,8 +20,9 @@ def bridge_case(restrainers, pier2, pier3, pier3_failed, shear, top_moved=0.2, c
                "pier2 joints": member(6, 6, pier2), "pier3 joints": member(6, 3, connection),
                "restrainers": member(8, 8, restrainers), "pier2 punching": member(36, 0, None),
                "pier3 punching": member(36, 36 if punched else 0, punched_10 or punched, punched)}
-    state = {"intact": 1.0 - pier3_failed / 50, "top_moved_m": top_moved,
-             "standing": pier3_failed <= 25 and top_moved <= 1.0}
+    standing = pier3_failed <= 25 and top_moved <= 1.0
+    state = {"intact": 1.0 - pier3_failed / 50, "top_moved_m": top_moved, "standing": standing,
+             "largest_debris_t": 300.0 if standing else 2500.0}
     forces = {"pier2": {"assigned_t": 830.0, "at_first_failure_t": shear, "largest_before_10pc_t": shear}}
     return {"members": members, "pier3": state, "forces_at_failure": forces, "span_on_ground": on_ground,
             "scene": bridge.Bridge()}
@@ -123,6 +124,7 @@ def test_perturbed_copies_turn_a_verdict_into_a_count_where_they_disagree():
     assert "in 1 of 4 runs (the defaults and copies moved by up to 1 um)" in rows[4]
     text = "\n".join(structures.copies_section(defaults, copies))
     assert "| seed 3 |" in text and "Pier 3 stands in 1 of 4 runs" in text
+    assert "largest debris force on pier 3 (t)" in text and "| 2500 |" in text    # the fallen copies' column
     assert not re.search(r"pier3 \d", text.split("Spread")[1])    # pier 3 lost 10 % in the copies only
 
 
@@ -191,10 +193,10 @@ def test_the_bridge_at_three_sizes_names_the_members_whose_times_the_two_finest_
     # pier 2 at 2.9 s at the coarsest size, 0.48 s at both finer ones; pier 3 falls at one of them only
     runs = [sized(0.5, 5566, 2.9, 5.2, 754.0), sized(0.35, 16044, 0.48, None, None), sized(0.25, 41298, 0.50, 5.4, 835.0)]
     text = "\n".join(structures.bridge_sizes_section(*runs))
-    assert ("| 0.5 | 5566 | 60 | 2.90 | 5.20 | 2.90 | 1.00 | 0.20 | never | never | 0 | 20 % | 5.0 | 80 % | pier 3 down, "
+    assert ("| 0.5 | 5566 | 60 | 2.90 | 5.20 | 2.90 | 1.00 | 0.20 | never | never | 0 | 20 % | 5.0 | 2500 | 80 % | pier 3 down, "
             "the slab on the ground | 754 t of 830 t |") in text
-    assert "| 0.35 | 16044 | 60 | 0.48 | never | 0.48 | 1.00 | 0.20 | never | never | 0 | 96 % | 0.1 | 80 % | pier 3 standing, " \
-        "the slab on the ground | never failed |" in text
+    assert ("| 0.35 | 16044 | 60 | 0.48 | never | 0.48 | 1.00 | 0.20 | never | never | 0 | 96 % | 0.1 | 300 | 80 % | "
+            "pier 3 standing, the slab on the ground | never failed |") in text
     assert ("Between r = 0.35 and 0.25 m the 10 % times agree within 20 % for pier2, pier2 joints, pier3 joints, "
             "restrainers, not for pier3; the failure sequence is not the same.") in text
     with pytest.raises(ValueError, match="coarsest elements to the finest"):

@@ -448,16 +448,18 @@ def bridge_section(case, copies):
 
 # a bridge run's cells in the tables of its copies and of its element sizes (bridge_run_cells)
 BRIDGE_RUN_COLUMNS = (*(f"{name} 10 %" for name in bridge.MEMBERS if name != "deck"), "deck springs failed",
-                      "pier 3 intact", "pier 3's top moved (m)", "span on the ground")
+                      "pier 3 intact", "pier 3's top moved (m)", "largest debris force on pier 3 (t)",
+                      "span on the ground")
 
 
 def bridge_run_cells(run):
     """When each member but the deck lost 10 % of its springs (s), the deck's failed springs, and
-    pier 3 and the span at the end (BRIDGE_RUN_COLUMNS)."""
+    pier 3 (with the largest force debris pressed on its column) and the span at the end
+    (BRIDGE_RUN_COLUMNS)."""
     sequence = run["members"]
     return (*(_seconds(sequence[name]["lost_10pc_s"]) for name in bridge.MEMBERS if name != "deck"),
             sequence["deck"]["failed"], f"{100 * run['pier3']['intact']:.0f} %", f"{run['pier3']['top_moved_m']:.1f}",
-            f"{100 * run['span_on_ground']:.0f} %")
+            f"{run['pier3']['largest_debris_t']:.0f}", f"{100 * run['span_on_ground']:.0f} %")
 
 
 def copies_section(case, copies):
