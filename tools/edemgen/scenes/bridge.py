@@ -479,10 +479,10 @@ def member_coefficients(scene, geometry, springs):
     # its springs in three (the paper: pier 2 crushed); at 3.5 MPa (copies 1 to 4) pier 3 stands
     # in one; at 10 MPa in none of five. Where pier 3 falls at 3.0 MPa, debris knocks it over:
     # the report's debris force on its column (DEBRIS_FILE) is 2440-3430 t within 0.1 s of its
-    # first failure at 2.97-3.23 s (seeds 2, 3, 6: 1.8-2.5 times its 1390 t, most of it along
+    # first failure at 2.97-3.23 s (`--seed` 2, 3, 6: 1.8-2.5 times its 1390 t, most of it along
     # the bridge), and it tips as a body, 85-91 % of its springs intact; where it stands, the
     # largest debris force on it over the whole run is 965 t (the defaults), 146 and 767 t
-    # (seeds 1, 4). Whether the falling span's slab comes down against the column is the draw.
+    # (`--seed` 1, 4). Whether the falling span's slab comes down against the column is the draw.
     punching = deck[:3] + (scene.punching_shear * area, scene.mu)
     coefficients = {"deck": deck, "pier2 punching": punching, "pier3 punching": punching}
     for pier in ("pier2", "pier3"):
