@@ -179,12 +179,12 @@ BEFORE = "edem-before"
 
 def bench(size, state, nprocs, repeats, workdir, contacts, before=None):
     counts, steps = SIZES[size]
-    runs = {model: (model, None) for model in MODELS}
+    cases = {model: (model, None) for model in MODELS}
     if before:
-        runs[BEFORE] = ("edem", before)
-    samples = {name: [] for name in runs}
+        cases[BEFORE] = ("edem", before)
+    samples = {name: [] for name in cases}
     for _ in range(repeats):    # alternating, so that every model sees the same machine load
-        for name, (model, lmp) in runs.items():
+        for name, (model, lmp) in cases.items():
             samples[name].append(run_once(model, counts, steps, state, nprocs, workdir, lmp))
     result = {"size": size, "state": state, "lattice": counts, "steps": steps, "nprocs": nprocs, "repeats": repeats,
               "contacts": contacts, "models": {}}
@@ -258,6 +258,7 @@ def main(argv=None):
     parser.add_argument("--before", type=pathlib.Path,
                         help="another lmp (a build of an earlier commit) that runs the edem model too")
     args = parser.parse_args(argv)
+    before = args.before.resolve() if args.before else None    # the runs start in a folder of their own
     sizes = ("small", "large") if args.size == "both" else (args.size,)
     results = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -267,7 +268,7 @@ def main(argv=None):
             for nprocs in args.nprocs:
                 for state in args.state:
                     results.append(bench(size, state, nprocs, args.repeats, pathlib.Path(tmp), contacts[state],
-                                         args.before))
+                                         before))
                     print_table(results[-1])
     for size in sizes:
         for state in args.state:

@@ -199,29 +199,40 @@ def _production(lines, started_at, step):
 
 
 def _averages_file(words):
-    """Whether a command's words define a fix ave/time writing to a file (its rows: the step,
-    then the values), which a resumed run appends to."""
-    return len(words) > 3 and words[0] == "fix" and words[3] == "ave/time" and "file" in words
+    """Whether a command's words define a fix ave/time writing to a file, which a resumed run
+    appends to. Only its plain form, one row a step (the step, then the values: scalar mode,
+    text, Nrepeat 1, ave one), can be cut back and continued; any other refuses."""
+    if not (len(words) > 3 and words[0] == "fix" and words[3] == "ave/time" and "file" in words):
+        return False
+    name = words[words.index("file") + 1]
+    plain = (len(words) > 5 and words[5] == "1" and not name.endswith(".yaml")
+             and not {"vector", "running", "window", "title1", "title2", "title3"} & set(words))
+    if not plain:
+        raise ParameterError(f"fix {words[1]}: a run with checkpoints continues fix ave/time files of one row a "
+                             "step only (scalar mode, Nrepeat 1, ave one, text)")
+    return True
 
 
 def cut_rows(path, step):
     """Keep the header and the rows up to `step` of a fix ave/time file, less a last row the
-    kill cut short (then, after a resumed run, each step's first row: its setup may write the
-    checkpoint's step again)."""
+    kill cut short (then, after a resumed run, the header once and each step's first row: the
+    resumed fix writes its header again, and its setup may write the checkpoint's step again)."""
     if not pathlib.Path(path).exists():
         return
-    seen, kept = set(), []
+    headers, steps, kept = set(), set(), []
     lines = pathlib.Path(path).read_text().splitlines(keepends=True)
     if lines and not lines[-1].endswith("\n"):
         lines.pop()
     for line in lines:
         words = line.split()
         if line.startswith("#") or not words:
-            kept.append(line)
+            if line not in headers:
+                headers.add(line)
+                kept.append(line)
             continue
         at = int(words[0])
-        if at <= step and at not in seen:
-            seen.add(at)
+        if at <= step and at not in steps:
+            steps.add(at)
             kept.append(line)
     pathlib.Path(path).write_text("".join(kept))
 

@@ -135,7 +135,15 @@ def test_time_averages_are_cut_back_to_the_checkpoint_and_keep_each_steps_first_
     assert averages.read_text() == header + "500 1.5\n1000 2.5\n"
     averages.write_text(averages.read_text() + header + "1000 2.5\n1500 3.5\n")
     checkpoints.cut_rows(averages, math.inf)
-    assert np.loadtxt(averages).tolist() == [[500, 1.5], [1000, 2.5], [1500, 3.5]]
+    assert averages.read_text() == header + "500 1.5\n1000 2.5\n1500 3.5\n"
+
+
+@pytest.mark.parametrize("options", ["100 2 200 c_thermo_temp", "100 1 100 c_thermo_temp mode vector",
+                                     "100 1 100 c_thermo_temp ave running"])
+def test_a_time_average_that_cannot_be_continued_row_by_row_is_refused(options):
+    scene = SCENE.replace("ave/time 100 1 100 c_thermo_temp", f"ave/time {options}")
+    with pytest.raises(ParameterError, match="one row a step only"):
+        checkpoints.resume_input(scene, "restart.a", 1000)
 
 
 def test_the_spliced_log_reads_as_one_run():

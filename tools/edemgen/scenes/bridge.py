@@ -303,6 +303,12 @@ class Geometry:
         deck, in_cone = self.kind == "deck", self.punching_cone(pier)
         return deck[pairs].all(axis=1) & (in_cone[pairs[:, 0]] != in_cone[pairs[:, 1]])
 
+    def footing(self, pier):
+        """The fixed elements under the pier's column (its lowest layer, the base)."""
+        column = self.points[self.kind == pier, :2]
+        lo, hi = column.min(axis=0) - 1e-6 * self.d, column.max(axis=0) + 1e-6 * self.d
+        return (self.kind == "base") & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
+
     def punching_cone(self, pier):
         """The deck elements above the pier's column or whose centres lie within half the deck's
         depth of its faces (punching_perimeter)."""
@@ -566,10 +572,12 @@ def section_lines(geometry):
     return lines
 
 
-# the force that loose elements (debris: any element but the column's own and the deck's in its
-# punching cone) press on each column with, the normal forces of their contacts (compute
-# group/group of pair_style edem's element springs), recorded with the sections: what a falling
-# slab's impact puts on a pier
+# the force that debris press on each column with: any element but the column's own, its
+# footing's and the deck's in its punching cone (so a column bearing on its footing or its cap
+# once their springs fail is not counted), the normal forces of their contacts (compute
+# group/group of pair_style edem's element springs), sampled with the sections (every
+# section_every steps; an impact shorter than that can be missed): what a falling slab's impact
+# puts on a pier
 PIERS = ("pier2", "pier3")
 DEBRIS_FILE = "debris_{}.txt"
 
@@ -579,8 +587,8 @@ def debris_lines(geometry):
     lines = []
     for pier in PIERS:
         column = geometry.kind == pier
-        lines += [id_group(f"{pier}_column", geometry.ids(column)),
-                  id_group(f"{pier}_body", geometry.ids(column | geometry.punching_cone(pier))),
+        body = column | geometry.footing(pier) | geometry.punching_cone(pier)
+        lines += [id_group(f"{pier}_column", geometry.ids(column)), id_group(f"{pier}_body", geometry.ids(body)),
                   w.command("group", f"{pier}_debris subtract all {pier}_body"),
                   w.command("compute", f"debris_{pier} {pier}_column group/group {pier}_debris")]
     return lines
@@ -614,10 +622,10 @@ def debris_at_failure(record, when):
 
 def largest_debris_force(record, start=-math.inf, end=math.inf):
     """The largest debris force (t) of a record (debris_force) between start and end (s), and
-    when; (0, None) where none was recorded."""
+    when; (0, None) where none was recorded or none pressed."""
     times, force = record
     within = np.flatnonzero((times >= start) & (times <= end))
-    if len(within) == 0:
+    if len(within) == 0 or not force[within].max() > 0.0:
         return 0.0, None
     k = within[np.argmax(force[within])]
     return float(force[k]), float(times[k])
@@ -1067,7 +1075,7 @@ def loads_text(loads):
 
 def debris_clause(entry):
     """The debris force on a pier at its first failure (debris_at_failure), as a clause."""
-    return (f"debris (elements neither the column's nor the deck's over it) pressed on the column with "
+    return (f"debris (elements neither the column's, its footing's nor the deck's over it) pressed on the column with "
             f"{entry['debris_t']:.0f} t then, {entry['largest_debris_after_t']:.0f} t at most in the "
             f"{DEBRIS_WINDOW:g} s after")
 
