@@ -90,8 +90,7 @@ def test_a_short_coarse_run_keeps_every_element(tmp_path):
     text = bridge.report(tmp_path / "bridge", bridge.Bridge(radius=1.0), summary["dt"], 0.01)
     assert "failure sequence" in text and "peak shear" in text and "forces at failure" in text
     assert "pier 3 at the end: 100 % of its springs intact" in text and ": standing" in text
-    # nothing loose touches the columns of a bridge at rest: the deck over each column is part
-    # of its body, not debris
+    # nothing presses on the columns of a bridge at rest (the record is read, the report says 0 t)
     for pier in bridge.PIERS:
         times, force = bridge.debris_force(tmp_path / "bridge", pier, summary["dt"])
         assert len(times) > 0 and np.all(force == 0.0), pier
@@ -376,6 +375,32 @@ def test_pier3_state_and_the_span_on_the_ground(tmp_path):
     assert not bridge.pier3_state(tmp_path / "bridge", {"pier3": {"springs": 10, "failed": 6}}, 2.0)["standing"]
     # the span: deck elements short of pier 3's column by two diameters (x < 8), half of them down
     assert bridge.span_on_the_ground(tmp_path / "bridge") == pytest.approx(0.5)
+
+
+def test_debris_are_every_element_but_the_column_its_footing_and_the_deck_over_it():
+    geometry = bridge.Geometry(bridge.Bridge())
+    lines = bridge.debris_lines(geometry)
+
+    def ids(group):
+        words = next(line.split() for line in lines if line.split()[:2] == ["group", group])
+        return set(map(int, words[3:]))
+
+    for pier in bridge.PIERS:
+        column, body = ids(f"{pier}_column"), ids(f"{pier}_body")
+        footing, cone = set(geometry.ids(geometry.footing(pier))), set(geometry.ids(geometry.punching_cone(pier)))
+        assert column == set(geometry.ids(geometry.kind == pier))
+        assert body == column | footing | cone
+        # the footing: one fixed element right under each line of the column's elements
+        points = geometry.points
+        lines_of_column = {tuple(points[i - 1, :2]) for i in column}
+        assert len(footing) == len(lines_of_column)
+        for i in footing:
+            above = [j for j in column if np.allclose(points[j - 1, :2], points[i - 1, :2])]
+            assert geometry.kind[i - 1] == "base"
+            assert min(points[j - 1, 2] for j in above) == pytest.approx(points[i - 1, 2] + geometry.d)
+        # the cone: the deck elements cut off by the punching perimeter
+        assert cone and all(geometry.kind[i - 1] == "deck" for i in cone)
+        assert f"compute         debris_{pier} {pier}_column group/group {pier}_debris" in lines
 
 
 def test_the_debris_force_at_a_piers_failure_and_after_it():

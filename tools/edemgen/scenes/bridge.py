@@ -303,19 +303,22 @@ class Geometry:
         deck, in_cone = self.kind == "deck", self.punching_cone(pier)
         return deck[pairs].all(axis=1) & (in_cone[pairs[:, 0]] != in_cone[pairs[:, 1]])
 
+    def over_column(self, pier, kind, reach=0.0):
+        """The elements of `kind` whose centres lie over the pier's column, its plan widened by
+        `reach` on every side."""
+        column = self.points[self.kind == pier, :2]
+        margin = reach + 1e-6 * self.d
+        lo, hi = column.min(axis=0) - margin, column.max(axis=0) + margin
+        return (self.kind == kind) & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
+
     def footing(self, pier):
         """The fixed elements under the pier's column (its lowest layer, the base)."""
-        column = self.points[self.kind == pier, :2]
-        lo, hi = column.min(axis=0) - 1e-6 * self.d, column.max(axis=0) + 1e-6 * self.d
-        return (self.kind == "base") & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
+        return self.over_column(pier, "base")
 
     def punching_cone(self, pier):
         """The deck elements above the pier's column or whose centres lie within half the deck's
         depth of its faces (punching_perimeter)."""
-        column = self.points[self.kind == pier, :2]
-        reach = 0.5 * self.d + 0.5 * self.nz * self.d + 1e-6 * self.d
-        lo, hi = column.min(axis=0) - reach, column.max(axis=0) + reach
-        return (self.kind == "deck") & np.all((self.points[:, :2] > lo) & (self.points[:, :2] < hi), axis=1)
+        return self.over_column(pier, "deck", 0.5 * self.d + 0.5 * self.nz * self.d)
 
     def hinge_sides(self):
         """(IDs of the deck's end column, IDs of the hinge block's face opposite it)."""
