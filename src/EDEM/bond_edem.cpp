@@ -266,11 +266,15 @@ void BondEDEM::spring_batches(int eflag, int first, int last, double **f, double
       relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
     }
     // the element spring first: a pore spring that is removed now hands its history over
-    for (int b = 0; b < count; b++)
+    for (int b = 0; b < count; b++) {
+      forces[b].element = NO_FORCE;
       forces[b].touching =
           ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(batch[b], forces[b].element, eflag);
-    for (int b = 0; b < count; b++)
+    }
+    for (int b = 0; b < count; b++) {
+      forces[b].pore = NO_FORCE;
       forces[b].pore_acts = pore_spring<EVOLVING, EVFLAG>(batch[b], forces[b].pore, eflag);
+    }
     for (int b = 0; b < count; b++) add_spring_forces<EVFLAG>(batch[b], forces[b], f, torque);
   }
 }
@@ -292,6 +296,19 @@ inline bool BondEDEM::pair_geometry(double **x, const double *radius, SpringGeom
   return true;
 }
 
+// Asks the processor to fetch a spring's history (NHISTORY doubles, which may straddle two cache
+// lines) ahead of its use: on a lattice larger than the caches the histories stream from memory,
+// and each spring's wait for its own was the kernel's largest stall (bench/README.md).
+static inline void prefetch_history(const double *history)
+{
+#if defined(__GNUC__)
+  __builtin_prefetch(history, 1);
+  __builtin_prefetch(history + BondEDEM::NHISTORY - 1, 1);
+#else
+  (void) history;
+#endif
+}
+
 // Geometry of the intact or cracked springs among bond-list entries [first, last); returns how
 // many. The natural length is stored when a spring is first seen, and (EVOLVING) the tangential
 // displacement is turned into the tangent plane of the current normal.
@@ -302,8 +319,10 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
   const tagint *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   double **bondstore = fix_bond_history->bondstore;
+  const int nbondlist = neighbor->nbondlist;
   int count = 0;
   for (int n = first; n < last; n++) {
+    if (n + HISTORY_AHEAD < nbondlist) prefetch_history(bondstore[n + HISTORY_AHEAD]);
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     SpringGeometry &g = batch[count++];
@@ -330,17 +349,17 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
 // The pore spring and the element spring of one bonded pair, added to the atoms. Both act at
 // the same contact point along the same normal: their forces add before the moments.
 template <bool EVFLAG>
-void BondEDEM::add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
+void BondEDEM::add_spring_forces(const SpringGeometry &g, const SpringForces &forces, double **f,
                                  double **torque)
 {
   if (!forces.touching && !forces.pore_acts) return;
-  const SpringForce &element = forces.element;
-  SpringForce &total = forces.pore_acts ? forces.pore : forces.element;
-  if (forces.touching && forces.pore_acts) {
-    total.fn += element.fn;
-    for (int d = 0; d < 3; d++) total.fs[d] += element.fs[d];
-    total.energy += element.energy;
-  }
+  // a spring that does not act holds NO_FORCE, so both are added whichever act, without a branch
+  // on the touching test (the processor cannot predict it where pairs touch at random)
+  const SpringForce &pore = forces.pore, &element = forces.element;
+  SpringForce total;
+  total.fn = pore.fn + element.fn;
+  for (int d = 0; d < 3; d++) total.fs[d] = pore.fs[d] + element.fs[d];
+  total.energy = pore.energy + element.energy;
 
   double force_i[3], torque_i[3], torque_j[3];
   contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i, torque_i,

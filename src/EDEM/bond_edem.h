@@ -120,6 +120,9 @@ class BondEDEM : public BondBPM {
   struct SpringForce {
     double fn, fs[3], energy;
   };
+  // the force of a spring that does not act: -0.0, the identity of floating-point addition
+  // (x + -0.0 is x to the bit, for x = +0.0 too), so that adding it changes nothing
+  static constexpr SpringForce NO_FORCE = {-0.0, {-0.0, -0.0, -0.0}, -0.0};
   // both springs of a bonded pair: whether the elements touch (the element spring acts) and
   // whether the pore spring acts (it was not removed now)
   struct SpringForces {
@@ -127,6 +130,9 @@ class BondEDEM : public BondBPM {
     bool touching, pore_acts;
   };
   static constexpr int SPRING_BATCH = 64;
+  // how far ahead in the bond list the springs' histories are fetched: the next batch's, while
+  // this one computes (bench/README.md measures 16 to 256)
+  static constexpr int HISTORY_AHEAD = SPRING_BATCH;
   // a step: begin_springs, the springs of the bond list (in threads in bond_style edem/omp),
   // end_springs; compute_springs: the springs of entries [first, last), their forces and torques
   // added to f and torque, the tallies by tally_spring
@@ -141,7 +147,7 @@ class BondEDEM : public BondBPM {
   static bool pair_geometry(double **x, const double *radius, SpringGeometry &g);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
   template <bool EVFLAG>
-  void add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
+  void add_spring_forces(const SpringGeometry &g, const SpringForces &forces, double **f,
                          double **torque);
   template <bool EVOLVING, bool EVFLAG>
   bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);

@@ -124,7 +124,7 @@ namespace EDEM {
   {
     const double magnitude = MathExtra::len3(fs);
     if (magnitude <= limit) return false;
-    if (MathExtra::len3(h) == 0.0 || k == 0.0) {
+    if (MathExtra::lensq3(h) == 0.0 || k == 0.0) {
       fs[0] = fs[1] = fs[2] = 0.0;
       return true;
     }
