@@ -267,12 +267,12 @@ void BondEDEM::spring_batches(int eflag, int first, int last, double **f, double
     }
     // the element spring first: a pore spring that is removed now hands its history over
     for (int b = 0; b < count; b++) {
-      forces[b].element = NO_FORCE;
+      forces[b].element = no_force();
       forces[b].touching =
           ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(batch[b], forces[b].element, eflag);
     }
     for (int b = 0; b < count; b++) {
-      forces[b].pore = NO_FORCE;
+      forces[b].pore = no_force();
       forces[b].pore_acts = pore_spring<EVOLVING, EVFLAG>(batch[b], forces[b].pore, eflag);
     }
     for (int b = 0; b < count; b++) add_spring_forces<EVFLAG>(batch[b], forces[b], f, torque);
@@ -296,9 +296,9 @@ inline bool BondEDEM::pair_geometry(double **x, const double *radius, SpringGeom
   return true;
 }
 
-// Asks the processor to fetch a spring's history (NHISTORY doubles, which may straddle two cache
-// lines) ahead of its use: on a lattice larger than the caches the histories stream from memory,
-// and each spring's wait for its own was the kernel's largest stall (bench/README.md).
+// Asks the processor to fetch a spring's history (NHISTORY doubles, 80 bytes: two cache lines)
+// ahead of its use: on a lattice larger than the caches the histories stream from memory, and
+// each spring's wait for its own was the kernel's largest stall (bench/README.md).
 static inline void prefetch_history(const double *history)
 {
 #if defined(__GNUC__)
@@ -352,9 +352,11 @@ template <bool EVFLAG>
 void BondEDEM::add_spring_forces(const SpringGeometry &g, const SpringForces &forces, double **f,
                                  double **torque)
 {
-  if (!forces.touching && !forces.pore_acts) return;
-  // a spring that does not act holds NO_FORCE, so both are added whichever act, without a branch
-  // on the touching test (the processor cannot predict it where pairs touch at random)
+  // the pore spring first: it nearly always acts, whereas pairs touch at random, which the
+  // processor cannot predict
+  if (!forces.pore_acts && !forces.touching) return;
+  // a spring that does not act holds no_force(), so both are added whichever act, without a
+  // branch on which
   const SpringForce &pore = forces.pore, &element = forces.element;
   SpringForce total;
   total.fn = pore.fn + element.fn;

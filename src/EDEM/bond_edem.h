@@ -122,7 +122,7 @@ class BondEDEM : public BondBPM {
   };
   // the force of a spring that does not act: -0.0, the identity of floating-point addition
   // (x + -0.0 is x to the bit, for x = +0.0 too), so that adding it changes nothing
-  static constexpr SpringForce NO_FORCE = {-0.0, {-0.0, -0.0, -0.0}, -0.0};
+  static constexpr SpringForce no_force() { return {-0.0, {-0.0, -0.0, -0.0}, -0.0}; }
   // both springs of a bonded pair: whether the elements touch (the element spring acts) and
   // whether the pore spring acts (it was not removed now)
   struct SpringForces {
@@ -131,7 +131,7 @@ class BondEDEM : public BondBPM {
   };
   static constexpr int SPRING_BATCH = 64;
   // how far ahead in the bond list the springs' histories are fetched: the next batch's, while
-  // this one computes (bench/README.md measures 16 to 256)
+  // this one computes (bench/README.md measures 8 to 256 entries)
   static constexpr int HISTORY_AHEAD = SPRING_BATCH;
   // a step: begin_springs, the springs of the bond list (in threads in bond_style edem/omp),
   // end_springs; compute_springs: the springs of entries [first, last), their forces and torques
