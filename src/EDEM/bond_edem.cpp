@@ -266,15 +266,11 @@ void BondEDEM::spring_batches(int eflag, int first, int last, double **f, double
       relative_velocity(v[g.i], v[g.j], omega[g.i], omega[g.j], g.lever_i, g.lever_j, g.motion);
     }
     // the element spring first: a pore spring that is removed now hands its history over
-    for (int b = 0; b < count; b++) {
-      forces[b].element = no_force();
+    for (int b = 0; b < count; b++)
       forces[b].touching =
           ELEMENT && bonded_element_spring<EVOLVING, EVFLAG>(batch[b], forces[b].element, eflag);
-    }
-    for (int b = 0; b < count; b++) {
-      forces[b].pore = no_force();
+    for (int b = 0; b < count; b++)
       forces[b].pore_acts = pore_spring<EVOLVING, EVFLAG>(batch[b], forces[b].pore, eflag);
-    }
     for (int b = 0; b < count; b++) add_spring_forces<EVFLAG>(batch[b], forces[b], f, torque);
   }
 }
@@ -349,19 +345,17 @@ template <bool EVOLVING> int BondEDEM::spring_geometry(int first, int last, Spri
 // The pore spring and the element spring of one bonded pair, added to the atoms. Both act at
 // the same contact point along the same normal: their forces add before the moments.
 template <bool EVFLAG>
-void BondEDEM::add_spring_forces(const SpringGeometry &g, const SpringForces &forces, double **f,
+void BondEDEM::add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
                                  double **torque)
 {
-  // the pore spring first: it nearly always acts, whereas pairs touch at random, which the
-  // processor cannot predict
-  if (!forces.pore_acts && !forces.touching) return;
-  // a spring that does not act holds no_force(), so both are added whichever act, without a
-  // branch on which
-  const SpringForce &pore = forces.pore, &element = forces.element;
-  SpringForce total;
-  total.fn = pore.fn + element.fn;
-  for (int d = 0; d < 3; d++) total.fs[d] = pore.fs[d] + element.fs[d];
-  total.energy = pore.energy + element.energy;
+  if (!forces.touching && !forces.pore_acts) return;
+  const SpringForce &element = forces.element;
+  SpringForce &total = forces.pore_acts ? forces.pore : forces.element;
+  if (forces.touching && forces.pore_acts) {
+    total.fn += element.fn;
+    for (int d = 0; d < 3; d++) total.fs[d] += element.fs[d];
+    total.energy += element.energy;
+  }
 
   double force_i[3], torque_i[3], torque_j[3];
   contact_force_and_torques(g.motion.n, total.fn, total.fs, g.lever_i, g.lever_j, force_i, torque_i,

@@ -120,9 +120,6 @@ class BondEDEM : public BondBPM {
   struct SpringForce {
     double fn, fs[3], energy;
   };
-  // the force of a spring that does not act: -0.0, the identity of floating-point addition
-  // (x + -0.0 is x to the bit, for x = +0.0 too), so that adding it changes nothing
-  static constexpr SpringForce no_force() { return {-0.0, {-0.0, -0.0, -0.0}, -0.0}; }
   // both springs of a bonded pair: whether the elements touch (the element spring acts) and
   // whether the pore spring acts (it was not removed now)
   struct SpringForces {
@@ -147,7 +144,7 @@ class BondEDEM : public BondBPM {
   static bool pair_geometry(double **x, const double *radius, SpringGeometry &g);
   template <bool EVOLVING> int spring_geometry(int first, int last, SpringGeometry *batch);
   template <bool EVFLAG>
-  void add_spring_forces(const SpringGeometry &g, const SpringForces &forces, double **f,
+  void add_spring_forces(const SpringGeometry &g, SpringForces &forces, double **f,
                          double **torque);
   template <bool EVOLVING, bool EVFLAG>
   bool pore_spring(SpringGeometry &g, SpringForce &out, int eflag);
