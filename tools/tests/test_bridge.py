@@ -3,6 +3,7 @@ to bridge collapse analysis", the bridge paper): element and spring counts, the 
 strengths derived from the paper's capacities, a short run that keeps every element, and the
 failure summary."""
 
+import json
 from dataclasses import replace
 
 import numpy as np
@@ -132,6 +133,28 @@ def test_a_perturbed_copy_is_the_same_on_one_and_two_ranks(tmp_path):
     assert moved > 1e-4
     with pytest.raises(ParameterError, match="perturb = -1"):
         replace(coarse, perturb=-1.0).validate()
+
+
+def test_the_undamaged_bridge_of_the_fems_two_hinge_models(tmp_path):
+    """--elastic-model 1 and 2: no spring fails (break no) under a sine that breaks springs of the
+    collapse's bridge; 2 leaves the restrainers out (the FEM's free hinge), 1 installs them."""
+    shaken = bridge.Bridge(radius=1.0, duration=0.3, shaking=None, settle_time=0.01, amplitude_g=2.0)
+    failures = {}
+    for model in bridge.ELASTIC_MODELS:
+        folder = tmp_path / f"model-{model}"
+        summary = bridge.generate(replace(shaken, elastic_model=model), folder)
+        lammps_run.run("in.bridge", folder, nprocs=2, log="log.bridge")
+        failures[model] = len(lammps_run.read_local_dump(folder / "failures.dump")["id1"])
+        script = (folder / "in.bridge").read_text()
+        assert ("bond_style      edem break no two-stage yes" in script) == (model != 0)
+        assert ("create_pore_springs" in script) == (model != bridge.HINGE_FREE)
+        text = bridge.report(folder, replace(shaken, elastic_model=model), summary["dt"], shaken.duration)
+        peaks = json.loads((folder / "failure-sequence.json").read_text())["peak_force_t"]
+        assert (peaks["restrainers"] > 0) == (model != bridge.HINGE_FREE), model
+        assert f"the restrainers' peak tension {peaks['restrainers']:.0f} t" in text
+    assert failures[0] > 0 and failures[bridge.HINGE_FIXED] == failures[bridge.HINGE_FREE] == 0
+    with pytest.raises(ParameterError, match="elastic_model = 3 must be one of 0, 1, 2"):
+        replace(shaken, elastic_model=3).validate()
 
 
 def bridge_script_of(scene, tmp_path):

@@ -110,6 +110,9 @@ ACI_PRESTRESSED_BOX = 7e5
 ACI_NOMINAL_CAP = 2.8e6
 ACI_STUDDED_CAP = 3.9e6
 PUNCHING_SHEARS = (ACI_PRESTRESSED_BOX, ACI_NOMINAL_CAP, ACI_STUDDED_CAP, bridge.Bridge().deck_shear)
+# the sine's amplitude the scene took before its default was set by pier 2's demand (g): the
+# paper's record's peaks, "more than 0.5 g"; the undamaged bridge is run at it and at the default
+RECORD_PEAK_G = 0.5
 SAME_TIME = 0.2       # a member's 10 % time at the finer resolution "the same": within this share
 
 
@@ -249,6 +252,31 @@ def bridge_rows(case, copies=()):
                 f"mid-height shear of pier 2 (its pore and element springs) when its first spring failed: "
                 f"{shear:.0f} t ({shear / capacity:.2f} of {capacity:.0f} t){pier_loads(case, 'pier2')}",
                 yes_no(abs(shear / capacity - 1.0) < 0.2))]
+
+
+def demand_rows(elastic):
+    """The bridge paper's FEM demands beside the undamaged bridge's peak forces under the scene's
+    sine (elastic: {(FEM model, amplitude): run}): that the restrainers and pier 2 were loaded
+    beyond their strengths, and how the shear was shared between the piers."""
+    amplitude = bridge.Bridge().amplitude_g
+    fixed, free = (elastic[(model, amplitude)]["peak_force_t"] for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE))
+    strengths = bridge.assigned_strengths(bridge.Bridge())
+    (pier2_demand, _), (pier3_demand, _), (restrainer_demand, _) = (bridge.FEM_DEMANDS_T[name] for name in
+                                                                      ("pier2", "pier3", "restrainers"))
+    exceeded = fixed["restrainers"] > strengths["restrainers"] and free["pier2"] > strengths["pier2"]
+    fem_ratio, ratio = pier2_demand / pier3_demand, free["pier2"] / free["pier3"]
+    return [row(f"the restrainers are loaded beyond their strength (the FEM with the hinge fixed: "
+                f"{restrainer_demand:.0f} t against {strengths['restrainers']:.0f} t), and then pier 2 (with it free: "
+                f"{pier2_demand:.0f} t against {strengths['pier2']:.0f} t, Fig. 4) ({cited(BRIDGE)})",
+                f"the undamaged bridge (`--elastic-model 1`, `2`) under the scene's sine ({amplitude:g} g): the "
+                f"restrainers {fixed['restrainers']:.0f} t with the hinge fixed; pier 2 {free['pier2']:.0f} t with "
+                f"it free ({fixed['pier2']:.0f} t fixed)", yes_no(exceeded)),
+            row(f"pier 2, the shorter, carries {fem_ratio:.2f} times pier 3's shear ({pier2_demand:.0f} t / "
+                f"{pier3_demand:.0f} t, Fig. 4, the hinge free) ({cited(BRIDGE)})",
+                f"the undamaged bridge with the hinge free: {free['pier2']:.0f} t / {free['pier3']:.0f} t = "
+                f"{ratio:.2f} (fixed: {fixed['pier2'] / fixed['pier3']:.2f}); the shaking across the bridge, "
+                "which the piers share by the deck they carry, loads them more than along it (see \"The sine's "
+                "amplitude\")", yes_no(abs(ratio / fem_ratio - 1.0) < 0.2))]
 
 
 def papers_whole_sequence(run):
@@ -502,6 +530,38 @@ def punching_section(case, punching):
     return [*lines, ""]
 
 
+def amplitude_section(case, elastic, weaker):
+    """The sine's amplitude: the undamaged bridge's peak forces at the paper's record's peaks and
+    at the default (elastic: {(FEM model, amplitude): run}) beside the FEM's demands, and the
+    collapse at the record's peaks (the run `weaker`) beside the defaults'."""
+    amplitude, record_peak = case["scene"].amplitude_g, weaker["scene"].amplitude_g
+    models = {bridge.HINGE_FIXED: "fixed", bridge.HINGE_FREE: "free"}
+    lines = ["### The sine's amplitude", "",
+             "The bridge paper gives the sine's frequency, 3 Hz, not its amplitude; its FEM's record (Newhall) "
+             "peaked above 0.5 g and loaded pier 2 with 3110 t, 3.7 times its strength. The undamaged bridge "
+             "(`edemgen bridge --elastic-model 1` with the hinge fixed, `2` with it free, as the FEM's models; "
+             "no spring fails) carries at the peaks of its members (t; the piers' mid-height shear, along and "
+             "across the bridge in brackets, the restrainers' tension):", "",
+             *header_row("member", "the FEM's demand", *(f"hinge {models[model]}, {amp:g} g"
+                                                         for amp in (record_peak, amplitude) for model in models))]
+    for name, (demand, model) in bridge.FEM_DEMANDS_T.items():
+        cells = []
+        for amp in (record_peak, amplitude):
+            for fem in models:
+                run = elastic[(fem, amp)]
+                parts = run["peak_shear_along_across_t"].get(name)
+                cells.append(f"{run['peak_force_t'][name]:.0f}" + (f" ({parts[0]:.0f}, {parts[1]:.0f})" if parts else ""))
+        lines.append(row(name, f"{demand:.0f} (hinge {models[model]})", *cells))
+    lines += ["", f"The default, {amplitude:g} g, loads pier 2 with about the FEM's demand with the hinge fixed "
+              "(the forces do not grow in proportion to the sine: the deck lifts off its seats). The collapse at "
+              f"{record_peak:g} g beside the defaults (when each member lost 10 % of its springs, s):", "",
+              *header_row("amplitude", *BRIDGE_RUN_COLUMNS, "outcome", "the whole sequence")]
+    for run in (weaker, case):
+        lines.append(row(f"{run['scene'].amplitude_g:g} g", *bridge_run_cells(run), outcome(run),
+                         yes_no(papers_whole_sequence(run))))
+    return [*lines, ""]
+
+
 def spread_text(case, copies):
     """How far the members' 10 % times of the copies are from the defaults' (largest difference,
     s): the early, loaded sequence against the late collapse."""
@@ -599,6 +659,10 @@ def write_report(doc, work, nprocs=2):
     finer_bridge = run_bridge(work, nprocs, **FINER_BRIDGE)
     finest_bridge = run_bridge(work, nprocs, **FINEST_BRIDGE)
     punching = [run_bridge(work, nprocs, punching_shear=strength) for strength in PUNCHING_SHEARS]
+    elastic = {(model, amplitude): run_bridge(work, nprocs, elastic_model=model, amplitude_g=amplitude)
+               for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE)
+               for amplitude in (RECORD_PEAK_G, bridge.Bridge().amplitude_g)}
+    weaker = run_bridge(work, nprocs, amplitude_g=RECORD_PEAK_G)
     comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
@@ -606,17 +670,19 @@ def write_report(doc, work, nprocs=2):
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *bridge_rows(bridge_case, copies), punching_row([bridge_case, *copies]), *frame_paper_rows(cases),
+             *demand_rows(elastic), *bridge_rows(bridge_case, copies), punching_row([bridge_case, *copies]),
+             *frame_paper_rows(cases),
              resolution_row(comparisons), *modes,
              *debris_rows(heaps, cases), "", *frames_section(cases, figures, names), *debris_section(heaps),
-             *bridge_section(bridge_case, copies), *punching_section(bridge_case, punching),
+             *bridge_section(bridge_case, copies), *amplitude_section(bridge_case, elastic, weaker),
+             *punching_section(bridge_case, punching),
              *resolution_section(comparisons),
              *bridge_sizes_section(bridge_case, finer_bridge, finest_bridge)]
     report = doc / "structures.md"
     report.write_text("\n".join(lines))
     numbers = {"frames": {kind: {k: case[k] for k in ("mode", "fragments", "members", "wall_s")}
                           for kind, case in cases.items()},
-               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_shear_t", "forces_at_failure",
+               "heaps": heaps, "bridge": {k: bridge_case[k] for k in ("members", "peak_force_t", "forces_at_failure",
                                                       "pier_loads_at_first_failure", "pier3",
                                                       "span_on_ground", "wall_s")},
                "bridge_copies": [{"seed": run["scene"].seed, **{k: run[k] for k in ("members", "pier3", "span_on_ground")}}
@@ -630,8 +696,14 @@ def write_report(doc, work, nprocs=2):
                                 for run in (bridge_case, finer_bridge, finest_bridge)],
                "bridge_punching": [{"punching_shear": run["scene"].punching_shear, "seed": run["scene"].seed,
                                     "perturb": run["scene"].perturb,
-                                    **{k: run[k] for k in ("members", "pier3", "span_on_ground")}} for run in punching]}
+                                    **{k: run[k] for k in ("members", "pier3", "span_on_ground")}} for run in punching],
+               "bridge_undamaged": [{"elastic_model": model, "amplitude_g": amplitude,
+                                     **{k: run[k] for k in ("peak_force_t", "peak_shear_along_across_t")}}
+                                    for (model, amplitude), run in elastic.items()],
+               "bridge_record_peak": {"amplitude_g": RECORD_PEAK_G,
+                                      **{k: weaker[k] for k in ("members", "pier3", "span_on_ground")}}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
-    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge, *punching):
+    for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge, *punching,
+                 *elastic.values(), weaker):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report

@@ -32,8 +32,9 @@ a crack's faces slide at the friction of concrete on concrete, as the loose elem
 (materials.Debris: 0.6), not at the small mu that sets the intact piers' strength. The deck's
 elements weigh what the box weighs (Geometry.densities).
 
-The shaking: the bridge paper's 3 Hz sine in x, y and z at 0.5 g (its record's peaks were
-above 0.5 g) for 8 s, then 4 s more under gravity alone (see the duration's comment); the
+The shaking: the bridge paper's 3 Hz sine in x, y and z at 1 g (the paper leaves the amplitude
+free: 1 g loads pier 2 as its FEM found, see amplitude_g's comment) for 8 s, then 4 s more
+under gravity alone (see the duration's comment); the
 bridge's modes near 3 Hz damped at 2 % of critical (the equation of motion's C_i,
 materials.STRUCTURAL_DAMPING), which the springs' dashpots alone damp at 0.02 %.
 """
@@ -61,6 +62,10 @@ TONNE_FORCE = 1000.0 * G
 BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 and a #4 bar (ASTM A615)
 FREE, FIXED, DECK = 1, 2, 3    # atom types: the piers' free elements, the held ones, the deck's (lighter)
 HINGE_GAP = 0.1                                       # in element diameters
+# the bridge paper's FEM models (Fig. 3) as elastic_model gives them: 0 none (the collapse), 1 the
+# hinge fixed, 2 the hinge free
+ELASTIC_MODELS = (0, 1, 2)
+HINGE_FIXED, HINGE_FREE = 1, 2
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
 # the members (their springs' groups in the reports): the deck, the piers, their joints with the
 # deck, the restrainers and the deck's springs across each column's punching perimeter, where the
@@ -119,7 +124,23 @@ class Bridge:
                                       "the lattice's section; ACI 318's two-way shear of prestressed concrete: "
                                       "see member_coefficients)")
     frequency: float = parameter(3.0, "Hz", "sine frequency")
-    amplitude_g: float = parameter(0.5, "g", "sine amplitude in x, y, z", flag="--amplitude")
+    # 1 g: the paper gives the sine's frequency, not its amplitude (its FEM's record, Newhall,
+    # peaked above 0.5 g), and its FEM found pier 2 loaded with 3110 t, 3.7 times its 830 t
+    # strength. The undamaged bridge (elastic_model, 2 ranks) carries in pier 2 at 0.5 g 1504 t
+    # with the hinge fixed and 1093 t with it free, under half of that; at 1 g 2916 t and 1747 t
+    # (the deck lifting off its seats: not in proportion), the fixed hinge's near the FEM's.
+    # Northridge's records near the site peaked at 0.6 g (Newhall) to nearly 1 g horizontally
+    # (Sylmar, the Olive View hospital's free field). At 1 g (the defaults and
+    # eight copies moved by 1 um, 2 ranks) pier 2 is crushed in the first strong cycle (10 % of
+    # its springs at 0.33 s), before the deck punches around pier 3 (half its perimeter at
+    # 0.53-0.55 s), pier 3 stands and the slab comes to rest on the ground in 9 of 9, and at r =
+    # 0.35 m the same sequence with the same times; at 0.5 g that whole sequence held in 1 of 9
+    # (the deck around pier 2 punched first, and pier 2 lost 10 % later), at 1.4 g in 2 of 3
+    amplitude_g: float = parameter(1.0, "g", "sine amplitude in x, y, z (see the module's doc)", flag="--amplitude")
+    elastic_model: int = parameter(0, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
+                                   "edem break no), as the bridge paper's FEM models: 1 the hinge fixed (the "
+                                   "restrainers unbreakable), 2 the hinge free (no restrainers); their peak forces "
+                                   "are the demands that set the sine's amplitude", choices=ELASTIC_MODELS)
     modal_damping: float = parameter(materials.STRUCTURAL_DAMPING, "", "damping of the bridge's modes near the "
                                      "sine's frequency, a share of critical (the equation of motion's C_i; "
                                      "materials.STRUCTURAL_DAMPING)")
@@ -148,6 +169,8 @@ class Bridge:
             raise ParameterError(f"perturb = {self.perturb} must be >= 0")
         if not self.seed > 0:
             raise ParameterError(f"seed = {self.seed} must be a positive integer")
+        if self.elastic_model not in ELASTIC_MODELS:
+            raise ParameterError(f"elastic_model = {self.elastic_model} must be one of {', '.join(map(str, ELASTIC_MODELS))}")
         if not self.punching_shear > 0:
             raise ParameterError(f"punching_shear = {self.punching_shear} Pa must be > 0")
         if not self.column_bars >= 0:
@@ -470,8 +493,9 @@ def member_coefficients(scene, geometry, springs):
     # MPa, which gives 3.0 MPa (2.8 MPa at the nominal 35 MPa; 2.7 MPa with ACI's design cap of
     # 5.8 MPa on sqrt(f'c)). The deck's own shear strength (deck_shear, 10 MPa, the scene's
     # default there before) is above ACI's upper bound even with headed shear studs (0.66
-    # sqrt(f'c) = 3.9 MPa at 35 MPa, 4.5 MPa at 45.5). Measured on 2 ranks ("punched": half the
-    # perimeter's springs failed; copies: every element moved by up to 1 um, `--seed` 1 to 4):
+    # sqrt(f'c) = 3.9 MPa at 35 MPa, 4.5 MPa at 45.5). Measured on 2 ranks with the sine at 0.5 g,
+    # before amplitude_g was set by pier 2's demand (at 1 g, amplitude_g's comment; "punched": half
+    # the perimeter's springs failed; copies: every element moved by up to 1 um, `--seed` 1 to 4):
     # at 3.0 MPa, the defaults and four copies, pier 2's first spring fails at 0.47 s and its
     # joints at 0.49 s, the deck punches around pier 3 at 0.90 s in three runs and pier 3 stands
     # in those three; in the other two it punches at 1.17 and 1.35 s and pier 3 ends leaning or
@@ -679,7 +703,8 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
     lines = [f"# SR-14 / I-5 south-end frame ({cited(BRIDGE)}), generated by edemgen bridge: {json.dumps(asdict(scene))}",
              *w.preamble(3, "s s s", ghosts), w.read_data("bridge.data", 2, 60),
              *w.pair_edem(contact), w.neighbor(f"{skin:.6g}"),
-             w.bond_style(w.two_stage(scene.two_stage) + w.failure_log(production.log_every))]
+             w.bond_style(("break no " if scene.elastic_model else "") + w.two_stage(scene.two_stage)
+                          + w.failure_log(production.log_every))]
     lines += [w.bond_coeff(t, pore, member) for t, (member, pore) in enumerate(zip(BOND_TYPES, pores), start=1)]
     settle = round(scene.settle_time / springs.dt)
     amplitude = f"{scene.amplitude_g * G:.6g}"
@@ -698,8 +723,9 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               w.run(settle),
               w.command("unfix", "settle"),
               w.command("velocity", "free set 0 0 0"),
-              # the restrainers, taut on the settled deck
-              w.create_pore_springs("deck_end", "hinge_face", RESTRAINER_TYPE, alpha),
+              # the restrainers, taut on the settled deck (none with the FEM's free hinge)
+              *([] if scene.elastic_model == HINGE_FREE else
+                [w.create_pore_springs("deck_end", "hinge_face", RESTRAINER_TYPE, alpha)]),
               w.command("reset_timestep", 0),
               # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
               w.excite_sine("free", repr(scene.frequency), [amplitude] * 3, f"{1.0 / scene.frequency:.6g}"),
@@ -995,6 +1021,11 @@ def pier3_state(outdir, sequence, tolerance=STANDING_TOP_MOVED):
     return {"intact": intact, "top_moved_m": moved, "standing": bool(intact >= STANDING_INTACT and moved <= tolerance)}
 
 
+# the demands the bridge paper's FEM found (t): the peak shears of its Fig. 4, with the hinge free
+# (model 2), and the restrainers' tension with it fixed (model 1, in its text)
+FEM_DEMANDS_T = {"pier2": (3110.0, HINGE_FREE), "pier3": (1390.0, HINGE_FREE), "restrainers": (2750.0, HINGE_FIXED)}
+
+
 def plot_member_forces(path, forces, scene):
     def draw(ax):
         for name, strength in assigned_strengths(scene).items():
@@ -1034,13 +1065,15 @@ def report(outdir, scene, dt, duration):
                                        first_failed_end(outdir, pier)),
                     **debris_at_failure(debris[pier], sequence[pier]["first_failure_s"])}
              for pier in PIERS if sequence[pier]["first_failure_s"] is not None}
-    peaks = {pier: float(forces[pier][1].max()) if len(forces[pier][1]) else 0.0 for pier in ("pier2", "pier3")}
+    peaks = {name: max(float(force.max()), 0.0) if len(force) else 0.0 for name, (_, force) in forces.items()}
+    along_across = {pier: peak_shear_along_across(records[pier]) for pier in PIERS}
     at_failure = forces_at_failure(sequence, forces, scene)
     pier3 = pier3_state(outdir, sequence)
     pier3["largest_debris_t"], pier3["largest_debris_at_s"] = largest_debris_force(debris["pier3"])
     on_ground = span_on_the_ground(outdir)
     (outdir / "failure-sequence.json").write_text(json.dumps(
-        {"members": sequence, "peak_shear_t": peaks, "forces_at_failure": at_failure,
+        {"members": sequence, "peak_force_t": peaks, "peak_shear_along_across_t": along_across,
+         "forces_at_failure": at_failure,
          "pier_loads_at_first_failure": loads, "pier3": pier3,
          "span_on_ground": on_ground}, indent=2) + "\n")
     grid = np.linspace(0.0, duration, 301)
@@ -1053,8 +1086,19 @@ def report(outdir, scene, dt, duration):
                       pier3_text(pier3),
                       f"the span from the abutment to pier 3 at the end: {100 * on_ground:.0f} % of its deck "
                       "elements on the ground",
-                      f"peak shear at mid-height: pier 2 {peaks['pier2']:.0f} t, pier 3 {peaks['pier3']:.0f} t, "
-                      f"ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24)"])
+                      "peak shear at mid-height: " + ", ".join(
+                          f"{pier.replace('pier', 'pier ')} {peaks[pier]:.0f} t (along the bridge "
+                          f"{along_across[pier][0]:.0f} t, across it {along_across[pier][1]:.0f} t)" for pier in PIERS)
+                      + f", ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24); "
+                      f"the restrainers' peak tension {peaks['restrainers']:.0f} t"])
+
+
+def peak_shear_along_across(record):
+    """A pier's largest mid-height shear along the bridge (x) and across it (y), each on its own
+    (t), from its SectionRecord."""
+    if not len(record.force):
+        return [0.0, 0.0]
+    return [float(np.abs(record.force[:, axis]).max()) / TONNE_FORCE for axis in (0, 1)]
 
 
 def forces_text(at_failure):
