@@ -151,7 +151,7 @@ def test_the_undamaged_bridge_of_the_fems_two_hinge_models(tmp_path):
         text = bridge.report(folder, replace(shaken, elastic_model=model), summary["dt"], shaken.duration)
         peaks = json.loads((folder / "failure-sequence.json").read_text())["peak_force_t"]
         assert (peaks["restrainers"] > 0) == (model != bridge.HINGE_FREE), model
-        assert f"the restrainers' peak tension {peaks['restrainers']:.0f} t" in text
+        assert f"the restrainers' peak tension {peaks['restrainers']:.0f} t" in text and "-0 t" not in text
     assert failures[0] > 0 and failures[bridge.HINGE_FIXED] == failures[bridge.HINGE_FREE] == 0
     with pytest.raises(ParameterError, match="elastic_model = 3 must be one of 0, 1, 2"):
         replace(shaken, elastic_model=3).validate()

@@ -112,34 +112,37 @@ def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
             ) in structures.bridge_rows(case)[5]
 
 
-def undamaged(pier2, pier3, restrainers, amplitude=1.0):
+def undamaged(pier2, pier3, restrainers, amplitude=1.0, model=bridge.HINGE_FIXED):
     return {"peak_force_t": {"pier2": pier2, "pier3": pier3, "restrainers": restrainers},
             "peak_shear_along_across_t": {"pier2": [0.4 * pier2, 0.9 * pier2], "pier3": [0.3 * pier3, 0.95 * pier3]},
-            "scene": bridge.Bridge(amplitude_g=amplitude)}
+            "scene": bridge.Bridge(amplitude_g=amplitude, elastic_model=model)}
 
 
 def test_the_demand_rows_compare_the_undamaged_bridge_with_the_papers_fem():
-    default = bridge.Bridge().amplitude_g
     fixed, free = bridge.HINGE_FIXED, bridge.HINGE_FREE
     # the restrainers and pier 2 beyond their strengths, pier 2 taking 2.2 times pier 3's shear
-    runs = {(fixed, default): undamaged(2900.0, 2200.0, 9000.0), (free, default): undamaged(3100.0, 1400.0, 0.0)}
-    rows = structures.demand_rows(runs)
+    runs = {(fixed, 1.0): undamaged(2900.0, 2200.0, 9000.0), (free, 1.0): undamaged(3100.0, 1400.0, 0.0, model=free)}
+    rows = structures.demand_rows(runs, 1.0)
     assert verdicts(rows) == ["yes", "yes"]
-    assert "the restrainers 9000 t with the hinge fixed; pier 2 3100 t with it free (2900 t fixed)" in rows[0]
-    assert "3100 t / 1400 t = 2.21 (fixed: 1.32)" in rows[1]
+    assert "(1 g): the restrainers 9000 t with the hinge fixed; pier 2 3100 t with it free (2900 t fixed)" in rows[0]
+    assert "3100 t / 1400 t = 2.21 (fixed: 1.32); along the bridge 1240 t / 420 t = 2.95, across it" in rows[1]
     # the piers sharing the shear evenly: the FEM's 2.24 not met
-    runs[(free, default)] = undamaged(1750.0, 1650.0, 0.0)
-    assert verdicts(structures.demand_rows(runs)) == ["yes", "no"]
+    runs[(free, 1.0)] = undamaged(1750.0, 1650.0, 0.0, model=free)
+    assert verdicts(structures.demand_rows(runs, 1.0)) == ["yes", "no"]
     # pier 2 loaded below its 830 t with the hinge free, or the restrainers below their 1382 t
-    runs[(free, default)] = undamaged(800.0, 400.0, 0.0)
-    assert verdicts(structures.demand_rows(runs))[0] == "no"
-    runs[(free, default)], runs[(fixed, default)] = undamaged(3100.0, 1400.0, 0.0), undamaged(2900.0, 2200.0, 1300.0)
-    assert verdicts(structures.demand_rows(runs))[0] == "no"
+    runs[(free, 1.0)] = undamaged(800.0, 400.0, 0.0, model=free)
+    assert verdicts(structures.demand_rows(runs, 1.0))[0] == "no"
+    runs[(free, 1.0)], runs[(fixed, 1.0)] = undamaged(3100.0, 1400.0, 0.0, model=free), undamaged(2900.0, 2200.0, 1300.0)
+    assert verdicts(structures.demand_rows(runs, 1.0))[0] == "no"
+    # the rows read the runs at the amplitude they are given
+    runs[(fixed, 0.5)], runs[(free, 0.5)] = undamaged(1500.0, 1300.0, 3500.0), undamaged(1100.0, 1000.0, 0.0, model=free)
+    assert "(0.5 g): the restrainers 3500 t" in structures.demand_rows(runs, 0.5)[0]
 
 
 def test_the_amplitude_section_tabulates_the_demands_and_the_collapse_at_the_records_peaks():
     default, record = bridge.Bridge().amplitude_g, structures.RECORD_PEAK_G
-    elastic = {(model, amplitude): undamaged(1000.0 * amplitude * model, 900.0 * amplitude, 3000.0 * amplitude)
+    elastic = {(model, amplitude): undamaged(1000.0 * amplitude * model, 900.0 * amplitude,
+                                             3000.0 * amplitude if model == bridge.HINGE_FIXED else 0.0, amplitude, model)
                for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE) for amplitude in (record, default)}
     case, weaker = bridge_case(0.2, 0.4, None, 2, 800.0, punched=0.5), bridge_case(0.2, 1.3, None, 2, 800.0, punched=0.9)
     weaker["scene"] = bridge.Bridge(amplitude_g=record)
@@ -147,7 +150,10 @@ def test_the_amplitude_section_tabulates_the_demands_and_the_collapse_at_the_rec
     assert f"| member | the FEM's demand | hinge fixed, {record:g} g | hinge free, {record:g} g |" in text
     # pier 2 with the hinge free at the default: its peak, along and across the bridge
     assert "| pier2 | 3110 (hinge free) | 500 (200, 450) | 1000 (400, 900) | 1000 (400, 900) | 2000 (800, 1800) |" in text
-    assert "| restrainers | 2750 (hinge fixed) | 1500 | 1500 | 3000 | 3000 |" in text
+    # the free hinge has no restrainers
+    assert "| restrainers | 2750 (hinge fixed) | 1500 | none | 3000 | none |" in text
+    assert "3.7 times its strength" in text
+    assert "pier 2 carries 1000 t with the hinge fixed, 32 % of the FEM's 3110 t, and 2000 t with it free (64 %)" in text
     # the collapse at the record's peaks: pier 2 after the punch at pier 3, not the paper's sequence
     lines = text.splitlines()
     assert next(line for line in lines if line.startswith(f"| {record:g} g |")).endswith("| no |")

@@ -254,29 +254,30 @@ def bridge_rows(case, copies=()):
                 yes_no(abs(shear / capacity - 1.0) < 0.2))]
 
 
-def demand_rows(elastic):
-    """The bridge paper's FEM demands beside the undamaged bridge's peak forces under the scene's
-    sine (elastic: {(FEM model, amplitude): run}): that the restrainers and pier 2 were loaded
-    beyond their strengths, and how the shear was shared between the piers."""
-    amplitude = bridge.Bridge().amplitude_g
-    fixed, free = (elastic[(model, amplitude)]["peak_force_t"] for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE))
+def demand_rows(elastic, amplitude):
+    """The bridge paper's FEM demands beside the undamaged bridge's peak forces under the sine of
+    `amplitude` (elastic: {(FEM model, amplitude): run}): that the restrainers and pier 2 were
+    loaded beyond their strengths, and how the shear was shared between the piers."""
+    fixed, free = (elastic[(model, amplitude)] for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE))
+    peak_fixed, peak_free = fixed["peak_force_t"], free["peak_force_t"]
     strengths = bridge.assigned_strengths(bridge.Bridge())
     (pier2_demand, _), (pier3_demand, _), (restrainer_demand, _) = (bridge.FEM_DEMANDS_T[name] for name in
                                                                       ("pier2", "pier3", "restrainers"))
-    exceeded = fixed["restrainers"] > strengths["restrainers"] and free["pier2"] > strengths["pier2"]
-    fem_ratio, ratio = pier2_demand / pier3_demand, free["pier2"] / free["pier3"]
+    exceeded = peak_fixed["restrainers"] > strengths["restrainers"] and peak_free["pier2"] > strengths["pier2"]
+    fem_ratio, ratio = pier2_demand / pier3_demand, peak_free["pier2"] / peak_free["pier3"]
+    (along2, across2), (along3, across3) = (free["peak_shear_along_across_t"][pier] for pier in bridge.PIERS)
     return [row(f"the restrainers are loaded beyond their strength (the FEM with the hinge fixed: "
                 f"{restrainer_demand:.0f} t against {strengths['restrainers']:.0f} t), and then pier 2 (with it free: "
                 f"{pier2_demand:.0f} t against {strengths['pier2']:.0f} t, Fig. 4) ({cited(BRIDGE)})",
                 f"the undamaged bridge (`--elastic-model 1`, `2`) under the scene's sine ({amplitude:g} g): the "
-                f"restrainers {fixed['restrainers']:.0f} t with the hinge fixed; pier 2 {free['pier2']:.0f} t with "
-                f"it free ({fixed['pier2']:.0f} t fixed)", yes_no(exceeded)),
+                f"restrainers {peak_fixed['restrainers']:.0f} t with the hinge fixed; pier 2 "
+                f"{peak_free['pier2']:.0f} t with it free ({peak_fixed['pier2']:.0f} t fixed)", yes_no(exceeded)),
             row(f"pier 2, the shorter, carries {fem_ratio:.2f} times pier 3's shear ({pier2_demand:.0f} t / "
                 f"{pier3_demand:.0f} t, Fig. 4, the hinge free) ({cited(BRIDGE)})",
-                f"the undamaged bridge with the hinge free: {free['pier2']:.0f} t / {free['pier3']:.0f} t = "
-                f"{ratio:.2f} (fixed: {fixed['pier2'] / fixed['pier3']:.2f}); the shaking across the bridge, "
-                "which the piers share by the deck they carry, loads them more than along it (see \"The sine's "
-                "amplitude\")", yes_no(abs(ratio / fem_ratio - 1.0) < 0.2))]
+                f"the undamaged bridge with the hinge free: {peak_free['pier2']:.0f} t / {peak_free['pier3']:.0f} t "
+                f"= {ratio:.2f} (fixed: {peak_fixed['pier2'] / peak_fixed['pier3']:.2f}); along the bridge "
+                f"{along2:.0f} t / {along3:.0f} t = {along2 / along3:.2f}, across it {across2:.0f} t / "
+                f"{across3:.0f} t = {across2 / across3:.2f}", yes_no(abs(ratio / fem_ratio - 1.0) < 0.2))]
 
 
 def papers_whole_sequence(run):
@@ -530,31 +531,40 @@ def punching_section(case, punching):
     return [*lines, ""]
 
 
+def demand_cell(run, member):
+    """A member's peak force in an undamaged bridge's run (t), a pier's along and across the
+    bridge in brackets; "none" for the restrainers of the free hinge, which has none."""
+    if member == "restrainers" and run["scene"].elastic_model == bridge.HINGE_FREE:
+        return "none"
+    parts = run["peak_shear_along_across_t"].get(member)
+    return f"{run['peak_force_t'][member]:.0f}" + (f" ({parts[0]:.0f}, {parts[1]:.0f})" if parts else "")
+
+
 def amplitude_section(case, elastic, weaker):
     """The sine's amplitude: the undamaged bridge's peak forces at the paper's record's peaks and
     at the default (elastic: {(FEM model, amplitude): run}) beside the FEM's demands, and the
     collapse at the record's peaks (the run `weaker`) beside the defaults'."""
     amplitude, record_peak = case["scene"].amplitude_g, weaker["scene"].amplitude_g
-    models = {bridge.HINGE_FIXED: "fixed", bridge.HINGE_FREE: "free"}
+    runs = [((model, amp), elastic[(model, amp)]) for amp in (record_peak, amplitude) for model in bridge.HINGE_LABELS]
+    pier2_demand, pier2_model = bridge.FEM_DEMANDS_T["pier2"]
+    strength = bridge.assigned_strengths(case["scene"])["pier2"]
     lines = ["### The sine's amplitude", "",
              "The bridge paper gives the sine's frequency, 3 Hz, not its amplitude; its FEM's record (Newhall) "
-             "peaked above 0.5 g and loaded pier 2 with 3110 t, 3.7 times its strength. The undamaged bridge "
-             "(`edemgen bridge --elastic-model 1` with the hinge fixed, `2` with it free, as the FEM's models; "
+             f"peaked above 0.5 g and loaded pier 2 with {pier2_demand:.0f} t with the hinge "
+             f"{bridge.HINGE_LABELS[pier2_model]}, {pier2_demand / strength:.1f} times its strength. The undamaged "
+             "bridge (`edemgen bridge --elastic-model 1` with the hinge fixed, `2` with it free, as the FEM's models; "
              "no spring fails) carries at the peaks of its members (t; the piers' mid-height shear, along and "
              "across the bridge in brackets, the restrainers' tension):", "",
-             *header_row("member", "the FEM's demand", *(f"hinge {models[model]}, {amp:g} g"
-                                                         for amp in (record_peak, amplitude) for model in models))]
+             *header_row("member", "the FEM's demand",
+                         *(f"hinge {bridge.HINGE_LABELS[model]}, {amp:g} g" for (model, amp), _ in runs))]
     for name, (demand, model) in bridge.FEM_DEMANDS_T.items():
-        cells = []
-        for amp in (record_peak, amplitude):
-            for fem in models:
-                run = elastic[(fem, amp)]
-                parts = run["peak_shear_along_across_t"].get(name)
-                cells.append(f"{run['peak_force_t'][name]:.0f}" + (f" ({parts[0]:.0f}, {parts[1]:.0f})" if parts else ""))
-        lines.append(row(name, f"{demand:.0f} (hinge {models[model]})", *cells))
-    lines += ["", f"The default, {amplitude:g} g, loads pier 2 with about the FEM's demand with the hinge fixed "
-              "(the forces do not grow in proportion to the sine: the deck lifts off its seats). The collapse at "
-              f"{record_peak:g} g beside the defaults (when each member lost 10 % of its springs, s):", "",
+        lines.append(row(name, f"{demand:.0f} (hinge {bridge.HINGE_LABELS[model]})",
+                         *(demand_cell(run, name) for _, run in runs)))
+    fixed, free = (elastic[(model, amplitude)]["peak_force_t"]["pier2"] for model in bridge.HINGE_LABELS)
+    lines += ["", f"At the default, {amplitude:g} g, pier 2 carries {fixed:.0f} t with the hinge fixed, "
+              f"{100 * fixed / pier2_demand:.0f} % of the FEM's {pier2_demand:.0f} t, and {free:.0f} t with it free "
+              f"({100 * free / pier2_demand:.0f} %). The collapse at {record_peak:g} g beside the defaults (when each "
+              "member lost 10 % of its springs, s):", "",
               *header_row("amplitude", *BRIDGE_RUN_COLUMNS, "outcome", "the whole sequence")]
     for run in (weaker, case):
         lines.append(row(f"{run['scene'].amplitude_g:g} g", *bridge_run_cells(run), outcome(run),
@@ -660,8 +670,7 @@ def write_report(doc, work, nprocs=2):
     finest_bridge = run_bridge(work, nprocs, **FINEST_BRIDGE)
     punching = [run_bridge(work, nprocs, punching_shear=strength) for strength in PUNCHING_SHEARS]
     elastic = {(model, amplitude): run_bridge(work, nprocs, elastic_model=model, amplitude_g=amplitude)
-               for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE)
-               for amplitude in (RECORD_PEAK_G, bridge.Bridge().amplitude_g)}
+               for model in bridge.HINGE_LABELS for amplitude in (RECORD_PEAK_G, bridge.Bridge().amplitude_g)}
     weaker = run_bridge(work, nprocs, amplitude_g=RECORD_PEAK_G)
     comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
@@ -670,7 +679,8 @@ def write_report(doc, work, nprocs=2):
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *demand_rows(elastic), *bridge_rows(bridge_case, copies), punching_row([bridge_case, *copies]),
+             *demand_rows(elastic, bridge_case["scene"].amplitude_g), *bridge_rows(bridge_case, copies),
+             punching_row([bridge_case, *copies]),
              *frame_paper_rows(cases),
              resolution_row(comparisons), *modes,
              *debris_rows(heaps, cases), "", *frames_section(cases, figures, names), *debris_section(heaps),

@@ -33,7 +33,8 @@ a crack's faces slide at the friction of concrete on concrete, as the loose elem
 elements weigh what the box weighs (Geometry.densities).
 
 The shaking: the bridge paper's 3 Hz sine in x, y and z at 1 g (the paper leaves the amplitude
-free: 1 g loads pier 2 as its FEM found, see amplitude_g's comment) for 8 s, then 4 s more
+free: at 1 g the undamaged bridge with the hinge fixed carries in pier 2 near the 3110 t its FEM
+found with the hinge free, see amplitude_g's comment) for 8 s, then 4 s more
 under gravity alone (see the duration's comment); the
 bridge's modes near 3 Hz damped at 2 % of critical (the equation of motion's C_i,
 materials.STRUCTURAL_DAMPING), which the springs' dashpots alone damp at 0.02 %.
@@ -62,10 +63,14 @@ TONNE_FORCE = 1000.0 * G
 BAR_18, HOOP_4 = 2.581e-3, 1.29e-4                    # m^2: the areas of a #18 and a #4 bar (ASTM A615)
 FREE, FIXED, DECK = 1, 2, 3    # atom types: the piers' free elements, the held ones, the deck's (lighter)
 HINGE_GAP = 0.1                                       # in element diameters
-# the bridge paper's FEM models (Fig. 3) as elastic_model gives them: 0 none (the collapse), 1 the
-# hinge fixed, 2 the hinge free
-ELASTIC_MODELS = (0, 1, 2)
-HINGE_FIXED, HINGE_FREE = 1, 2
+# elastic_model: the collapse, or the undamaged bridge as the bridge paper's FEM models (Fig. 3)
+# with the hinge fixed (1) and free (2)
+COLLAPSE, HINGE_FIXED, HINGE_FREE = 0, 1, 2
+ELASTIC_MODELS = (COLLAPSE, HINGE_FIXED, HINGE_FREE)
+HINGE_LABELS = {HINGE_FIXED: "fixed", HINGE_FREE: "free"}
+# the demands the bridge paper's FEM found (t): the peak shears of its Fig. 4, with the hinge free
+# (model 2), and the restrainers' tension with it fixed (model 1, in its text)
+FEM_DEMANDS_T = {"pier2": (3110.0, HINGE_FREE), "pier3": (1390.0, HINGE_FREE), "restrainers": (2750.0, HINGE_FIXED)}
 RESTRAINER_REACH = 1.08    # restrainers join elements up to 1.08 x the unsettled gap apart (no diagonals)
 # the members (their springs' groups in the reports): the deck, the piers, their joints with the
 # deck, the restrainers and the deck's springs across each column's punching perimeter, where the
@@ -125,19 +130,22 @@ class Bridge:
                                       "see member_coefficients)")
     frequency: float = parameter(3.0, "Hz", "sine frequency")
     # 1 g: the paper gives the sine's frequency, not its amplitude (its FEM's record, Newhall,
-    # peaked above 0.5 g), and its FEM found pier 2 loaded with 3110 t, 3.7 times its 830 t
-    # strength. The undamaged bridge (elastic_model, 2 ranks) carries in pier 2 at 0.5 g 1504 t
-    # with the hinge fixed and 1093 t with it free, under half of that; at 1 g 2916 t and 1747 t
-    # (the deck lifting off its seats: not in proportion), the fixed hinge's near the FEM's.
-    # Northridge's records near the site peaked at 0.6 g (Newhall) to nearly 1 g horizontally
-    # (Sylmar, the Olive View hospital's free field). At 1 g (the defaults and
-    # eight copies moved by 1 um, 2 ranks) pier 2 is crushed in the first strong cycle (10 % of
-    # its springs at 0.33 s), before the deck punches around pier 3 (half its perimeter at
-    # 0.53-0.55 s), pier 3 stands and the slab comes to rest on the ground in 9 of 9, and at r =
-    # 0.35 m the same sequence with the same times; at 0.5 g that whole sequence held in 1 of 9
-    # (the deck around pier 2 punched first, and pier 2 lost 10 % later), at 1.4 g in 2 of 3
+    # peaked above 0.5 g), and its FEM found pier 2 loaded with 3110 t with the hinge free, 3.7
+    # times its 830 t strength. The undamaged bridge (elastic_model, 2 ranks) carries in pier 2
+    # at 0.5 g 1504 t with the hinge fixed and 1093 t with it free; at 1 g 2916 t and 1747 t
+    # (56 % of the FEM's), and its restrainers 3504 t at 0.5 g and 10657 t at 1 g with the hinge
+    # fixed (the FEM's 2750 t): this bridge carries more of the shaking across it than along it,
+    # and its piers share it more evenly than the FEM's (doc/structures.md, "The sine's
+    # amplitude"). Northridge's records near the site: 0.6 g at Newhall, nearly 1 g horizontally
+    # at Sylmar's Olive View hospital (USGS fact sheet 068-03); a record peaks once, the sine
+    # holds its amplitude for 24 cycles. At 1 g (the defaults and eight copies moved by 1 um, 2
+    # ranks) pier 2 is crushed in the first strong cycle (10 % of its springs at 0.33 s), before
+    # the deck punches around pier 3 (half its perimeter at 0.53-0.55 s), pier 3 stands and the
+    # slab comes to rest on the ground in 9 of 9, and at r = 0.35 m the same sequence with the
+    # same times; at 0.5 g that whole sequence held in 1 of 9 (the deck around pier 2 punched
+    # first, and pier 2 lost 10 % later), at 1.4 g in 2 of 3
     amplitude_g: float = parameter(1.0, "g", "sine amplitude in x, y, z (see the module's doc)", flag="--amplitude")
-    elastic_model: int = parameter(0, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
+    elastic_model: int = parameter(COLLAPSE, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
                                    "edem break no), as the bridge paper's FEM models: 1 the hinge fixed (the "
                                    "restrainers unbreakable), 2 the hinge free (no restrainers); their peak forces "
                                    "are the demands that set the sine's amplitude", choices=ELASTIC_MODELS)
@@ -703,7 +711,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
     lines = [f"# SR-14 / I-5 south-end frame ({cited(BRIDGE)}), generated by edemgen bridge: {json.dumps(asdict(scene))}",
              *w.preamble(3, "s s s", ghosts), w.read_data("bridge.data", 2, 60),
              *w.pair_edem(contact), w.neighbor(f"{skin:.6g}"),
-             w.bond_style(("break no " if scene.elastic_model else "") + w.two_stage(scene.two_stage)
+             w.bond_style(("break no " if scene.elastic_model != COLLAPSE else "") + w.two_stage(scene.two_stage)
                           + w.failure_log(production.log_every))]
     lines += [w.bond_coeff(t, pore, member) for t, (member, pore) in enumerate(zip(BOND_TYPES, pores), start=1)]
     settle = round(scene.settle_time / springs.dt)
@@ -885,7 +893,8 @@ def member_forces(records):
     forces = {}
     for name, record in records.items():
         times, force = record.times, record.force
-        value = np.hypot(force[:, 0], force[:, 1]) if SECTIONS[name] == 2 else -force[:, 0]
+        # 0 - f, not -f: a section without springs (the free hinge's restrainers) reads 0 t, not -0 t
+        value = np.hypot(force[:, 0], force[:, 1]) if SECTIONS[name] == 2 else 0.0 - force[:, 0]
         forces[name] = (times, value / TONNE_FORCE)
     return forces
 
@@ -907,8 +916,8 @@ def forces_at_failure(sequence, forces, scene):
 def end_section_loads(geometry, pier, force, moment):
     """{"base", "top": the moment (N m) on the part of the column above that section, about its
     centre}, from the mid-height section's force and moment on the part above it: the column
-    between carries the same force (its own inertia, some 60 t of elements at 0.5 g, is a
-    twentieth of the shear the deck puts on it), so the moment changes by the force's lever
+    between carries the same force (its own inertia, some 60 t of elements at 1 g, is under a
+    tenth of the shear the deck puts on it), so the moment changes by the force's lever
     arm along the column."""
     below, above = geometry.pier_end_arms(pier)
     lever = np.array([-force[1], force[0], 0.0])    # (0, 0, 1) x force
@@ -1021,11 +1030,6 @@ def pier3_state(outdir, sequence, tolerance=STANDING_TOP_MOVED):
     return {"intact": intact, "top_moved_m": moved, "standing": bool(intact >= STANDING_INTACT and moved <= tolerance)}
 
 
-# the demands the bridge paper's FEM found (t): the peak shears of its Fig. 4, with the hinge free
-# (model 2), and the restrainers' tension with it fixed (model 1, in its text)
-FEM_DEMANDS_T = {"pier2": (3110.0, HINGE_FREE), "pier3": (1390.0, HINGE_FREE), "restrainers": (2750.0, HINGE_FIXED)}
-
-
 def plot_member_forces(path, forces, scene):
     def draw(ax):
         for name, strength in assigned_strengths(scene).items():
@@ -1034,7 +1038,8 @@ def plot_member_forces(path, forces, scene):
             ax.axhline(strength, color=line.get_color(), ls=":")
 
     pictures.plot(path, draw, "time (s)", "force (t): piers' shear at mid-height, restrainers' tension",
-                  "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears 3110 t and 1390 t)")
+                  "SR-14 / I-5: member forces (the bridge paper's Fig. 4: FEM peak shears "
+                  f"{FEM_DEMANDS_T['pier2'][0]:.0f} t and {FEM_DEMANDS_T['pier3'][0]:.0f} t)")
 
 
 def elevation(outdir, scene, geometry, dt, duration):
@@ -1065,7 +1070,7 @@ def report(outdir, scene, dt, duration):
                                        first_failed_end(outdir, pier)),
                     **debris_at_failure(debris[pier], sequence[pier]["first_failure_s"])}
              for pier in PIERS if sequence[pier]["first_failure_s"] is not None}
-    peaks = {name: max(float(force.max()), 0.0) if len(force) else 0.0 for name, (_, force) in forces.items()}
+    peaks = {name: float(force.max()) if len(force) else 0.0 for name, (_, force) in forces.items()}
     along_across = {pier: peak_shear_along_across(records[pier]) for pier in PIERS}
     at_failure = forces_at_failure(sequence, forces, scene)
     pier3 = pier3_state(outdir, sequence)
@@ -1082,6 +1087,7 @@ def report(outdir, scene, dt, duration):
     plot_member_forces(outdir / "member-forces.png", forces, scene)
     elevation(outdir, scene, geometry, dt, duration)
     ratio = peaks["pier2"] / peaks["pier3"] if peaks["pier3"] > 0 else float("nan")
+    (fem_pier2, _), (fem_pier3, _) = FEM_DEMANDS_T["pier2"], FEM_DEMANDS_T["pier3"]
     return "\n".join([members.summary_text(sequence), forces_text(at_failure), loads_text(loads),
                       pier3_text(pier3),
                       f"the span from the abutment to pier 3 at the end: {100 * on_ground:.0f} % of its deck "
@@ -1089,7 +1095,8 @@ def report(outdir, scene, dt, duration):
                       "peak shear at mid-height: " + ", ".join(
                           f"{pier.replace('pier', 'pier ')} {peaks[pier]:.0f} t (along the bridge "
                           f"{along_across[pier][0]:.0f} t, across it {along_across[pier][1]:.0f} t)" for pier in PIERS)
-                      + f", ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: 3110 t / 1390 t = 2.24); "
+                      + f", ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: {fem_pier2:.0f} t / "
+                      f"{fem_pier3:.0f} t = {fem_pier2 / fem_pier3:.2f}); "
                       f"the restrainers' peak tension {peaks['restrainers']:.0f} t"])
 
 
