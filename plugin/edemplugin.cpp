@@ -30,6 +30,7 @@
 #include "fix_edem_excite.h"
 #include "fix_edem_history_sync.h"
 #include "fix_edem_neigh_history.h"
+#include "fix_edem_update_special_bonds.h"
 #include "lammps.h"
 #include "pair_edem.h"
 #include "version.h"
@@ -70,6 +71,8 @@ const EDEMStyle STYLES[] = {
      (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMHistorySync, Fix>},
     {"fix", "EDEM_NEIGH_HISTORY", "EDEM contact history (internal)", nullptr,
      (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMNeighHistory, Fix>},
+    {"fix", "EDEM_UPDATE_SPECIAL_BONDS", "EDEM special-bond updates (internal)", nullptr,
+     (lammpsplugin_factory2 *) &make_with_arguments<FixEDEMUpdateSpecialBonds, Fix>},
     {"compute", "edem/springs", "EDEM spring counts", nullptr,
      (lammpsplugin_factory2 *) &make_with_arguments<ComputeEDEMSprings, Compute>},
     {"compute", "edem/stability", "EDEM time-step stability limit", nullptr,

@@ -921,6 +921,7 @@ void BondEDEM::init_style()
   if (force->newton_bond && break_flag)
     error->all(FLERR, "{} with break yes requires newton bond off (newton on off)", STYLE);
   check_special_weights();
+  use_edem_special_bonds_update();
   BondBPM::init_style();
   pack_coefficients();
   check_bars_need_cracks();
@@ -970,6 +971,19 @@ void BondEDEM::check_special_weights()
                "{}: with overlay/pair yes the pair style computes the element springs "
                "between bonded elements: use special_bonds lj/coul 1 1 1",
                STYLE);
+}
+
+// BondBPM's init replaces its placeholder fix with BPM's fix UPDATE_SPECIAL_BONDS unless a fix of
+// that style exists: EDEM's (fix_edem_update_special_bonds.h) takes the placeholder's place first,
+// and BondBPM then uses it, and deletes it with this style.
+void BondEDEM::use_edem_special_bonds_update()
+{
+  if (ignore_special_flag || !break_flag || overlay_flag || !id_fix_dummy_special) return;
+  if (!modify->get_fix_by_style("UPDATE_SPECIAL_BONDS").empty()) return;
+  id_fix_update_special_bonds = utils::strdup(std::string(id_fix_dummy_special) + "_EDEM");
+  modify->replace_fix(id_fix_dummy_special,
+                      fmt::format("{} all EDEM_UPDATE_SPECIAL_BONDS", id_fix_update_special_bonds),
+                      0);
 }
 
 // with overlay/pair no and pair_style edem, this style computes the element springs of the

@@ -180,6 +180,7 @@ class BondEDEM : public BondBPM {
   static constexpr double WARNING_MARGIN = 0.9;
   bool warned_time_step;
   void check_special_weights();
+  void use_edem_special_bonds_update();
   void find_element_springs();
   int find_bond(int i, int j);
 };

@@ -161,6 +161,22 @@ def test_same_failures_and_positions_on_more_ranks(reference, tmp_path, nprocs):
     assert np.abs(other_positions - positions).max() < 1e-10
 
 
+# compute group/group's occasional neighbour list, kept between the thermo steps it is used on
+SIDES = "compute sides left group/group right\nthermo_style custom step c_springs[1] c_sides\n"
+
+
+@pytest.mark.parametrize("nprocs", [2, 4])
+def test_springs_fail_beside_an_occasional_neighbour_list(reference, tmp_path, nprocs):
+    """The springs that fail leave the special bonds through EDEM's fix (the neighbour lists
+    updated, compute group/group's occasional list left to its next build): the same run as
+    without the compute."""
+    model, positions, _ = reference
+    workdir, screen = run_block(tmp_path, f"{model}-sides-np{nprocs}", model, nprocs,
+                                RUN + SIDES + "run 2000\n" + DUMP + "info fixes\n")
+    assert re.search(r"style = EDEM_UPDATE_SPECIAL_BONDS\b", screen)
+    assert np.abs(np.array(read_sorted_dump(workdir / "final.dump")) - positions).max() < 1e-10
+
+
 @pytest.mark.parametrize("dashpots, tolerance", [("0 0", 1e-10), (DASHPOTS, 1e-6)])
 def test_restart_in_the_middle_equals_uninterrupted_run(reference, tmp_path, dashpots, tolerance):
     """Without dashpots the restarted run equals the uninterrupted one to round-off. With them

@@ -17,7 +17,7 @@ from edemgen import lammps_run
 PLUGIN = pathlib.Path(os.environ.get("EDEM_PLUGIN", "build/edemplugin.so"))
 PLAIN_LMP = pathlib.Path(os.environ.get("EDEM_PLAIN_LMP", "build/plain-lammps/lmp"))
 EXAMPLES = SOURCE_DIR / "examples" / "edem"
-STYLES = ("bond edem", "pair edem", "fix edem/excite", "fix EDEM_HISTORY_SYNC",
+STYLES = ("bond edem", "pair edem", "fix edem/excite", "fix EDEM_HISTORY_SYNC", "fix EDEM_UPDATE_SPECIAL_BONDS",
           "compute edem/springs", "compute edem/stability", "command create_pore_springs")
 
 
