@@ -142,8 +142,10 @@ class Bridge:
     # ranks) pier 2 is crushed in the first strong cycle (10 % of its springs at 0.33 s), before
     # the deck punches around pier 3 (half its perimeter at 0.53-0.55 s), pier 3 stands and the
     # slab comes to rest on the ground in 9 of 9, and at r = 0.35 m the same sequence with the
-    # same times; at 0.5 g that whole sequence held in 1 of 9 (the deck around pier 2 punched
-    # first, and pier 2 lost 10 % later), at 1.4 g in 2 of 3
+    # same times (at r = 0.25 m pier 3 stands and the slab comes down, but the deck punches
+    # around pier 3 at 0.38 s, before pier 2 loses 10 %, at 1.66 s); at 0.5 g that whole
+    # sequence held in 1 of 9 (the deck around pier 2 punched first, and pier 2 lost 10 %
+    # later), at 1.4 g in 2 of 3
     amplitude_g: float = parameter(1.0, "g", "sine amplitude in x, y, z (see the module's doc)", flag="--amplitude")
     elastic_model: int = parameter(COLLAPSE, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
                                    "edem break no), as the bridge paper's FEM models: 1 the hinge fixed (the "
