@@ -15,7 +15,8 @@
    compute runs) keep the atom indices and the size of their last build; after atoms have moved
    between processors a processor can own more atoms than such a list holds, and the update read
    past its end (a crash of the bridge at r = 0.25 m). They need no update: each is built
-   again, from the special bonds, before it is used.
+   again before it is used, from the special bonds, as any list built after a spring broke is
+   (these drop the spring at the next reneighboring, the base class's pre_exchange).
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

@@ -260,7 +260,7 @@ def demand_rows(elastic, amplitude):
     loaded beyond their strengths, and how the shear was shared between the piers."""
     fixed, free = (elastic[(model, amplitude)] for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE))
     peak_fixed, peak_free = fixed["peak_force_t"], free["peak_force_t"]
-    strengths = bridge.assigned_strengths(bridge.Bridge())
+    strengths = bridge.assigned_strengths(fixed["scene"])
     (pier2_demand, _), (pier3_demand, _), (restrainer_demand, _) = (bridge.FEM_DEMANDS_T[name] for name in
                                                                       ("pier2", "pier3", "restrainers"))
     exceeded = peak_fixed["restrainers"] > strengths["restrainers"] and peak_free["pier2"] > strengths["pier2"]
@@ -526,9 +526,14 @@ def punching_section(case, punching):
              "sequence happened (pier 2 lost 10 % of its springs before the perimeter around pier 3 lost half of "
              "its, pier 3 standing, the slab on the ground):", "",
              *header_row("punching shear", *BRIDGE_RUN_COLUMNS, "outcome", "the whole sequence")]
-    for run in (case, *punching):
-        lines.append(row(punching_label(run), *bridge_run_cells(run), outcome(run), yes_no(papers_whole_sequence(run))))
+    lines += [sequence_row(punching_label(run), run) for run in (case, *punching)]
     return [*lines, ""]
+
+
+def sequence_row(label, run):
+    """A bridge run's row in the tables that end with whether the paper's whole sequence
+    happened (BRIDGE_RUN_COLUMNS, the outcome, papers_whole_sequence)."""
+    return row(label, *bridge_run_cells(run), outcome(run), yes_no(papers_whole_sequence(run)))
 
 
 def demand_cell(run, member):
@@ -566,9 +571,7 @@ def amplitude_section(case, elastic, weaker):
               f"({100 * free / pier2_demand:.0f} %). The collapse at {record_peak:g} g beside the defaults (when each "
               "member lost 10 % of its springs, s):", "",
               *header_row("amplitude", *BRIDGE_RUN_COLUMNS, "outcome", "the whole sequence")]
-    for run in (weaker, case):
-        lines.append(row(f"{run['scene'].amplitude_g:g} g", *bridge_run_cells(run), outcome(run),
-                         yes_no(papers_whole_sequence(run))))
+    lines += [sequence_row(f"{run['scene'].amplitude_g:g} g", run) for run in (weaker, case)]
     return [*lines, ""]
 
 

@@ -149,8 +149,8 @@ class Bridge:
     amplitude_g: float = parameter(1.0, "g", "sine amplitude in x, y, z (see the module's doc)", flag="--amplitude")
     elastic_model: int = parameter(COLLAPSE, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
                                    "edem break no), as the bridge paper's FEM models: 1 the hinge fixed (the "
-                                   "restrainers unbreakable), 2 the hinge free (no restrainers); their peak forces "
-                                   "are the demands that set the sine's amplitude", choices=ELASTIC_MODELS)
+                                   "restrainers unbreakable), 2 the hinge free (no restrainers); their peak forces, "
+                                   "beside the FEM's, are how the sine's amplitude was chosen", choices=ELASTIC_MODELS)
     modal_damping: float = parameter(materials.STRUCTURAL_DAMPING, "", "damping of the bridge's modes near the "
                                      "sine's frequency, a share of critical (the equation of motion's C_i; "
                                      "materials.STRUCTURAL_DAMPING)")
