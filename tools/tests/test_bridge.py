@@ -152,6 +152,22 @@ def test_the_undamaged_bridge_of_the_fems_two_hinge_models(tmp_path):
         peaks = json.loads((folder / "failure-sequence.json").read_text())["peak_force_t"]
         assert (peaks["restrainers"] > 0) == (model != bridge.HINGE_FREE), model
         assert f"the restrainers' peak tension {peaks['restrainers']:.0f} t" in text and "-0 t" not in text
+        # the piers' drift is recorded in the undamaged bridge only
+        assert ("fix             drift all ave/time" in script) == (model != 0)
+        lateral = json.loads((folder / "failure-sequence.json").read_text())["lateral_response"]
+        assert (lateral is None) == (model == 0)
+        if lateral:
+            # the run ends within the sine's ramp: no stiffness after it, the drifts of the ramp
+            assert lateral["stiffness_GN_per_m"]["pier2"] == [None, None] and "pier 2 is - times as stiff" in text
+            assert all(0.0 < drift < 0.2e3 for pier in bridge.PIERS for drift in lateral["peak_drift_mm"][pier])
+            # over the ramp the shear opposes the drift across the bridge, and the shorter pier 2 is
+            # the stiffer (along it, at r = 1 m, a column is a single chain of elements)
+            times, drift, _ = bridge.pier_drift(folder, summary["dt"])
+            assert lateral["hinge_lift_mm"] >= 0.0
+            records = bridge.section_records(folder, summary["dt"])
+            _, (pier2, _) = bridge.pier_stiffness(records["pier2"], times, drift["pier2"], 0.0)
+            _, (pier3, _) = bridge.pier_stiffness(records["pier3"], times, drift["pier3"], 0.0)
+            assert pier2 > pier3 > 0, (pier2, pier3)
     assert failures[0] > 0 and failures[bridge.HINGE_FIXED] == failures[bridge.HINGE_FREE] == 0
     with pytest.raises(ParameterError, match="elastic_model = 3 must be one of 0, 1, 2"):
         replace(shaken, elastic_model=3).validate()
@@ -236,6 +252,42 @@ def test_member_forces_sum_the_force_across_each_section(tmp_path):
     assert record.pore_peak_share[0] == pytest.approx(np.hypot(3, 1) * 2 / np.hypot(1, -1))
     force, moment, pore, _ = record.at(5.0)
     assert force == pytest.approx(record.force[0]) and pore == pytest.approx(record.pore_force[0])
+
+
+def test_a_piers_stiffness_is_its_shear_over_its_drift(tmp_path):
+    """pier_drift reads the tops' record from the settled state; pier_stiffness fits the shear
+    that opposes the drift after the ramp (before it, a shear that does not follow the drift)."""
+    dt, every = 0.001, 10
+    steps = np.arange(0, 2001, every)
+    t = steps * dt
+    drift = {"pier2": np.c_[0.02 * np.sin(6 * np.pi * t), 0.01 * np.cos(6 * np.pi * t) - 0.01],
+             "pier3": np.c_[0.03 * t * np.sin(6 * np.pi * t), 0.05 * np.sin(6 * np.pi * t)]}
+    settled = {"pier2": (50.0, 0.1), "pier3": (105.0, -0.2)}
+    rise = np.maximum(0.0, 0.1 * np.sin(6 * np.pi * t))    # the deck's end lifting off its seat
+    columns = ([steps] + [settled[pier][axis] + drift[pier][:, axis] for pier in bridge.PIERS for axis in (0, 1)]
+               + [14.0 + rise])
+    np.savetxt(tmp_path / bridge.DRIFT_FILE, np.c_[tuple(columns)], header="TimeStep ...")
+    times, read, lift = bridge.pier_drift(tmp_path, dt)
+    assert times == pytest.approx(t) and lift == pytest.approx(rise, abs=1e-12)
+    for pier in bridge.PIERS:
+        assert read[pier] == pytest.approx(drift[pier], abs=1e-12)
+    # the shear of a 0.2 GN/m along, 0.5 GN/m across pier, and before 0.5 s a shear that does not follow
+    k = np.array([0.2e9, 0.5e9])
+    record_times = np.arange(0.0, 2.0, 0.002)
+    u = np.c_[tuple(np.interp(record_times, t, drift["pier2"][:, axis]) for axis in (0, 1))]
+    # on a shear the pier carries at rest (the settled state's first record)
+    at_rest = np.array([3e6, -1e6])
+    force = at_rest - k * u
+    force[(record_times > 0.0) & (record_times < 0.5)] = 1e7
+    record = bridge.SectionRecord(record_times, np.c_[force, np.zeros(len(record_times))], *[None] * 4)
+    fits = bridge.pier_stiffness(record, times, read["pier2"], 0.5)
+    assert [k for k, _ in fits] == pytest.approx(k, rel=1e-6) and [r2 for _, r2 in fits] == pytest.approx([1.0, 1.0])
+    (along, r2), _ = bridge.pier_stiffness(record, times, read["pier2"], 0.0)
+    assert abs(along - k[0]) > 0.2 * k[0] and r2 < 0.5, (along, r2)
+    assert bridge.pier_stiffness(record, times, read["pier2"], 2.5) == [(None, None), (None, None)]
+    # the section's record past the drift's end is left out, not read against the last drift
+    longer = bridge.SectionRecord(np.r_[record_times, 2.5], np.r_[record.force, [[9e9, 9e9, 0.0]]], *[None] * 4)
+    assert [k for k, _ in bridge.pier_stiffness(longer, times, read["pier2"], 0.5)] == pytest.approx(k, rel=1e-6)
 
 
 def test_a_column_in_double_curvature_has_equal_and_opposite_end_moments():
@@ -440,7 +492,8 @@ def test_the_debris_force_at_a_piers_failure_and_after_it():
     (dict(pier2_height=13.0), "pier 2"), (dict(radius=-1), "radius"), (dict(deck_area=0.0), "deck_area"),
     (dict(hoop_spacing=0.0), "hoop_spacing"), (dict(column_bars=-1), "column_bars"),
     (dict(shaking=13.0), "at most the duration"), (dict(shaking=4.1), "half periods"),
-    (dict(punching_shear=0.0), "punching_shear")])
+    (dict(punching_shear=0.0), "punching_shear"), (dict(shaken_axes=""), "shaken_axes"),
+    (dict(shaken_axes="xw"), "shaken_axes = 'xw' must name each of x, y, z"), (dict(shaken_axes="xx"), "at most once")])
 def test_bad_parameters(kwargs, message):
     with pytest.raises(ParameterError, match=message):
         bridge.Bridge(**kwargs).validate()
@@ -449,3 +502,12 @@ def test_bad_parameters(kwargs, message):
 def test_the_shaking_may_stop_at_any_half_period_or_last_the_run():
     bridge.Bridge(shaking=4.5).validate()                 # 27 half periods of 3 Hz
     bridge.Bridge(shaking=None).validate()
+
+
+def test_the_sine_shakes_the_axes_named(tmp_path):
+    """--shaken-axes: fix edem/excite's amplitude on the named axes, NULL on the others."""
+    scene = bridge.Bridge(radius=1.0, duration=0.1, shaking=None, settle_time=0.01, amplitude_g=0.5)
+    for axes, amplitudes in (("xyz", "4.90332 4.90332 4.90332"), ("x", "4.90332 NULL NULL"), ("zx", "4.90332 NULL 4.90332")):
+        folder = tmp_path / axes
+        bridge.generate(replace(scene, shaken_axes=axes), folder)
+        assert f"edem/excite sine 3.0 {amplitudes} ramp" in (folder / "in.bridge").read_text()

@@ -115,28 +115,46 @@ def test_pier_2_row_gives_its_loads_and_its_sections_strength_under_them():
 def undamaged(pier2, pier3, restrainers, amplitude=1.0, model=bridge.HINGE_FIXED):
     return {"peak_force_t": {"pier2": pier2, "pier3": pier3, "restrainers": restrainers},
             "peak_shear_along_across_t": {"pier2": [0.4 * pier2, 0.9 * pier2], "pier3": [0.3 * pier3, 0.95 * pier3]},
+            "lateral_response": {"stiffness_GN_per_m": {"pier2": [0.18, 0.4], "pier3": [0.072, None]},
+                                 "fit_r2": {"pier2": [0.98, 0.94], "pier3": [0.8, None]},
+                                 "peak_drift_mm": {"pier2": [20.0, 25.0], "pier3": [21.0, 50.0]},
+                                 "height_cubed_ratio": 2.6, "hinge_lift_mm": 190.0},
             "scene": bridge.Bridge(amplitude_g=amplitude, elastic_model=model)}
+
+
+# the undamaged bridge shaken along the bridge and up, and along it alone
+COMPONENTS = {"xz": undamaged(1200.0, 1000.0, 0.0, model=bridge.HINGE_FREE),
+              "x": {**undamaged(1000.0, 500.0, 0.0, model=bridge.HINGE_FREE),
+                    "lateral_response": {"hinge_lift_mm": 2.0}}}
 
 
 def test_the_demand_rows_compare_the_undamaged_bridge_with_the_papers_fem():
     fixed, free = bridge.HINGE_FIXED, bridge.HINGE_FREE
     # the restrainers and pier 2 beyond their strengths, pier 2 taking 2.2 times pier 3's shear
     runs = {(fixed, 1.0): undamaged(2900.0, 2200.0, 9000.0), (free, 1.0): undamaged(3100.0, 1400.0, 0.0, model=free)}
-    rows = structures.demand_rows(runs, 1.0)
+    rows = structures.demand_rows(runs, 1.0, COMPONENTS)
     assert verdicts(rows) == ["yes", "yes"]
     assert "(1 g): the restrainers 9000 t with the hinge fixed; pier 2 3100 t with it free (2900 t fixed)" in rows[0]
     assert "3100 t / 1400 t = 2.21 (fixed: 1.32); along the bridge 1240 t / 420 t = 2.95, across it" in rows[1]
+    # why: the stiffnesses' ratio (a missing one a dash) and the drifts'
+    assert ("pier 2 is 2.50 times as stiff as pier 3 along the bridge and - times across it (the change of its "
+            "mid-height shear over its top's drift; the cube of their free heights: 2.60), and pier 3's top drifts "
+            "1.05 times as far as pier 2's along the bridge, 2.00 times across it") in rows[1]
+    # and under the FEM's components
+    assert ("shaken along the bridge and up, as the FEM was (`--shaken-axes xz`): 1200 t / 1000 t = 1.20, the deck's "
+            "end rising 190 mm off the hinge's seat; shaken along it alone (`--shaken-axes x`): 1000 t / 500 t = 2.00, "
+            "the deck's end rising 2 mm off the hinge's seat") in rows[1]
     # the piers sharing the shear evenly: the FEM's 2.24 not met
     runs[(free, 1.0)] = undamaged(1750.0, 1650.0, 0.0, model=free)
-    assert verdicts(structures.demand_rows(runs, 1.0)) == ["yes", "no"]
+    assert verdicts(structures.demand_rows(runs, 1.0, COMPONENTS)) == ["yes", "no"]
     # pier 2 loaded below its 830 t with the hinge free, or the restrainers below their 1382 t
     runs[(free, 1.0)] = undamaged(800.0, 400.0, 0.0, model=free)
-    assert verdicts(structures.demand_rows(runs, 1.0))[0] == "no"
+    assert verdicts(structures.demand_rows(runs, 1.0, COMPONENTS))[0] == "no"
     runs[(free, 1.0)], runs[(fixed, 1.0)] = undamaged(3100.0, 1400.0, 0.0, model=free), undamaged(2900.0, 2200.0, 1300.0)
-    assert verdicts(structures.demand_rows(runs, 1.0))[0] == "no"
+    assert verdicts(structures.demand_rows(runs, 1.0, COMPONENTS))[0] == "no"
     # the rows read the runs at the amplitude they are given
     runs[(fixed, 0.5)], runs[(free, 0.5)] = undamaged(1500.0, 1300.0, 3500.0), undamaged(1100.0, 1000.0, 0.0, model=free)
-    assert "(0.5 g): the restrainers 3500 t" in structures.demand_rows(runs, 0.5)[0]
+    assert "(0.5 g): the restrainers 3500 t" in structures.demand_rows(runs, 0.5, COMPONENTS)[0]
 
 
 def test_the_amplitude_section_tabulates_the_demands_and_the_collapse_at_the_records_peaks():

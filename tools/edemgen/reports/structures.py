@@ -46,7 +46,8 @@ def yes_no(flag):
 
 def case_folder(work, name, changes):
     """The work folder of a case: the scene's name and what differs from its defaults."""
-    return pathlib.Path(work) / (name + "".join(f"-{key}{value:g}" for key, value in changes.items()))
+    return pathlib.Path(work) / (name + "".join(f"-{key}{value if isinstance(value, str) else format(value, 'g')}"
+                                                for key, value in changes.items()))
 
 
 def run_frame(work, kind, nprocs, **changes):
@@ -113,6 +114,10 @@ PUNCHING_SHEARS = (ACI_PRESTRESSED_BOX, ACI_NOMINAL_CAP, ACI_STUDDED_CAP, bridge
 # the sine's amplitude the scene took before its default was set by pier 2's demand (g): the
 # paper's record's peaks, "more than 0.5 g"; the undamaged bridge is run at it and at the default
 RECORD_PEAK_G = 0.5
+# the bridge paper's FEM took its record's horizontal and vertical components, its beam resting on
+# the hinge's seat: the undamaged bridge with the hinge free, at the default amplitude, shaken
+# along the bridge and up, and along it alone (--shaken-axes)
+FEM_COMPONENTS = {"xz": "along the bridge and up, as the FEM was", "x": "along it alone"}
 SAME_TIME = 0.2       # a member's 10 % time at the finer resolution "the same": within this share
 
 
@@ -254,10 +259,11 @@ def bridge_rows(case, copies=()):
                 yes_no(abs(shear / capacity - 1.0) < 0.2))]
 
 
-def demand_rows(elastic, amplitude):
+def demand_rows(elastic, amplitude, components):
     """The bridge paper's FEM demands beside the undamaged bridge's peak forces under the sine of
     `amplitude` (elastic: {(FEM model, amplitude): run}): that the restrainers and pier 2 were
-    loaded beyond their strengths, and how the shear was shared between the piers."""
+    loaded beyond their strengths, and how the shear was shared between the piers, also under
+    the FEM's components of the sine (components: {shaken axes: run}, FEM_COMPONENTS)."""
     fixed, free = (elastic[(model, amplitude)] for model in (bridge.HINGE_FIXED, bridge.HINGE_FREE))
     peak_fixed, peak_free = fixed["peak_force_t"], free["peak_force_t"]
     strengths = bridge.assigned_strengths(fixed["scene"])
@@ -277,7 +283,19 @@ def demand_rows(elastic, amplitude):
                 f"the undamaged bridge with the hinge free: {peak_free['pier2']:.0f} t / {peak_free['pier3']:.0f} t "
                 f"= {ratio:.2f} (fixed: {peak_fixed['pier2'] / peak_fixed['pier3']:.2f}); along the bridge "
                 f"{along2:.0f} t / {along3:.0f} t = {along2 / along3:.2f}, across it {across2:.0f} t / "
-                f"{across3:.0f} t = {across2 / across3:.2f}", yes_no(abs(ratio / fem_ratio - 1.0) < 0.2))]
+                f"{across3:.0f} t = {across2 / across3:.2f}; " + bridge.sharing_text(free["lateral_response"])
+                + "; " + components_text(components), yes_no(abs(ratio / fem_ratio - 1.0) < 0.2))]
+
+
+def components_text(components):
+    """The piers' share of the shear under the FEM's components of the sine (demand_rows), and how
+    far the deck's end rose off the hinge's seat."""
+    def share(run):
+        peaks = run["peak_force_t"]
+        return (f"{peaks['pier2']:.0f} t / {peaks['pier3']:.0f} t = {peaks['pier2'] / peaks['pier3']:.2f}, the deck's "
+                f"end rising {run['lateral_response']['hinge_lift_mm']:.0f} mm off the hinge's seat")
+    return "; ".join(f"shaken {label} (`--shaken-axes {axes}`): {share(components[axes])}"
+                     for axes, label in FEM_COMPONENTS.items())
 
 
 def papers_whole_sequence(run):
@@ -675,6 +693,8 @@ def write_report(doc, work, nprocs=2):
     elastic = {(model, amplitude): run_bridge(work, nprocs, elastic_model=model, amplitude_g=amplitude)
                for model in bridge.HINGE_LABELS for amplitude in (RECORD_PEAK_G, bridge.Bridge().amplitude_g)}
     weaker = run_bridge(work, nprocs, amplitude_g=RECORD_PEAK_G)
+    components = {axes: run_bridge(work, nprocs, elastic_model=bridge.HINGE_FREE, shaken_axes=axes)
+                  for axes in FEM_COMPONENTS}
     comparisons = resolution_comparisons(cases, finer, bridge_case, finer_bridge)
     names = {kind: frame_figure(figures, case) for kind, case in cases.items()}
     heap_figure(figures, work)
@@ -682,7 +702,7 @@ def write_report(doc, work, nprocs=2):
     modes = mode_rows(cases)
     lines = [*introduction(nprocs), "## The papers' claims", "",
              *header_row("claim (the paper, in our words)", "measured here", "matches"),
-             *demand_rows(elastic, bridge_case["scene"].amplitude_g), *bridge_rows(bridge_case, copies),
+             *demand_rows(elastic, bridge_case["scene"].amplitude_g, components), *bridge_rows(bridge_case, copies),
              punching_row([bridge_case, *copies]),
              *frame_paper_rows(cases),
              resolution_row(comparisons), *modes,
@@ -713,10 +733,12 @@ def write_report(doc, work, nprocs=2):
                "bridge_undamaged": [{"elastic_model": model, "amplitude_g": amplitude,
                                      **{k: run[k] for k in ("peak_force_t", "peak_shear_along_across_t")}}
                                     for (model, amplitude), run in elastic.items()],
+               "bridge_undamaged_components": [{"shaken_axes": axes, **{k: run[k] for k in ("peak_force_t", "lateral_response")}}
+                                               for axes, run in components.items()],
                "bridge_record_peak": {"amplitude_g": RECORD_PEAK_G,
                                       **{k: weaker[k] for k in ("members", "pier3", "span_on_ground")}}}
     (figures / "structures.json").write_text(json.dumps(numbers, indent=2) + "\n")
     for case in (*cases.values(), bridge_case, *copies, *finer.values(), finer_bridge, finest_bridge, *punching,
-                 *elastic.values(), weaker):
+                 *elastic.values(), weaker, *components.values()):
         shutil.rmtree(case["folder"] / "view", ignore_errors=True)
     return report

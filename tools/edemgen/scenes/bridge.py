@@ -32,7 +32,7 @@ a crack's faces slide at the friction of concrete on concrete, as the loose elem
 (materials.Debris: 0.6), not at the small mu that sets the intact piers' strength. The deck's
 elements weigh what the box weighs (Geometry.densities).
 
-The shaking: the bridge paper's 3 Hz sine in x, y and z at 1 g (the paper leaves the amplitude
+The shaking: the bridge paper's 3 Hz sine in x, y and z (shaken_axes) at 1 g (the paper leaves the amplitude
 free: at 1 g the undamaged bridge with the hinge fixed carries in pier 2 near the 3110 t its FEM
 found with the hinge free, see amplitude_g's comment) for 8 s, then 4 s more
 under gravity alone (see the duration's comment); the
@@ -136,7 +136,11 @@ class Bridge:
     # (56 % of the FEM's), and its restrainers 3504 t at 0.5 g and 10657 t at 1 g with the hinge
     # fixed (the FEM's 2750 t): this bridge carries more of the shaking across it than along it,
     # and its piers share it more evenly than the FEM's (doc/structures.md, "The sine's
-    # amplitude"). Northridge's records near the site: 0.6 g at Newhall, nearly 1 g horizontally
+    # amplitude"). Pier 2 is the stiffer, 2.43 times pier 3 along the bridge and 1.73 times
+    # across it (lateral_response, hinge free, 1 g), but across it pier 3's top drifts 1.71
+    # times as far as pier 2's (along it 1.05): as if the deck turned in plan about the
+    # abutment, from which pier 3 stands 2.1 times as far (shaken_axes gives the sine of the
+    # FEM's components). Northridge's records near the site: 0.6 g at Newhall, nearly 1 g horizontally
     # at Sylmar's Olive View hospital (USGS fact sheet 068-03); a record peaks once, the sine
     # holds its amplitude for 24 cycles. At 1 g (the defaults and eight copies moved by 1 um, 2
     # ranks) pier 2 is crushed in the first strong cycle (10 % of its springs at 0.33 s), before
@@ -146,7 +150,15 @@ class Bridge:
     # around pier 3 at 0.38 s, before pier 2 loses 10 %, at 1.66 s); at 0.5 g that whole
     # sequence held in 1 of 9 (the deck around pier 2 punched first, and pier 2 lost 10 %
     # later), at 1.4 g in 2 of 3
-    amplitude_g: float = parameter(1.0, "g", "sine amplitude in x, y, z (see the module's doc)", flag="--amplitude")
+    amplitude_g: float = parameter(1.0, "g", "sine amplitude on each shaken axis (see the module's doc)", flag="--amplitude")
+    # the bridge paper's FEM took its record's horizontal and vertical components; the field
+    # reports say the motion was mainly along the bridge. The undamaged bridge, hinge free, 1 g
+    # (doc/structures.md): pier 2 carries 2.10 times pier 3's peak shear shaken along the bridge
+    # and up (xz; the FEM's 2.24), 1.75 times along it alone and 1.06 with all three axes, where
+    # across the bridge the piers carry alike; the vertical sine lifts the deck's end off the
+    # hinge's seat (349 mm with xz, 1 mm with x alone). At 0.5 g (4 s) the share is another: 1.21
+    # shaken xz, 2.01 along alone (the shear's change from rest along the bridge)
+    shaken_axes: str = parameter("xyz", "", "the axes the sine shakes: x along the bridge, y across it, z up")
     elastic_model: int = parameter(COLLAPSE, "", "0: the collapse; 1, 2: the undamaged bridge, no spring failing (bond_style "
                                    "edem break no), as the bridge paper's FEM models: 1 the hinge fixed (the "
                                    "restrainers unbreakable), 2 the hinge free (no restrainers); their peak forces, "
@@ -167,6 +179,11 @@ class Bridge:
     seed: int = parameter(1, "", "the perturbation's random seed")
     restart_every: float = restart_every_option()
 
+    @property
+    def undamaged(self):
+        """The undamaged bridge of the FEM's models (elastic_model 1, 2): no spring fails."""
+        return self.elastic_model != COLLAPSE
+
     def validate(self):
         materials.Material(self.E, self.nu, self.rho)
         materials.check_damping(self.modal_damping)
@@ -179,6 +196,9 @@ class Bridge:
             raise ParameterError(f"perturb = {self.perturb} must be >= 0")
         if not self.seed > 0:
             raise ParameterError(f"seed = {self.seed} must be a positive integer")
+        if not self.shaken_axes or set(self.shaken_axes) - set("xyz") or len(set(self.shaken_axes)) < len(self.shaken_axes):
+            raise ParameterError(f"shaken_axes = '{self.shaken_axes}' must name each of x, y, z at most once, "
+                                 "and one at least")
         if self.elastic_model not in ELASTIC_MODELS:
             raise ParameterError(f"elastic_model = {self.elastic_model} must be one of {', '.join(map(str, ELASTIC_MODELS))}")
         if not self.punching_shear > 0:
@@ -455,7 +475,7 @@ def column_offsets(scene, d):
 
 def double_curvature_span(geometry, pier):
     """Half the column's free height (m), between its base section and the deck."""
-    return 0.5 * sum(geometry.pier_end_arms(pier))
+    return 0.5 * free_height(geometry, pier)
 
 
 def member_coefficients(scene, geometry, springs):
@@ -668,6 +688,116 @@ def largest_debris_force(record, start=-math.inf, end=math.inf):
     return float(force[k]), float(times[k])
 
 
+# the drift of each pier's top (its highest layer, under the deck) over its held base, recorded
+# in the undamaged bridge (Bridge.undamaged) with the sections: the piers' lateral stiffness
+# (pier_stiffness), which shares the deck's inertia between them
+DRIFT_FILE = "drift.txt"
+# a top that moved less than this (m) did not drift: no stiffness or drift ratio is read from it
+STILL = 1e-6
+
+
+def top_layer(kind, layer, pier):
+    """Which elements are the pier's top layer, under the deck (layers count down from it)."""
+    return (kind == pier) & (layer == 0)
+
+
+def drift_lines(geometry):
+    """Groups of the piers' top layers and variables of their centres along and across the bridge."""
+    lines = []
+    for pier in PIERS:
+        lines.append(id_group(f"{pier}_top", geometry.ids(top_layer(geometry.kind, geometry.layer, pier))))
+        lines += [w.command("variable", f"{pier}_top_{axis} equal xcm({pier}_top,{axis})") for axis in "xy"]
+    return [*lines, w.command("variable", "deck_end_z equal xcm(deck_end,z)")]
+
+
+def drift_records(every):
+    """The record of the piers' tops (pier_drift), every `every` steps from the shaking's start."""
+    return [w.command("fix", f"drift all ave/time {every} 1 {every}",
+                      *(f"v_{pier}_top_{axis}" for pier in PIERS for axis in "xy"), "v_deck_end_z", "file", DRIFT_FILE)]
+
+
+def pier_drift(outdir, dt):
+    """(times (s), {pier: its top's drift along and across the bridge (m), one row a record},
+    the rise of the deck's end at the hinge (m)), from the settled state of the first record."""
+    rows = np.loadtxt(pathlib.Path(outdir) / DRIFT_FILE, ndmin=2)
+    drift = rows[:, 1:] - rows[0, 1:]
+    return rows[:, 0] * dt, {pier: drift[:, 2 * k:2 * k + 2] for k, pier in enumerate(PIERS)}, drift[:, 2 * len(PIERS)]
+
+
+def pier_stiffness(record, times, drift, start):
+    """A pier's lateral stiffness along and across the bridge: [(k in N/m, the fit's R^2)], the
+    least-squares ratio of the change of its mid-height shear from the settled state's (its
+    SectionRecord's first row: the piers on the deck's grade carry a shear at rest) to its top's
+    drift (pier_drift: the base is held), from `start` (s) to the drift record's end; the force
+    on the column above the section opposes the drift. (None, None) where the top did not drift
+    in that time (by STILL: a run that ends within the sine's ramp, an axis not shaken)."""
+    keep = (record.times >= start) & (record.times <= times[-1])
+    fits = []
+    for axis in (0, 1):
+        u = np.interp(record.times[keep], times, drift[:, axis])
+        change = record.force[keep, axis] - record.force[0, axis]
+        if not np.abs(u).max(initial=0.0) > STILL:
+            fits.append((None, None))
+            continue
+        k = -float(np.dot(change, u) / np.dot(u, u))
+        spread = change - change.mean()
+        fits.append((k, 1.0 - float(np.sum((change + k * u) ** 2) / np.dot(spread, spread))))
+    return fits
+
+
+def free_height(geometry, pier):
+    """The column's free height in the lattice (m), from its base section to the deck."""
+    return sum(geometry.pier_end_arms(pier))
+
+
+def lateral_response(outdir, scene, geometry, records, dt):
+    """The undamaged bridge's piers after the sine's ramp: {"stiffness_GN_per_m": {pier: [along,
+    across]}, "fit_r2": {pier: [along, across]} (pier_stiffness), "peak_drift_mm": {pier: [along,
+    across]}, "height_cubed_ratio": pier 3's free height cubed over pier 2's (their stiffnesses'
+    ratio if bending alone deformed them, their ends held alike: a reference, not a prediction;
+    the columns' shear deformation and the deck's rotation at their tops lower it), "hinge_lift_mm":
+    how far the deck's end rose off the hinge's seat}."""
+    times, drift, rise = pier_drift(outdir, dt)
+    fits = {pier: pier_stiffness(records[pier], times, drift[pier], 1.0 / scene.frequency) for pier in PIERS}
+    return {"stiffness_GN_per_m": {pier: [None if k is None else k / 1e9 for k, _ in fits[pier]] for pier in PIERS},
+            "fit_r2": {pier: [r2 for _, r2 in fits[pier]] for pier in PIERS},
+            "peak_drift_mm": {pier: [float(u) for u in 1000.0 * np.abs(drift[pier]).max(axis=0)] for pier in PIERS},
+            "height_cubed_ratio": (free_height(geometry, "pier3") / free_height(geometry, "pier2")) ** 3,
+            "hinge_lift_mm": 1000.0 * float(rise.max())}
+
+
+def or_dash(value, digits=2):
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def sharing_text(response):
+    """How the piers of a lateral_response share the shear: their stiffnesses' ratio and their
+    drifts'."""
+    stiffness, drift = response["stiffness_GN_per_m"], response["peak_drift_mm"]
+
+    def over(a, b, smallest=0.0):
+        return or_dash(a / b if a is not None and b is not None and b > smallest else None)
+
+    def drifts(axis):
+        return over(drift["pier3"][axis], drift["pier2"][axis], 1000.0 * STILL)
+    return (f"pier 2 is {over(stiffness['pier2'][0], stiffness['pier3'][0])} times as stiff as pier 3 along the "
+            f"bridge and {over(stiffness['pier2'][1], stiffness['pier3'][1])} times across it (the change of its "
+            f"mid-height shear over its top's drift; the cube of their free heights: "
+            f"{response['height_cubed_ratio']:.2f}), and pier 3's top drifts {drifts(0)} times as far as pier 2's "
+            f"along the bridge, {drifts(1)} times across it")
+
+
+def lateral_text(response):
+    """The summary's line of the undamaged bridge's piers (lateral_response)."""
+    stiffness, fit, drift = response["stiffness_GN_per_m"], response["fit_r2"], response["peak_drift_mm"]
+    return ("the piers after the ramp: " + "; ".join(
+                f"{pier.replace('pier', 'pier ')} {or_dash(stiffness[pier][0], 3)} GN/m along (R^2 "
+                f"{or_dash(fit[pier][0])}), {or_dash(stiffness[pier][1], 3)} GN/m across (R^2 {or_dash(fit[pier][1])}), "
+                f"peak drift {drift[pier][0]:.1f} / {drift[pier][1]:.1f} mm" for pier in PIERS)
+            + "; " + sharing_text(response)
+            + f"; the deck's end rose up to {response['hinge_lift_mm']:.0f} mm off the hinge's seat")
+
+
 def section_dumps(every):
     return [line for name in SECTIONS
             for line in w.local_dump(f"section_{name}", f"section_{name}", every, f"section_{name}.dump",
@@ -713,7 +843,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
     lines = [f"# SR-14 / I-5 south-end frame ({cited(BRIDGE)}), generated by edemgen bridge: {json.dumps(asdict(scene))}",
              *w.preamble(3, "s s s", ghosts), w.read_data("bridge.data", 2, 60),
              *w.pair_edem(contact), w.neighbor(f"{skin:.6g}"),
-             w.bond_style(("break no " if scene.elastic_model != COLLAPSE else "") + w.two_stage(scene.two_stage)
+             w.bond_style(("break no " if scene.undamaged else "") + w.two_stage(scene.two_stage)
                           + w.failure_log(production.log_every))]
     lines += [w.bond_coeff(t, pore, member) for t, (member, pore) in enumerate(zip(BOND_TYPES, pores), start=1)]
     settle = round(scene.settle_time / springs.dt)
@@ -725,6 +855,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               w.spring_counts(),
               *section_lines(geometry),
               *debris_lines(geometry),
+              *(drift_lines(geometry) if scene.undamaged else []),
               *w.thermo(max(1, nsteps // 60), *THERMO),
               w.timestep(springs.dt),
               *perturbation(scene),
@@ -738,7 +869,8 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
                 [w.create_pore_springs("deck_end", "hinge_face", RESTRAINER_TYPE, alpha)]),
               w.command("reset_timestep", 0),
               # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
-              w.excite_sine("free", repr(scene.frequency), [amplitude] * 3, f"{1.0 / scene.frequency:.6g}"),
+              w.excite_sine("free", repr(scene.frequency), [amplitude if axis in scene.shaken_axes else "NULL"
+                                                            for axis in "xyz"], f"{1.0 / scene.frequency:.6g}"),
               *w.mass_damping("free", scene.modal_damping, scene.frequency,
                               {FREE: springs.mass, DECK: springs.mass * geometry.deck_density() / scene.rho}),
               w.run(0, "post no"),
@@ -747,6 +879,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               *w.viewer_dumps(max(1, nsteps // 24)),
               *section_dumps(section_every(nsteps)),
               *debris_records(section_every(nsteps)),
+              *(drift_records(section_every(nsteps)) if scene.undamaged else []),
               w.positions_dump(max(1, nsteps // 24), POSITIONS),
               *w.snapshot_images(max(1, nsteps // 12), "view 70 -70 zoom 3.0 size 1400 600 center s 0.5 0.5 0.3", 6),
               *production.chunked(w.shaken_run(nsteps, springs.dt, scene.shaking))]
@@ -1003,7 +1136,7 @@ def final_positions(outdir, indices):
 def pier_top_displacement(outdir, pier="pier3"):
     """How far (m) the top layer of the pier has moved from its place by the last view dump."""
     saved = np.load(pathlib.Path(outdir) / "members.npz")
-    top = np.flatnonzero((saved["kind"] == pier) & (saved["layer"] == 0))    # layers count down from the deck
+    top = np.flatnonzero(top_layer(saved["kind"], saved["layer"], pier))
     return float(np.linalg.norm(final_positions(outdir, top).mean(axis=0) - saved["points"][top].mean(axis=0)))
 
 
@@ -1078,11 +1211,12 @@ def report(outdir, scene, dt, duration):
     pier3 = pier3_state(outdir, sequence)
     pier3["largest_debris_t"], pier3["largest_debris_at_s"] = largest_debris_force(debris["pier3"])
     on_ground = span_on_the_ground(outdir)
+    lateral = lateral_response(outdir, scene, geometry, records, dt) if scene.undamaged else None
     (outdir / "failure-sequence.json").write_text(json.dumps(
         {"members": sequence, "peak_force_t": peaks, "peak_shear_along_across_t": along_across,
          "forces_at_failure": at_failure,
          "pier_loads_at_first_failure": loads, "pier3": pier3,
-         "span_on_ground": on_ground}, indent=2) + "\n")
+         "span_on_ground": on_ground, "lateral_response": lateral}, indent=2) + "\n")
     grid = np.linspace(0.0, duration, 301)
     members.plot_intact(outdir / "intact-springs.png", grid, members.intact_fraction(outdir, dt, grid),
                         "SR-14 / I-5: pore springs intact per member")
@@ -1099,7 +1233,8 @@ def report(outdir, scene, dt, duration):
                           f"{along_across[pier][0]:.0f} t, across it {along_across[pier][1]:.0f} t)" for pier in PIERS)
                       + f", ratio {ratio:.2f} (the FEM of {cited(BRIDGE)}, Fig. 4: {fem_pier2:.0f} t / "
                       f"{fem_pier3:.0f} t = {fem_pier2 / fem_pier3:.2f}); "
-                      f"the restrainers' peak tension {peaks['restrainers']:.0f} t"])
+                      f"the restrainers' peak tension {peaks['restrainers']:.0f} t",
+                      *([lateral_text(lateral)] if scene.undamaged else [])])
 
 
 def peak_shear_along_across(record):
@@ -1112,7 +1247,7 @@ def peak_shear_along_across(record):
 
 def forces_text(at_failure):
     def tonnes(value):
-        return f"{value:.0f} t" if value is not None else "-"
+        return or_dash(value, 0) + (" t" if value is not None else "")
 
     lines = ["forces at failure (piers: shear at mid-height; restrainers: tension), against the strengths assigned:",
              f"{'member':14s} {'strength':>9s} {'at 1st failure':>15s} {'largest to 10 %':>16s}"]
