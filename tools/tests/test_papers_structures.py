@@ -267,3 +267,10 @@ def test_the_bridge_at_three_sizes_names_the_members_whose_times_the_two_finest_
             "restrainers, not for pier3; the failure sequence is not the same.") in text
     with pytest.raises(ValueError, match="coarsest elements to the finest"):
         structures.bridge_sizes_section(runs[1], runs[0], runs[2])
+
+
+def test_a_times_change_is_in_whole_per_cent_without_a_negative_zero():
+    assert structures.change_text(2.0, 2.3) == " (+15 %)"
+    assert structures.change_text(0.3300, 0.3299) == " (+0 %)"
+    assert structures.change_text(1.0, 0.5) == " (-50 %)"
+    assert structures.change_text(None, 1.0) == structures.change_text(1.0, None) == ""

@@ -605,12 +605,14 @@ def spread_text(case, copies):
             if parts else "")
 
 
-def resolution_section(comparisons):
-    def share(default, fine):
-        if default is None or fine is None:
-            return ""
-        return f" ({100 * (fine / default - 1.0):+.0f} %)"
+def change_text(default, fine):
+    """How much a time changed at the finer size, in whole per cent (no "-0 %"); "" without both."""
+    if default is None or fine is None:
+        return ""
+    return f" ({round(100 * (fine / default - 1.0)):+d} %)"
 
+
+def resolution_section(comparisons):
     lines = ["## The same answer at a finer resolution", "",
              f"Each frame again with elements of {FINER_FRAME['element']:g} m, {FINER_FRAME['across']} across every "
              f"section (`edemgen frame --kind K --element {FINER_FRAME['element']:g} --across "
@@ -625,7 +627,7 @@ def resolution_section(comparisons):
     for name, (default, fine, compared) in comparisons.items():
         first, second = (" -> ".join(sequence) or "none" for sequence in compared["sequences"])
         sequence = f"the same: {first}" if compared["same_sequence"] else f"{first} / {second}"
-        times = ", ".join(f"{member} {_seconds(a)} / {_seconds(b)}{share(a, b)}"
+        times = ", ".join(f"{member} {_seconds(a)} / {_seconds(b)}{change_text(a, b)}"
                           for member, (a, b) in compared["times_s"].items())
         lines.append(row(name, f"{default['summary']['elements']} / {fine['summary']['elements']}",
                          f"{default['wall_s']:.0f} / {fine['wall_s']:.0f}", f"{outcome(default)} / {outcome(fine)}",
