@@ -32,9 +32,9 @@ a crack's faces slide at the friction of concrete on concrete, as the loose elem
 (materials.Debris: 0.6), not at the small mu that sets the intact piers' strength. The deck's
 elements weigh what the box weighs (Geometry.densities).
 
-The shaking: the bridge paper's 3 Hz sine in x, y and z (shaken_axes) at 1 g (the paper leaves the amplitude
-free: at 1 g the undamaged bridge with the hinge fixed carries in pier 2 near the 3110 t its FEM
-found with the hinge free, see amplitude_g's comment) for 8 s, then 4 s more
+The shaking: the bridge paper's 3 Hz sine in x, y and z (shaken_axes) at 1 g (the paper leaves
+the amplitude free: at 1 g the undamaged bridge with the hinge fixed carries in pier 2 near the
+3110 t its FEM found with the hinge free, see amplitude_g's comment) for 8 s, then 4 s more
 under gravity alone (see the duration's comment); the
 bridge's modes near 3 Hz damped at 2 % of critical (the equation of motion's C_i,
 materials.STRUCTURAL_DAMPING), which the springs' dashpots alone damp at 0.02 %.
@@ -140,8 +140,8 @@ class Bridge:
     # across it (lateral_response, hinge free, 1 g), but across it pier 3's top drifts 1.71
     # times as far as pier 2's (along it 1.05): as if the deck turned in plan about the
     # abutment, from which pier 3 stands 2.1 times as far (shaken_axes gives the sine of the
-    # FEM's components). Northridge's records near the site: 0.6 g at Newhall, nearly 1 g horizontally
-    # at Sylmar's Olive View hospital (USGS fact sheet 068-03); a record peaks once, the sine
+    # FEM's components). Northridge's records near the site: 0.6 g at Newhall, nearly 1 g
+    # horizontally at Sylmar's Olive View hospital (USGS fact sheet 068-03); a record peaks once, the sine
     # holds its amplitude for 24 cycles. At 1 g (the defaults and eight copies moved by 1 um, 2
     # ranks) pier 2 is crushed in the first strong cycle (10 % of its springs at 0.33 s), before
     # the deck punches around pier 3 (half its perimeter at 0.53-0.55 s), pier 3 stands and the
@@ -868,7 +868,7 @@ def bridge_script(scene, geometry, springs, coefficients, production, longest_sp
               *([] if scene.elastic_model == HINGE_FREE else
                 [w.create_pore_springs("deck_end", "hinge_face", RESTRAINER_TYPE, alpha)]),
               w.command("reset_timestep", 0),
-              # 2. the shaking: the bridge paper's 3 Hz sine in x, y and z
+              # 2. the shaking: the bridge paper's 3 Hz sine on the shaken axes
               w.excite_sine("free", repr(scene.frequency), [amplitude if axis in scene.shaken_axes else "NULL"
                                                             for axis in "xyz"], f"{1.0 / scene.frequency:.6g}"),
               *w.mass_damping("free", scene.modal_damping, scene.frequency,
@@ -1247,7 +1247,7 @@ def peak_shear_along_across(record):
 
 def forces_text(at_failure):
     def tonnes(value):
-        return or_dash(value, 0) + (" t" if value is not None else "")
+        return f"{value:.0f} t" if value is not None else "-"
 
     lines = ["forces at failure (piers: shear at mid-height; restrainers: tension), against the strengths assigned:",
              f"{'member':14s} {'strength':>9s} {'at 1st failure':>15s} {'largest to 10 %':>16s}"]
